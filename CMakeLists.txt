@@ -1,0 +1,95 @@
+# VTK PreIntegration: an external VTK module (pre-integrated 3D-texture slicing).
+cmake_minimum_required(VERSION 3.12...3.27)
+# Debian's VTK is built with MPI, whose CMake package needs C as well as C++.
+project(PreIntegration VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CTest) # provides BUILD_TESTING (default ON)
+
+option(PREINTEGRATION_WRAP_PYTHON "Build the Python package 'preintegration'" ON)
+set(PREINTEGRATION_PYTHON_DESTINATION "lib/python3/dist-packages" CACHE STRING
+  "Python package destination, relative to the build tree and the install prefix")
+
+# The pyenv Python found first on PATH has no VTK; wrap against the system one.
+if (PREINTEGRATION_WRAP_PYTHON AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter that has VTK")
+endif ()
+
+set(_preint_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
+  RenderingFreeType RenderingAnnotation InteractionStyle ImagingCore ImagingSources
+  ImagingGeneral ImagingColor IOImage IOXML IOLegacy FiltersCore FiltersGeneral FiltersSources
+  TestingCore TestingRendering)
+if (PREINTEGRATION_WRAP_PYTHON)
+  list(APPEND _preint_vtk_components Python WrappingPythonCore)
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${_preint_vtk_components})
+message(STATUS "PreIntegration: building against VTK ${VTK_VERSION}")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# Installed binaries find the module library (and the Python extension finds it
+# from <prefix>/lib/python3/dist-packages/preintegration).
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../../${CMAKE_INSTALL_LIBDIR}")
+
+# Baselines are plain PNGs kept in the source tree; ExternalData links them in place.
+set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects" CACHE STRING "")
+set(ExternalData_BINARY_ROOT "${CMAKE_BINARY_DIR}/ExternalData")
+
+# vtk_module_build adds the directory holding vtk.module as a subdirectory, so the
+# module cannot be the project root: Module/vtk.module is a link to ./vtk.module and
+# Module/CMakeLists.txt declares the library from Filters/ and Rendering/.
+vtk_module_scan(
+  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Module/vtk.module"
+  REQUEST_MODULES   PreIntegration::PreIntegration
+  PROVIDES_MODULES  preint_modules
+  ENABLE_TESTS      "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES             ${preint_modules}
+  INSTALL_EXPORT      PreIntegration
+  PACKAGE             PreIntegration
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "${PROJECT_VERSION_MAJOR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/PreIntegration"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/PreIntegration"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/PreIntegration"
+  HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/PreIntegration"
+  ENABLE_WRAPPING     ${PREINTEGRATION_WRAP_PYTHON}
+  TEST_DIRECTORY_NAME "../Testing"
+  TEST_DATA_TARGET    PreIntegrationData
+  TEST_INPUT_DATA_DIRECTORY  "${CMAKE_CURRENT_SOURCE_DIR}/Testing"
+  TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/ExternalData/Testing"
+  TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+
+if (PREINTEGRATION_WRAP_PYTHON)
+  vtk_module_wrap_python(
+    MODULES             ${preint_modules}
+    TARGET              PreIntegration::Python
+    INSTALL_EXPORT      PreIntegrationPython
+    PYTHON_PACKAGE      "preintegration"
+    MODULE_DESTINATION  "${PREINTEGRATION_PYTHON_DESTINATION}"
+    CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/PreIntegration"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    BUILD_STATIC        OFF
+    INSTALL_HEADERS     OFF)
+  add_subdirectory(Module/Python)
+endif ()
+
+add_subdirectory(Module/cmake)
+
+if (BUILD_TESTING)
+  # Materialises the DATA{} references (baseline PNGs) the tests registered.
+  ExternalData_Add_Target(PreIntegrationData)
+endif ()

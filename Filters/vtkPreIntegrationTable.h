@@ -1,0 +1,144 @@
+/**
+ * @class   vtkPreIntegrationTable
+ * @brief   Computes the 2D pre-integration lookup table of a vtkVolumeProperty.
+ *
+ * The table holds, for every pair (front scalar sf, back scalar sb), the premultiplied
+ * colour and opacity of a slab of length SampleDistance in which the scalar varies
+ * linearly from sf to sb, under the emission-absorption model with VTK's piecewise-linear
+ * transfer functions (component 0 of the property):
+ *
+ *   tau(s)       = -ln(1 - alpha_u(s)) / ScalarOpacityUnitDistance
+ *   alpha(sf,sb) = 1 - exp(-d * int_0^1 tau(s(w)) dw)
+ *   C(sf,sb)     = d * int_0^1 c(s(w)) tau(s(w)) exp(-d * int_0^w tau(s(w')) dw') dw
+ *
+ * with s(w) = sf + w (sb - sf). The diagonal (sf = sb) equals VTK's opacity-corrected
+ * opacity 1 - (1 - alpha_u)^(d/u).
+ *
+ * Output: vtkImageData of N x N x 1 points, origin (lo, lo, 0), spacing (D, D, 1) with
+ * D = (hi - lo) / (N - 1), and a 4-component float point-data array "PreIntegration"
+ * (active scalars; premultiplied RGBA). The x index is the front scalar, the y index the
+ * back scalar. Field data: "SampleDistance", "ScalarRange", "ScalarOpacityUnitDistance",
+ * "Method".
+ *
+ * Input port 0 is optional: when a vtkImageData is connected and UseInputScalarRange is
+ * on, the range of its active scalars (component 0) is the table's scalar range.
+ */
+#ifndef vtkPreIntegrationTable_h
+#define vtkPreIntegrationTable_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkPreIntegrationModule.h" // For export macro
+
+class vtkVolumeProperty;
+
+class VTKPREINTEGRATION_EXPORT vtkPreIntegrationTable : public vtkImageAlgorithm
+{
+public:
+  static vtkPreIntegrationTable* New();
+  vtkTypeMacro(vtkPreIntegrationTable, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MethodType
+  {
+    Exact = 0,             ///< O(N^2) sliding window, exact for the piecewise-linear TFs
+    IntegralFunctions = 1, ///< O(N^2) Engel et al.: no attenuation inside a slab
+    BruteForce = 2         ///< O(N^3) compositing, for validation
+  };
+
+  ///@{
+  /**
+   * The property whose component-0 colour (RGB, or gray expanded to RGB) and scalar
+   * opacity transfer functions and ScalarOpacityUnitDistance define the table.
+   */
+  virtual void SetVolumeProperty(vtkVolumeProperty* property);
+  vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
+  ///@}
+
+  ///@{
+  /**
+   * Slab length d in world units; must be finite and > 0 (checked when executing).
+   * Default 1.
+   */
+  vtkSetMacro(SampleDistance, double);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of table entries N along each axis, in [2, 8192] (checked when executing), or
+   * 0 (the default) for automatic: see GetEffectiveTableSize().
+   */
+  vtkSetMacro(TableSize, int);
+  vtkGetMacro(TableSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Scalar range [lo, hi] covered by the table when no input is connected or
+   * UseInputScalarRange is off. Default [0, 255].
+   */
+  vtkSetVector2Macro(ScalarRange, double);
+  vtkGetVector2Macro(ScalarRange, double);
+  ///@}
+
+  ///@{
+  /**
+   * Use the range of the input's active scalars (component 0) when an input is
+   * connected. Default on.
+   */
+  vtkSetMacro(UseInputScalarRange, vtkTypeBool);
+  vtkGetMacro(UseInputScalarRange, vtkTypeBool);
+  vtkBooleanMacro(UseInputScalarRange, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Integration method. Default Exact.
+   */
+  vtkSetClampMacro(Method, int, Exact, BruteForce);
+  vtkGetMacro(Method, int);
+  void SetMethodToExact() { this->SetMethod(Exact); }
+  void SetMethodToIntegralFunctions() { this->SetMethod(IntegralFunctions); }
+  void SetMethodToBruteForce() { this->SetMethod(BruteForce); }
+  const char* GetMethodAsString();
+  static const char* GetMethodAsString(int method);
+  ///@}
+
+  /**
+   * The table size used for execution: TableSize when set, otherwise 256 for 8-bit
+   * (or absent) input scalars and a larger size for wider types.
+   */
+  int GetEffectiveTableSize();
+
+  /**
+   * Includes the modification time of the volume property and its transfer functions.
+   */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkPreIntegrationTable();
+  ~vtkPreIntegrationTable() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  vtkVolumeProperty* VolumeProperty = nullptr;
+  double SampleDistance = 1.0;
+  int TableSize = 0;
+  double ScalarRange[2] = { 0.0, 255.0 };
+  vtkTypeBool UseInputScalarRange = 1;
+  int Method = Exact;
+
+private:
+  vtkPreIntegrationTable(const vtkPreIntegrationTable&) = delete;
+  void operator=(const vtkPreIntegrationTable&) = delete;
+
+  int InputScalarType = -1; // from the pipeline information, -1 without input
+};
+
+#endif

@@ -1,0 +1,47 @@
+# VTK PreIntegration: the commands a user types.
+#   make demo     render the demo picture (installs dependencies, builds first)
+#   make test     install dependencies, build, run every test under Xvfb
+#   make bench    run the benchmarks (not part of the tests)
+#   make install PREFIX=/some/prefix
+BUILD   ?= build
+PREFIX  ?= /usr/local
+PYTHON  ?= /usr/bin/python3
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+XVFB    ?= xvfb-run -a -s "-screen 0 1280x1024x24"
+CMAKE_ARGS ?=
+
+export PYTHONPATH := $(CURDIR)/$(BUILD)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
+
+.PHONY: all deps configure build test demo bench install clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+$(BUILD)/build.ninja:
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DPython3_EXECUTABLE=$(PYTHON) $(CMAKE_ARGS)
+
+configure: $(BUILD)/build.ninja
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: deps
+	@$(MAKE) --no-print-directory build
+	cd $(BUILD) && $(XVFB) ctest --output-on-failure -j $(JOBS)
+
+demo: deps
+	@$(MAKE) --no-print-directory build
+	$(XVFB) $(PYTHON) Examples/Python/demo.py --output $(BUILD)/demo.png
+
+bench: deps
+	@$(MAKE) --no-print-directory build
+	$(XVFB) $(PYTHON) Testing/Benchmarks/run.py $(BENCH_ARGS)
+
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,15 @@
+# Pure-Python part of the 'preintegration' package, next to the wrapped extension.
+set(_preint_py_files preintegration/__init__.py)
+foreach (_f IN LISTS _preint_py_files)
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/${_f}"
+    "${CMAKE_BINARY_DIR}/${PREINTEGRATION_PYTHON_DESTINATION}/${_f}" COPYONLY)
+  get_filename_component(_d "${_f}" DIRECTORY)
+  install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/${_f}"
+    DESTINATION "${PREINTEGRATION_PYTHON_DESTINATION}/${_d}"
+    COMPONENT python)
+endforeach ()
+
+# PYTHONPATH=build/python works in the build tree.
+if (NOT EXISTS "${CMAKE_BINARY_DIR}/python")
+  file(CREATE_LINK "${PREINTEGRATION_PYTHON_DESTINATION}" "${CMAKE_BINARY_DIR}/python" SYMBOLIC)
+endif ()
