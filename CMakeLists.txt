@@ -29,7 +29,7 @@ set(_preint_vtk_components
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
   RenderingFreeType RenderingAnnotation InteractionStyle ImagingCore ImagingSources
   ImagingGeneral ImagingColor IOImage IOXML IOLegacy FiltersCore FiltersGeneral FiltersSources
-  TestingCore TestingRendering)
+  TestingCore TestingRendering glew opengl)
 if (PREINTEGRATION_WRAP_PYTHON)
   list(APPEND _preint_vtk_components Python WrappingPythonCore)
 endif ()

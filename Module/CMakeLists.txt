@@ -4,11 +4,25 @@ set(_filters "${CMAKE_CURRENT_SOURCE_DIR}/../Filters")
 set(_rendering "${CMAKE_CURRENT_SOURCE_DIR}/../Rendering")
 
 set(classes
-  ${_filters}/vtkPreIntegrationTable)
+  ${_filters}/vtkPreIntegrationTable
+  ${_rendering}/vtkPreIntegratedVolumeMapper)
 
-set(private_classes)
+set(private_classes
+  ${_rendering}/vtkPreIntegrationDepthCopy
+  ${_rendering}/vtkPreIntegrationSlicer
+  ${_rendering}/vtkPreIntegrationVolumeTexture)
 set(sources)
 set(private_headers)
+
+# The mapper's GLSL, compiled into the library as C strings.
+foreach (_shader IN ITEMS vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS)
+  vtk_encode_string(
+    INPUT         "${_rendering}/${_shader}.glsl"
+    HEADER_OUTPUT _shader_header
+    SOURCE_OUTPUT _shader_source)
+  list(APPEND sources "${_shader_source}")
+  list(APPEND private_headers "${_shader_header}")
+endforeach ()
 
 vtk_module_add_module(PreIntegration::PreIntegration
   CLASSES         ${classes}

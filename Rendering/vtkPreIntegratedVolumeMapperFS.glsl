@@ -1,0 +1,128 @@
+//VTK::System::Dec
+//VTK::PreIntegration::Defines
+
+// Fragment shader of vtkPreIntegratedVolumeMapper: one slab per fragment, from the
+// fragment (front) to the next slice plane along the viewing ray (back), shortened where
+// the ray leaves the box, meets opaque geometry or a clipping plane, then classified by
+// the pre-integration table (PREINTEGRATED) or by the opacity-corrected 1D transfer
+// function at the front sample (post-classification). Output is premultiplied RGBA for
+// glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA), slices drawn back to front.
+//
+// Defines: SLICE_PASS (else the entry pass: the slab from the box's entry point to the
+// first slice plane behind it), PERSPECTIVE, PREINTEGRATED, NUMBER_OF_CLIP_PLANES.
+
+uniform sampler3D volumeTex;
+uniform sampler2D tableTex;    // N x N (front, back) or N x 1, premultiplied RGBA
+uniform sampler2D depthTex;    // the opaque geometry's window depth in the viewport
+uniform vec2 scalarScaleBias;  // table coordinate = texel value * x + y
+uniform vec3 boxLo;            // the box in texture coordinates
+uniform vec3 boxHi;
+uniform vec2 viewportOrigin;
+uniform vec2 depthToEye;       // projection terms A, B: window depth -> eye z
+uniform float sampleDistance;  // slice spacing d, the table's slab length
+#ifndef SLICE_PASS
+uniform mat4 eyeToTexture;
+uniform float sliceTop;        // slice planes are z = sliceTop - (m + 1/2) d
+#endif
+#if NUMBER_OF_CLIP_PLANES > 0
+uniform vec4 clipPlanes[NUMBER_OF_CLIP_PLANES]; // texture coordinates, kept where >= 0
+#endif
+
+in vec3 tcFront;
+#ifdef SLICE_PASS
+in vec3 tcBack;
+#endif
+#if defined(PERSPECTIVE) || !defined(SLICE_PASS)
+in vec3 posEye;
+#endif
+
+//VTK::Output::Dec
+
+float eyeDepth(float windowDepth)
+{
+  float zn = 2.0 * windowDepth - 1.0;
+#ifdef PERSPECTIVE
+  return -depthToEye.y / (zn + depthToEye.x);
+#else
+  return (zn - depthToEye.y) / depthToEye.x;
+#endif
+}
+
+void main()
+{
+  vec3 tcF = tcFront;
+#ifdef SLICE_PASS
+  vec3 tcB = tcBack;
+  float slabZ = sampleDistance; // eye-z extent of the slab
+#ifdef PERSPECTIVE
+  float zF = posEye.z;
+  float rayLength = sampleDistance * length(posEye) / -posEye.z;
+#else
+  float zF = eyeDepth(gl_FragCoord.z);
+  float rayLength = sampleDistance;
+#endif
+#else
+  float zF = posEye.z;
+  float zP =
+    sliceTop - sampleDistance * (ceil((sliceTop - zF) / sampleDistance - 0.5) + 0.5);
+#ifdef PERSPECTIVE
+  vec3 posBack = posEye * (zP / zF);
+#else
+  vec3 posBack = vec3(posEye.xy, zP);
+#endif
+  vec3 tcB = (eyeToTexture * vec4(posBack, 1.0)).xyz;
+  float rayLength = distance(posEye, posBack);
+  float slabZ = max(zF - zP, 1e-30);
+#endif
+
+  // Fraction of the slab inside the box (the front is inside) ...
+  vec3 dir = tcB - tcF;
+  vec3 over = max(max(tcB - boxHi, boxLo - tcB), 0.0);
+  vec3 inside = 1.0 - over / max(abs(dir), vec3(1e-12));
+  float f = min(min(inside.x, inside.y), inside.z);
+  // ... and in front of opaque geometry (the depth test already removed slabs behind it).
+  float zSurface = eyeDepth(texelFetch(depthTex, ivec2(gl_FragCoord.xy - viewportOrigin), 0).r);
+  f = clamp(min(f, (zF - zSurface) / slabZ), 0.0, 1.0);
+
+#if NUMBER_OF_CLIP_PLANES > 0
+  float t0 = 0.0;
+  float t1 = f;
+  for (int i = 0; i < NUMBER_OF_CLIP_PLANES; ++i)
+  {
+    float gF = dot(clipPlanes[i], vec4(tcF, 1.0));
+    float gB = dot(clipPlanes[i], vec4(tcF + f * dir, 1.0));
+    float cross = gF / (gF - gB) * f;
+    if (gF < 0.0)
+    {
+      t0 = max(t0, gB > 0.0 ? cross : 2.0);
+    }
+    else if (gB < 0.0)
+    {
+      t1 = min(t1, cross);
+    }
+  }
+  if (t1 <= t0)
+  {
+    discard;
+  }
+  tcB = tcF + t1 * dir;
+  tcF = tcF + t0 * dir;
+  f = t1 - t0;
+#else
+  tcB = tcF + f * dir;
+#endif
+  // Slab length in units of the table's slab length d.
+  float len = f * rayLength / sampleDistance;
+
+  float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
+#ifdef PREINTEGRATED
+  float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+  vec4 c = texture(tableTex, vec2(uF, uB));
+#else
+  vec4 c = texture(tableTex, vec2(uF, 0.5));
+#endif
+  // A slab len times as long: opacity 1 - (1 - a)^len, premultiplied colour scaled alike.
+  float a = 1.0 - exp2(len * log2(max(1.0 - c.a, 1e-30)));
+  c.rgb *= c.a > 1e-6 ? a / c.a : len;
+  gl_FragData[0] = vec4(c.rgb, a);
+}

@@ -1,0 +1,163 @@
+#include "vtkPreIntegrationVolumeTexture.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace
+{
+struct GLFormat
+{
+  unsigned int Internal;
+  unsigned int Type;
+  double Scale; // scalar = texel value * Scale
+};
+
+bool NativeFormat(int vtkType, GLFormat& f)
+{
+  switch (vtkType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      f = { GL_R8, GL_UNSIGNED_BYTE, 255.0 };
+      return true;
+    case VTK_SIGNED_CHAR:
+      f = { GL_R8_SNORM, GL_BYTE, 127.0 };
+      return true;
+    case VTK_CHAR:
+      if (std::is_signed<char>::value)
+      {
+        f = { GL_R8_SNORM, GL_BYTE, 127.0 };
+      }
+      else
+      {
+        f = { GL_R8, GL_UNSIGNED_BYTE, 255.0 };
+      }
+      return true;
+    case VTK_UNSIGNED_SHORT:
+      f = { GL_R16, GL_UNSIGNED_SHORT, 65535.0 };
+      return true;
+    case VTK_SHORT:
+      f = { GL_R16_SNORM, GL_SHORT, 32767.0 };
+      return true;
+    case VTK_FLOAT:
+      f = { GL_R32F, GL_FLOAT, 1.0 };
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Range of the float values; false when one is NaN or infinite.
+bool FiniteRange(const float* v, vtkIdType n, double range[2])
+{
+  float lo = std::numeric_limits<float>::max();
+  float hi = -lo;
+  bool finite = true;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const float x = v[i];
+    finite = finite && std::isfinite(x);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  range[0] = lo;
+  range[1] = hi;
+  return finite;
+}
+}
+
+vtkPreIntegrationVolumeTexture::vtkPreIntegrationVolumeTexture() = default;
+
+vtkPreIntegrationVolumeTexture::~vtkPreIntegrationVolumeTexture() = default;
+
+bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
+  vtkDataArray* scalars, const int dims[3], std::string& error, bool& converted)
+{
+  converted = false;
+  const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  if (scalars->GetNumberOfComponents() != 1 || scalars->GetNumberOfTuples() != count)
+  {
+    error = "the scalars do not match the texture size";
+    return false;
+  }
+
+  // The texture needs a plain contiguous array of a type OpenGL can take.
+  vtkSmartPointer<vtkDataArray> data = scalars;
+  GLFormat format;
+  if (!NativeFormat(scalars->GetDataType(), format))
+  {
+    vtkNew<vtkFloatArray> f;
+    f->DeepCopy(scalars);
+    data = f;
+    converted = true;
+    NativeFormat(VTK_FLOAT, format);
+  }
+  else if (!scalars->HasStandardMemoryLayout())
+  {
+    data.TakeReference(vtkDataArray::CreateDataArray(scalars->GetDataType()));
+    data->DeepCopy(scalars);
+  }
+
+  if (data->GetDataType() == VTK_FLOAT)
+  {
+    if (!FiniteRange(static_cast<const float*>(data->GetVoidPointer(0)), count, this->Range))
+    {
+      error = "the scalars contain NaN or infinite values (not supported: replace them, "
+              "e.g. with vtkImageMathematics or numpy, before rendering)";
+      return false;
+    }
+  }
+  else
+  {
+    data->GetRange(this->Range, 0);
+  }
+
+  if (!this->Texture)
+  {
+    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  this->Texture->SetContext(window);
+  this->Texture->ResetFormatAndType();
+  this->Texture->SetInternalFormat(format.Internal);
+  this->Texture->SetFormat(GL_RED);
+  this->Texture->SetDataType(format.Type);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+
+  // Rows of 8/16-bit data need not be 4-byte aligned.
+  vtkOpenGLState* state = window->GetState();
+  GLint alignment = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const bool ok = this->Texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1,
+    data->GetDataType(), data->GetVoidPointer(0));
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+  if (!ok)
+  {
+    error = "could not create the 3D texture (out of GPU memory?)";
+    this->Texture->ReleaseGraphicsResources(window);
+    return false;
+  }
+  this->ValueScale = format.Scale;
+  this->TextureType = data->GetDataType();
+  return true;
+}
+
+void vtkPreIntegrationVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Texture)
+  {
+    this->Texture->ReleaseGraphicsResources(window);
+  }
+  this->TextureType = VTK_VOID;
+}

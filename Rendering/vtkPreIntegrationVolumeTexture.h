@@ -1,0 +1,56 @@
+/**
+ * @class   vtkPreIntegrationVolumeTexture
+ * @brief   Uploads one scalar component as a 3D texture in its own type (private helper).
+ *
+ * unsigned/signed char and unsigned/signed short become normalised R8 / R8_SNORM / R16 /
+ * R16_SNORM textures, float becomes R32F; other types are converted to float (the caller
+ * is told, to warn). A texel value v read by texture() is the scalar v * GetValueScale().
+ * Non-finite values are refused. The range of the finite scalars is recorded.
+ */
+#ifndef vtkPreIntegrationVolumeTexture_h
+#define vtkPreIntegrationVolumeTexture_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkDataArray;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkPreIntegrationVolumeTexture
+{
+public:
+  vtkPreIntegrationVolumeTexture();
+  ~vtkPreIntegrationVolumeTexture();
+
+  /**
+   * Uploads component 0 of scalars (dims[0] * dims[1] * dims[2] tuples, x fastest).
+   * On failure returns false and sets error; converted is set when the data had to be
+   * converted to float.
+   */
+  bool Upload(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
+    std::string& error, bool& converted);
+
+  vtkTextureObject* GetTexture() const { return this->Texture; }
+  double GetValueScale() const { return this->ValueScale; }
+  const double* GetScalarRange() const { return this->Range; }
+  /** The VTK type of the texture's data (after any conversion). */
+  int GetTextureScalarType() const { return this->TextureType; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkPreIntegrationVolumeTexture(const vtkPreIntegrationVolumeTexture&) = delete;
+  void operator=(const vtkPreIntegrationVolumeTexture&) = delete;
+
+  vtkSmartPointer<vtkTextureObject> Texture;
+  double ValueScale = 1.0;
+  double Range[2] = { 0.0, 1.0 };
+  int TextureType = VTK_VOID;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationVolumeTexture.h
