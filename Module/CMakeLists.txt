@@ -10,6 +10,7 @@ set(classes
 set(private_classes
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationSlicer
+  ${_rendering}/vtkPreIntegrationTableTextures
   ${_rendering}/vtkPreIntegrationVolumeTexture)
 set(sources)
 set(private_headers)

@@ -103,6 +103,19 @@ public:
   vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * When on (default), 8-bit scalars are uploaded as a 16-bit texture holding the same
+   * normalised values, so that trilinear interpolation yields fractions of a scalar unit:
+   * Mesa's llvmpipe filters 8-bit textures only to whole units, which visibly caps the
+   * quality of sharp transfer functions. Costs twice the texture memory (2 bytes/voxel)
+   * for 8-bit data. Off: 8-bit textures (1 byte/voxel).
+   */
+  vtkSetMacro(PromoteEightBitScalars, vtkTypeBool);
+  vtkGetMacro(PromoteEightBitScalars, vtkTypeBool);
+  vtkBooleanMacro(PromoteEightBitScalars, vtkTypeBool);
+  ///@}
+
   /**
    * The internal table filter (its input is a two-value image carrying the data's type
    * and scalar range). Its settings (Method, TableSize, ...) are honoured; its output is
@@ -144,6 +157,7 @@ protected:
   double EffectiveSampleDistance = 0.0;
   vtkTypeBool AutoAdjustSampleDistances = 0;
   vtkTypeBool CheckGLErrors = 0;
+  vtkTypeBool PromoteEightBitScalars = 1;
   int VolumeUploadCount = 0;
   int TableUploadCount = 0;
   int LastNumberOfSlices = 0;

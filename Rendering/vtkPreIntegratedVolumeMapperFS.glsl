@@ -10,6 +10,7 @@
 //
 // Defines: SLICE_PASS (else the entry pass: the slab from the box's entry point to the
 // first slice plane behind it), PERSPECTIVE, PREINTEGRATED, NUMBER_OF_CLIP_PLANES.
+// Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
 
 uniform sampler3D volumeTex;
 uniform sampler2D tableTex;    // N x N (front, back) or N x 1, premultiplied RGBA
@@ -19,7 +20,7 @@ uniform vec3 boxLo;            // the box in texture coordinates
 uniform vec3 boxHi;
 uniform vec2 viewportOrigin;
 uniform vec2 depthToEye;       // projection terms A, B: window depth -> eye z
-uniform float sampleDistance;  // slice spacing d, the table's slab length
+uniform float sampleDistance;  // slice spacing d (eye units)
 #ifndef SLICE_PASS
 uniform mat4 eyeToTexture;
 uniform float sliceTop;        // slice planes are z = sliceTop - (m + 1/2) d
@@ -111,7 +112,7 @@ void main()
 #else
   tcB = tcF + f * dir;
 #endif
-  // Slab length in units of the table's slab length d.
+  // Slab length in units of the table's slab length.
   float len = f * rayLength / sampleDistance;
 
   float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;

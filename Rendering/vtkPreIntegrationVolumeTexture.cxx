@@ -3,6 +3,8 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
+#include "vtkShortArray.h"
+#include "vtkUnsignedShortArray.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkTextureObject.h"
@@ -56,6 +58,38 @@ bool NativeFormat(int vtkType, GLFormat& f)
   }
 }
 
+// out[i] = factor * in[i] for 8-bit in (contiguous when possible).
+template <typename Out>
+void Widen(vtkDataArray* in, int factor, Out* out)
+{
+  const vtkIdType n = in->GetNumberOfTuples();
+  if (in->HasStandardMemoryLayout() && in->GetDataTypeSize() == 1)
+  {
+    if (in->GetDataType() == VTK_UNSIGNED_CHAR ||
+      (in->GetDataType() == VTK_CHAR && !std::is_signed<char>::value))
+    {
+      const unsigned char* p = static_cast<const unsigned char*>(in->GetVoidPointer(0));
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        out[i] = static_cast<Out>(factor * p[i]);
+      }
+    }
+    else
+    {
+      const signed char* p = static_cast<const signed char*>(in->GetVoidPointer(0));
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        out[i] = static_cast<Out>(factor * p[i]);
+      }
+    }
+    return;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    out[i] = static_cast<Out>(factor * in->GetComponent(i, 0));
+  }
+}
+
 // Range of the float values; false when one is NaN or infinite.
 bool FiniteRange(const float* v, vtkIdType n, double range[2])
 {
@@ -80,7 +114,8 @@ vtkPreIntegrationVolumeTexture::vtkPreIntegrationVolumeTexture() = default;
 vtkPreIntegrationVolumeTexture::~vtkPreIntegrationVolumeTexture() = default;
 
 bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
-  vtkDataArray* scalars, const int dims[3], std::string& error, bool& converted)
+  vtkDataArray* scalars, const int dims[3], bool promote8Bit, std::string& error,
+  bool& converted)
 {
   converted = false;
   const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
@@ -101,6 +136,20 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
     converted = true;
     NativeFormat(VTK_FLOAT, format);
   }
+  else if (promote8Bit && format.Type == GL_UNSIGNED_BYTE)
+  {
+    vtkNew<vtkUnsignedShortArray> wide;
+    Widen(scalars, 257, wide->WritePointer(0, count));
+    data = wide;
+    format = { GL_R16, GL_UNSIGNED_SHORT, 255.0 };
+  }
+  else if (promote8Bit && format.Type == GL_BYTE)
+  {
+    vtkNew<vtkShortArray> wide;
+    Widen(scalars, 258, wide->WritePointer(0, count));
+    data = wide;
+    format = { GL_R16_SNORM, GL_SHORT, 32767.0 / 258.0 };
+  }
   else if (!scalars->HasStandardMemoryLayout())
   {
     data.TakeReference(vtkDataArray::CreateDataArray(scalars->GetDataType()));
@@ -118,7 +167,7 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
   }
   else
   {
-    data->GetRange(this->Range, 0);
+    scalars->GetRange(this->Range, 0); // scalar units, before any widening
   }
 
   if (!this->Texture)
@@ -149,7 +198,7 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
     return false;
   }
   this->ValueScale = format.Scale;
-  this->TextureType = data->GetDataType();
+  this->ScalarType = converted ? VTK_FLOAT : scalars->GetDataType();
   return true;
 }
 
@@ -159,5 +208,5 @@ void vtkPreIntegrationVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->Texture->ReleaseGraphicsResources(window);
   }
-  this->TextureType = VTK_VOID;
+  this->ScalarType = VTK_VOID;
 }

@@ -4,7 +4,10 @@
  *
  * unsigned/signed char and unsigned/signed short become normalised R8 / R8_SNORM / R16 /
  * R16_SNORM textures, float becomes R32F; other types are converted to float (the caller
- * is told, to warn). A texel value v read by texture() is the scalar v * GetValueScale().
+ * is told, to warn). With promote8Bit, 8-bit scalars are uploaded as 16-bit with the same
+ * normalised values (257 c unsigned, 258 c signed): Mesa's llvmpipe filters 8-bit
+ * textures only to whole scalar units, which caps the quality of sharp transfer functions.
+ * A texel value v read by texture() is the scalar v * GetValueScale().
  * Non-finite values are refused. The range of the finite scalars is recorded.
  */
 #ifndef vtkPreIntegrationVolumeTexture_h
@@ -32,13 +35,13 @@ public:
    * converted to float.
    */
   bool Upload(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
-    std::string& error, bool& converted);
+    bool promote8Bit, std::string& error, bool& converted);
 
   vtkTextureObject* GetTexture() const { return this->Texture; }
   double GetValueScale() const { return this->ValueScale; }
   const double* GetScalarRange() const { return this->Range; }
-  /** The VTK type of the texture's data (after any conversion). */
-  int GetTextureScalarType() const { return this->TextureType; }
+  /** The type of the scalar values held: the input's, or float when converted. */
+  int GetScalarType() const { return this->ScalarType; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -49,7 +52,7 @@ private:
   vtkSmartPointer<vtkTextureObject> Texture;
   double ValueScale = 1.0;
   double Range[2] = { 0.0, 1.0 };
-  int TextureType = VTK_VOID;
+  int ScalarType = VTK_VOID;
 };
 
 #endif

@@ -1,0 +1,74 @@
+/**
+ * @class   vtkPreIntegrationTableTextures
+ * @brief   Transfer-function textures made from vtkPreIntegrationTable (private helper).
+ *
+ * PreIntegrated mode uses the N x N table as an RGBA32F texture; PostClassification mode
+ * uses its diagonal (slabs of constant scalar: VTK's opacity-corrected transfer function)
+ * as an N x 1 texture. Textures are cached per (mode, slab length), so switching between
+ * the interactive and the still spacing recomputes nothing, and are dropped when any
+ * other input of the table (property and its functions, scalar range, table settings)
+ * changes. The table filter is the only place where the transfer-function math lives.
+ */
+#ifndef vtkPreIntegrationTableTextures_h
+#define vtkPreIntegrationTableTextures_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkPreIntegrationTable;
+class vtkTextureObject;
+class vtkVolumeProperty;
+class vtkWindow;
+
+class vtkPreIntegrationTableTextures
+{
+public:
+  struct Entry
+  {
+    vtkSmartPointer<vtkTextureObject> Texture;
+    int Mode = 0;
+    double Distance = 0.0;      // slab length of the table
+    int Size = 0;               // N
+    double Range[2] = { 0, 1 }; // scalar range covered by the table
+  };
+
+  vtkPreIntegrationTableTextures();
+  ~vtkPreIntegrationTableTextures();
+
+  /**
+   * The texture for mode (0 pre-integrated, 1 post-classification) and slab length
+   * distance: cached, or computed with table (whose input and property are set by the
+   * caller) and uploaded, in which case uploaded is set. nullptr with error on failure.
+   */
+  const Entry* Get(vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* table, int mode,
+    double distance, bool& uploaded, std::string& error);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkPreIntegrationTableTextures(const vtkPreIntegrationTableTextures&) = delete;
+  void operator=(const vtkPreIntegrationTableTextures&) = delete;
+
+  struct Key
+  {
+    vtkVolumeProperty* Property = nullptr;
+    vtkMTimeType PropertyMTime = 0;
+    vtkMTimeType InputMTime = 0;
+    int Method = 0;
+    int TableSize = 0;
+    vtkTypeBool UseInputRange = 0;
+    double Range[2] = { 0, 0 };
+    bool operator==(const Key& o) const;
+  };
+
+  Key CurrentKey;
+  std::vector<Entry> Entries;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationTableTextures.h
