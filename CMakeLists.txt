@@ -36,6 +36,42 @@ endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${_preint_vtk_components})
 message(STATUS "PreIntegration: building against VTK ${VTK_VERSION}")
 
+# OpenImageIO backs vtkOIIOImageStackReader (2D image stacks). It is ON by default and a
+# missing OIIO is a configure error, not a silent drop of the reader; configure with
+# -DPREINTEGRATION_USE_OPENIMAGEIO=OFF to build the rest of the module without it.
+option(PREINTEGRATION_USE_OPENIMAGEIO
+  "Build vtkOIIOImageStackReader (needs OpenImageIO >= 2.2, Debian: libopenimageio-dev)" ON)
+if (PREINTEGRATION_USE_OPENIMAGEIO)
+  find_package(OpenImageIO 2.2 CONFIG QUIET)
+  if (NOT OpenImageIO_FOUND)
+    message(FATAL_ERROR
+      "PreIntegration: OpenImageIO (>= 2.2) not found; it is needed by vtkOIIOImageStackReader. "
+      "Install it (Debian: apt-get install libopenimageio-dev, or run scripts/install-deps.sh), "
+      "point OpenImageIO_DIR at its CMake config, or configure with "
+      "-DPREINTEGRATION_USE_OPENIMAGEIO=OFF to build without the image-stack reader.")
+  endif ()
+  # Debian 12's OpenImageIOTargets.cmake lists /usr/include/opencv4 as an include directory
+  # even without OpenCV installed, which CMake rejects; keep only directories that exist.
+  foreach (_preint_oiio_target IN ITEMS OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+    if (TARGET ${_preint_oiio_target})
+      get_target_property(_preint_dirs ${_preint_oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
+      if (_preint_dirs)
+        set(_preint_existing)
+        foreach (_preint_dir IN LISTS _preint_dirs)
+          if (EXISTS "${_preint_dir}" OR _preint_dir MATCHES "\\$<")
+            list(APPEND _preint_existing "${_preint_dir}")
+          endif ()
+        endforeach ()
+        set_property(TARGET ${_preint_oiio_target}
+          PROPERTY INTERFACE_INCLUDE_DIRECTORIES "${_preint_existing}")
+      endif ()
+    endif ()
+  endforeach ()
+  message(STATUS "PreIntegration: image-stack reader on OpenImageIO ${OpenImageIO_VERSION}")
+else ()
+  message(STATUS "PreIntegration: PREINTEGRATION_USE_OPENIMAGEIO=OFF, vtkOIIOImageStackReader not built")
+endif ()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

@@ -18,3 +18,10 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${_preint_cmake_dest}/PreIntegrationConfigVersion.cmake"
   DESTINATION "${_preint_cmake_dest}"
   COMPONENT development)
+
+# find_package calls the module's external dependencies need (OpenImageIO when the
+# image-stack reader is built); PreIntegrationConfig.cmake includes this file.
+vtk_module_export_find_packages(
+  CMAKE_DESTINATION "${_preint_cmake_dest}"
+  FILE_NAME         "PreIntegration-vtk-module-find-packages.cmake"
+  MODULES           ${preint_modules})
