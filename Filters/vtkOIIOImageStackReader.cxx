@@ -902,15 +902,16 @@ bool vtkOIIOImageStackReader::ReadSlices(vtkImageData* output, const int ext[6])
                              << internals.SliceName(0) << ": " << mismatch);
       return false;
     }
-    if (!in->read_scanlines(subimage, 0, spec.y + rowBegin, spec.y + rowEnd, spec.z, chBegin,
-          chEnd, format, buffer.data()))
+    // Some readers (TIFF) return success on a truncated file but leave an error message.
+    const bool ok = in->read_scanlines(subimage, 0, spec.y + rowBegin, spec.y + rowEnd, spec.z,
+      chBegin, chEnd, format, buffer.data());
+    if (!ok || in->has_error())
     {
-      std::string why = in->geterror();
+      const std::string why = in->geterror();
       vtkErrorMacro("Cannot read slice " << z << ", " << name << ": "
                                          << (why.empty() ? "read error" : why));
       return false;
     }
-    in->geterror(); // clear warnings a successful read may leave
     void* out = outBase + (z - ext[4]) * sliceValues * elementSize;
     switch (vtkType)
     {

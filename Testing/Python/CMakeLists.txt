@@ -16,3 +16,12 @@ function (preint_add_python_test name script)
 endfunction ()
 
 preint_add_python_test(Import TestImport.py)
+
+# vtkOIIOImageStackReader (stack_testing.py holds the shared helpers).
+if (PREINTEGRATION_USE_OPENIMAGEIO)
+  preint_add_python_test(OIIOStackTypes TestOIIOStackTypes.py)
+  preint_add_python_test(OIIOStackInputs TestOIIOStackInputs.py)
+  preint_add_python_test(OIIOStackErrors TestOIIOStackErrors.py)
+  preint_add_python_test(OIIOStackStreaming TestOIIOStackStreaming.py)
+  preint_add_python_test(OIIOStackSpacing TestOIIOStackSpacing.py)
+endif ()
