@@ -25,7 +25,7 @@ if (PREINTEGRATION_WRAP_PYTHON AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /us
 endif ()
 
 set(_preint_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonSystem
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
   RenderingFreeType RenderingAnnotation InteractionStyle ImagingCore ImagingSources
   ImagingGeneral ImagingColor IOImage IOXML IOLegacy FiltersCore FiltersGeneral FiltersSources

@@ -1,6 +1,7 @@
 #include "vtkOIIOImageStackReader.h"
 
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -98,18 +99,21 @@ std::string Lower(std::string s)
 
 // Opens a file's header. Stored (unassociated) alpha stays as stored: OIIO would
 // otherwise premultiply colour channels by alpha.
-std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& file, std::string& why)
+std::unique_ptr<OIIO::ImageInput> OpenImage(
+  const std::string& file, std::string& why, unsigned long& code)
 {
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);
   if (ec || !fs::exists(st))
   {
     why = "no such file";
+    code = vtkErrorCode::FileNotFoundError;
     return nullptr;
   }
   if (fs::is_directory(st))
   {
     why = "is a directory, not an image file";
+    code = vtkErrorCode::CannotOpenFileError;
     return nullptr;
   }
   OIIO::ImageSpec config;
@@ -117,6 +121,7 @@ std::unique_ptr<OIIO::ImageInput> OpenImage(const std::string& file, std::string
   auto in = OIIO::ImageInput::open(file, &config);
   if (!in)
   {
+    code = vtkErrorCode::UnrecognizedFileTypeError;
     why = OIIO::geterror();
     if (why.empty())
     {
@@ -527,11 +532,13 @@ bool vtkOIIOImageStackReader::BuildSliceList()
     const vtkIdType n = this->FileNames->GetNumberOfValues();
     if (n == 0)
     {
+      this->SetErrorCode(vtkErrorCode::UserError);
       vtkErrorMacro("FileNames is an empty list: no slice to read");
       return false;
     }
     if (n > VTK_INT_MAX)
     {
+      this->SetErrorCode(vtkErrorCode::UserError);
       vtkErrorMacro("FileNames has too many entries (" << n << ")");
       return false;
     }
@@ -540,6 +547,7 @@ bool vtkOIIOImageStackReader::BuildSliceList()
       const std::string& f = this->FileNames->GetValue(i);
       if (f.empty())
       {
+        this->SetErrorCode(vtkErrorCode::NoFileNameError);
         vtkErrorMacro("FileNames entry " << i << " is an empty file name");
         return false;
       }
@@ -557,11 +565,13 @@ bool vtkOIIOImageStackReader::BuildSliceList()
     std::string why;
     if (!parts.Parse(this->FilePattern, why))
     {
+      this->SetErrorCode(vtkErrorCode::UserError);
       vtkErrorMacro("FilePattern \"" << this->FilePattern << "\" is invalid: " << why);
       return false;
     }
     if (this->FileRange[0] > this->FileRange[1])
     {
+      this->SetErrorCode(vtkErrorCode::UserError);
       vtkErrorMacro("FileRange [" << this->FileRange[0] << ", " << this->FileRange[1]
                                   << "] is empty (first > last) for FilePattern \""
                                   << this->FilePattern << "\"");
@@ -580,6 +590,7 @@ bool vtkOIIOImageStackReader::BuildSliceList()
     }
     if (!anyExists)
     {
+      this->SetErrorCode(vtkErrorCode::FileNotFoundError);
       vtkErrorMacro("FilePattern \"" << this->FilePattern << "\" with FileRange ["
                                      << this->FileRange[0] << ", " << this->FileRange[1]
                                      << "] matches no file (first: " << internals.Files.front()
@@ -593,6 +604,7 @@ bool vtkOIIOImageStackReader::BuildSliceList()
     const fs::file_status st = fs::status(this->FileName, ec);
     if (ec || !fs::exists(st))
     {
+      this->SetErrorCode(vtkErrorCode::FileNotFoundError);
       vtkErrorMacro("Cannot read " << this->FileName << ": no such file or directory");
       return false;
     }
@@ -618,11 +630,13 @@ bool vtkOIIOImageStackReader::BuildSliceList()
       }
       if (ec)
       {
+        this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
         vtkErrorMacro("Cannot list directory " << this->FileName << ": " << ec.message());
         return false;
       }
       if (names.empty())
       {
+        this->SetErrorCode(vtkErrorCode::FileNotFoundError);
         vtkErrorMacro("Directory " << this->FileName
                                    << " contains no image file (no file with an extension "
                                       "OpenImageIO reads, such as .png, .tif, .jpg, .exr)");
@@ -644,6 +658,7 @@ bool vtkOIIOImageStackReader::BuildSliceList()
   }
   else
   {
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
     vtkErrorMacro("No input: set FileNames, FilePattern (with FileRange) or FileName");
     return false;
   }
@@ -661,9 +676,11 @@ bool vtkOIIOImageStackReader::ReadFirstHeader()
   vtkInternals& internals = *this->Internals;
   const std::string& first = internals.Files.front();
   std::string why;
-  auto in = OpenImage(first, why);
+  unsigned long code = vtkErrorCode::NoError;
+  auto in = OpenImage(first, why, code);
   if (!in)
   {
+    this->SetErrorCode(code);
     vtkErrorMacro("Cannot read " << first << ": " << why);
     return false;
   }
@@ -671,6 +688,7 @@ bool vtkOIIOImageStackReader::ReadFirstHeader()
   internals.FormatName = in->format_name();
   if (spec.deep || spec.depth > 1)
   {
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
     vtkErrorMacro("Cannot read " << first << ": "
                                  << (spec.deep ? "deep images" : "3D (volume) images")
                                  << " are not supported");
@@ -678,6 +696,7 @@ bool vtkOIIOImageStackReader::ReadFirstHeader()
   }
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
   {
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
     vtkErrorMacro("Cannot read " << first << ": empty image (" << spec.width << "x"
                                  << spec.height << ", " << spec.nchannels << " channels)");
     return false;
@@ -689,11 +708,13 @@ bool vtkOIIOImageStackReader::ReadFirstHeader()
   internals.VTKType = VTKTypeOf(spec.format);
   if (internals.VTKType == VTK_VOID)
   {
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
     vtkErrorMacro("Cannot read " << first << ": unsupported pixel type " << spec.format.c_str());
     return false;
   }
   if (this->Component >= spec.nchannels)
   {
+    this->SetErrorCode(vtkErrorCode::UserError);
     vtkErrorMacro("Component " << this->Component << " requested but " << first << " has only "
                                << spec.nchannels << " channel(s)");
     return false;
@@ -707,6 +728,7 @@ bool vtkOIIOImageStackReader::ReadFirstHeader()
       const std::string mismatch = internals.Mismatch(in->spec());
       if (!mismatch.empty())
       {
+        this->SetErrorCode(vtkErrorCode::FileFormatError);
         vtkErrorMacro("Cannot read " << first << " subimage " << n << ": " << mismatch);
         return false;
       }
@@ -744,18 +766,26 @@ int vtkOIIOImageStackReader::RequestInformation(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInternals& internals = *this->Internals;
   internals.Reset();
+  this->SetErrorCode(vtkErrorCode::NoError);
   if (!this->BuildSliceList() || !this->ReadFirstHeader())
   {
+    // Reported by the error message and GetErrorCode(); the output is an empty image with
+    // an empty whole extent, which downstream filters handle, so the request succeeds
+    // (returning 0 would only add the executive's dump of the request).
     const int mode = internals.Mode;
     internals.Reset();
     internals.Mode = mode;
     const int empty[6] = { 0, -1, 0, -1, 0, -1 };
     outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), empty, 6);
+    outInfo->Set(vtkDataObject::SPACING(), this->DataSpacing, 3);
+    outInfo->Set(vtkDataObject::ORIGIN(), this->DataOrigin, 3);
+    // Downstream filters ask for a scalar type even of an empty image.
+    vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 1);
     if (vtkImageData* output = vtkImageData::GetData(outInfo))
     {
       output->Initialize();
     }
-    return 0;
+    return 1;
   }
   internals.Valid = true;
 
@@ -783,10 +813,10 @@ int vtkOIIOImageStackReader::RequestData(
   }
   if (!this->Internals->Valid)
   {
-    output->Initialize();
-    vtkErrorMacro("No valid input (see the previous error)");
-    return 0;
+    output->Initialize(); // RequestInformation failed and said why
+    return 1;
   }
+  this->SetErrorCode(vtkErrorCode::NoError);
 
   int ext[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
@@ -810,6 +840,8 @@ int vtkOIIOImageStackReader::RequestData(
   }
   if (!this->ReadSlices(output, ext))
   {
+    // The whole extent promised data that is not there: fail the request so that
+    // downstream filters do not run on it (the executive reports the failed request too).
     output->Initialize();
     return 0;
   }
@@ -853,9 +885,11 @@ bool vtkOIIOImageStackReader::ReadSlices(vtkImageData* output, const int ext[6])
   if (internals.Mode == MultiImageFileInput)
   {
     std::string why;
-    multi = OpenImage(internals.Files[0], why);
+    unsigned long code = vtkErrorCode::NoError;
+    multi = OpenImage(internals.Files[0], why, code);
     if (!multi)
     {
+      this->SetErrorCode(code);
       vtkErrorMacro("Cannot read " << internals.Files[0] << ": " << why);
       return false;
     }
@@ -878,6 +912,7 @@ bool vtkOIIOImageStackReader::ReadSlices(vtkImageData* output, const int ext[6])
       subimage = z;
       if (!multi->seek_subimage(subimage, 0))
       {
+        this->SetErrorCode(vtkErrorCode::FileFormatError);
         vtkErrorMacro("Cannot read " << name << ": " << multi->geterror());
         return false;
       }
@@ -886,9 +921,11 @@ bool vtkOIIOImageStackReader::ReadSlices(vtkImageData* output, const int ext[6])
     else
     {
       std::string why;
-      own = OpenImage(name, why);
+      unsigned long code = vtkErrorCode::NoError;
+      own = OpenImage(name, why, code);
       if (!own)
       {
+        this->SetErrorCode(code);
         vtkErrorMacro("Cannot read slice " << z << ", " << name << ": " << why);
         return false;
       }
@@ -898,6 +935,7 @@ bool vtkOIIOImageStackReader::ReadSlices(vtkImageData* output, const int ext[6])
     const std::string mismatch = internals.Mismatch(spec);
     if (!mismatch.empty())
     {
+      this->SetErrorCode(vtkErrorCode::FileFormatError);
       vtkErrorMacro("Slice " << z << ", " << name << " does not match the first slice "
                              << internals.SliceName(0) << ": " << mismatch);
       return false;
@@ -908,6 +946,7 @@ bool vtkOIIOImageStackReader::ReadSlices(vtkImageData* output, const int ext[6])
     if (!ok || in->has_error())
     {
       const std::string why = in->geterror();
+      this->SetErrorCode(vtkErrorCode::FileFormatError);
       vtkErrorMacro("Cannot read slice " << z << ", " << name << ": "
                                          << (why.empty() ? "read error" : why));
       return false;

@@ -45,7 +45,14 @@
  *
  * Errors (missing or unreadable file, mismatching slice, empty list, a pattern or a
  * directory that yields no file, bad pattern, channel out of range) are reported with
- * vtkErrorMacro naming the file and the reason; the output is then empty.
+ * vtkErrorMacro naming the file and the reason; the output is then an empty image and
+ * GetErrorCode() is a vtkErrorCode (FileNotFoundError, UnrecognizedFileTypeError,
+ * FileFormatError, NoFileNameError, UserError, ...); it is NoError after a good read.
+ * A failure found by RequestInformation (no slices, first file unreadable, ...) leaves an
+ * empty whole extent and lets the request succeed: downstream filters see an empty image.
+ * A failure while reading pixels (a later slice missing, mismatching or corrupt) also
+ * fails the request, so downstream filters do not run on missing data; the executive
+ * then reports the failed request as well.
  */
 
 #ifndef vtkOIIOImageStackReader_h

@@ -5,7 +5,24 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegrationTableSmoke.cxx
   )
 
+# vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).
+if (PREINTEGRATION_USE_OPENIMAGEIO)
+  vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+    NO_VALID
+    TestOIIOImageStackReader.cxx
+    TestOIIOImageStackReaderCT.cxx
+    )
+endif ()
+
 # llvmpipe raises floating-point exceptions that the default driver would trap.
 vtk_test_cxx_executable(vtkPreIntegrationCxxTests tests
   RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS)
+
+if (PREINTEGRATION_USE_OPENIMAGEIO)
+  # Real CT data (not in a user's clone): skipped with exit code 77 when absent. The data
+  # directory is $PREINTEGRATION_DATA_DIR, else <repo>/../shared/data.
+  set_tests_properties(PreIntegration::PreIntegrationCxx-TestOIIOImageStackReaderCT PROPERTIES
+    SKIP_RETURN_CODE 77
+    ENVIRONMENT "PREINTEGRATION_REPO_DIR=${CMAKE_SOURCE_DIR}")
+endif ()
