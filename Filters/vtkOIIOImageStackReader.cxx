@@ -577,6 +577,14 @@ bool vtkOIIOImageStackReader::BuildSliceList()
                                   << this->FilePattern << "\"");
       return false;
     }
+    const long long count = static_cast<long long>(this->FileRange[1]) - this->FileRange[0] + 1;
+    if (count > (1 << 20))
+    {
+      this->SetErrorCode(vtkErrorCode::UserError);
+      vtkErrorMacro("FileRange [" << this->FileRange[0] << ", " << this->FileRange[1]
+                                  << "] asks for " << count << " slices, more than 2^20");
+      return false;
+    }
     bool anyExists = false;
     for (int i = this->FileRange[0];; ++i)
     {
@@ -900,7 +908,8 @@ bool vtkOIIOImageStackReader::ReadSlices(vtkImageData* output, const int ext[6])
   {
     if (this->GetAbortExecute())
     {
-      break;
+      output->Initialize(); // no half-filled volume
+      return true;
     }
     const std::string name = internals.SliceName(z);
     std::unique_ptr<OIIO::ImageInput> own;

@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,9 @@ bool Run(const std::string& tmp)
     return false;
   }
   CHECK(reader->GetInputMode() == vtkOIIOImageStackReader::FilePatternInput, "pattern mode");
+  std::ostringstream printed;
+  reader->Print(printed);
+  CHECK(printed.str().find("NumberOfSlices: 10") != std::string::npos, "PrintSelf");
 
   // A reversed explicit list.
   vtkNew<vtkStringArray> names;

@@ -107,6 +107,8 @@ for bad in ("slice_%s.png", "slice_%d_%d.png", "slice.png", "slice_%f.png", "sli
                  "invalid")
 expect_error("reversed range", pattern(os.path.join(out_dir, "good_%d.png"), 2, 0),
              "first > last")
+expect_error("huge range", pattern(os.path.join(out_dir, "good_%d.png"), 0, 2 ** 30),
+             "more than 2^20", code=vtk.vtkErrorCode.UserError)
 expect_error("directory without images", lambda r: r.SetFileName(empty_dir), empty_dir,
              "no image file")
 expect_error("no input", lambda r: None, "No input", code=vtk.vtkErrorCode.NoFileNameError)
