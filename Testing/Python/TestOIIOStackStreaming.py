@@ -36,6 +36,19 @@ st.check(tuple(whole) == (0, W - 1, 0, H - 1, 0, N - 1), "whole extent %s" % (wh
 st.check(not events.errors, "UpdateInformation read pixels? %s" % events.errors)
 st.check(info.Get(vtk.vtkAlgorithm.CAN_PRODUCE_SUB_EXTENT()) == 1, "CAN_PRODUCE_SUB_EXTENT")
 
+# Even the first slice's pixels are not read for information: with the cut-off file first,
+# UpdateInformation is clean and only Update fails.
+first_cut = st.vtkOIIOImageStackReader()
+first_events = st.Events(first_cut)
+first_cut.SetFileNames(st.string_array([files[1], files[2]]))
+first_cut.UpdateInformation()
+st.check(not first_events.errors, "information read pixels: %s" % first_events.errors)
+st.check(tuple(first_cut.GetOutputInformation(0).Get(
+    vtk.vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT())) == (0, W - 1, 0, H - 1, 0, 1),
+    "whole extent with a cut-off first file")
+first_cut.Update()
+st.check(any(files[1] in e for e in first_events.errors), "cut-off first file not reported")
+
 # A VOI downstream: only slices 4..6 (and rows 3..10) are read.
 voi = vtk.vtkExtractVOI()
 voi.SetInputConnection(reader.GetOutputPort())
