@@ -24,8 +24,11 @@ centre, independently of OpenGL:
   scalar range. Between two consecutive samples the scalar is taken as linear, and
   the sub-slab is integrated through the cumulative integrals T(s) = int tau ds
   and K(s) = int c tau ds of that table, so a narrow opacity spike between two
-  samples is neither missed nor over-weighted. (Attenuation inside one sub-slab
-  of <= 1/16 voxel is neglected; its optical depth is tiny.)
+  samples is neither missed nor over-weighted: each sub-slab's opacity is exact
+  for that linear scalar; only its colour is the tau-weighted mean colour, without
+  the attenuation inside the sub-slab (a second-order error at 1/16 voxel);
+* VTK 9.1's vtkColorTransferFunction::GetTable returns black for an entry exactly
+  at the first node when the table starts below it: those entries use GetColor;
 * optional opaque geometry: a z-buffer (window depth in [0, 1]) ends each ray at
   the surface, and a background image supplies the surface's colour.
 
@@ -93,7 +96,8 @@ class TransferTables:
     interval is a difference quotient.
     """
 
-    def __init__(self, prop, scalar_range, n=DEFAULT_TF_SAMPLES, epsilon=DEFAULT_EPSILON):
+    def __init__(self, prop, scalar_range, n=DEFAULT_TF_SAMPLES, epsilon=DEFAULT_EPSILON,
+                 emulate_vtk_tables=False):
         if prop is None:
             raise ValueError("no vtkVolumeProperty")
         lo, hi = float(scalar_range[0]), float(scalar_range[1])
@@ -120,8 +124,21 @@ class TransferTables:
             prop.GetGrayTransferFunction(0).GetTable(lo, hi, self.n, gray)
             rgb = np.repeat(gray[:, None], 3, axis=1)
         else:
-            prop.GetRGBTransferFunction(0).GetTable(lo, hi, self.n, rgb)
+            ctf = prop.GetRGBTransferFunction(0)
+            ctf.GetTable(lo, hi, self.n, rgb)
             rgb = rgb.reshape(self.n, 3)
+            # VTK 9.1's vtkColorTransferFunction::GetTable returns black for a table
+            # entry exactly at the first node when the table starts below it;
+            # GetColor is right there.
+            for i in np.nonzero(~rgb.any(axis=1))[0]:
+                rgb[i] = ctf.GetColor(self.s[i])
+        if emulate_vtk_tables:
+            alpha = _vtk_texture_lookup(prop.GetScalarOpacity(0), lo, hi, self.s, 1)
+            if prop.GetColorChannels(0) == 1:
+                g = _vtk_texture_lookup(prop.GetGrayTransferFunction(0), lo, hi, self.s, 1)
+                rgb = np.repeat(g[:, None], 3, axis=1)
+            else:
+                rgb = _vtk_texture_lookup(prop.GetRGBTransferFunction(0), lo, hi, self.s, 3)
         self.alpha_u = np.clip(alpha, 0.0, 1.0)
         self.rgb = np.clip(rgb, 0.0, 1.0)
         self.tau = -np.log1p(-np.minimum(self.alpha_u, 1.0 - epsilon)) / self.unit_distance
@@ -173,6 +190,22 @@ class TransferTables:
         if np.any(small):
             mean[small] = self.values(0.5 * (sa[small] + sb[small]))
         return mean
+
+
+def _vtk_texture_lookup(func, lo, hi, s, ncomp):
+    """func at s as vtkOpenGLGPUVolumeRayCastMapper 9.1 applies it (diagnostics only).
+
+    Its 1D texture holds GetTable(lo, hi, W), W = max(1024, NearestPowerOfTwo(
+    EstimateMinNumberOfSamples(lo, hi))), read linearly at x = (s - lo)/(hi - lo) with
+    the texel-centre convention, i.e. at table position x W - 1/2 (clamped).
+    """
+    w = max(1024, vtk.vtkMath.NearestPowerOfTwo(int(func.EstimateMinNumberOfSamples(lo, hi))))
+    table = np.zeros(w * ncomp)
+    func.GetTable(lo, hi, w, table)
+    table = table.reshape(w, ncomp)
+    pos = np.clip((s - lo) / (hi - lo) * w - 0.5, 0.0, w - 1.0)
+    out = np.stack([np.interp(pos, np.arange(w), table[:, c]) for c in range(ncomp)], axis=1)
+    return out[:, 0] if ncomp == 1 else out
 
 
 # --------------------------------------------------------------------------
@@ -263,7 +296,8 @@ def _image_scalars(image):
 def render_reference(renderer, volume=None, image=None, prop=None, size=None,
                      step=DEFAULT_STEP, zbuffer=None, background=None,
                      tf_samples=DEFAULT_TF_SAMPLES, epsilon=DEFAULT_EPSILON,
-                     chunk_points=1_000_000, progress=None, return_alpha=False):
+                     chunk_points=1_000_000, progress=None, return_alpha=False,
+                     emulate_vtk_tables=False):
     """Reference image of ``volume`` seen by ``renderer``'s active camera.
 
     renderer   : the vtkRenderer (camera, clipping range, viewport size, background).
@@ -277,6 +311,8 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
     background : RGB in [0, 1], or an (H, W, 3) image (float [0, 1] or uint8)
                  behind the volume; default: the renderer's background colour.
     progress   : True/False to force a progress line on stderr; None: only for long runs.
+    emulate_vtk_tables : evaluate the transfer functions as VTK 9.1's GPU ray caster
+                 does (its 1D textures; see _vtk_texture_lookup), for diagnostics.
     Returns an (H, W, 3) float64 RGB image in [0, 1] (and the (H, W) opacity if
     return_alpha).
     """
@@ -308,7 +344,8 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
     if not step > 0:
         raise ValueError("step must be > 0")
 
-    tables = TransferTables(prop, (data.min(), data.max()), tf_samples, epsilon)
+    tables = TransferTables(prop, (data.min(), data.max()), tf_samples, epsilon,
+                            emulate_vtk_tables)
 
     origins, dirs, lengths, inv = camera_rays(renderer, width, height)
     w2i = np.linalg.inv(index_to_world_matrix(image, volume))
@@ -504,7 +541,7 @@ PHANTOM_LEVELS = {"air": 0.0, "tissue": 0.40, "organ": 0.55, "bone": 0.85}
 
 
 def phantom_volume(dims=(64, 64, 64), dtype="uint8", spacing=(1.0, 1.0, 1.0),
-                   origin=(0.0, 0.0, 0.0), extent_start=(0, 0, 0), smooth=1.2):
+                   origin=(0.0, 0.0, 0.0), extent_start=(0, 0, 0), smooth=1.5):
     """A smooth CT-like phantom as a vtkImageData.
 
     An ellipsoidal 'soft tissue' body with gently varying density, two 'organs',
@@ -581,6 +618,30 @@ def smooth_property(lo, hi, peak=0.25, colors=((0.9, 0.5, 0.3), (1.0, 1.0, 0.9))
     ctf.AddRGBPoint(lo, *colors[0])
     ctf.AddRGBPoint(hi, *colors[1])
     return _property(otf, ctf, unit_distance, interpolation)
+
+
+def refine_vtk_tables(prop, scalar_range, samples=8192):
+    """Make VTK's GPU ray caster sample the property's functions ``samples`` times.
+
+    vtkGPUVolumeRayCastMapper sizes its 1D textures by EstimateMinNumberOfSamples,
+    i.e. by the closest pair of nodes. This adds to the opacity and colour functions
+    one node that lies on the function's own linear segment (so the function is
+    unchanged) (hi - lo)/samples after its first node, (lo, hi) = scalar_range the
+    data's range, which raises VTK's table width to ``samples`` (and so
+    shrinks its texel-centre stretch, see _vtk_texture_lookup). Used to validate the
+    reference against VTK at VTK's best.
+    """
+    funcs = [prop.GetScalarOpacity(0)]
+    funcs.append(prop.GetGrayTransferFunction(0) if prop.GetColorChannels(0) == 1
+                 else prop.GetRGBTransferFunction(0))
+    lo, hi = float(scalar_range[0]), float(scalar_range[1])
+    for f in funcs:
+        x = f.GetRange()[0] + (hi - lo) / samples
+        if isinstance(f, vtk.vtkColorTransferFunction):
+            f.AddRGBPoint(x, *f.GetColor(x))
+        else:
+            f.AddPoint(x, f.GetValue(x))
+    return prop
 
 
 def _property(otf, ctf, unit_distance, interpolation):
@@ -777,3 +838,90 @@ def format_table(rows, columns=(("label", "%s"), ("psnr", "%.2f"), ("ssim", "%.4
     for r in rows:
         lines.append("| " + " | ".join(f % r[k] for k, f in columns) + " |")
     return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------
+# The standard scenes of the quality tests and benchmarks
+# --------------------------------------------------------------------------
+def rt_sharp_property():
+    """Two +-2 spikes on vtkRTAnalyticSource's scalars (range ~32..286)."""
+    return sharp_property([(130.0, 0.35, (1.0, 0.55, 0.25)),
+                           (190.0, 0.7, (0.95, 0.95, 1.0))], 2.0)
+
+
+def rt_smooth_property():
+    return smooth_property(60.0, 280.0, peak=0.15)
+
+
+def _phantom_props(image, tf):
+    return phantom_sharp_property(image) if tf == "sharp" else phantom_smooth_property(image)
+
+
+#: name -> one-line description of the standard scenes.
+STANDARD_SCENES = {
+    "rt": "vtkRTAnalyticSource 64^3 (extent -32..31), perspective, azimuth 20 elevation 15",
+    "rotated": "8-bit phantom 64^3, vtkVolume rotated (25, 40, 10) and translated (7, -4, 5)",
+    "spacing": "8-bit phantom 60x56x48, spacing (0.9, 1.2, 1.5), origin (-30, 12, 4), "
+               "extent from (5, -7, 3)",
+    "uint16": "16-bit phantom (0..4095) 64^3, azimuth 35 elevation -20, spikes +-32",
+    "parallel": "8-bit phantom 64^3, parallel projection, azimuth -30 elevation 25",
+    "inside": "8-bit phantom 64^3, perspective camera inside the volume",
+}
+
+
+def as_scalar_type(image, scalar_type):
+    """A copy of the image with its scalars cast to scalar_type (values unchanged)."""
+    data = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
+    out = vtk.vtkImageData()
+    out.CopyStructure(image)
+    arr = numpy_support.numpy_to_vtk(data.astype(scalar_type), deep=1)
+    arr.SetName("scalars")
+    out.GetPointData().SetScalars(arr)
+    return out
+
+
+def standard_scene(name, tf="sharp", size=(160, 160), n=64, scalar_type=None):
+    """One of STANDARD_SCENES with the sharp or smooth transfer function.
+
+    n scales the volume (n^3 or the equivalent shape); size is the window size.
+    scalar_type (e.g. "float32") casts the scalars, values unchanged: llvmpipe
+    filters 8-bit textures only to whole scalar units (see README), so validating
+    against VTK's ray caster on llvmpipe uses the phantom's values as floats.
+    """
+    scene = _standard_scene(name, tf, size, n)
+    if scalar_type is not None:
+        scene.image = as_scalar_type(scene.image, scalar_type)
+    return scene
+
+
+def _standard_scene(name, tf, size, n):
+    if tf not in ("sharp", "smooth"):
+        raise ValueError("tf must be 'sharp' or 'smooth'")
+    label = "%s-%s" % (name, tf)
+    if name == "rt":
+        img = rt_analytic_volume(n)
+        prop = rt_sharp_property() if tf == "sharp" else rt_smooth_property()
+        return make_scene(img, prop, size, azimuth=20, elevation=15, name=label)
+    if name == "rotated":
+        img = phantom_volume((n, n, n))
+        return make_scene(img, _phantom_props(img, tf), size, azimuth=10, elevation=5, zoom=1.4,
+                          orientation=(25, 40, 10), position=(7, -4, 5), name=label)
+    if name == "spacing":
+        shape = (int(n * 60 / 64), int(n * 56 / 64), int(n * 48 / 64))
+        img = phantom_volume(shape, spacing=(0.9, 1.2, 1.5), origin=(-30, 12, 4),
+                             extent_start=(5, -7, 3))
+        return make_scene(img, _phantom_props(img, tf), size, azimuth=30, elevation=20,
+                          name=label)
+    if name == "uint16":
+        img = phantom_volume((n, n, n), dtype="uint16")
+        return make_scene(img, _phantom_props(img, tf), size, azimuth=35, elevation=-20,
+                          name=label)
+    if name == "parallel":
+        img = phantom_volume((n, n, n))
+        return make_scene(img, _phantom_props(img, tf), size, azimuth=-30, elevation=25,
+                          parallel=True, name=label)
+    if name == "inside":
+        img = phantom_volume((n, n, n))
+        return make_scene(img, _phantom_props(img, tf), size, azimuth=15, elevation=10,
+                          camera_inside=True, name=label)
+    raise ValueError("unknown scene %r (known: %s)" % (name, ", ".join(STANDARD_SCENES)))
