@@ -26,3 +26,5 @@ foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside)
       TestReferenceVsGPURayCast.py ${_scene} ${_tf})
   endforeach ()
 endforeach ()
+# The quality harness: VTK's ray caster at sample distances 2 .. 0.1 against the reference.
+preint_add_python_test(ReferenceHarnessSweep TestQualitySweep.py)

@@ -1,6 +1,6 @@
 """Validate the float64 reference against VTK's own vtkGPUVolumeRayCastMapper.
 
-usage: TestReferenceVsGPURayCast.py SCENE TF [--sample-distance D] [--save]
+usage: TestReferenceVsGPURayCast.py SCENE TF [--sample-distance D] [--size N] [--save]
 
 SCENE is one of preint_reference.STANDARD_SCENES, TF 'sharp' or 'smooth'. VTK renders
 at sample distance D (default 0.05; no jitter, no auto-adjust) and is compared with:
@@ -36,7 +36,7 @@ def main(argv=None):
     ap.add_argument("scene", choices=sorted(R.STANDARD_SCENES))
     ap.add_argument("tf", choices=("sharp", "smooth"))
     ap.add_argument("--sample-distance", type=float, default=0.05)
-    ap.add_argument("--size", type=int, default=160)
+    ap.add_argument("--size", type=int, default=128)
     ap.add_argument("--save", action="store_true", help="write PNGs to PREINTEGRATION_TEMP_DIR")
     args = ap.parse_args(argv)
     if not args.sample_distance <= 0.1:

@@ -68,7 +68,8 @@ __all__ = [
     "DEFAULT_STEP", "DEFAULT_EPSILON", "TransferTables", "index_to_world_matrix",
     "camera_rays", "render_reference", "grab_rgb", "grab_zbuffer", "to_uint8",
     "psnr", "ssim", "phantom_volume", "rt_analytic_volume", "sharp_property",
-    "smooth_property", "Scene", "make_scene", "gpu_raycast_factory",
+    "smooth_property", "Scene", "make_scene", "gpu_raycast_factory", "mapper_factory",
+    "standard_scene", "STANDARD_SCENES", "refine_vtk_tables", "as_scalar_type",
     "render_with", "reference_for", "quality_rows", "format_table", "save_png",
 ]
 
@@ -169,17 +170,44 @@ class TransferTables:
         """(T, K_r, K_g, K_b) at scalars s, shape s.shape + (4,)."""
         return self._lookup("cum", s)
 
-    def slab_means_along(self, s):
-        """slab_means(s[:-1], s[1:]), evaluating each sample's integrals once."""
-        cum = self.integrals(s)
+    def _lookup1(self, col, x, i0):
+        """Column col of the integral table at grid positions (i0, fraction x)."""
+        c = self.cum[:, col]
+        return c[i0] + (c[i0 + 1] - c[i0]) * x
+
+    def slab_means_along(self, s, exclude=None):
+        """Means over the sub-slabs [s[j], s[j+1]] of consecutive samples s.
+
+        Returns (tau_mean, active, ctau_mean): tau_mean for every sub-slab (0 for the
+        indices in ``exclude``), the indices of the sub-slabs with tau_mean > 0, and
+        the mean of c*tau (active, 3) for those only (a transparent sub-slab needs
+        no colour).
+        """
+        x = (np.asarray(s, dtype=float) - self.lo) / self.delta
+        np.clip(x, 0.0, self.n - 1.0, out=x)
+        i0 = np.minimum(x.astype(np.int64), self.n - 2)
+        x -= i0
+        T = self._lookup1(0, x, i0)
         ds = np.diff(s)
         small = np.abs(ds) < 1e-4 * self.delta
-        mean = np.diff(cum, axis=0)
-        mean /= np.where(small, 1.0, ds)[:, None]
-        if np.any(small):
-            idx = np.nonzero(small)[0]
-            mean[idx] = self.values(0.5 * (s[idx] + s[idx + 1]))
-        return mean
+        ds_safe = np.where(small, 1.0, ds)
+        tau = np.diff(T) / ds_safe
+        small_idx = np.nonzero(small)[0]
+        if len(small_idx):
+            tau[small_idx] = self.values(0.5 * (s[small_idx] + s[small_idx + 1]))[:, 0]
+        if exclude is not None:
+            tau[exclude] = 0.0
+        active = np.nonzero(tau > 0)[0]
+        a, b = active, active + 1
+        ctau = np.empty((len(active), 3))
+        for c in range(3):
+            ctau[:, c] = self._lookup1(c + 1, x[b], i0[b]) - self._lookup1(c + 1, x[a], i0[a])
+        ctau /= ds_safe[active, None]
+        sm = np.nonzero(small[active])[0]
+        if len(sm):
+            j = active[sm]
+            ctau[sm] = self.values(0.5 * (s[j] + s[j + 1]))[:, 1:]
+        return tau, active, ctau
 
     def slab_means(self, sa, sb):
         """Mean of (tau, c*tau) over the scalar interval [sa, sb] (either order)."""
@@ -404,20 +432,19 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
         del coords, t, k
         # Sub-slab j lies between samples j and j + 1; the pair that straddles two
         # rays (j = a ray's last sample) is zeroed.
-        mean = tables.slab_means_along(s)  # (m - 1, 4): mean tau, mean c*tau
-        hs = np.repeat(h, npts)[:-1]
-        od = mean[:, 0] * hs  # optical depth of each sub-slab
-        od[(first + n)[:-1]] = 0.0
-        alpha = -np.expm1(-od)
-        tau = mean[:, :1]
-        colour = np.divide(mean[:, 1:], tau, out=np.zeros_like(mean[:, 1:]), where=tau > 0)
-        colour *= alpha[:, None]
+        tau, active, ctau = tables.slab_means_along(s, exclude=(first + n)[:-1])
+        od = tau * np.repeat(h, npts)[:-1]  # optical depth of each sub-slab
         # Optical depth in front of each sub-slab, within its ray.
         cod = np.cumsum(od)
         base = np.concatenate([[0.0], cod])[first]  # depth accumulated before each ray
-        before = cod - od - np.repeat(base, npts)[:-1]
-        colour *= np.exp(-before)[:, None]
-        rgb[rays] = np.add.reduceat(colour, first, axis=0)
+        before = (cod - od)[active] - np.repeat(base, n + 1)[active]
+        alpha = -np.expm1(-od[active])
+        # Colour of a sub-slab: its tau-weighted mean colour times its opacity.
+        colour = ctau / tau[active, None]
+        colour *= (alpha * np.exp(-before))[:, None]
+        ray_idx = np.searchsorted(first, active, side="right") - 1
+        for c in range(3):
+            rgb[rays, c] = np.bincount(ray_idx, colour[:, c], minlength=len(rays))
         depth[rays] = np.add.reduceat(od, first)
         done += m
         start = stop
@@ -769,6 +796,27 @@ def gpu_raycast_factory(sample_distance):
         m.SetImageSampleDistance(1.0)
         return m
     make.label = "vtkGPUVolumeRayCastMapper d=%g" % sample_distance
+    return make
+
+
+def mapper_factory(cls, label=None, **settings):
+    """A factory of ``cls()`` configured by setter calls, for render_with/quality_rows.
+
+    Each keyword K=V calls ``mapper.SetK(V)``, or ``mapper.SetK()`` when V is None
+    (e.g. ClassificationModeToPreIntegrated=None); a K that is not a setter's
+    suffix is called as a method (e.g. UseJitteringOff=None). Example::
+
+        pre = mapper_factory(vtkPreIntegratedVolumeMapper, "pre-integrated d=1",
+                             ClassificationModeToPreIntegrated=None,
+                             SampleDistance=1.0, AutoAdjustSampleDistances=False)
+    """
+    def make():
+        m = cls()
+        for key, value in settings.items():
+            setter = getattr(m, "Set" + key, None) or getattr(m, key)
+            setter() if value is None else setter(value)
+        return m
+    make.label = label or "%s %s" % (cls.__name__, settings)
     return make
 
 
