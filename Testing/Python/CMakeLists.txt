@@ -20,7 +20,7 @@ preint_add_python_test(Import TestImport.py)
 # The float64 reference (preint_reference.py) against closed forms, and validated
 # against VTK's own GPU ray caster on the standard scenes (see README "Measuring quality").
 preint_add_python_test(ReferenceAnalytic TestReferenceAnalytic.py)
-foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside)
+foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
   foreach (_tf IN ITEMS sharp smooth)
     preint_add_python_test(ReferenceVsGPURayCast-${_scene}-${_tf}
       TestReferenceVsGPURayCast.py ${_scene} ${_tf})

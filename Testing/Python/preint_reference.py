@@ -70,6 +70,7 @@ __all__ = [
     "psnr", "ssim", "phantom_volume", "rt_analytic_volume", "sharp_property",
     "smooth_property", "Scene", "make_scene", "gpu_raycast_factory", "mapper_factory",
     "standard_scene", "STANDARD_SCENES", "refine_vtk_tables", "as_scalar_type",
+    "geometry_layer",
     "render_with", "reference_for", "quality_rows", "format_table", "save_png",
 ]
 
@@ -849,13 +850,36 @@ def render_with(mapper_factory, scene, frames=1):
 _REF_CACHE = {}
 
 
+def geometry_layer(scene):
+    """(rgb uint8, z-buffer) of the scene's opaque actors alone, rendered by VTK.
+
+    Returns (None, None) when the renderer has no visible actor.
+    """
+    actors = scene.renderer.GetActors()
+    actors.InitTraversal()
+    if not any(actors.GetNextActor().GetVisibility() for _ in range(actors.GetNumberOfItems())):
+        return None, None
+    scene.volume.VisibilityOff()
+    try:
+        scene.window.Render()
+        return grab_rgb(scene.window), grab_zbuffer(scene.window)
+    finally:
+        scene.volume.VisibilityOn()
+
+
 def reference_for(scene, step=DEFAULT_STEP, **kw):
-    """The reference image (float RGB) of a scene, cached per scene and step."""
+    """The reference image (float RGB) of a scene, cached per scene and step.
+
+    Opaque actors in the scene's renderer are rendered by VTK alone first; their
+    colour becomes the background and their depth ends the rays.
+    """
     key = (id(scene), step, tuple(sorted(kw.items())))
     if key not in _REF_CACHE:
         t = time.perf_counter()
+        bg, zb = geometry_layer(scene)
         _REF_CACHE[key] = render_reference(scene.renderer, scene.volume, scene.image,
-                                           size=scene.size, step=step, **kw)
+                                           size=scene.size, step=step, zbuffer=zb,
+                                           background=bg, **kw)
         scene.notes["reference_s"] = time.perf_counter() - t
     return _REF_CACHE[key]
 
@@ -914,6 +938,8 @@ STANDARD_SCENES = {
     "uint16": "16-bit phantom (0..4095) 64^3, azimuth 35 elevation -20, spikes +-32",
     "parallel": "8-bit phantom 64^3, parallel projection, azimuth -30 elevation 25",
     "inside": "8-bit phantom 64^3, perspective camera inside the volume",
+    "geometry": "8-bit phantom 64^3 with an opaque sphere inside and an opaque plane "
+                "cutting it",
 }
 
 
@@ -972,4 +998,26 @@ def _standard_scene(name, tf, size, n):
         img = phantom_volume((n, n, n))
         return make_scene(img, _phantom_props(img, tf), size, azimuth=15, elevation=10,
                           camera_inside=True, name=label)
+    if name == "geometry":
+        img = phantom_volume((n, n, n))
+        scene = make_scene(img, _phantom_props(img, tf), size, azimuth=40, elevation=20,
+                           name=label)
+        c = 0.5 * (n - 1)
+        sphere = vtk.vtkSphereSource()
+        sphere.SetCenter(c + 0.15 * n, c, c)
+        sphere.SetRadius(0.18 * n)
+        sphere.SetThetaResolution(48)
+        sphere.SetPhiResolution(24)
+        plane = vtk.vtkPlaneSource()  # cuts the volume at z = c, over the lower half in y
+        plane.SetOrigin(-0.1 * n, -0.1 * n, c)
+        plane.SetPoint1(1.1 * n, -0.1 * n, c)
+        plane.SetPoint2(-0.1 * n, c, c)
+        for src, col in ((sphere, (0.3, 0.6, 0.9)), (plane, (0.5, 0.8, 0.4))):
+            m = vtk.vtkPolyDataMapper()
+            m.SetInputConnection(src.GetOutputPort())
+            a = vtk.vtkActor()
+            a.SetMapper(m)
+            a.GetProperty().SetColor(*col)
+            scene.renderer.AddActor(a)
+        return scene
     raise ValueError("unknown scene %r (known: %s)" % (name, ", ".join(STANDARD_SCENES)))
