@@ -412,6 +412,8 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
     depth = np.zeros(len(t_max))  # total optical depth
     total = int(nsteps.sum() + len(hit))
     show = progress if progress is not None else total > 40_000_000
+    tty = hasattr(sys.stderr, "isatty") and sys.stderr.isatty()
+    last_report = 0.0
     done = 0
     start = 0
     while start < len(hit):
@@ -451,10 +453,13 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
         start = stop
         if show:
             el = time.perf_counter() - t_start
-            sys.stderr.write("\rreference: %3.0f%% of %.1fM samples, %.1f s"
-                             % (100.0 * done / total, total / 1e6, el))
-            sys.stderr.flush()
-    if show:
+            if el - last_report > 2.0 or done == total:
+                last_report = el
+                sys.stderr.write("%sreference: %3.0f%% of %.1fM samples, %.1f s%s"
+                                 % ("\r" if tty else "", 100.0 * done / total, total / 1e6,
+                                    el, "" if tty else "\n"))
+                sys.stderr.flush()
+    if show and tty:
         sys.stderr.write("\n")
 
     alpha_img = (-np.expm1(-depth)).reshape(height, width)
