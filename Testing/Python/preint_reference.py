@@ -852,9 +852,6 @@ def render_with(mapper_factory, scene, frames=1):
     return img, ms
 
 
-_REF_CACHE = {}
-
-
 def geometry_layer(scene):
     """(rgb uint8, z-buffer) of the scene's opaque actors alone, rendered by VTK.
 
@@ -873,20 +870,21 @@ def geometry_layer(scene):
 
 
 def reference_for(scene, step=DEFAULT_STEP, **kw):
-    """The reference image (float RGB) of a scene, cached per scene and step.
+    """The reference image (float RGB) of a scene, cached in the scene per settings.
 
     Opaque actors in the scene's renderer are rendered by VTK alone first; their
     colour becomes the background and their depth ends the rays.
     """
-    key = (id(scene), step, tuple(sorted(kw.items())))
-    if key not in _REF_CACHE:
+    cache = scene.notes.setdefault("references", {})
+    key = (step, tuple(sorted(kw.items())))
+    if key not in cache:
         t = time.perf_counter()
         bg, zb = geometry_layer(scene)
-        _REF_CACHE[key] = render_reference(scene.renderer, scene.volume, scene.image,
+        cache[key] = render_reference(scene.renderer, scene.volume, scene.image,
                                            size=scene.size, step=step, zbuffer=zb,
                                            background=bg, **kw)
         scene.notes["reference_s"] = time.perf_counter() - t
-    return _REF_CACHE[key]
+    return cache[key]
 
 
 def quality_rows(scene, factories, reference=None, frames=1, save_dir=None):
