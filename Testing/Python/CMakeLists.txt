@@ -25,3 +25,15 @@ if (PREINTEGRATION_USE_OPENIMAGEIO)
   preint_add_python_test(OIIOStackStreaming TestOIIOStackStreaming.py)
   preint_add_python_test(OIIOStackSpacing TestOIIOStackSpacing.py)
 endif ()
+
+# The float64 reference (preint_reference.py) against closed forms, and validated
+# against VTK's own GPU ray caster on the standard scenes (see README "Measuring quality").
+preint_add_python_test(ReferenceAnalytic TestReferenceAnalytic.py)
+foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
+  foreach (_tf IN ITEMS sharp smooth)
+    preint_add_python_test(ReferenceVsGPURayCast-${_scene}-${_tf}
+      TestReferenceVsGPURayCast.py ${_scene} ${_tf})
+  endforeach ()
+endforeach ()
+# The quality harness: VTK's ray caster at sample distances 2 .. 0.1 against the reference.
+preint_add_python_test(ReferenceHarnessSweep TestQualitySweep.py)
