@@ -16,3 +16,24 @@ function (preint_add_python_test name script)
 endfunction ()
 
 preint_add_python_test(Import TestImport.py)
+
+# vtkOIIOImageStackReader (stack_testing.py holds the shared helpers).
+if (PREINTEGRATION_USE_OPENIMAGEIO)
+  preint_add_python_test(OIIOStackTypes TestOIIOStackTypes.py)
+  preint_add_python_test(OIIOStackInputs TestOIIOStackInputs.py)
+  preint_add_python_test(OIIOStackErrors TestOIIOStackErrors.py)
+  preint_add_python_test(OIIOStackStreaming TestOIIOStackStreaming.py)
+  preint_add_python_test(OIIOStackSpacing TestOIIOStackSpacing.py)
+endif ()
+
+# The float64 reference (preint_reference.py) against closed forms, and validated
+# against VTK's own GPU ray caster on the standard scenes (see README "Measuring quality").
+preint_add_python_test(ReferenceAnalytic TestReferenceAnalytic.py)
+foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
+  foreach (_tf IN ITEMS sharp smooth)
+    preint_add_python_test(ReferenceVsGPURayCast-${_scene}-${_tf}
+      TestReferenceVsGPURayCast.py ${_scene} ${_tf})
+  endforeach ()
+endforeach ()
+# The quality harness: VTK's ray caster at sample distances 2 .. 0.1 against the reference.
+preint_add_python_test(ReferenceHarnessSweep TestQualitySweep.py)
