@@ -11,6 +11,7 @@ if (PREINTEGRATION_USE_OPENIMAGEIO) # option and find_package in the top-level C
 endif ()
 
 set(private_classes
+  ${_rendering}/vtkPreIntegrationAccumulationBuffer
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationSlicer
   ${_rendering}/vtkPreIntegrationTableTextures
@@ -19,7 +20,8 @@ set(sources)
 set(private_headers)
 
 # The mapper's GLSL, compiled into the library as C strings.
-foreach (_shader IN ITEMS vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS)
+foreach (_shader IN ITEMS
+    vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS vtkPreIntegrationCompositeFS)
   vtk_encode_string(
     INPUT         "${_rendering}/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

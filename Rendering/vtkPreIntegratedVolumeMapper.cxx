@@ -2,6 +2,7 @@
 
 #include "vtkPreIntegratedVolumeMapperFS.h"
 #include "vtkPreIntegratedVolumeMapperVS.h"
+#include "vtkPreIntegrationAccumulationBuffer.h"
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationSlicer.h"
 #include "vtkPreIntegrationTable.h"
@@ -102,6 +103,7 @@ public:
   vtkPreIntegrationVolumeTexture Volume;
   vtkPreIntegrationTableTextures Tables;
   vtkPreIntegrationDepthCopy Depth;
+  vtkPreIntegrationAccumulationBuffer Accumulation;
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
 
   // What the volume texture holds.
@@ -132,6 +134,7 @@ public:
   {
     this->Volume.ReleaseGraphicsResources(w);
     this->Depth.ReleaseGraphicsResources(w);
+    this->Accumulation.ReleaseGraphicsResources(w);
     this->Tables.ReleaseGraphicsResources(w);
     this->VBO->ReleaseGraphicsResources();
     this->SliceVAO->ReleaseGraphicsResources();
@@ -530,21 +533,29 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     return;
   }
 
-  // Premultiplied back-to-front blending, depth test without depth writes; every state
-  // change is restored when the savers go out of scope.
+  // Premultiplied back-to-front blending into the float target, without depth test: the
+  // shader ends each slab at the opaque depth (a slab behind it gets length 0). Every
+  // state change is restored when the savers go out of scope.
   vtkOpenGLState* state = win->GetState();
   vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
   vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
-  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+  vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglScissor scissorSaver(state);
+  vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglDepthFunc(GL_LEQUAL);
+  state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglDisable(GL_CULL_FACE);
+  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], error))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
+    return;
+  }
 
   vtkTextureObject* volumeTex = this->Volume.GetTexture();
   const int filter = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
@@ -565,8 +576,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   };
   const float depthToEye[2] = { static_cast<float>(frame.DepthA),
     static_cast<float>(frame.DepthB) };
-  const float viewportOrigin[2] = { static_cast<float>(frame.Viewport[0]),
-    static_cast<float>(frame.Viewport[1]) };
+  const float viewportOrigin[2] = { 0.0f, 0.0f }; // the float target is the viewport
   const bool preIntegrated = self->ClassificationMode == PreIntegrated;
   const int numClip = static_cast<int>(frame.ClipPlanes.size() / 4);
 
@@ -625,6 +635,12 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   this->Depth.GetTexture()->Deactivate();
   table.Texture->Deactivate();
   volumeTex->Deactivate();
+  if (!this->Accumulation.End(win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2],
+        frame.Viewport[3], error))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot composite the volume: " << error << ".");
+    return;
+  }
   self->LastNumberOfSlices = slices;
 }
 

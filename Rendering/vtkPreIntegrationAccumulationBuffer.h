@@ -1,0 +1,59 @@
+/**
+ * @class   vtkPreIntegrationAccumulationBuffer
+ * @brief   Float render target the slices are blended into (private helper).
+ *
+ * A slice contributes little (a few 1/1000 of intensity at one slice per voxel on a
+ * smooth transfer function). Blended one by one into VTK's 8-bit framebuffer, each
+ * contribution would be rounded to 1/255: a bias that grows with the number of slices.
+ * The slices are therefore composited back to front into an RGBA32F texture of the
+ * viewport's size, cleared to transparent black, and the result is composited once over
+ * the framebuffer ("over" is associative, so this equals blending each slice there).
+ */
+#ifndef vtkPreIntegrationAccumulationBuffer_h
+#define vtkPreIntegrationAccumulationBuffer_h
+
+#include "vtkSmartPointer.h"
+
+#include <memory>
+#include <string>
+
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkPreIntegrationAccumulationBuffer
+{
+public:
+  vtkPreIntegrationAccumulationBuffer();
+  ~vtkPreIntegrationAccumulationBuffer();
+
+  /**
+   * Binds the w x h float target (allocated or resized as needed), sets the viewport
+   * and scissor to it and clears it. The caller saves and restores viewport, scissor and
+   * clear colour. Returns false and sets error on failure (nothing is bound then).
+   */
+  bool Begin(vtkOpenGLRenderWindow* window, int w, int h, std::string& error);
+
+  /**
+   * Rebinds the framebuffers bound before Begin, sets the viewport (x, y, w, h) and
+   * composites the target over them with premultiplied blending. The caller has blending
+   * enabled with (GL_ONE, GL_ONE_MINUS_SRC_ALPHA) and the depth test disabled.
+   */
+  bool End(vtkOpenGLRenderWindow* window, int x, int y, int w, int h, std::string& error);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkPreIntegrationAccumulationBuffer(const vtkPreIntegrationAccumulationBuffer&) = delete;
+  void operator=(const vtkPreIntegrationAccumulationBuffer&) = delete;
+
+  vtkSmartPointer<vtkTextureObject> Color;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  int Size[2] = { 0, 0 };
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationAccumulationBuffer.h
