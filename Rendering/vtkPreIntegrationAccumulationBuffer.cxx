@@ -82,8 +82,6 @@ bool vtkPreIntegrationAccumulationBuffer::End(
   window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
   this->Color->Activate();
   this->Quad->Program->SetUniformi("accumulation", this->Color->GetTextureUnit());
-  const float origin[2] = { static_cast<float>(x), static_cast<float>(y) };
-  this->Quad->Program->SetUniform2f("viewportOrigin", origin);
   this->Quad->Render();
   this->Color->Deactivate();
   return true;

@@ -4,13 +4,12 @@
 // RGBA, one texel per viewport pixel) over the framebuffer; blending is
 // glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
 
-in vec2 texCoord;
+in vec2 texCoord; // texel centres at the viewport's pixel centres
 uniform sampler2D accumulation;
-uniform vec2 viewportOrigin;
 
 //VTK::Output::Dec
 
 void main()
 {
-  gl_FragData[0] = texelFetch(accumulation, ivec2(gl_FragCoord.xy - viewportOrigin), 0);
+  gl_FragData[0] = texture(accumulation, texCoord);
 }
