@@ -5,6 +5,13 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegrationTableSmoke.cxx
   )
 
+# vtkPreIntegratedVolumeMapper: regression images (both classification modes, with
+# numeric checks) and numeric tests.
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  TestPreIntegratedVolumeMapper.cxx
+  TestPreIntegratedVolumeMapperPostClassification.cxx
+  )
+
 # vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).
 if (PREINTEGRATION_USE_OPENIMAGEIO)
   vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
