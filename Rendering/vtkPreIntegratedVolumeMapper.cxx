@@ -115,6 +115,8 @@ public:
   vtkNew<vtkOpenGLBufferObject> VBO;
   vtkNew<vtkOpenGLVertexArrayObject> SliceVAO;
   vtkNew<vtkOpenGLVertexArrayObject> EntryVAO;
+  vtkShaderProgram* SliceProgram = nullptr; // the programs the VAOs were set up for
+  vtkShaderProgram* EntryProgram = nullptr;
   std::vector<float> Vertices;
 
   // AutoAdjustSampleDistances: estimated full-quality draw time in seconds.
@@ -139,6 +141,7 @@ public:
     this->VBO->ReleaseGraphicsResources();
     this->SliceVAO->ReleaseGraphicsResources();
     this->EntryVAO->ReleaseGraphicsResources();
+    this->SliceProgram = this->EntryProgram = nullptr;
     this->UploadedArray = nullptr;
   }
 
@@ -292,18 +295,25 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(
   this->UploadedPromoted = self->PromoteEightBitScalars != 0;
   this->UploadTime.Modified();
 
-  // The table filter sees the data's type and range through a two-point image.
+  // The table filter sees the data's type and range through a two-point image, changed
+  // only when they change (new values in the same range keep the tables).
   const double* r = this->Volume.GetScalarRange();
   const bool flat = !(r[1] > r[0]);
-  vtkSmartPointer<vtkDataArray> values;
-  values.TakeReference(
-    vtkDataArray::CreateDataArray(flat ? VTK_FLOAT : this->Volume.GetScalarType()));
-  values->SetNumberOfTuples(2);
-  values->SetTuple1(0, flat ? r[0] - 0.5 : r[0]);
-  values->SetTuple1(1, flat ? r[1] + 0.5 : r[1]);
-  this->RangeProxy->SetDimensions(2, 1, 1);
-  this->RangeProxy->GetPointData()->SetScalars(values);
-  this->RangeProxy->Modified();
+  const int type = flat ? VTK_FLOAT : this->Volume.GetScalarType();
+  const double lo = flat ? r[0] - 0.5 : r[0];
+  const double hi = flat ? r[1] + 0.5 : r[1];
+  vtkDataArray* old = this->RangeProxy->GetPointData()->GetScalars();
+  if (!old || old->GetDataType() != type || old->GetTuple1(0) != lo || old->GetTuple1(1) != hi)
+  {
+    vtkSmartPointer<vtkDataArray> values;
+    values.TakeReference(vtkDataArray::CreateDataArray(type));
+    values->SetNumberOfTuples(2);
+    values->SetTuple1(0, lo);
+    values->SetTuple1(1, hi);
+    this->RangeProxy->SetDimensions(2, 1, 1);
+    this->RangeProxy->GetPointData()->SetScalars(values);
+    this->RangeProxy->Modified();
+  }
   return true;
 }
 
@@ -601,6 +611,12 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
       break;
     }
     vtkOpenGLVertexArrayObject* vao = slicePass ? this->SliceVAO.Get() : this->EntryVAO.Get();
+    vtkShaderProgram*& lastProgram = slicePass ? this->SliceProgram : this->EntryProgram;
+    if (lastProgram != program)
+    {
+      vao->ShaderProgramChanged(); // another variant: rebind the attribute
+      lastProgram = program;
+    }
     vao->Bind();
     if (!vao->AddAttributeArray(
           program, this->VBO, "vertexEC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false))

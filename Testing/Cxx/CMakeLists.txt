@@ -11,6 +11,12 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapper.cxx
   TestPreIntegratedVolumeMapperPostClassification.cxx
   )
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  NO_VALID
+  TestPreIntegratedVolumeMapperBadInput.cxx
+  TestPreIntegratedVolumeMapperResources.cxx
+  TestPreIntegratedVolumeMapperUploads.cxx
+  )
 
 # vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).
 if (PREINTEGRATION_USE_OPENIMAGEIO)
