@@ -14,6 +14,8 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
   TestPreIntegratedVolumeMapperBadInput.cxx
+  TestPreIntegratedVolumeMapperEquivalences.cxx
+  TestPreIntegratedVolumeMapperGeometry.cxx
   TestPreIntegratedVolumeMapperResources.cxx
   TestPreIntegratedVolumeMapperUploads.cxx
   )
