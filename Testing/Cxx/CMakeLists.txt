@@ -9,6 +9,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
 # numeric checks) and numeric tests.
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapper.cxx
+  TestPreIntegratedVolumeMapperOpaque.cxx
   TestPreIntegratedVolumeMapperPostClassification.cxx
   )
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
