@@ -15,6 +15,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
   TestPreIntegratedVolumeMapperBadInput.cxx
+  TestPreIntegratedVolumeMapperClipping.cxx
   TestPreIntegratedVolumeMapperEquivalences.cxx
   TestPreIntegratedVolumeMapperGeometry.cxx
   TestPreIntegratedVolumeMapperResources.cxx
