@@ -146,9 +146,10 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
   else if (promote8Bit && format.Type == GL_BYTE)
   {
     vtkNew<vtkShortArray> wide;
-    Widen(scalars, 258, wide->WritePointer(0, count));
+    // 256 c: -128 becomes -32768, which reads as -1 = -127.996 (-127 as R8_SNORM).
+    Widen(scalars, 256, wide->WritePointer(0, count));
     data = wide;
-    format = { GL_R16_SNORM, GL_SHORT, 32767.0 / 258.0 };
+    format = { GL_R16_SNORM, GL_SHORT, 32767.0 / 256.0 };
   }
   else if (!scalars->HasStandardMemoryLayout())
   {

@@ -5,8 +5,10 @@
  * unsigned/signed char and unsigned/signed short become normalised R8 / R8_SNORM / R16 /
  * R16_SNORM textures, float becomes R32F; other types are converted to float (the caller
  * is told, to warn). With promote8Bit, 8-bit scalars are uploaded as 16-bit with the same
- * normalised values (257 c unsigned, 258 c signed): Mesa's llvmpipe filters 8-bit
+ * normalised values (257 c unsigned; 256 c signed, exact but for -128, read as -127.996): Mesa's llvmpipe filters 8-bit
  * textures only to whole scalar units, which caps the quality of sharp transfer functions.
+ * Signed normalised formats read their most negative value as -1 (-128 as -127 in R8_SNORM,
+ * -32768 as -32767 in R16_SNORM).
  * A texel value v read by texture() is the scalar v * GetValueScale().
  * Non-finite values are refused. The range of the finite scalars is recorded.
  */

@@ -2,6 +2,7 @@
 # also compare against Testing/Data/Baseline/<Test>.png.
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
+  TestPreIntegrationSlicer.cxx
   TestPreIntegrationTableSmoke.cxx
   )
 
@@ -14,11 +15,13 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   )
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
+  TestPreIntegratedVolumeMapperAutoAdjust.cxx
   TestPreIntegratedVolumeMapperBadInput.cxx
   TestPreIntegratedVolumeMapperClipping.cxx
   TestPreIntegratedVolumeMapperEquivalences.cxx
   TestPreIntegratedVolumeMapperGeometry.cxx
   TestPreIntegratedVolumeMapperResources.cxx
+  TestPreIntegratedVolumeMapperTypes.cxx
   TestPreIntegratedVolumeMapperUploads.cxx
   )
 
