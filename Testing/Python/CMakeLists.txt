@@ -37,3 +37,6 @@ foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
 endforeach ()
 # The quality harness: VTK's ray caster at sample distances 2 .. 0.1 against the reference.
 preint_add_python_test(ReferenceHarnessSweep TestQualitySweep.py)
+
+# vtkPreIntegratedVolumeMapper from Python, as a drop-in for vtkSmartVolumeMapper.
+preint_add_python_test(PreIntegratedVolumeMapper TestPreIntegratedVolumeMapper.py)
