@@ -12,6 +12,7 @@ endif ()
 
 set(private_classes
   ${_rendering}/vtkPreIntegrationAccumulationBuffer
+  ${_rendering}/vtkPreIntegrationBricks
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationSlicer
   ${_rendering}/vtkPreIntegrationTableTextures

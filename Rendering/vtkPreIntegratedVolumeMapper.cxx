@@ -3,12 +3,14 @@
 #include "vtkPreIntegratedVolumeMapperFS.h"
 #include "vtkPreIntegratedVolumeMapperVS.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
+#include "vtkPreIntegrationBricks.h"
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationSlicer.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkPreIntegrationTableTextures.h"
 #include "vtkPreIntegrationVolumeTexture.h"
 
+#include "vtkActor2D.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -27,6 +29,7 @@
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -38,6 +41,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -92,6 +96,10 @@ struct Frame
   float BoxHi[3];
   std::vector<float> ClipPlanes; // 4 floats per plane, texture coordinates
   int Viewport[4] = { 0, 0, 0, 0 }; // x, y, w, h
+  bool UseDepth = true;             // opaque geometry may be in the depth buffer
+  double BoxLoIndex[3];             // the (cropped) box in index coordinates
+  double BoxHiIndex[3];
+  vtkNew<vtkMatrix4x4> IndexToEye;
 };
 }
 
@@ -104,6 +112,8 @@ public:
   vtkPreIntegrationTableTextures Tables;
   vtkPreIntegrationDepthCopy Depth;
   vtkPreIntegrationAccumulationBuffer Accumulation;
+  vtkPreIntegrationBricks Bricks;
+  std::vector<std::array<double, 24>> BrickCorners; // drawn bricks of this frame, eye space
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
 
   // What the volume texture holds.
@@ -170,6 +180,10 @@ public:
     if (preIntegrated)
     {
       defs << "#define PREINTEGRATED\n";
+    }
+    if (frame.UseDepth)
+    {
+      defs << "#define OPAQUE_DEPTH\n";
     }
     defs << "#define NUMBER_OF_CLIP_PLANES " << frame.ClipPlanes.size() / 4 << "\n";
     std::string s = source;
@@ -290,6 +304,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(
                          << " are converted to float for rendering.");
   }
   ++self->VolumeUploadCount;
+  this->Bricks.Build(info.Scalars, info.TextureSize, info.Cells);
   this->UploadedArray = info.Scalars;
   std::copy(info.TextureSize, info.TextureSize + 3, this->UploadedSize);
   this->UploadedPromoted = self->PromoteEightBitScalars != 0;
@@ -344,6 +359,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
     eyeToClip->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
   }
   vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
+  frame.IndexToEye->DeepCopy(indexToEye);
   frame.Perspective = !cam->GetParallelProjection();
 
   // The box in index space: the points' extent, or the cells'; an axis one sample thick
@@ -401,6 +417,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
   {
     return false; // cropped away
   }
+  std::copy(boxLo, boxLo + 3, frame.BoxLoIndex);
+  std::copy(boxHi, boxHi + 3, frame.BoxHiIndex);
   vtkNew<vtkMatrix4x4> indexToTex;
   for (int k = 0; k < 3; ++k)
   {
@@ -510,6 +528,18 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
   ToColumnMajor(eyeToTex, frame.EyeToTexture);
   ren->GetTiledSizeAndOrigin(
     &frame.Viewport[2], &frame.Viewport[3], &frame.Viewport[0], &frame.Viewport[1]);
+
+  // Only other props can have written depth (volumes do not): without any, the depth
+  // copy and its per-fragment lookup are skipped.
+  frame.UseDepth = ren->GetPreserveDepthBuffer() != 0;
+  vtkCollectionSimpleIterator it;
+  vtkPropCollection* props = ren->GetViewProps();
+  props->InitTraversal(it);
+  for (vtkProp* p = props->GetNextProp(it); p && !frame.UseDepth; p = props->GetNextProp(it))
+  {
+    frame.UseDepth = p->GetVisibility() && !vtkVolume::SafeDownCast(p) &&
+      !vtkActor2D::SafeDownCast(p);
+  }
   return true;
 }
 
@@ -518,10 +548,65 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   vtkOpenGLRenderWindow* win, const InputInfo& info, const Frame& frame,
   const vtkPreIntegrationTableTextures::Entry& table)
 {
+  // Empty-space skipping: slice only the bricks a visible slab can touch, when that saves
+  // a good part of the volume (more bricks mean more, smaller polygons).
+  this->BrickCorners.clear();
+  self->LastSkippedBrickFraction = 0.0;
+  if (self->SkipEmptySpace && this->Bricks.GetNumberOfBricks() > 1)
+  {
+    const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
+    const double drawn = this->Bricks.Classify(info.Property->GetScalarOpacity(0), bin);
+    if (drawn < 0.85)
+    {
+      self->LastSkippedBrickFraction = 1.0 - drawn;
+      for (const std::array<int, 6>& b : this->Bricks.GetDrawnBricks())
+      {
+        double lo[3], hi[3];
+        bool empty = false;
+        for (int k = 0; k < 3; ++k)
+        {
+          const int e0 = info.Extent[2 * k];
+          const bool thin = info.Extent[2 * k + 1] == e0;
+          lo[k] = thin ? frame.BoxLoIndex[k] : std::max(frame.BoxLoIndex[k], double(e0 + b[2 * k]));
+          hi[k] =
+            thin ? frame.BoxHiIndex[k] : std::min(frame.BoxHiIndex[k], double(e0 + b[2 * k + 1]));
+          empty = empty || !(hi[k] > lo[k]);
+        }
+        if (empty)
+        {
+          continue; // cropped away
+        }
+        std::array<double, 24> corners;
+        for (int c = 0; c < 8; ++c)
+        {
+          const double p[4] = { (c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1],
+            (c & 4) ? hi[2] : lo[2], 1.0 };
+          double e[4];
+          frame.IndexToEye->MultiplyPoint(p, e);
+          for (int k = 0; k < 3; ++k)
+          {
+            corners[3 * c + k] = e[k] / e[3];
+          }
+        }
+        this->BrickCorners.push_back(corners);
+      }
+    }
+  }
+
   this->Vertices.clear();
-  double zTop = 0.0;
-  const int slices = vtkPreIntegrationSlicer::BuildSlices(
-    frame.Corners, frame.Distance, frame.ZCut, this->Vertices, zTop);
+  double zMin = 0.0, zTop = 0.0;
+  vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zTop);
+  int slices = 0;
+  if (self->LastSkippedBrickFraction > 0.0)
+  {
+    slices = vtkPreIntegrationSlicer::BuildBrickSlices(
+      this->BrickCorners, zTop, frame.Distance, frame.ZCut, this->Vertices);
+  }
+  else
+  {
+    slices = vtkPreIntegrationSlicer::BuildSlices(
+      frame.Corners, frame.Distance, frame.ZCut, this->Vertices, zTop);
+  }
   const int sliceVerts = static_cast<int>(this->Vertices.size() / 3);
   const int entryVerts = vtkPreIntegrationSlicer::BuildEntry(
     frame.Corners, frame.Perspective, frame.ZCut, this->Vertices);
@@ -531,8 +616,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   }
 
   std::string error;
-  if (!this->Depth.Capture(
-        win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error))
+  if (frame.UseDepth &&
+    !this->Depth.Capture(
+      win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error))
   {
     vtkErrorWithObjectMacro(self, "Cannot read the depth buffer: " << error << ".");
     return;
@@ -575,7 +661,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   volumeTex->SetMagnificationFilter(filter);
   volumeTex->Activate();
   table.Texture->Activate();
-  this->Depth.GetTexture()->Activate();
+  if (frame.UseDepth)
+  {
+    this->Depth.GetTexture()->Activate();
+  }
 
   // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
   const double n = table.Size;
@@ -630,7 +719,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     program->SetUniformf("sampleDistance", static_cast<float>(frame.Distance));
     program->SetUniformi("volumeTex", volumeTex->GetTextureUnit());
     program->SetUniformi("tableTex", table.Texture->GetTextureUnit());
-    program->SetUniformi("depthTex", this->Depth.GetTexture()->GetTextureUnit());
+    if (frame.UseDepth)
+    {
+      program->SetUniformi("depthTex", this->Depth.GetTexture()->GetTextureUnit());
+    }
     program->SetUniform2f("scalarScaleBias", scaleBias);
     program->SetUniform3f("boxLo", frame.BoxLo);
     program->SetUniform3f("boxHi", frame.BoxHi);
@@ -648,7 +740,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     vao->Release();
   }
 
-  this->Depth.GetTexture()->Deactivate();
+  if (frame.UseDepth)
+  {
+    this->Depth.GetTexture()->Deactivate();
+  }
   table.Texture->Deactivate();
   volumeTex->Deactivate();
   if (!this->Accumulation.End(win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2],
@@ -819,6 +914,8 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "CheckGLErrors: " << this->CheckGLErrors << "\n";
   os << indent << "PromoteEightBitScalars: " << this->PromoteEightBitScalars << "\n";
+  os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
+  os << indent << "LastSkippedBrickFraction: " << this->LastSkippedBrickFraction << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";

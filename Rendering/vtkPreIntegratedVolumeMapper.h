@@ -116,6 +116,20 @@ public:
   vtkBooleanMacro(PromoteEightBitScalars, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * Empty-space skipping (default on): the volume is cut into at most 8 x 8 x 8 bricks
+   * with the [min, max] of their scalars; bricks where the scalar opacity is zero (and
+   * not next to a brick where it is not) are not sliced, when that leaves out more than
+   * 15 % of them. The picture is the same; only fewer fragments are drawn.
+   * GetLastSkippedBrickFraction() tells the fraction left out by the last render.
+   */
+  vtkSetMacro(SkipEmptySpace, vtkTypeBool);
+  vtkGetMacro(SkipEmptySpace, vtkTypeBool);
+  vtkBooleanMacro(SkipEmptySpace, vtkTypeBool);
+  double GetLastSkippedBrickFraction() { return this->LastSkippedBrickFraction; }
+  ///@}
+
   /**
    * The internal table filter (its input is a two-value image carrying the data's type
    * and scalar range). Its settings (Method, TableSize, ...) are honoured; its output is
@@ -158,6 +172,8 @@ protected:
   vtkTypeBool AutoAdjustSampleDistances = 0;
   vtkTypeBool CheckGLErrors = 0;
   vtkTypeBool PromoteEightBitScalars = 1;
+  vtkTypeBool SkipEmptySpace = 1;
+  double LastSkippedBrickFraction = 0.0;
   int VolumeUploadCount = 0;
   int TableUploadCount = 0;
   int LastNumberOfSlices = 0;

@@ -9,12 +9,15 @@
 // glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA), slices drawn back to front.
 //
 // Defines: SLICE_PASS (else the entry pass: the slab from the box's entry point to the
-// first slice plane behind it), PERSPECTIVE, PREINTEGRATED, NUMBER_OF_CLIP_PLANES.
+// first slice plane behind it), PERSPECTIVE, PREINTEGRATED, OPAQUE_DEPTH (the renderer
+// has other props: end slabs at the depth buffer), NUMBER_OF_CLIP_PLANES.
 // Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
 
 uniform sampler3D volumeTex;
 uniform sampler2D tableTex;    // N x N (front, back) or N x 1, premultiplied RGBA
+#ifdef OPAQUE_DEPTH
 uniform sampler2D depthTex;    // the opaque geometry's window depth in the viewport
+#endif
 uniform vec2 scalarScaleBias;  // table coordinate = texel value * x + y
 uniform vec3 boxLo;            // the box in texture coordinates
 uniform vec3 boxHi;
@@ -81,9 +84,12 @@ void main()
   vec3 over = max(max(tcB - boxHi, boxLo - tcB), 0.0);
   vec3 inside = 1.0 - over / max(abs(dir), vec3(1e-12));
   float f = min(min(inside.x, inside.y), inside.z);
-  // ... and in front of opaque geometry (the depth test already removed slabs behind it).
+#ifdef OPAQUE_DEPTH
+  // ... and in front of opaque geometry (a slab behind it gets length 0).
   float zSurface = eyeDepth(texelFetch(depthTex, ivec2(gl_FragCoord.xy - viewportOrigin), 0).r);
-  f = clamp(min(f, (zF - zSurface) / slabZ), 0.0, 1.0);
+  f = min(f, (zF - zSurface) / slabZ);
+#endif
+  f = clamp(f, 0.0, 1.0);
 
 #if NUMBER_OF_CLIP_PLANES > 0
   float t0 = 0.0;

@@ -155,6 +155,50 @@ int vtkPreIntegrationSlicer::BuildSlices(
   return slices;
 }
 
+int vtkPreIntegrationSlicer::BuildBrickSlices(const std::vector<std::array<double, 24>>& bricks,
+  double zTop, double d, double zCut, std::vector<float>& out)
+{
+  if (bricks.empty() || !(d > 0.0))
+  {
+    return 0;
+  }
+  std::vector<double> zLo(bricks.size()), zHi(bricks.size());
+  double zMin = zTop;
+  for (size_t b = 0; b < bricks.size(); ++b)
+  {
+    ZRange(reinterpret_cast<const double(*)[3]>(bricks[b].data()), zLo[b], zHi[b]);
+    zMin = std::min(zMin, zLo[b]);
+  }
+  const long mLast = static_cast<long>(std::ceil((zTop - zMin) / d - 0.5)) - 1;
+  const long mFirst = std::max(0L, static_cast<long>(std::floor((zTop - zCut) / d - 0.5)) + 1);
+  int planes = 0;
+  double poly[12][3];
+  for (long m = mLast; m >= mFirst; --m)
+  {
+    const double z = zTop - (static_cast<double>(m) + 0.5) * d;
+    if (z >= zCut)
+    {
+      continue;
+    }
+    bool any = false;
+    for (size_t b = 0; b < bricks.size(); ++b)
+    {
+      if (z < zLo[b] || z > zHi[b])
+      {
+        continue; // (a plane through a shared face: SliceBox gives it to one brick)
+      }
+      const int n = SliceBox(reinterpret_cast<const double(*)[3]>(bricks[b].data()), z, poly);
+      if (n >= 3)
+      {
+        AppendFan(poly, n, out);
+        any = true;
+      }
+    }
+    planes += any ? 1 : 0;
+  }
+  return planes;
+}
+
 int vtkPreIntegrationSlicer::BuildEntry(
   const double corners[8][3], bool perspective, double zCut, std::vector<float>& out)
 {

@@ -20,6 +20,7 @@
 #ifndef vtkPreIntegrationSlicer_h
 #define vtkPreIntegrationSlicer_h
 
+#include <array>
 #include <vector>
 
 class vtkPreIntegrationSlicer
@@ -39,6 +40,15 @@ public:
    */
   static int BuildSlices(
     const double corners[8][3], double d, double zCut, std::vector<float>& out, double& zTop);
+
+  /**
+   * Like BuildSlices for several boxes (bricks; 24 doubles = 8 corners each) that tile
+   * part of a box whose nearest corner is at zTop (the lattice anchor, so the planes are
+   * those of BuildSlices on the whole box). Each plane's polygons are emitted together,
+   * farthest plane first. Returns the number of planes that met a brick.
+   */
+  static int BuildBrickSlices(const std::vector<std::array<double, 24>>& bricks, double zTop,
+    double d, double zCut, std::vector<float>& out);
 
   /**
    * Appends the triangles of the entry surface (see class description) to out.
