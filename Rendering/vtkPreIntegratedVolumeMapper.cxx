@@ -152,6 +152,7 @@ public:
     this->SliceVAO->ReleaseGraphicsResources();
     this->EntryVAO->ReleaseGraphicsResources();
     this->SliceProgram = this->EntryProgram = nullptr;
+    this->FramebufferFetch = -1;
     this->UploadedArray = nullptr;
   }
 
@@ -165,10 +166,35 @@ public:
     const InputInfo& info, const Frame& frame,
     const vtkPreIntegrationTableTextures::Entry& table);
 
+  // Whether the context offers what the back-sample reuse needs (asked once per window).
+  int FramebufferFetch = -1;
+  bool SupportsFramebufferFetch()
+  {
+    if (this->FramebufferFetch < 0)
+    {
+      bool fetch = false, location = false;
+      GLint n = 0;
+      glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+      for (GLint i = 0; i < n; ++i)
+      {
+        const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+        const std::string name = e ? e : "";
+        fetch = fetch || name == "GL_EXT_shader_framebuffer_fetch";
+        location = location || name == "GL_ARB_explicit_attrib_location";
+      }
+      this->FramebufferFetch = fetch && location ? 1 : 0;
+    }
+    return this->FramebufferFetch == 1;
+  }
+
   static std::string ShaderSource(const char* source, bool slicePass, const Frame& frame,
-    bool preIntegrated)
+    bool preIntegrated, bool reuse)
   {
     std::ostringstream defs;
+    if (reuse && slicePass)
+    {
+      defs << "#define REUSE_BACK_SAMPLES\n";
+    }
     if (slicePass)
     {
       defs << "#define SLICE_PASS\n";
@@ -647,7 +673,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglDisable(GL_CULL_FACE);
-  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], error))
+  const bool preIntegrated = self->ClassificationMode == PreIntegrated;
+  const bool reuse = preIntegrated && self->ReuseBackSamples && this->SupportsFramebufferFetch();
+  self->LastReusedBackSamples = reuse;
+  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
@@ -676,7 +705,6 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   const float depthToEye[2] = { static_cast<float>(frame.DepthA),
     static_cast<float>(frame.DepthB) };
   const float viewportOrigin[2] = { 0.0f, 0.0f }; // the float target is the viewport
-  const bool preIntegrated = self->ClassificationMode == PreIntegrated;
   const int numClip = static_cast<int>(frame.ClipPlanes.size() / 4);
 
   for (int pass = 0; pass < 2; ++pass)
@@ -689,9 +717,22 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
       continue;
     }
     const std::string vs =
-      ShaderSource(vtkPreIntegratedVolumeMapperVS, slicePass, frame, preIntegrated);
+      ShaderSource(vtkPreIntegratedVolumeMapperVS, slicePass, frame, preIntegrated, reuse);
     const std::string fs =
-      ShaderSource(vtkPreIntegratedVolumeMapperFS, slicePass, frame, preIntegrated);
+      ShaderSource(vtkPreIntegratedVolumeMapperFS, slicePass, frame, preIntegrated, reuse);
+    if (reuse)
+    {
+      // The reusing slice pass blends in its shader and keeps its front samples.
+      if (slicePass)
+      {
+        state->vtkglDisable(GL_BLEND);
+      }
+      else
+      {
+        state->vtkglEnable(GL_BLEND);
+      }
+      this->Accumulation.DrawToBoth(slicePass);
+    }
     vtkShaderProgram* program =
       win->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
     if (!program)
@@ -728,10 +769,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     program->SetUniform3f("boxHi", frame.BoxHi);
     program->SetUniform2f("viewportOrigin", viewportOrigin);
     program->SetUniform2f("depthToEye", depthToEye);
-    if (!slicePass)
-    {
-      program->SetUniformf("sliceTop", static_cast<float>(zTop));
-    }
+    program->SetUniformf("sliceTop", static_cast<float>(zTop));
     if (numClip > 0)
     {
       program->SetUniform4fv("clipPlanes", numClip, frame.ClipPlanes.data());
@@ -746,6 +784,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   }
   table.Texture->Deactivate();
   volumeTex->Deactivate();
+  state->vtkglEnable(GL_BLEND); // the composite blends (the reusing pass did not)
   if (!this->Accumulation.End(win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2],
         frame.Viewport[3], error))
   {
@@ -915,6 +954,7 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CheckGLErrors: " << this->CheckGLErrors << "\n";
   os << indent << "PromoteEightBitScalars: " << this->PromoteEightBitScalars << "\n";
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
+  os << indent << "ReuseBackSamples: " << this->ReuseBackSamples << "\n";
   os << indent << "LastSkippedBrickFraction: " << this->LastSkippedBrickFraction << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";

@@ -130,6 +130,20 @@ public:
   double GetLastSkippedBrickFraction() { return this->LastSkippedBrickFraction; }
   ///@}
 
+  ///@{
+  /**
+   * Back-sample reuse (default on; pre-integrated mode, where the context has
+   * GL_EXT_shader_framebuffer_fetch, as Mesa's llvmpipe does): the back scalar of a slab
+   * is the front scalar of the slab drawn just before at the same pixel, kept in a
+   * second float attachment, so most fragments read the volume texture once instead of
+   * twice. Same picture. GetLastReusedBackSamples() tells whether the last render did.
+   */
+  vtkSetMacro(ReuseBackSamples, vtkTypeBool);
+  vtkGetMacro(ReuseBackSamples, vtkTypeBool);
+  vtkBooleanMacro(ReuseBackSamples, vtkTypeBool);
+  bool GetLastReusedBackSamples() { return this->LastReusedBackSamples; }
+  ///@}
+
   /**
    * The internal table filter (its input is a two-value image carrying the data's type
    * and scalar range). Its settings (Method, TableSize, ...) are honoured; its output is
@@ -173,6 +187,8 @@ protected:
   vtkTypeBool CheckGLErrors = 0;
   vtkTypeBool PromoteEightBitScalars = 1;
   vtkTypeBool SkipEmptySpace = 1;
+  vtkTypeBool ReuseBackSamples = 1;
+  bool LastReusedBackSamples = false;
   double LastSkippedBrickFraction = 0.0;
   int VolumeUploadCount = 0;
   int TableUploadCount = 0;

@@ -1,5 +1,9 @@
 //VTK::System::Dec
 //VTK::PreIntegration::Defines
+#ifdef REUSE_BACK_SAMPLES
+#extension GL_EXT_shader_framebuffer_fetch : require
+#extension GL_ARB_explicit_attrib_location : require
+#endif
 
 // Fragment shader of vtkPreIntegratedVolumeMapper: one slab per fragment, from the
 // fragment (front) to the next slice plane along the viewing ray (back), shortened where
@@ -10,7 +14,12 @@
 //
 // Defines: SLICE_PASS (else the entry pass: the slab from the box's entry point to the
 // first slice plane behind it), PERSPECTIVE, PREINTEGRATED, OPAQUE_DEPTH (the renderer
-// has other props: end slabs at the depth buffer), NUMBER_OF_CLIP_PLANES.
+// has other props: end slabs at the depth buffer), NUMBER_OF_CLIP_PLANES,
+// REUSE_BACK_SAMPLES (slice pass, pre-integrated, GL_EXT_shader_framebuffer_fetch): the
+// back sample of slice m at a pixel is the front sample of slice m + 1 (drawn just
+// before, farther) at the same pixel, kept with its slice index in a second colour
+// attachment; the volume texture is read again only where that slice did not cover the
+// pixel or the slab is shortened. Blending is then done here, on the fetched colour.
 // Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
 
 uniform sampler3D volumeTex;
@@ -35,6 +44,11 @@ uniform vec4 clipPlanes[NUMBER_OF_CLIP_PLANES]; // texture coordinates, kept whe
 in vec3 tcFront;
 #ifdef SLICE_PASS
 in vec3 tcBack;
+#endif
+#ifdef REUSE_BACK_SAMPLES
+flat in float sliceIndex;
+layout(location = 0) inout vec4 accumulated;    // premultiplied RGBA so far
+layout(location = 1) inout vec4 previousFront; // (table coordinate, slice index, -, -)
 #endif
 #if defined(PERSPECTIVE) || !defined(SLICE_PASS)
 in vec3 posEye;
@@ -115,15 +129,28 @@ void main()
   tcB = tcF + t1 * dir;
   tcF = tcF + t0 * dir;
   f = t1 - t0;
+  bool frontMoved = t0 > 0.0;
 #else
   tcB = tcF + f * dir;
+  bool frontMoved = false;
 #endif
   // Slab length in units of the table's slab length.
   float len = f * rayLength / sampleDistance;
 
   float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
 #ifdef PREINTEGRATED
+#ifdef REUSE_BACK_SAMPLES
+  vec4 previous = previousFront;
+  float uB = previous.x;
+  if (abs(previous.y - (sliceIndex + 1.0)) > 0.5 || f < 1.0)
+  {
+    uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+  }
+  // A front moved by a clipping plane is not the next slab's back.
+  previousFront = vec4(uF, frontMoved ? -10.0 : sliceIndex, 0.0, 0.0);
+#else
   float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+#endif
   vec4 c = texture(tableTex, vec2(uF, uB));
 #else
   vec4 c = texture(tableTex, vec2(uF, 0.5));
@@ -131,5 +158,9 @@ void main()
   // A slab len times as long: opacity 1 - (1 - a)^len, premultiplied colour scaled alike.
   float a = 1.0 - exp2(len * log2(max(1.0 - c.a, 1e-30)));
   c.rgb *= c.a > 1e-6 ? a / c.a : len;
+#ifdef REUSE_BACK_SAMPLES
+  accumulated = vec4(c.rgb, a) + (1.0 - a) * accumulated;
+#else
   gl_FragData[0] = vec4(c.rgb, a);
+#endif
 }

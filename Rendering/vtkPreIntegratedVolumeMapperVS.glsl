@@ -12,6 +12,10 @@ in vec3 vertexEC;
 uniform mat4 projection;    // eye -> clip
 uniform mat4 eyeToTexture;  // eye -> 3D texture coordinates
 uniform float sampleDistance;
+#ifdef REUSE_BACK_SAMPLES
+uniform float sliceTop; // slice planes are z = sliceTop - (m + 1/2) d
+flat out float sliceIndex;
+#endif
 
 out vec3 tcFront;
 #ifdef SLICE_PASS
@@ -37,5 +41,8 @@ void main()
 #endif
 #if defined(PERSPECTIVE) || !defined(SLICE_PASS)
   posEye = vertexEC;
+#endif
+#ifdef REUSE_BACK_SAMPLES
+  sliceIndex = floor((sliceTop - vertexEC.z) / sampleDistance); // m, rounded
 #endif
 }

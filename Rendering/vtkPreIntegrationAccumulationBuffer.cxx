@@ -15,10 +15,11 @@ vtkPreIntegrationAccumulationBuffer::vtkPreIntegrationAccumulationBuffer() = def
 vtkPreIntegrationAccumulationBuffer::~vtkPreIntegrationAccumulationBuffer() = default;
 
 bool vtkPreIntegrationAccumulationBuffer::Begin(
-  vtkOpenGLRenderWindow* window, int w, int h, std::string& error)
+  vtkOpenGLRenderWindow* window, int w, int h, bool previous, std::string& error)
 {
   vtkOpenGLState* state = window->GetState();
-  if (!this->Framebuffer || w != this->Size[0] || h != this->Size[1])
+  if (!this->Framebuffer || w != this->Size[0] || h != this->Size[1] ||
+    previous != (this->Previous != nullptr))
   {
     this->ReleaseGraphicsResources(window);
     this->Color = vtkSmartPointer<vtkTextureObject>::New();
@@ -36,11 +37,31 @@ bool vtkPreIntegrationAccumulationBuffer::Begin(
       this->ReleaseGraphicsResources(window);
       return false;
     }
+    if (previous)
+    {
+      this->Previous = vtkSmartPointer<vtkTextureObject>::New();
+      this->Previous->SetContext(window);
+      this->Previous->SetMinificationFilter(vtkTextureObject::Nearest);
+      this->Previous->SetMagnificationFilter(vtkTextureObject::Nearest);
+      this->Previous->SetInternalFormat(GL_RG32F);
+      this->Previous->SetFormat(GL_RG);
+      this->Previous->SetDataType(GL_FLOAT);
+      if (!this->Previous->Allocate2D(w, h, 2, VTK_FLOAT))
+      {
+        error = "could not allocate the sample reuse texture";
+        this->ReleaseGraphicsResources(window);
+        return false;
+      }
+    }
     this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     this->Framebuffer->SetContext(window);
     state->PushFramebufferBindings();
     this->Framebuffer->Bind(GL_FRAMEBUFFER);
     this->Framebuffer->AddColorAttachment(0, this->Color);
+    if (previous)
+    {
+      this->Framebuffer->AddColorAttachment(1, this->Previous);
+    }
     const bool complete = this->Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
     state->PopFramebufferBindings();
     if (!complete)
@@ -54,12 +75,35 @@ bool vtkPreIntegrationAccumulationBuffer::Begin(
   }
   state->PushFramebufferBindings();
   this->Framebuffer->Bind(GL_FRAMEBUFFER);
-  this->Framebuffer->ActivateDrawBuffer(0);
   state->vtkglViewport(0, 0, w, h);
   state->vtkglScissor(0, 0, w, h);
-  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
-  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  if (previous)
+  {
+    const GLfloat black[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    const GLfloat none[4] = { 0.0f, -10.0f, 0.0f, 0.0f };
+    this->Framebuffer->ActivateDrawBuffers(2);
+    glClearBufferfv(GL_COLOR, 0, black);
+    glClearBufferfv(GL_COLOR, 1, none);
+  }
+  else
+  {
+    this->Framebuffer->ActivateDrawBuffer(0);
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
   return true;
+}
+
+void vtkPreIntegrationAccumulationBuffer::DrawToBoth(bool both)
+{
+  if (both && this->Previous)
+  {
+    this->Framebuffer->ActivateDrawBuffers(2);
+  }
+  else
+  {
+    this->Framebuffer->ActivateDrawBuffer(0);
+  }
 }
 
 bool vtkPreIntegrationAccumulationBuffer::End(
@@ -103,6 +147,11 @@ void vtkPreIntegrationAccumulationBuffer::ReleaseGraphicsResources(vtkWindow* wi
   {
     this->Color->ReleaseGraphicsResources(window);
     this->Color = nullptr;
+  }
+  if (this->Previous)
+  {
+    this->Previous->ReleaseGraphicsResources(window);
+    this->Previous = nullptr;
   }
   this->Size[0] = this->Size[1] = 0;
 }

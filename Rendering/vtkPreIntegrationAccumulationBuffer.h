@@ -31,10 +31,15 @@ public:
 
   /**
    * Binds the w x h float target (allocated or resized as needed), sets the viewport
-   * and scissor to it and clears it. The caller saves and restores viewport, scissor and
-   * clear colour. Returns false and sets error on failure (nothing is bound then).
+   * and scissor to it and clears it. With previous, a second RG32F attachment is bound
+   * too (both drawn to) and cleared to (0, -10): the front samples kept for reuse by
+   * the next slice. The caller saves and restores viewport, scissor and clear colour.
+   * Returns false and sets error on failure (nothing is bound then).
    */
-  bool Begin(vtkOpenGLRenderWindow* window, int w, int h, std::string& error);
+  bool Begin(vtkOpenGLRenderWindow* window, int w, int h, bool previous, std::string& error);
+
+  /** Draw to both attachments (true) or to the colour one only. */
+  void DrawToBoth(bool both);
 
   /**
    * Rebinds the framebuffers bound before Begin, sets the viewport (x, y, w, h) and
@@ -50,6 +55,7 @@ private:
   void operator=(const vtkPreIntegrationAccumulationBuffer&) = delete;
 
   vtkSmartPointer<vtkTextureObject> Color;
+  vtkSmartPointer<vtkTextureObject> Previous;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   int Size[2] = { 0, 0 };
