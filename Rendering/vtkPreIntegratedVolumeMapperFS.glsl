@@ -23,7 +23,7 @@
 // Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
 
 uniform sampler3D volumeTex;
-uniform sampler2D tableTex;    // N x N (front, back) or N x 1, premultiplied RGBA
+uniform sampler2D tableTex;    // N x N (front, back) or N x 1: mean colour, -log2(1 - alpha)
 #ifdef OPAQUE_DEPTH
 uniform sampler2D depthTex;    // the opaque geometry's window depth in the viewport
 #endif
@@ -155,9 +155,10 @@ void main()
 #else
   vec4 c = texture(tableTex, vec2(uF, 0.5));
 #endif
-  // A slab len times as long: opacity 1 - (1 - a)^len, premultiplied colour scaled alike.
-  float a = 1.0 - exp2(len * log2(max(1.0 - c.a, 1e-30)));
-  c.rgb *= c.a > 1e-6 ? a / c.a : len;
+  // c = (mean colour, optical depth in log2 units) of a table slab; a slab len times as
+  // long has opacity 1 - (1 - alpha)^len = 1 - exp2(-len depth), colour mean * opacity.
+  float a = 1.0 - exp2(-len * c.a);
+  c.rgb *= a;
 #ifdef REUSE_BACK_SAMPLES
   accumulated = vec4(c.rgb, a) + (1.0 - a) * accumulated;
 #else

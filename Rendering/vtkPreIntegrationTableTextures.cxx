@@ -10,6 +10,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cmath>
 
 bool vtkPreIntegrationTableTextures::Key::operator==(const Key& o) const
 {
@@ -81,21 +82,26 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   e.Texture->SetInternalFormat(GL_RGBA32F);
   e.Texture->SetFormat(GL_RGBA);
   e.Texture->SetDataType(GL_FLOAT);
-  bool ok;
-  if (mode == 0)
+  // Each entry (C, alpha) of the table is stored as (C / alpha, -log2(1 - alpha)): the
+  // slab's mean colour and optical depth. A slab l times as long then has opacity
+  // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment.
+  const vtkIdType count = mode == 0 ? static_cast<vtkIdType>(n) * n : n;
+  std::vector<float> encoded(4 * static_cast<size_t>(count));
+  for (vtkIdType i = 0; i < count; ++i)
   {
-    ok = e.Texture->Create2DFromRaw(n, n, 4, VTK_FLOAT, values->GetPointer(0));
+    // Post-classification uses the diagonal: slabs of constant scalar, VTK's
+    // opacity-corrected transfer function.
+    const vtkIdType src = mode == 0 ? i : i * n + i;
+    const float* v = values->GetPointer(4 * src);
+    const double alpha = std::min(std::max(static_cast<double>(v[3]), 0.0), 1.0);
+    const double mean = alpha > 0.0 ? 1.0 / alpha : 0.0;
+    float* out = encoded.data() + 4 * i;
+    out[0] = static_cast<float>(v[0] * mean);
+    out[1] = static_cast<float>(v[1] * mean);
+    out[2] = static_cast<float>(v[2] * mean);
+    out[3] = static_cast<float>(-std::log2(std::max(1.0 - alpha, 1e-30)));
   }
-  else
-  {
-    std::vector<float> diagonal(4 * static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i)
-    {
-      const float* v = values->GetPointer(4 * (static_cast<vtkIdType>(i) * n + i));
-      std::copy(v, v + 4, diagonal.data() + 4 * i);
-    }
-    ok = e.Texture->Create2DFromRaw(n, 1, 4, VTK_FLOAT, diagonal.data());
-  }
+  const bool ok = e.Texture->Create2DFromRaw(n, mode == 0 ? n : 1, 4, VTK_FLOAT, encoded.data());
   if (!ok)
   {
     error = "could not create the table texture";

@@ -4,7 +4,9 @@
  *
  * PreIntegrated mode uses the N x N table as an RGBA32F texture; PostClassification mode
  * uses its diagonal (slabs of constant scalar: VTK's opacity-corrected transfer function)
- * as an N x 1 texture. Textures are cached per (mode, slab length), so switching between
+ * as an N x 1 texture. Entries (C, alpha) are stored as (C / alpha, -log2(1 - alpha)), the
+ * slab's mean colour and optical depth, so that a slab of another length costs the shader
+ * one exp2. Textures are cached per (mode, slab length), so switching between
  * the interactive and the still spacing recomputes nothing, and are dropped when any
  * other input of the table (property and its functions, scalar range, table settings)
  * changes. The table filter is the only place where the transfer-function math lives.
