@@ -7,7 +7,9 @@ BUILD   ?= build
 PREFIX  ?= /usr/local
 PYTHON  ?= /usr/bin/python3
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
-XVFB    ?= xvfb-run -a -s "-screen 0 1280x1024x24"
+# -noreset: Xvfb otherwise resets when its last client disconnects, and a test that opens
+# its next window during that reset gets "bad X server connection" (and aborts).
+XVFB    ?= xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 CMAKE_ARGS ?=
 
 export PYTHONPATH := $(CURDIR)/$(BUILD)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
