@@ -125,8 +125,8 @@ public:
   vtkNew<vtkOpenGLBufferObject> VBO;
   vtkNew<vtkOpenGLVertexArrayObject> SliceVAO;
   vtkNew<vtkOpenGLVertexArrayObject> EntryVAO;
-  vtkShaderProgram* SliceProgram = nullptr; // the programs the VAOs were set up for
-  vtkShaderProgram* EntryProgram = nullptr;
+  vtkNew<vtkOpenGLVertexArrayObject> ExitVAO;
+  vtkShaderProgram* Programs[3] = { nullptr, nullptr, nullptr }; // of the VAOs' set up
   std::vector<float> Vertices;
 
   // AutoAdjustSampleDistances: estimated full-quality draw time in seconds.
@@ -151,7 +151,8 @@ public:
     this->VBO->ReleaseGraphicsResources();
     this->SliceVAO->ReleaseGraphicsResources();
     this->EntryVAO->ReleaseGraphicsResources();
-    this->SliceProgram = this->EntryProgram = nullptr;
+    this->ExitVAO->ReleaseGraphicsResources();
+    this->Programs[0] = this->Programs[1] = this->Programs[2] = nullptr;
     this->FramebufferFetch = -1;
     this->UploadedArray = nullptr;
   }
@@ -187,17 +188,28 @@ public:
     return this->FramebufferFetch == 1;
   }
 
-  static std::string ShaderSource(const char* source, bool slicePass, const Frame& frame,
-    bool preIntegrated, bool reuse)
+  enum Pass
+  {
+    SlicePass = 0,
+    EntryPass = 1,
+    ExitPass = 2
+  };
+
+  static std::string ShaderSource(
+    const char* source, int pass, const Frame& frame, bool preIntegrated, bool reuse)
   {
     std::ostringstream defs;
-    if (reuse && slicePass)
+    if (reuse && pass == SlicePass)
     {
       defs << "#define REUSE_BACK_SAMPLES\n";
     }
-    if (slicePass)
+    if (pass == SlicePass)
     {
       defs << "#define SLICE_PASS\n";
+    }
+    if (pass == ExitPass)
+    {
+      defs << "#define EXIT_PASS\n";
     }
     if (frame.Perspective)
     {
@@ -636,6 +648,15 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   const int sliceVerts = static_cast<int>(this->Vertices.size() / 3);
   const int entryVerts = vtkPreIntegrationSlicer::BuildEntry(
     frame.Corners, frame.Perspective, frame.ZCut, this->Vertices);
+  // Back-sample reuse leaves the slabs cut by the box or opaque geometry to an exit pass
+  // (clipping planes cut slabs anywhere: no reuse with them).
+  const bool preIntegrated = self->ClassificationMode == PreIntegrated;
+  const bool reuse = preIntegrated && self->ReuseBackSamples && frame.ClipPlanes.empty() &&
+    this->SupportsFramebufferFetch();
+  self->LastReusedBackSamples = reuse;
+  const int exitVerts = reuse
+    ? vtkPreIntegrationSlicer::BuildExit(frame.Corners, frame.Perspective, frame.ZCut, this->Vertices)
+    : 0;
   if (sliceVerts + entryVerts == 0)
   {
     return; // behind the camera
@@ -673,9 +694,6 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglDisable(GL_CULL_FACE);
-  const bool preIntegrated = self->ClassificationMode == PreIntegrated;
-  const bool reuse = preIntegrated && self->ReuseBackSamples && this->SupportsFramebufferFetch();
-  self->LastReusedBackSamples = reuse;
   if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
@@ -707,19 +725,20 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   const float viewportOrigin[2] = { 0.0f, 0.0f }; // the float target is the viewport
   const int numClip = static_cast<int>(frame.ClipPlanes.size() / 4);
 
-  for (int pass = 0; pass < 2; ++pass)
+  // Back to front: the exit slabs (reuse only), the slices, the entry slabs.
+  for (const int pass : { ExitPass, SlicePass, EntryPass })
   {
-    const bool slicePass = pass == 0;
-    const int first = slicePass ? 0 : sliceVerts;
-    const int count = slicePass ? sliceVerts : entryVerts;
+    const bool slicePass = pass == SlicePass;
+    const int first = pass == SlicePass ? 0 : (pass == EntryPass ? sliceVerts : sliceVerts + entryVerts);
+    const int count = pass == SlicePass ? sliceVerts : (pass == EntryPass ? entryVerts : exitVerts);
     if (count == 0)
     {
       continue;
     }
     const std::string vs =
-      ShaderSource(vtkPreIntegratedVolumeMapperVS, slicePass, frame, preIntegrated, reuse);
+      ShaderSource(vtkPreIntegratedVolumeMapperVS, pass, frame, preIntegrated, reuse);
     const std::string fs =
-      ShaderSource(vtkPreIntegratedVolumeMapperFS, slicePass, frame, preIntegrated, reuse);
+      ShaderSource(vtkPreIntegratedVolumeMapperFS, pass, frame, preIntegrated, reuse);
     if (reuse)
     {
       // The reusing slice pass blends in its shader and keeps its front samples.
@@ -740,8 +759,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
       vtkErrorWithObjectMacro(self, "Could not compile the volume shaders.");
       break;
     }
-    vtkOpenGLVertexArrayObject* vao = slicePass ? this->SliceVAO.Get() : this->EntryVAO.Get();
-    vtkShaderProgram*& lastProgram = slicePass ? this->SliceProgram : this->EntryProgram;
+    vtkOpenGLVertexArrayObject* vao = pass == SlicePass
+      ? this->SliceVAO.Get()
+      : (pass == EntryPass ? this->EntryVAO.Get() : this->ExitVAO.Get());
+    vtkShaderProgram*& lastProgram = this->Programs[pass];
     if (lastProgram != program)
     {
       vao->ShaderProgramChanged(); // another variant: rebind the attribute
@@ -770,6 +791,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     program->SetUniform2f("viewportOrigin", viewportOrigin);
     program->SetUniform2f("depthToEye", depthToEye);
     program->SetUniformf("sliceTop", static_cast<float>(zTop));
+    if (pass == ExitPass)
+    {
+      program->SetUniformf("boxEpsilon", 1e-5f);
+    }
     if (numClip > 0)
     {
       program->SetUniform4fv("clipPlanes", numClip, frame.ClipPlanes.data());

@@ -15,11 +15,14 @@
 // Defines: SLICE_PASS (else the entry pass: the slab from the box's entry point to the
 // first slice plane behind it), PERSPECTIVE, PREINTEGRATED, OPAQUE_DEPTH (the renderer
 // has other props: end slabs at the depth buffer), NUMBER_OF_CLIP_PLANES,
-// REUSE_BACK_SAMPLES (slice pass, pre-integrated, GL_EXT_shader_framebuffer_fetch): the
-// back sample of slice m at a pixel is the front sample of slice m + 1 (drawn just
-// before, farther) at the same pixel, kept with its slice index in a second colour
-// attachment; the volume texture is read again only where that slice did not cover the
-// pixel or the slab is shortened. Blending is then done here, on the fetched colour.
+// REUSE_BACK_SAMPLES (slice pass, pre-integrated, GL_EXT_shader_framebuffer_fetch, no
+// clipping planes): the back sample of slice m at a pixel is the front sample of slice
+// m + 1 (drawn just before, farther) at the same pixel, kept with its slice index in a
+// second colour attachment, so the volume texture is read once per fragment. A slab cut
+// by the box or opaque geometry is left to the exit pass (EXIT_PASS, drawn first over
+// the box's far faces: the slab from the last plane in front of the ray's exit, or of
+// the opaque surface, to that point). Blending is done here, on the fetched colour.
+// (Without a branch: llvmpipe runs both sides of a branch for every fragment.)
 // Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
 
 uniform sampler3D volumeTex;
@@ -36,6 +39,9 @@ uniform float sampleDistance;  // slice spacing d (eye units)
 #ifndef SLICE_PASS
 uniform mat4 eyeToTexture;
 uniform float sliceTop;        // slice planes are z = sliceTop - (m + 1/2) d
+#endif
+#ifdef EXIT_PASS
+uniform float boxEpsilon;      // tolerance of the box test, texture coordinates
 #endif
 #if NUMBER_OF_CLIP_PLANES > 0
 uniform vec4 clipPlanes[NUMBER_OF_CLIP_PLANES]; // texture coordinates, kept where >= 0
@@ -66,6 +72,41 @@ float eyeDepth(float windowDepth)
 #endif
 }
 
+#ifdef EXIT_PASS
+void main()
+{
+  // The ray's exit point: the far face's fragment, or the opaque surface in front of it.
+  vec3 exitEye = posEye;
+#ifdef OPAQUE_DEPTH
+  float zSurface = eyeDepth(texelFetch(depthTex, ivec2(gl_FragCoord.xy - viewportOrigin), 0).r);
+  float zExit = max(posEye.z, zSurface);
+#ifdef PERSPECTIVE
+  exitEye = posEye * (zExit / posEye.z);
+#else
+  exitEye = vec3(posEye.xy, zExit);
+#endif
+#endif
+  // The last slice plane at or in front of it, z_m = sliceTop - (m + 1/2) d with m >= 0.
+  float m = floor((sliceTop - exitEye.z) / sampleDistance - 0.5);
+  float zP = sliceTop - sampleDistance * (m + 0.5);
+#ifdef PERSPECTIVE
+  vec3 planeEye = exitEye * (zP / exitEye.z);
+#else
+  vec3 planeEye = vec3(exitEye.xy, zP);
+#endif
+  vec3 tcP = (eyeToTexture * vec4(planeEye, 1.0)).xyz;
+  vec3 tcX = (eyeToTexture * vec4(exitEye, 1.0)).xyz;
+  // A plane point outside the box: the ray meets no slice; the entry pass has it all.
+  bool inBox = m >= 0.0 && all(greaterThanEqual(tcP, boxLo - boxEpsilon)) &&
+    all(lessThanEqual(tcP, boxHi + boxEpsilon));
+  float len = inBox ? distance(planeEye, exitEye) / sampleDistance : 0.0;
+  float uF = texture(volumeTex, tcP).r * scalarScaleBias.x + scalarScaleBias.y;
+  float uB = texture(volumeTex, tcX).r * scalarScaleBias.x + scalarScaleBias.y;
+  vec4 c = texture(tableTex, vec2(uF, uB));
+  float a = 1.0 - exp2(-len * c.a);
+  gl_FragData[0] = vec4(c.rgb * a, a);
+}
+#else
 void main()
 {
   vec3 tcF = tcFront;
@@ -129,10 +170,8 @@ void main()
   tcB = tcF + t1 * dir;
   tcF = tcF + t0 * dir;
   f = t1 - t0;
-  bool frontMoved = t0 > 0.0;
 #else
   tcB = tcF + f * dir;
-  bool frontMoved = false;
 #endif
   // Slab length in units of the table's slab length.
   float len = f * rayLength / sampleDistance;
@@ -140,14 +179,12 @@ void main()
   float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
 #ifdef PREINTEGRATED
 #ifdef REUSE_BACK_SAMPLES
+  // The previous slice missed this pixel only next to skipped (transparent) bricks: the
+  // slab is then in a transparent region, and (uF, uF) is a transparent entry.
   vec4 previous = previousFront;
-  float uB = previous.x;
-  if (abs(previous.y - (sliceIndex + 1.0)) > 0.5 || f < 1.0)
-  {
-    uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
-  }
-  // A front moved by a clipping plane is not the next slab's back.
-  previousFront = vec4(uF, frontMoved ? -10.0 : sliceIndex, 0.0, 0.0);
+  float uB = abs(previous.y - (sliceIndex + 1.0)) < 0.5 ? previous.x : uF;
+  previousFront = vec4(uF, sliceIndex, 0.0, 0.0);
+  len = f < 1.0 ? 0.0 : len; // a cut slab is the exit pass's
 #else
   float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
 #endif
@@ -165,3 +202,4 @@ void main()
   gl_FragData[0] = vec4(c.rgb, a);
 #endif
 }
+#endif

@@ -51,6 +51,72 @@ double BoxScale(const double corners[8][3])
   }
   return s;
 }
+
+// The box faces facing the camera (front) or away from it, clipped to z < zCut.
+void AppendFaces(
+  const double corners[8][3], bool perspective, double zCut, bool front, std::vector<float>& out)
+{
+  double center[3] = { 0.0, 0.0, 0.0 };
+  for (int c = 0; c < 8; ++c)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      center[k] += corners[c][k] / 8.0;
+    }
+  }
+  for (const auto& f : Faces)
+  {
+    const double* p0 = corners[f[0]];
+    const double* p1 = corners[f[1]];
+    const double* p3 = corners[f[3]];
+    double u[3], v[3], n[3], fc[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      u[k] = p1[k] - p0[k];
+      v[k] = p3[k] - p0[k];
+      fc[k] = 0.25 * (corners[f[0]][k] + corners[f[1]][k] + corners[f[2]][k] + corners[f[3]][k]);
+    }
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+    // Orient outwards.
+    if (n[0] * (fc[0] - center[0]) + n[1] * (fc[1] - center[1]) + n[2] * (fc[2] - center[2]) < 0)
+    {
+      n[0] = -n[0];
+      n[1] = -n[1];
+      n[2] = -n[2];
+    }
+    // Rays enter through faces whose outer side holds the eye (or faces the viewer).
+    const double facing =
+      perspective ? -(n[0] * fc[0] + n[1] * fc[1] + n[2] * fc[2]) : n[2];
+    if (front ? !(facing > 0.0) : !(facing < 0.0))
+    {
+      continue;
+    }
+    // Keep the part behind zCut (Sutherland-Hodgman against one plane).
+    double poly[8][3];
+    int m = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const int a = f[i];
+      const int b = f[(i + 1) % 4];
+      const bool inA = corners[a][2] < zCut;
+      const bool inB = corners[b][2] < zCut;
+      if (inA)
+      {
+        std::copy(corners[a], corners[a] + 3, poly[m++]);
+      }
+      if (inA != inB)
+      {
+        EdgePoint(corners, a, b, zCut, poly[m++]);
+      }
+    }
+    if (m >= 3)
+    {
+      AppendFan(poly, m, out);
+    }
+  }
+}
 }
 
 void vtkPreIntegrationSlicer::ZRange(const double corners[8][3], double& zMin, double& zMax)
@@ -155,6 +221,14 @@ int vtkPreIntegrationSlicer::BuildSlices(
   return slices;
 }
 
+int vtkPreIntegrationSlicer::BuildExit(
+  const double corners[8][3], bool perspective, double zCut, std::vector<float>& out)
+{
+  const size_t start = out.size();
+  AppendFaces(corners, perspective, zCut, false, out);
+  return static_cast<int>((out.size() - start) / 3);
+}
+
 int vtkPreIntegrationSlicer::BuildBrickSlices(const std::vector<std::array<double, 24>>& bricks,
   double zTop, double d, double zCut, std::vector<float>& out)
 {
@@ -203,66 +277,7 @@ int vtkPreIntegrationSlicer::BuildEntry(
   const double corners[8][3], bool perspective, double zCut, std::vector<float>& out)
 {
   const size_t start = out.size();
-  double center[3] = { 0.0, 0.0, 0.0 };
-  for (int c = 0; c < 8; ++c)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      center[k] += corners[c][k] / 8.0;
-    }
-  }
-  for (const auto& f : Faces)
-  {
-    const double* p0 = corners[f[0]];
-    const double* p1 = corners[f[1]];
-    const double* p3 = corners[f[3]];
-    double u[3], v[3], n[3], fc[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      u[k] = p1[k] - p0[k];
-      v[k] = p3[k] - p0[k];
-      fc[k] = 0.25 * (corners[f[0]][k] + corners[f[1]][k] + corners[f[2]][k] + corners[f[3]][k]);
-    }
-    n[0] = u[1] * v[2] - u[2] * v[1];
-    n[1] = u[2] * v[0] - u[0] * v[2];
-    n[2] = u[0] * v[1] - u[1] * v[0];
-    // Orient outwards.
-    if (n[0] * (fc[0] - center[0]) + n[1] * (fc[1] - center[1]) + n[2] * (fc[2] - center[2]) < 0)
-    {
-      n[0] = -n[0];
-      n[1] = -n[1];
-      n[2] = -n[2];
-    }
-    // Rays enter through faces whose outer side holds the eye (or faces the viewer).
-    const double facing =
-      perspective ? -(n[0] * fc[0] + n[1] * fc[1] + n[2] * fc[2]) : n[2];
-    if (!(facing > 0.0))
-    {
-      continue;
-    }
-    // Keep the part behind zCut (Sutherland-Hodgman against one plane).
-    double poly[8][3];
-    int m = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      const int a = f[i];
-      const int b = f[(i + 1) % 4];
-      const bool inA = corners[a][2] < zCut;
-      const bool inB = corners[b][2] < zCut;
-      if (inA)
-      {
-        std::copy(corners[a], corners[a] + 3, poly[m++]);
-      }
-      if (inA != inB)
-      {
-        EdgePoint(corners, a, b, zCut, poly[m++]);
-      }
-    }
-    if (m >= 3)
-    {
-      AppendFan(poly, m, out);
-    }
-  }
+  AppendFaces(corners, perspective, zCut, true, out);
   // The near plane's cross section of the box, when the near plane cuts it.
   double poly[12][3];
   const int n = SliceBox(corners, zCut, poly);

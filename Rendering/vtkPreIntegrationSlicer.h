@@ -59,6 +59,13 @@ public:
     const double corners[8][3], bool perspective, double zCut, std::vector<float>& out);
 
   /**
+   * Appends the triangles of the exit surface: the box faces that face away from the
+   * camera, clipped to z < zCut. Returns the number of vertices appended.
+   */
+  static int BuildExit(
+    const double corners[8][3], bool perspective, double zCut, std::vector<float>& out);
+
+  /**
    * Eye z range [zMin, zMax] of the corners.
    */
   static void ZRange(const double corners[8][3], double& zMin, double& zMax);

@@ -22,6 +22,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperEquivalences.cxx
   TestPreIntegratedVolumeMapperGeometry.cxx
   TestPreIntegratedVolumeMapperResources.cxx
+  TestPreIntegratedVolumeMapperReuse.cxx
   TestPreIntegratedVolumeMapperTypes.cxx
   TestPreIntegratedVolumeMapperUploads.cxx
   )
