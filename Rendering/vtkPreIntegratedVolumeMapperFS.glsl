@@ -136,9 +136,14 @@ void main()
 
   // Fraction of the slab inside the box (the front is inside) ...
   vec3 dir = tcB - tcF;
+#ifdef REUSE_BACK_SAMPLES
+  // (only whether it is whole: a cut slab is the exit pass's)
+  float f = all(greaterThanEqual(tcB, boxLo)) && all(lessThanEqual(tcB, boxHi)) ? 1.0 : 0.0;
+#else
   vec3 over = max(max(tcB - boxHi, boxLo - tcB), 0.0);
   vec3 inside = 1.0 - over / max(abs(dir), vec3(1e-12));
   float f = min(min(inside.x, inside.y), inside.z);
+#endif
 #ifdef OPAQUE_DEPTH
   // ... and in front of opaque geometry (a slab behind it gets length 0).
   float zSurface = eyeDepth(texelFetch(depthTex, ivec2(gl_FragCoord.xy - viewportOrigin), 0).r);
