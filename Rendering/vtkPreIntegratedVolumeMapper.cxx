@@ -597,37 +597,11 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     if (drawn < 0.85)
     {
       self->LastSkippedBrickFraction = 1.0 - drawn;
-      for (const std::array<int, 6>& b : this->Bricks.GetDrawnBricks())
-      {
-        double lo[3], hi[3];
-        bool empty = false;
-        for (int k = 0; k < 3; ++k)
-        {
-          const int e0 = info.Extent[2 * k];
-          const bool thin = info.Extent[2 * k + 1] == e0;
-          lo[k] = thin ? frame.BoxLoIndex[k] : std::max(frame.BoxLoIndex[k], double(e0 + b[2 * k]));
-          hi[k] =
-            thin ? frame.BoxHiIndex[k] : std::min(frame.BoxHiIndex[k], double(e0 + b[2 * k + 1]));
-          empty = empty || !(hi[k] > lo[k]);
-        }
-        if (empty)
-        {
-          continue; // cropped away
-        }
-        std::array<double, 24> corners;
-        for (int c = 0; c < 8; ++c)
-        {
-          const double p[4] = { (c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1],
-            (c & 4) ? hi[2] : lo[2], 1.0 };
-          double e[4];
-          frame.IndexToEye->MultiplyPoint(p, e);
-          for (int k = 0; k < 3; ++k)
-          {
-            corners[3 * c + k] = e[k] / e[3];
-          }
-        }
-        this->BrickCorners.push_back(corners);
-      }
+      const int e0[3] = { info.Extent[0], info.Extent[2], info.Extent[4] };
+      const bool thin[3] = { info.Extent[1] == info.Extent[0], info.Extent[3] == info.Extent[2],
+        info.Extent[5] == info.Extent[4] };
+      this->Bricks.GetDrawnCorners(e0, thin, frame.BoxLoIndex, frame.BoxHiIndex,
+        frame.IndexToEye->GetData(), this->BrickCorners);
     }
   }
 

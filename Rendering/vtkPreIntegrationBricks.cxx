@@ -166,3 +166,41 @@ double vtkPreIntegrationBricks::Classify(vtkPiecewiseFunction* opacity, double b
   }
   return static_cast<double>(this->Drawn.size()) / n;
 }
+
+void vtkPreIntegrationBricks::GetDrawnCorners(const int e0[3], const bool thin[3],
+  const double lo[3], const double hi[3], const double indexToEye[16],
+  std::vector<std::array<double, 24>>& corners) const
+{
+  corners.clear();
+  for (const std::array<int, 6>& b : this->Drawn)
+  {
+    double a[3], z[3];
+    bool empty = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] = thin[k] ? lo[k] : std::max(lo[k], static_cast<double>(e0[k] + b[2 * k]));
+      z[k] = thin[k] ? hi[k] : std::min(hi[k], static_cast<double>(e0[k] + b[2 * k + 1]));
+      empty = empty || !(z[k] > a[k]);
+    }
+    if (empty)
+    {
+      continue; // cropped away
+    }
+    std::array<double, 24> box;
+    for (int c = 0; c < 8; ++c)
+    {
+      const double p[3] = { (c & 1) ? z[0] : a[0], (c & 2) ? z[1] : a[1], (c & 4) ? z[2] : a[2] };
+      double e[4];
+      for (int r = 0; r < 4; ++r)
+      {
+        e[r] = indexToEye[4 * r] * p[0] + indexToEye[4 * r + 1] * p[1] +
+          indexToEye[4 * r + 2] * p[2] + indexToEye[4 * r + 3];
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        box[3 * c + k] = e[k] / e[3];
+      }
+    }
+    corners.push_back(box);
+  }
+}

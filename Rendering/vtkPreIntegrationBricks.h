@@ -46,6 +46,16 @@ public:
 
   int GetNumberOfBricks() const { return this->Count[0] * this->Count[1] * this->Count[2]; }
 
+  /**
+   * The eye-space corners (8 x 3, corner c = x + 2y + 4z) of the drawn bricks, offset by
+   * the extent's start e0[3], clipped to the (cropped) box [lo, hi] in index coordinates
+   * (an axis one sample thick, thin[k], takes the box's range), through indexToEye
+   * (row-major 4x4).
+   */
+  void GetDrawnCorners(const int e0[3], const bool thin[3], const double lo[3],
+    const double hi[3], const double indexToEye[16],
+    std::vector<std::array<double, 24>>& corners) const;
+
 private:
   int Size[3] = { 0, 0, 0 };
   int BrickSize[3] = { 1, 1, 1 };
