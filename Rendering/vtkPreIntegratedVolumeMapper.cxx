@@ -122,10 +122,10 @@ public:
   bool UploadedPromoted = false;
   vtkTimeStamp UploadTime;
 
-  vtkNew<vtkOpenGLBufferObject> VBO;
-  vtkNew<vtkOpenGLVertexArrayObject> SliceVAO;
-  vtkNew<vtkOpenGLVertexArrayObject> EntryVAO;
-  vtkNew<vtkOpenGLVertexArrayObject> ExitVAO;
+  vtkSmartPointer<vtkOpenGLBufferObject> VBO;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> SliceVAO;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> EntryVAO;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> ExitVAO;
   vtkShaderProgram* Programs[3] = { nullptr, nullptr, nullptr }; // of the VAOs' set up
   std::vector<float> Vertices;
 
@@ -140,6 +140,20 @@ public:
     {
       vtkWarningWithObjectMacro(self, << msg);
     }
+  }
+
+  vtkInternals() { this->NewBuffers(); }
+
+  // Fresh vertex buffer and arrays. They have no release callback: after their window is
+  // gone their names may belong to other objects of the next context, so they are dropped
+  // without a GL call, not deleted there.
+  void NewBuffers()
+  {
+    this->VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->SliceVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    this->EntryVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    this->ExitVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    this->Programs[0] = this->Programs[1] = this->Programs[2] = nullptr;
   }
 
   void Release(vtkWindow* w)
@@ -734,8 +748,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
       break;
     }
     vtkOpenGLVertexArrayObject* vao = pass == SlicePass
-      ? this->SliceVAO.Get()
-      : (pass == EntryPass ? this->EntryVAO.Get() : this->ExitVAO.Get());
+      ? this->SliceVAO
+      : (pass == EntryPass ? this->EntryVAO : this->ExitVAO);
     vtkShaderProgram*& lastProgram = this->Programs[pass];
     if (lastProgram != program)
     {
@@ -871,7 +885,13 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->ReleaseGraphicsResources(in.Window);
       win->MakeCurrent();
     }
-    in.Release(win); // forget handles from a window that is gone
+    else
+    {
+      // Never rendered, or the window died without releasing us: textures and
+      // framebuffers released themselves with it; drop the buffers unreleased.
+      in.NewBuffers();
+      in.Release(win);
+    }
     in.Window = win;
   }
 

@@ -49,6 +49,38 @@ int TestPreIntegratedVolumeMapperResources(int, char*[])
   const std::vector<unsigned char> reopened = Grab(s.Window);
   Check(PSNR(first, reopened) > 60.0, "renders after its window was finalized");
 
+  // A window destroyed while the volume is no longer in it (so the mapper was not told):
+  // the next window starts afresh.
+  {
+    auto m2 = Ours(img);
+    vtkNew<vtkVolume> vol;
+    vol->SetMapper(m2);
+    vol->SetProperty(prop);
+    {
+      vtkNew<vtkRenderWindow> gone;
+      vtkNew<vtkRenderer> ren;
+      gone->SetSize(150, 150);
+      gone->SetMultiSamples(0);
+      gone->AddRenderer(ren);
+      ren->SetActiveCamera(s.Renderer->GetActiveCamera());
+      ren->AddVolume(vol);
+      gone->Render();
+      ren->RemoveVolume(vol);
+    }
+    vtkNew<vtkRenderWindow> next;
+    vtkNew<vtkRenderer> ren;
+    next->SetSize(150, 150);
+    next->SetMultiSamples(0);
+    next->AddRenderer(ren);
+    ren->SetActiveCamera(s.Renderer->GetActiveCamera());
+    ren->AddVolume(vol);
+    const std::vector<unsigned char> after = Grab(next);
+    Check(PSNR(first, after) > 60.0, "renders in a new window after the old one died");
+    Check(m2->GetVolumeUploadCount() == 2 && m2->GetGLErrorCount() == 0,
+      "uploaded again, no OpenGL error");
+    ren->RemoveVolume(vol);
+  }
+
   Check(events.Errors == 0, "no error: " + events.Last);
   Check(m->GetGLErrorCount() == 0, "no OpenGL error");
   return Failures() != 0;
