@@ -18,6 +18,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperAutoAdjust.cxx
   TestPreIntegratedVolumeMapperBadInput.cxx
   TestPreIntegratedVolumeMapperClipping.cxx
+  TestPreIntegratedVolumeMapperConvergence.cxx
   TestPreIntegratedVolumeMapperEmptySpace.cxx
   TestPreIntegratedVolumeMapperEquivalences.cxx
   TestPreIntegratedVolumeMapperGeometry.cxx
