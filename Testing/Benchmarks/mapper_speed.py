@@ -9,7 +9,8 @@ window, the camera turning 5 degrees per frame. Each mapper renders `frames` fra
 one warm-up frame; a frame is timed from Render() to a one-pixel read-back (which waits for
 llvmpipe to finish). The rounds are interleaved (gpu, post, pre, gpu, post, pre, ...) so
 that a busy machine hurts all alike; the minimum over frames is the least disturbed
-figure, the median the typical one. Mappers:
+figure, the median the typical one; the CPU time of the process (llvmpipe renders in its
+threads) is the least sensitive to other processes. Mappers:
   gpu         vtkGPUVolumeRayCastMapper, sample distance 1 (voxel), no auto-adjust
   post, pre   ours, post-classification / pre-integrated, one slice per voxel
   pre-noreuse pre-integrated reading the volume twice per fragment
@@ -69,21 +70,22 @@ def run(name, image, prop, size, frames):
     pixel = vtk.vtkUnsignedCharArray()
     window.Render()
     window.GetPixelData(0, 0, 0, 0, 0, pixel, 0)
-    times = []
+    times, cpu = [], []
     for _ in range(frames):
         camera.Azimuth(5)
         renderer.ResetCameraClippingRange()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         window.Render()
         window.GetPixelData(0, 0, 0, 0, 0, pixel, 0)
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     KEEP.append((mapper, volume, renderer, window))
     extra = ""
     if isinstance(mapper, vtkPreIntegratedVolumeMapper):
         extra = "slices %d, skipped bricks %.0f %%, reuse %s" % (
             mapper.GetLastNumberOfSlices(), 100 * mapper.GetLastSkippedBrickFraction(),
             "yes" if mapper.GetLastReusedBackSamples() else "no")
-    return 1e3 * np.min(times), 1e3 * np.median(times), extra
+    return 1e3 * np.min(times), 1e3 * np.median(times), 1e3 * np.median(cpu), extra
 
 
 def main():
@@ -99,19 +101,22 @@ def main():
     image = R.phantom_volume((args.n,) * 3, dtype=args.dtype)
     prop = (R.phantom_sharp_property if args.tf == "sharp" else R.phantom_smooth_property)(image)
     names = args.mappers.split(",")
-    best = {}
+    best, bestCpu = {}, {}
     for r in range(args.rounds):
         for name in names:
-            mn, med, extra = run(name, image, prop, args.size, args.frames)
+            mn, med, cpu, extra = run(name, image, prop, args.size, args.frames)
             best[name] = min(best.get(name, 1e30), mn)
-            print("round %d %-12s min %7.1f  median %7.1f ms/frame  %s"
-                  % (r + 1, name, mn, med, extra), flush=True)
-    print("best of rounds (min ms/frame): " +
+            bestCpu[name] = min(bestCpu.get(name, 1e30), cpu)
+            print("round %d %-12s min %7.1f  median %7.1f ms/frame, CPU %7.1f ms/frame  %s"
+                  % (r + 1, name, mn, med, cpu, extra), flush=True)
+    print("best of rounds, min wall ms/frame: " +
           ", ".join("%s %.1f" % (k, v) for k, v in best.items()))
-    if "pre" in best and "post" in best:
-        print("pre / post = %.3f" % (best["pre"] / best["post"]))
-    if "pre" in best and "gpu" in best:
-        print("pre / gpu  = %.3f" % (best["pre"] / best["gpu"]))
+    print("best of rounds, median CPU ms/frame (all threads): " +
+          ", ".join("%s %.1f" % (k, v) for k, v in bestCpu.items()))
+    for a, b in (("pre", "post"), ("pre", "gpu"), ("post", "gpu")):
+        if a in best and b in best:
+            print("%s / %s = %.3f wall, %.3f CPU"
+                  % (a, b, best[a] / best[b], bestCpu[a] / bestCpu[b]))
 
 
 if __name__ == "__main__":
