@@ -89,6 +89,9 @@ endif ()
 
 add_subdirectory(Module/cmake)
 
+# Benchmark executables (built, not tests; run by `make bench`).
+add_subdirectory(Testing/Benchmarks)
+
 if (BUILD_TESTING)
   # Materialises the DATA{} references (baseline PNGs) the tests registered.
   ExternalData_Add_Target(PreIntegrationData)

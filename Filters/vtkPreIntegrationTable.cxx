@@ -16,16 +16,14 @@
 #include "vtkStringArray.h"
 #include "vtkVolumeProperty.h"
 
+#include "vtkPreIntegrationTableInternals.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 vtkStandardNewMacro(vtkPreIntegrationTable);
 vtkCxxSetObjectMacro(vtkPreIntegrationTable, VolumeProperty, vtkVolumeProperty);
-
-// BOOTSTRAP IMPLEMENTATION: parameter handling and a fine-quadrature integrator so that
-// dependent work can start. The Exact / IntegralFunctions methods, SMP and progress are
-// to be implemented (issue 2).
 
 vtkPreIntegrationTable::vtkPreIntegrationTable()
 {
@@ -107,10 +105,18 @@ int vtkPreIntegrationTable::RequestInformation(
       this->InputScalarType = scalarInfo->Get(vtkDataObject::FIELD_ARRAY_TYPE());
     }
   }
-  int n = std::max(this->GetEffectiveTableSize(), 1);
+  // An invalid size still gets a (1-point) extent so that RequestData runs and reports it.
+  const int n = std::min(std::max(this->GetEffectiveTableSize(), 1), MaximumTableSize);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   int extent[6] = { 0, n - 1, 0, n - 1, 0, 0 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  // Geometry is final here only for an explicit range; RequestData sets it on the data.
+  const bool explicitRange = !inInfo || !this->UseInputScalarRange;
+  const double lo = explicitRange ? this->ScalarRange[0] : 0.0;
+  const double delta =
+    explicitRange && n > 1 ? (this->ScalarRange[1] - this->ScalarRange[0]) / (n - 1) : 1.0;
+  outInfo->Set(vtkDataObject::ORIGIN(), lo, lo, 0.0);
+  outInfo->Set(vtkDataObject::SPACING(), delta, delta, 1.0);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 4);
   return 1;
 }
@@ -128,124 +134,136 @@ int vtkPreIntegrationTable::RequestUpdateExtent(
   return 1;
 }
 
+bool vtkPreIntegrationTable::ComputeScalarRange(vtkImageData* input, double range[2])
+{
+  if (!input || !this->UseInputScalarRange)
+  {
+    range[0] = this->ScalarRange[0];
+    range[1] = this->ScalarRange[1];
+    if (!std::isfinite(range[0]) || !std::isfinite(range[1]))
+    {
+      vtkErrorMacro("ScalarRange [" << range[0] << ", " << range[1] << "] is not finite.");
+      return false;
+    }
+    if (range[0] >= range[1])
+    {
+      vtkErrorMacro(
+        "ScalarRange [" << range[0] << ", " << range[1] << "] is empty: need lo < hi.");
+      return false;
+    }
+    return true;
+  }
+  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  if (!scalars)
+  {
+    vtkErrorMacro("The input has no point scalars.");
+    return false;
+  }
+  scalars->GetRange(range, 0); // skips NaN values
+  if (std::isnan(range[0]) || std::isnan(range[1]) || range[0] > range[1])
+  {
+    vtkErrorMacro("The input scalars '" << (scalars->GetName() ? scalars->GetName() : "")
+                                        << "' have no finite values (all NaN or empty).");
+    return false;
+  }
+  if (!std::isfinite(range[0]) || !std::isfinite(range[1]))
+  {
+    vtkErrorMacro("The input scalars' range [" << range[0] << ", " << range[1]
+                                               << "] is not finite.");
+    return false;
+  }
+  if (range[0] == range[1])
+  {
+    // A constant volume: a table around its value, so that it still renders.
+    const double w = std::max(0.5, 1e-3 * std::abs(range[0]));
+    range[0] -= w;
+    range[1] += w;
+    vtkDebugMacro("Constant input scalars: table range widened to [" << range[0] << ", "
+                                                                      << range[1] << "].");
+  }
+  return true;
+}
+
 int vtkPreIntegrationTable::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
+  // Errors return 1 with an empty output: the failure is reported once, by this filter.
 
   if (!this->VolumeProperty)
   {
     vtkErrorMacro("No volume property set.");
-    return 0;
-  }
-  vtkPiecewiseFunction* opacity = this->VolumeProperty->GetScalarOpacity(0);
-  if (!opacity || opacity->GetSize() == 0)
-  {
-    vtkErrorMacro("The scalar opacity transfer function has no points.");
-    return 0;
+    return 1;
   }
   const int n = this->GetEffectiveTableSize();
-  if (n < 2 || n > 8192)
+  if (n < MinimumTableSize || n > MaximumTableSize)
   {
-    vtkErrorMacro("TableSize " << n << " is out of range [2, 8192].");
-    return 0;
+    vtkErrorMacro("TableSize " << n << " is out of range [" << MinimumTableSize << ", "
+                               << MaximumTableSize << "].");
+    return 1;
   }
   const double d = this->SampleDistance;
   if (!std::isfinite(d) || d <= 0.0)
   {
     vtkErrorMacro("SampleDistance must be finite and > 0, got " << d << ".");
-    return 0;
+    return 1;
+  }
+  double range[2];
+  if (!this->ComputeScalarRange(vtkImageData::GetData(inputVector[0], 0), range))
+  {
+    return 1;
+  }
+  // Sampled well inside the range so that (hi - lo) / (N - 1) > 0 in floating point.
+  if (!((range[1] - range[0]) / (n - 1) > 0.0) ||
+    !(range[0] + (range[1] - range[0]) / (n - 1) > range[0]))
+  {
+    vtkErrorMacro("ScalarRange [" << range[0] << ", " << range[1] << "] is too narrow for "
+                                  << n << " entries.");
+    return 1;
   }
 
-  double range[2] = { this->ScalarRange[0], this->ScalarRange[1] };
-  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
-  if (input && this->UseInputScalarRange)
+  vtkPreIntegrationTableInternals::SampledTransferFunction tf;
+  const std::string problem = tf.Build(this->VolumeProperty, range[0], range[1], n);
+  if (!problem.empty())
   {
-    vtkDataArray* scalars = input->GetPointData()->GetScalars();
-    if (!scalars)
-    {
-      vtkErrorMacro("The input has no point scalars.");
-      return 0;
-    }
-    scalars->GetRange(range, 0);
-  }
-  if (!std::isfinite(range[0]) || !std::isfinite(range[1]) || range[0] >= range[1])
-  {
-    vtkErrorMacro("Invalid scalar range [" << range[0] << ", " << range[1] << "].");
-    return 0;
+    vtkErrorMacro("Invalid volume property: " << problem << ".");
+    return 1;
   }
 
-  const double u = this->VolumeProperty->GetScalarOpacityUnitDistance(0);
-  std::vector<double> rgb(3 * static_cast<size_t>(n));
-  std::vector<double> alphaU(n);
-  if (this->VolumeProperty->GetColorChannels(0) == 3)
-  {
-    this->VolumeProperty->GetRGBTransferFunction(0)->GetTable(range[0], range[1], n, rgb.data());
-  }
-  else
-  {
-    std::vector<double> gray(n);
-    this->VolumeProperty->GetGrayTransferFunction(0)->GetTable(range[0], range[1], n, gray.data());
-    for (int i = 0; i < n; ++i)
-    {
-      rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
-    }
-  }
-  opacity->GetTable(range[0], range[1], n, alphaU.data());
-  std::vector<double> tau(n);
-  for (int i = 0; i < n; ++i)
-  {
-    const double a = std::min(std::max(alphaU[i], 0.0), 1.0 - 1e-7);
-    tau[i] = -std::log(1.0 - a) / u;
-  }
-
-  output->SetExtent(0, n - 1, 0, n - 1, 0, 0);
-  const double delta = (range[1] - range[0]) / (n - 1);
-  output->SetOrigin(range[0], range[0], 0.0);
-  output->SetSpacing(delta, delta, 1.0);
   vtkNew<vtkFloatArray> table;
   table->SetName("PreIntegration");
   table->SetNumberOfComponents(4);
   table->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
   float* out = table->GetPointer(0);
 
-  // Rectangle-rule compositing of linearly interpolated samples (bootstrap only).
-  auto sample = [&](double x, double* c) {
-    const int i0 = std::min(static_cast<int>(x), n - 2);
-    const double t = x - i0;
-    for (int k = 0; k < 3; ++k)
-    {
-      c[k] = (1 - t) * rgb[3 * i0 + k] + t * rgb[3 * (i0 + 1) + k];
-    }
-    c[3] = (1 - t) * tau[i0] + t * tau[i0 + 1];
+  this->UpdateProgress(0.0);
+  auto progress = [this](double p) {
+    this->UpdateProgress(p);
+    return !this->GetAbortExecute();
   };
-  for (int j = 0; j < n; ++j)
+  bool done = false;
+  switch (this->Method)
   {
-    for (int i = 0; i < n; ++i)
-    {
-      const int m = 8 * std::max(1, std::abs(j - i));
-      const double h = d / m;
-      double acc[3] = { 0, 0, 0 };
-      double trans = 1.0;
-      for (int k = 0; k < m; ++k)
-      {
-        double c[4];
-        sample(i + (j - i) * (k + 0.5) / m, c);
-        const double a = 1.0 - std::exp(-c[3] * h);
-        for (int q = 0; q < 3; ++q)
-        {
-          acc[q] += trans * a * c[q];
-        }
-        trans *= 1.0 - a;
-      }
-      float* e = out + 4 * (static_cast<size_t>(j) * n + i);
-      e[0] = static_cast<float>(acc[0]);
-      e[1] = static_cast<float>(acc[1]);
-      e[2] = static_cast<float>(acc[2]);
-      e[3] = static_cast<float>(1.0 - trans);
-    }
+    case IntegralFunctions:
+      done = vtkPreIntegrationTableInternals::ComputeIntegralFunctions(tf, d, out, progress);
+      break;
+    case BruteForce:
+      done = vtkPreIntegrationTableInternals::ComputeBruteForce(tf, d, out, progress);
+      break;
+    default:
+      done = vtkPreIntegrationTableInternals::ComputeExact(tf, d, out, progress);
+      break;
   }
+  if (!done)
+  {
+    return 1; // aborted: leave the output empty
+  }
+
+  const double delta = (range[1] - range[0]) / (n - 1);
+  output->SetExtent(0, n - 1, 0, n - 1, 0, 0);
+  output->SetOrigin(range[0], range[0], 0.0);
+  output->SetSpacing(delta, delta, 1.0);
   output->GetPointData()->SetScalars(table);
 
   vtkFieldData* fd = output->GetFieldData();
@@ -260,7 +278,7 @@ int vtkPreIntegrationTable::RequestData(
   fd->AddArray(fdR);
   vtkNew<vtkDoubleArray> fdU;
   fdU->SetName("ScalarOpacityUnitDistance");
-  fdU->InsertNextValue(u);
+  fdU->InsertNextValue(this->VolumeProperty->GetScalarOpacityUnitDistance(0));
   fd->AddArray(fdU);
   vtkNew<vtkStringArray> fdM;
   fdM->SetName("Method");

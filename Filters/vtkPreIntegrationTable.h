@@ -4,15 +4,20 @@
  *
  * The table holds, for every pair (front scalar sf, back scalar sb), the premultiplied
  * colour and opacity of a slab of length SampleDistance in which the scalar varies
- * linearly from sf to sb, under the emission-absorption model with VTK's piecewise-linear
- * transfer functions (component 0 of the property):
+ * linearly from sf to sb, under the emission-absorption model with VTK's transfer
+ * functions (component 0 of the property), evaluated by VTK itself:
  *
  *   tau(s)       = -ln(1 - alpha_u(s)) / ScalarOpacityUnitDistance
  *   alpha(sf,sb) = 1 - exp(-d * int_0^1 tau(s(w)) dw)
  *   C(sf,sb)     = d * int_0^1 c(s(w)) tau(s(w)) exp(-d * int_0^w tau(s(w')) dw') dw
  *
  * with s(w) = sf + w (sb - sf). The diagonal (sf = sb) equals VTK's opacity-corrected
- * opacity 1 - (1 - alpha_u)^(d/u).
+ * opacity 1 - (1 - alpha_u)^(d/u). alpha is symmetric in (sf, sb), C is not: the front
+ * of the slab hides its back.
+ *
+ * The transfer functions are sampled 16 times per table bin and at every one of their
+ * nodes (so a spike narrower than a bin still contributes its exact integral), and
+ * integrated piece by piece; alpha_u is clamped to 1 - 1e-30.
  *
  * Output: vtkImageData of N x N x 1 points, origin (lo, lo, 0), spacing (D, D, 1) with
  * D = (hi - lo) / (N - 1), and a 4-component float point-data array "PreIntegration"
@@ -21,7 +26,17 @@
  * "Method".
  *
  * Input port 0 is optional: when a vtkImageData is connected and UseInputScalarRange is
- * on, the range of its active scalars (component 0) is the table's scalar range.
+ * on, the range of its active point scalars (component 0) is the table's scalar range.
+ * A constant input (lo == hi) is not an error: the table then covers
+ * [v - w, v + w] with w = max(0.5, 1e-3 |v|), and the output's origin, spacing and
+ * "ScalarRange" field say so. An explicit ScalarRange with lo >= hi is an error.
+ *
+ * Bad input (no property, a transfer function without points, N outside [2, 8192],
+ * d or u not finite and > 0, an invalid or non-finite range, an input without point
+ * scalars or whose scalars have no finite range) is reported with vtkErrorMacro and
+ * yields an empty output.
+ *
+ * The computation runs in parallel (vtkSMPTools) and reports progress.
  */
 #ifndef vtkPreIntegrationTable_h
 #define vtkPreIntegrationTable_h
@@ -29,6 +44,7 @@
 #include "vtkImageAlgorithm.h"
 #include "vtkPreIntegrationModule.h" // For export macro
 
+class vtkImageData;
 class vtkVolumeProperty;
 
 class VTKPREINTEGRATION_EXPORT vtkPreIntegrationTable : public vtkImageAlgorithm
@@ -40,9 +56,14 @@ public:
 
   enum MethodType
   {
-    Exact = 0,             ///< O(N^2) sliding window, exact for the piecewise-linear TFs
-    IntegralFunctions = 1, ///< O(N^2) Engel et al.: no attenuation inside a slab
-    BruteForce = 2         ///< O(N^3) compositing, for validation
+    /// O(N^2) sliding window over per-bin sub-slabs whose colour is integrated against
+    /// their own attenuation; agrees with BruteForce to ~1e-6.
+    Exact = 0,
+    /// O(N^2) Engel et al.: T = int tau, K = int c tau; alpha exact, colour alpha dK/dT
+    /// (the slab's mean colour, ignoring the attenuation inside the slab).
+    IntegralFunctions = 1,
+    /// O(N^3 x 16): every entry composites all its sampled pieces; for validation.
+    BruteForce = 2
   };
 
   ///@{
@@ -105,8 +126,12 @@ public:
   ///@}
 
   /**
-   * The table size used for execution: TableSize when set, otherwise 256 for 8-bit
-   * (or absent) input scalars and a larger size for wider types.
+   * The table size used for execution: TableSize when set (non-zero), otherwise 256 when
+   * there is no input or its scalars are 8-bit (one entry per value), and 1024 for wider
+   * types (16-bit, float: the transfer function is still integrated at 16 samples per bin
+   * and at its nodes, so nothing narrower than a bin is lost, only smeared over one bin;
+   * 1024^2 builds in tens of ms and takes 16 MB). The input's type is known after
+   * UpdateInformation().
    */
   int GetEffectiveTableSize();
 
@@ -118,6 +143,9 @@ public:
 protected:
   vtkPreIntegrationTable();
   ~vtkPreIntegrationTable() override;
+
+  static constexpr int MinimumTableSize = 2;
+  static constexpr int MaximumTableSize = 8192;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
@@ -137,6 +165,9 @@ protected:
 private:
   vtkPreIntegrationTable(const vtkPreIntegrationTable&) = delete;
   void operator=(const vtkPreIntegrationTable&) = delete;
+
+  // The table's range from the input or ScalarRange; false (after an error) if invalid.
+  bool ComputeScalarRange(vtkImageData* input, double range[2]);
 
   int InputScalarType = -1; // from the pipeline information, -1 without input
 };

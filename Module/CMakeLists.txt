@@ -7,8 +7,10 @@ set(classes
   ${_filters}/vtkPreIntegrationTable)
 
 set(private_classes)
-set(sources)
-set(private_headers)
+set(sources
+  ${_filters}/vtkPreIntegrationTableInternals.cxx)
+set(private_headers
+  ${_filters}/vtkPreIntegrationTableInternals.h)
 
 vtk_module_add_module(PreIntegration::PreIntegration
   CLASSES         ${classes}

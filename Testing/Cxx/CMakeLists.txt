@@ -3,6 +3,9 @@
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
   TestPreIntegrationTableSmoke.cxx
+  TestPreIntegrationTableAccuracy.cxx
+  TestPreIntegrationTableMethods.cxx
+  TestPreIntegrationTableVTKCrossCheck.cxx
   )
 
 # llvmpipe raises floating-point exceptions that the default driver would trap.

@@ -1,0 +1,71 @@
+/**
+ * Private to vtkPreIntegrationTable: the sampled transfer functions and the three
+ * integrators (not wrapped, not installed).
+ *
+ * The model (DESIGN.md section 1): extinction tau(s) = -ln(1 - alpha_u(s)) / u, emission
+ * c(s) tau(s), a slab of length d with the scalar linear from sf to sb.
+ *
+ * "Sampled" transfer functions: the scalar axis [lo, hi] is cut at breakpoints, a uniform
+ * grid of SubSamples points per table bin plus every node of both transfer functions,
+ * where VTK itself evaluates the functions (GetTable / GetValue / GetColor). Between two
+ * breakpoints (a "piece") alpha_u is taken linear, so the piece's extinction is the exact
+ * mean of -ln(1 - alpha_u) / u over the piece, and the colour is linear. For VTK's
+ * piecewise-linear functions (default midpoint/sharpness) this is exact up to the
+ * resolution of the nodes' own interpolation; BruteForce composites these pieces exactly.
+ */
+#ifndef vtkPreIntegrationTableInternals_h
+#define vtkPreIntegrationTableInternals_h
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkVolumeProperty;
+
+namespace vtkPreIntegrationTableInternals
+{
+
+/// Breakpoints per table bin of the uniform part of the sampling.
+constexpr int SubSamples = 16;
+
+/// alpha_u is clamped to 1 - AlphaEpsilon so that tau stays finite where alpha_u = 1
+/// (tau <= 69 / u: a slab of d >= 0.17 u is then opaque to 1e-5, as VTK's correction).
+constexpr double AlphaEpsilon = 1e-30;
+
+/// Returns false to abort the computation.
+using ProgressFunction = std::function<bool(double)>;
+
+struct SampledTransferFunction
+{
+  int TableSize = 0;
+  double Lo = 0.0;
+  double Hi = 1.0;
+  double Delta = 1.0; // (Hi - Lo) / (TableSize - 1)
+
+  std::vector<double> X;          // breakpoints, size P + 1
+  std::vector<double> Color;      // RGB at the breakpoints, 3 (P + 1)
+  std::vector<double> PieceDepth; // per piece: mean tau times its length / Delta, size P
+  std::vector<int> BinStart;      // size N: breakpoint index of table value m (m * SubSamples)
+  std::vector<double> NodeTau;    // tau at the N table values (the diagonal)
+  std::vector<double> NodeColor;  // colour at the N table values, 3 N
+
+  /// Samples component 0 of the property over [lo, hi] for a table of n values. Returns
+  /// an empty string on success, otherwise what is wrong.
+  std::string Build(vtkVolumeProperty* property, double lo, double hi, int n);
+
+  int GetNumberOfPieces() const { return static_cast<int>(this->PieceDepth.size()); }
+};
+
+/// Each fills out (4 N N floats, premultiplied RGBA, index 4 (sb N + sf)). They return false
+/// when aborted through progress.
+bool ComputeExact(
+  const SampledTransferFunction& tf, double d, float* out, const ProgressFunction& progress);
+bool ComputeIntegralFunctions(
+  const SampledTransferFunction& tf, double d, float* out, const ProgressFunction& progress);
+bool ComputeBruteForce(
+  const SampledTransferFunction& tf, double d, float* out, const ProgressFunction& progress);
+
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationTableInternals.h
