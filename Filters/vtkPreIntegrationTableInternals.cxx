@@ -170,7 +170,7 @@ struct IntervalModel
       {
         continue; // a transparent piece emits nothing
       }
-      const double* ca = &tf.Color[3 * static_cast<size_t>(j)];
+      const double* ca = &tf.PieceColor[6 * static_cast<size_t>(j)];
       const double* cb = ca + 3;
       for (int part = std::min(p - 1, static_cast<int>(a * p)); part < p; ++part)
       {
@@ -369,7 +369,7 @@ private:
         continue;
       }
       w = Weights(a);
-      const double* c0 = &tf.Color[3 * static_cast<size_t>(j)];
+      const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(j)];
       for (int c = 0; c < 3; ++c)
       {
         f[c] += tf_ * (c0[c] * (w.Alpha - w.E1) + c0[c + 3] * w.E1);
@@ -381,7 +381,7 @@ private:
     for (int j = j1 - 1; j >= j0; --j)
     {
       const DepthWeights& w = s.Pieces[j - j0];
-      const double* c0 = &tf.Color[3 * static_cast<size_t>(j)];
+      const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(j)];
       for (int c = 0; c < 3; ++c)
       {
         b[c] += tb * (c0[c + 3] * (w.Alpha - w.E1) + c0[c] * w.E1);
@@ -546,7 +546,7 @@ public:
         double t = 1.0, f[3] = { 0, 0, 0 };
         for (int p = p0; p < p1; ++p)
         {
-          const double* c0 = &tf.Color[3 * static_cast<size_t>(p)];
+          const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(p)];
           for (int c = 0; c < 3; ++c)
           {
             f[c] += t * (c0[c] * (w[p].Alpha - w[p].E1) + c0[c + 3] * w[p].E1);
@@ -556,7 +556,7 @@ public:
         double tb = 1.0, b[3] = { 0, 0, 0 };
         for (int p = p1 - 1; p >= p0; --p)
         {
-          const double* c0 = &tf.Color[3 * static_cast<size_t>(p)];
+          const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(p)];
           for (int c = 0; c < 3; ++c)
           {
             b[c] += tb * (c0[c + 3] * (w[p].Alpha - w[p].E1) + c0[c] * w[p].E1);
@@ -613,9 +613,21 @@ std::string SampledTransferFunction::Build(vtkVolumeProperty* property, double l
   this->Lo = lo;
   this->Hi = hi;
   this->Delta = (hi - lo) / (n - 1);
+  auto colorAt = [&](double x, double c[3]) {
+    if (rgb)
+    {
+      ctf->GetColor(x, c);
+    }
+    else
+    {
+      c[0] = c[1] = c[2] = gray->GetValue(x);
+    }
+  };
 
   // The uniform grid, evaluated by VTK in one pass each.
   const int ng = (n - 1) * SubSamples + 1;
+  const double step = (hi - lo) / (ng - 1);
+  auto gridX = [&](int i) { return lo + (hi - lo) * i / (ng - 1); };
   std::vector<double> gridAlpha(ng), gridColor(3 * static_cast<size_t>(ng));
   opacity->GetTable(lo, hi, ng, gridAlpha.data());
   if (rgb)
@@ -631,7 +643,8 @@ std::string SampledTransferFunction::Build(vtkVolumeProperty* property, double l
     }
   }
 
-  // Nodes of both functions strictly inside the range: alpha and colour have kinks there.
+  // Nodes of both functions: alpha and colour have kinks, or jumps (duplicate nodes,
+  // clamping off), there.
   std::vector<double> nodes;
   double v[6];
   for (int i = 0; i < opacity->GetSize(); ++i)
@@ -650,81 +663,100 @@ std::string SampledTransferFunction::Build(vtkVolumeProperty* property, double l
       gray->GetNodeValue(i, v);
     }
     nodes.push_back(v[0]);
+    // VTK 9.1's vtkColorTransferFunction::GetTable returns black for a sample exactly at
+    // its first node: evaluate the samples next to colour nodes one by one.
+    const double g = (v[0] - lo) / step;
+    if (rgb && g > -1.0 && g < ng)
+    {
+      for (int k = std::max(0, static_cast<int>(std::floor(g)));
+           k <= std::min(ng - 1, static_cast<int>(std::ceil(g))); ++k)
+      {
+        ctf->GetColor(gridX(k), &gridColor[3 * static_cast<size_t>(k)]);
+      }
+    }
   }
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
 
-  const double step = (hi - lo) / (ng - 1);
+  // Breakpoints with their values from the left and from the right (equal but at jumps).
   const double tolerance = 1e-9 * step;
-  this->X.clear();
-  this->X.reserve(ng + nodes.size());
-  std::vector<double> alpha;
-  alpha.reserve(ng + nodes.size());
-  this->Color.clear();
-  this->Color.reserve(3 * (ng + nodes.size()));
+  const double side = 1e-7 * step; // where the one-sided limits are evaluated
+  struct Breakpoint
+  {
+    double X;
+    double AlphaLeft, AlphaRight;
+    double ColorLeft[3], ColorRight[3];
+  };
+  std::vector<Breakpoint> points;
+  points.reserve(ng + nodes.size());
+  auto atNode = [&](double x, Breakpoint& bp) {
+    bp.X = x;
+    bp.AlphaLeft = opacity->GetValue(x - side);
+    bp.AlphaRight = opacity->GetValue(x + side);
+    colorAt(x - side, bp.ColorLeft);
+    colorAt(x + side, bp.ColorRight);
+  };
   this->BinStart.assign(n, 0);
-  auto node = std::lower_bound(nodes.begin(), nodes.end(), lo);
+  auto node = std::lower_bound(nodes.begin(), nodes.end(), lo - tolerance);
   for (int i = 0; i < ng; ++i)
   {
-    const double x = lo + (hi - lo) * i / (ng - 1);
+    const double x = gridX(i);
     if (i % SubSamples == 0)
     {
-      this->BinStart[i / SubSamples] = static_cast<int>(this->X.size());
+      this->BinStart[i / SubSamples] = static_cast<int>(points.size());
     }
-    this->X.push_back(x);
-    alpha.push_back(gridAlpha[i]);
-    this->Color.insert(this->Color.end(), &gridColor[3 * i], &gridColor[3 * i] + 3);
+    Breakpoint bp;
+    bp.X = x;
+    bp.AlphaLeft = bp.AlphaRight = gridAlpha[i];
+    std::copy(&gridColor[3 * i], &gridColor[3 * i] + 3, bp.ColorLeft);
+    std::copy(&gridColor[3 * i], &gridColor[3 * i] + 3, bp.ColorRight);
+    if (node != nodes.end() && std::abs(*node - x) <= tolerance)
+    {
+      atNode(x, bp); // a node on the grid
+      ++node;
+    }
+    points.push_back(bp);
     if (i + 1 == ng)
     {
       break;
     }
-    const double next = lo + (hi - lo) * (i + 1) / (ng - 1);
-    for (; node != nodes.end() && *node < next - tolerance; ++node)
+    for (; node != nodes.end() && *node < gridX(i + 1) - tolerance; ++node)
     {
-      if (*node <= x + tolerance)
-      {
-        continue;
-      }
-      double c[3];
-      if (rgb)
-      {
-        ctf->GetColor(*node, c);
-      }
-      else
-      {
-        c[0] = c[1] = c[2] = gray->GetValue(*node);
-      }
-      this->X.push_back(*node);
-      alpha.push_back(opacity->GetValue(*node));
-      this->Color.insert(this->Color.end(), c, c + 3);
+      atNode(*node, bp);
+      points.push_back(bp);
     }
   }
 
   // 1 - alpha, clamped so that tau stays finite.
-  std::vector<double> y(alpha.size());
-  for (size_t i = 0; i < alpha.size(); ++i)
-  {
-    const double a = std::isnan(alpha[i]) ? 0.0 : alpha[i];
-    y[i] = 1.0 - std::min(std::max(a, 0.0), 1.0 - AlphaEpsilon);
-    y[i] = std::max(y[i], AlphaEpsilon);
-  }
-  const size_t pieces = this->X.size() - 1;
+  auto transparency = [](double a) {
+    a = std::isnan(a) ? 0.0 : a;
+    return std::max(1.0 - std::min(std::max(a, 0.0), 1.0 - AlphaEpsilon), AlphaEpsilon);
+  };
+  const size_t pieces = points.size() - 1;
+  this->X.resize(points.size());
   this->PieceDepth.resize(pieces);
+  this->PieceColor.resize(6 * pieces);
+  for (size_t j = 0; j <= pieces; ++j)
+  {
+    this->X[j] = points[j].X;
+  }
   for (size_t j = 0; j < pieces; ++j)
   {
-    const double len = this->X[j + 1] - this->X[j];
-    this->PieceDepth[j] = MeanMinusLog(y[j], y[j + 1]) / u * len / this->Delta;
+    const Breakpoint& a = points[j];
+    const Breakpoint& b = points[j + 1];
+    const double meanTau = MeanMinusLog(transparency(a.AlphaRight), transparency(b.AlphaLeft)) / u;
+    this->PieceDepth[j] = meanTau * (b.X - a.X) / this->Delta;
+    std::copy(a.ColorRight, a.ColorRight + 3, &this->PieceColor[6 * j]);
+    std::copy(b.ColorLeft, b.ColorLeft + 3, &this->PieceColor[6 * j + 3]);
   }
+  // The diagonal: the functions' values at the table values themselves.
   this->NodeTau.resize(n);
   this->NodeColor.resize(3 * static_cast<size_t>(n));
   for (int m = 0; m < n; ++m)
   {
-    const int b = this->BinStart[m];
-    this->NodeTau[m] = -std::log(y[b]) / u;
-    for (int c = 0; c < 3; ++c)
-    {
-      this->NodeColor[3 * m + c] = this->Color[3 * static_cast<size_t>(b) + c];
-    }
+    const int g = m * SubSamples;
+    this->NodeTau[m] = -std::log(transparency(gridAlpha[g])) / u;
+    std::copy(&gridColor[3 * g], &gridColor[3 * g] + 3, &this->NodeColor[3 * m]);
   }
   return std::string();
 }
@@ -768,8 +800,9 @@ bool ComputeIntegralFunctions(
       t += depth;
       for (int c = 0; c < 3; ++c)
       {
-        k[c] += depth * 0.5 * (tf.Color[3 * static_cast<size_t>(j) + c] +
-                                tf.Color[3 * static_cast<size_t>(j) + 3 + c]);
+        k[c] += depth * 0.5 *
+          (tf.PieceColor[6 * static_cast<size_t>(j) + c] +
+            tf.PieceColor[6 * static_cast<size_t>(j) + 3 + c]);
       }
     }
     T[m + 1] = t;

@@ -7,9 +7,10 @@
  *
  * "Sampled" transfer functions: the scalar axis [lo, hi] is cut at breakpoints, a uniform
  * grid of SubSamples points per table bin plus every node of both transfer functions,
- * where VTK itself evaluates the functions (GetTable / GetValue / GetColor). Between two
- * breakpoints (a "piece") alpha_u is taken linear, so the piece's extinction is the exact
- * mean of -ln(1 - alpha_u) / u over the piece, and the colour is linear. For VTK's
+ * where VTK itself evaluates the functions (GetTable / GetValue / GetColor; at nodes from
+ * both sides, so jumps are kept). Between two breakpoints (a "piece") alpha_u is taken
+ * linear, so the piece's extinction is the exact mean of -ln(1 - alpha_u) / u over the
+ * piece, and the colour is linear. For VTK's
  * piecewise-linear functions (default midpoint/sharpness) this is exact up to the
  * resolution of the nodes' own interpolation; BruteForce composites these pieces exactly.
  */
@@ -43,9 +44,9 @@ struct SampledTransferFunction
   double Delta = 1.0; // (Hi - Lo) / (TableSize - 1)
 
   std::vector<double> X;          // breakpoints, size P + 1
-  std::vector<double> Color;      // RGB at the breakpoints, 3 (P + 1)
   std::vector<double> PieceDepth; // per piece: mean tau times its length / Delta, size P
-  std::vector<int> BinStart;      // size N: breakpoint index of table value m (m * SubSamples)
+  std::vector<double> PieceColor; // per piece: RGB at its start, RGB at its end, 6 P
+  std::vector<int> BinStart;      // size N: breakpoint index of table value m
   std::vector<double> NodeTau;    // tau at the N table values (the diagonal)
   std::vector<double> NodeColor;  // colour at the N table values, 3 N
 

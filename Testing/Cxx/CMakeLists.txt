@@ -6,6 +6,14 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegrationTableAccuracy.cxx
   TestPreIntegrationTableMethods.cxx
   TestPreIntegrationTableVTKCrossCheck.cxx
+  TestPreIntegrationTableMTime.cxx
+  TestPreIntegrationTableErrors.cxx
+  TestPreIntegrationTableInput.cxx
+  )
+
+# Regression-image tests (baseline Testing/Data/Baseline/<Test>.png).
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  TestPreIntegrationTableImage.cxx
   )
 
 # llvmpipe raises floating-point exceptions that the default driver would trap.

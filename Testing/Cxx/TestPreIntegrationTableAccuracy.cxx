@@ -5,6 +5,80 @@
 // <= 5e-3 for d = 16 (unit distance 1).
 #include "PreIntegrationTestUtilities.h"
 
+namespace
+{
+// Transfer functions that are not piecewise linear: midpoints and sharpness between opacity
+// nodes, an HSV colour function, opacity clamping off with nodes inside the range. The
+// reference evaluates them with VTK's own GetValue / GetColor at every step (on a sparse
+// subset of entries: that is slow).
+int CheckVTKEvaluation()
+{
+  const int n = 96;
+  const double lo = 0.0, hi = 95.0; // nodes >= 4 bins apart
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->ClampingOff(); // 0 below 10 and above 85
+  opacity->AddPoint(10, 0.1, 0.5, 0.0);
+  opacity->AddPoint(30, 0.0, 0.3, 0.6);
+  opacity->AddPoint(36, 0.95, 0.7, 0.9);
+  opacity->AddPoint(42, 0.05, 0.5, 0.0);
+  opacity->AddPoint(70, 0.4, 0.5, 0.0);
+  opacity->AddPoint(85, 0.2, 0.5, 0.0);
+  vtkNew<vtkColorTransferFunction> color;
+  color->SetColorSpaceToHSV();
+  color->AddRGBPoint(10, 1, 0, 0);
+  color->AddRGBPoint(36, 0, 0, 1, 0.3, 0.5);
+  color->AddRGBPoint(60, 0, 1, 0);
+  color->AddRGBPoint(90, 1, 1, 0);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  int failures = 0;
+  for (double d : { 1.0, 16.0 })
+  {
+    const std::vector<double> exact =
+      preint_test::ComputeTable(property, lo, hi, n, d, vtkPreIntegrationTable::Exact);
+    std::vector<double> a, b;
+    const double delta = (hi - lo) / (n - 1);
+    const int q = 2000;
+    for (int j = 0; j < n; j += 5)
+    {
+      for (int i = 0; i < n; i += 3)
+      {
+        const double sf = lo + i * delta, sb = lo + j * delta;
+        double trans = 1.0, acc[3] = { 0, 0, 0 };
+        for (int k = 0; k < q; ++k)
+        {
+          const double s = sf + (k + 0.5) / q * (sb - sf);
+          double c[3];
+          color->GetColor(s, c);
+          const double alphaU = std::min(std::max(opacity->GetValue(s), 0.0), 1.0 - 1e-30);
+          const double alpha = -std::expm1(std::log1p(-alphaU) * d / q);
+          for (int m = 0; m < 3; ++m)
+          {
+            acc[m] += trans * alpha * c[m];
+          }
+          trans *= 1.0 - alpha;
+        }
+        const double ref[4] = { acc[0], acc[1], acc[2], 1.0 - trans };
+        a.insert(a.end(), ref, ref + 4);
+        const double* e = &exact[4 * (static_cast<size_t>(j) * n + i)];
+        b.insert(b.end(), e, e + 4);
+      }
+    }
+    const preint_test::ErrorStats e = preint_test::Compare(b, a);
+    const double maxAllowed = d >= 16.0 ? 5e-3 : 2e-3;
+    std::cout << "VTK evaluation (midpoint/sharpness, HSV, no clamping) d " << d
+              << ": Exact vs quadrature RMS " << e.Rms << " max " << e.Max << "\n";
+    if (!(e.Rms <= 2e-4) || !(e.Max <= maxAllowed))
+    {
+      std::cerr << "FAILED: VTK evaluation d " << d << "\n";
+      ++failures;
+    }
+  }
+  return failures;
+}
+}
+
 int TestPreIntegrationTableAccuracy(int, char*[])
 {
   const int n = 128;
@@ -45,5 +119,6 @@ int TestPreIntegrationTableAccuracy(int, char*[])
       }
     }
   }
+  failures += CheckVTKEvaluation();
   return failures ? 1 : 0;
 }
