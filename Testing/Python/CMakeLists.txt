@@ -16,3 +16,6 @@ function (preint_add_python_test name script)
 endfunction ()
 
 preint_add_python_test(Import TestImport.py)
+preint_add_python_test(TableAccuracy TestTableAccuracy.py)
+preint_add_python_test(TableErrors TestTableErrors.py)
+preint_add_python_test(TableMTime TestTableMTime.py)
