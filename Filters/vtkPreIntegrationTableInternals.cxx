@@ -41,14 +41,19 @@ struct DepthWeights
   double E1;
 };
 
-inline DepthWeights Weights(double a)
+inline DepthWeights Weights(double a, double inverseA)
 {
   const double em = std::expm1(-a);
   DepthWeights w;
   w.Transmittance = 1.0 + em;
   w.Alpha = -em;
-  w.E1 = w.Alpha / a - w.Transmittance;
+  w.E1 = w.Alpha * inverseA - w.Transmittance;
   return w;
+}
+
+inline DepthWeights Weights(double a)
+{
+  return Weights(a, 1.0 / a);
 }
 
 // Runs f over [first, last) in sequential batches, each in parallel, reporting progress
@@ -114,6 +119,7 @@ struct IntervalModel
 {
   int Intervals = 0;
   std::vector<double> Depth;    // per interval: optical depth per unit sub-slab length
+  std::vector<double> InverseDepth; // 1 / Depth (0 where Depth is 0)
   std::vector<double> Segments; // per interval: SegmentsPerInterval x SegmentStride
 
   const double* Level(int m, int p) const
@@ -126,6 +132,7 @@ struct IntervalModel
   {
     this->Intervals = tf.TableSize - 1;
     this->Depth.assign(this->Intervals, 0.0);
+    this->InverseDepth.assign(this->Intervals, 0.0);
     this->Segments.assign(
       static_cast<size_t>(this->Intervals) * SegmentsPerInterval * SegmentStride, 0.0);
     vtkSMPTools::For(0, this->Intervals, [&](vtkIdType m0, vtkIdType m1) {
@@ -152,6 +159,7 @@ struct IntervalModel
     {
       return;
     }
+    this->InverseDepth[m] = 1.0 / total;
     for (double& p : phi)
     {
       p /= total; // the last one is exactly 1
@@ -294,6 +302,7 @@ private:
   void SubSlabs(int k, ExactScratch& s)
   {
     const double h = this->D / k;
+    const double inverseH = k / this->D;
     const int intervals = this->Model.Intervals;
     for (int m = 0; m < intervals; ++m)
     {
@@ -311,12 +320,26 @@ private:
         this->Composite(m, h, s, f, b);
         continue;
       }
-      int p = 1;
+      const double inverseDepth = inverseH * this->Model.InverseDepth[m];
+      if (depth <= MaxSegmentDepth) // one part: the common, thin case
+      {
+        const DepthWeights w = Weights(depth, inverseDepth);
+        const double g = w.E1 - 0.5 * w.Alpha;
+        const double* x = this->Model.Level(m, 1);
+        for (int c = 0; c < 3; ++c)
+        {
+          f[c] = w.Alpha * x[c] + g * x[3 + c];
+          b[c] = w.Alpha * x[c] - g * x[3 + c];
+        }
+        s.T[m] = w.Transmittance;
+        continue;
+      }
+      int p = 2;
       while (depth > MaxSegmentDepth * p)
       {
         p *= 2;
       }
-      const DepthWeights w = Weights(depth / p);
+      const DepthWeights w = Weights(depth / p, p * inverseDepth);
       const double q = w.Transmittance;
       const double g = w.E1 - 0.5 * w.Alpha; // weight of the slope
       const double* seg = this->Model.Level(m, p);
@@ -755,7 +778,7 @@ std::string SampledTransferFunction::Build(vtkVolumeProperty* property, double l
   for (int m = 0; m < n; ++m)
   {
     const int g = m * SubSamples;
-    this->NodeTau[m] = -std::log(transparency(gridAlpha[g])) / u;
+    this->NodeTau[m] = (0.0 - std::log(transparency(gridAlpha[g]))) / u; // +0 if clear
     std::copy(&gridColor[3 * g], &gridColor[3 * g] + 3, &this->NodeColor[3 * m]);
   }
   return std::string();

@@ -1,0 +1,17 @@
+# Installs the build tree into a temporary prefix, builds Examples/Cxx against the
+# *installed* package and runs it, and imports the installed Python package.
+add_test(NAME PreIntegration-InstallTree
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary/InstallTree"
+    "-DGENERATOR=${CMAKE_GENERATOR}"
+    "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-DC_COMPILER=${CMAKE_C_COMPILER}"
+    "-DPYTHON=${Python3_EXECUTABLE}"
+    "-DPYTHON_DESTINATION=${PREINTEGRATION_PYTHON_DESTINATION}"
+    "-DWITH_PYTHON=${PREINTEGRATION_WRAP_PYTHON}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstallTree.cmake")
+set_tests_properties(PreIntegration-InstallTree PROPERTIES
+  LABELS "PreIntegration;Install"
+  TIMEOUT 300)
