@@ -1,6 +1,5 @@
 #include "vtkPreIntegrationTable.h"
 
-#include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -8,9 +7,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -20,7 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
+#include <iomanip>
+#include <sstream>
 
 vtkStandardNewMacro(vtkPreIntegrationTable);
 vtkCxxSetObjectMacro(vtkPreIntegrationTable, VolumeProperty, vtkVolumeProperty);
@@ -218,8 +216,9 @@ int vtkPreIntegrationTable::RequestData(
   if (!((range[1] - range[0]) / (n - 1) > 0.0) ||
     !(range[0] + (range[1] - range[0]) / (n - 1) > range[0]))
   {
-    vtkErrorMacro("ScalarRange [" << range[0] << ", " << range[1] << "] is too narrow for "
-                                  << n << " entries.");
+    std::ostringstream r; // vtkErrorMacro's stream takes no manipulators
+    r << std::setprecision(17) << "[" << range[0] << ", " << range[1] << "]";
+    vtkErrorMacro("ScalarRange " << r.str() << " is too narrow for " << n << " entries.");
     return 1;
   }
 
