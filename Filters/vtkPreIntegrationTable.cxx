@@ -212,13 +212,15 @@ int vtkPreIntegrationTable::RequestData(
   {
     return 1;
   }
-  // Sampled well inside the range so that (hi - lo) / (N - 1) > 0 in floating point.
-  if (!((range[1] - range[0]) / (n - 1) > 0.0) ||
-    !(range[0] + (range[1] - range[0]) / (n - 1) > range[0]))
+  // The bins must be representable: hi - lo finite, lo + delta > lo.
+  const double delta = (range[1] - range[0]) / (n - 1);
+  if (!std::isfinite(delta) || !(delta > 0.0) || !(range[0] + delta > range[0]))
   {
     std::ostringstream r; // vtkErrorMacro's stream takes no manipulators
     r << std::setprecision(17) << "[" << range[0] << ", " << range[1] << "]";
-    vtkErrorMacro("ScalarRange " << r.str() << " is too narrow for " << n << " entries.");
+    vtkErrorMacro("ScalarRange " << r.str() << " is too "
+                                 << (std::isfinite(delta) ? "narrow" : "wide") << " for " << n
+                                 << " entries.");
     return 1;
   }
 
@@ -234,6 +236,11 @@ int vtkPreIntegrationTable::RequestData(
   table->SetName("PreIntegration");
   table->SetNumberOfComponents(4);
   table->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
+  if (table->GetNumberOfTuples() != static_cast<vtkIdType>(n) * n || !table->GetPointer(0))
+  {
+    vtkErrorMacro("Could not allocate a table of " << n << " x " << n << " RGBA floats.");
+    return 1;
+  }
   float* out = table->GetPointer(0);
 
   this->UpdateProgress(0.0);
@@ -259,7 +266,6 @@ int vtkPreIntegrationTable::RequestData(
     return 1; // aborted: leave the output empty
   }
 
-  const double delta = (range[1] - range[0]) / (n - 1);
   output->SetExtent(0, n - 1, 0, n - 1, 0, 0);
   output->SetOrigin(range[0], range[0], 0.0);
   output->SetSpacing(delta, delta, 1.0);

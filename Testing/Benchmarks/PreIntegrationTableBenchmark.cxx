@@ -4,7 +4,8 @@
 //                                [--sample-distance 1] [--max-brute-force 1024]
 //
 // Prints one tab-separated line per (method, size): method, N, runs, median ms, min ms,
-// max ms. Each run forces a full re-execution (Modified + Update) of the filter, so it
+// max ms (wall clock), median CPU ms (all threads of the process: insensitive to other
+// processes' load, so a busy machine shows as wall >> CPU / threads). Each run forces a full re-execution (Modified + Update) of the filter, so it
 // includes sampling the transfer functions and allocating the output.
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -99,7 +101,7 @@ int main(int argc, char* argv[])
   table->SetVolumeProperty(property);
   table->SetScalarRange(0, 255);
   table->SetSampleDistance(d);
-  std::cout << "method\tN\truns\tmedian_ms\tmin_ms\tmax_ms\n";
+  std::cout << "method\tN\truns\tmedian_ms\tmin_ms\tmax_ms\tcpu_ms\n";
   for (int method : methods)
   {
     for (int n : sizes)
@@ -108,25 +110,30 @@ int main(int argc, char* argv[])
       table->SetTableSize(n);
       if (method == vtkPreIntegrationTable::BruteForce && n > maxBruteForce)
       {
-        std::cout << table->GetMethodAsString() << "\t" << n << "\t0\tskipped\t\t\n";
+        std::cout << table->GetMethodAsString() << "\t" << n << "\t0\tskipped\t\t\t\n";
         continue;
       }
       table->Update(); // warm-up: allocations, thread pool
       const int r = method == vtkPreIntegrationTable::BruteForce && n >= 1024 ? 10 : runs;
-      std::vector<double> ms;
+      std::vector<double> ms, cpu;
       for (int i = 0; i < r; ++i)
       {
         table->Modified();
+        const std::clock_t c0 = std::clock();
         const auto t0 = std::chrono::steady_clock::now();
         table->Update();
         const auto t1 = std::chrono::steady_clock::now();
+        const std::clock_t c1 = std::clock();
         ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        cpu.push_back(1000.0 * (c1 - c0) / CLOCKS_PER_SEC);
       }
+      auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+      };
       std::sort(ms.begin(), ms.end());
-      const double median = ms.size() % 2 ? ms[ms.size() / 2]
-                                          : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
-      std::cout << table->GetMethodAsString() << "\t" << n << "\t" << r << "\t" << median
-                << "\t" << ms.front() << "\t" << ms.back() << std::endl;
+      std::cout << table->GetMethodAsString() << "\t" << n << "\t" << r << "\t" << median(ms)
+                << "\t" << ms.front() << "\t" << ms.back() << "\t" << median(cpu) << std::endl;
     }
   }
   return 0;

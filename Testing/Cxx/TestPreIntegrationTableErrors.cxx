@@ -87,6 +87,8 @@ int TestPreIntegrationTableErrors(int, char*[])
         t->SetScalarRange(1.0, 1.0 + 1e-15);
         t->SetTableSize(8192);
       } },
+    { "range too wide", "too wide",
+      [](vtkPreIntegrationTable* t) { t->SetScalarRange(-1e308, 1e308); } },
     { "input without scalars", "no point scalars",
       [](vtkPreIntegrationTable* t) {
         vtkNew<vtkImageData> empty;
