@@ -10,8 +10,10 @@ if (PREINTEGRATION_USE_OPENIMAGEIO) # option and find_package in the top-level C
 endif ()
 
 set(private_classes)
-set(sources)
-set(private_headers)
+set(sources
+  ${_filters}/vtkPreIntegrationTableInternals.cxx)
+set(private_headers
+  ${_filters}/vtkPreIntegrationTableInternals.h)
 
 vtk_module_add_module(PreIntegration::PreIntegration
   CLASSES         ${classes}

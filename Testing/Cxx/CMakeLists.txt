@@ -3,6 +3,17 @@
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
   TestPreIntegrationTableSmoke.cxx
+  TestPreIntegrationTableAccuracy.cxx
+  TestPreIntegrationTableMethods.cxx
+  TestPreIntegrationTableVTKCrossCheck.cxx
+  TestPreIntegrationTableMTime.cxx
+  TestPreIntegrationTableErrors.cxx
+  TestPreIntegrationTableInput.cxx
+  )
+
+# Regression-image tests (baseline Testing/Data/Baseline/<Test>.png).
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  TestPreIntegrationTableImage.cxx
   )
 
 # vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).

@@ -37,3 +37,7 @@ foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
 endforeach ()
 # The quality harness: VTK's ray caster at sample distances 2 .. 0.1 against the reference.
 preint_add_python_test(ReferenceHarnessSweep TestQualitySweep.py)
+
+preint_add_python_test(TableAccuracy TestTableAccuracy.py)
+preint_add_python_test(TableErrors TestTableErrors.py)
+preint_add_python_test(TableMTime TestTableMTime.py)
