@@ -97,7 +97,8 @@ vtk_module_build(
   INSTALL_EXPORT      PreIntegration
   PACKAGE             PreIntegration
   VERSION             "${PROJECT_VERSION}"
-  SOVERSION           "${PROJECT_VERSION_MAJOR}"
+  # 0.x: the ABI may change with each minor version (and a bare "0" would be ignored).
+  SOVERSION           "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/PreIntegration"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/PreIntegration"
   LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/PreIntegration"
