@@ -17,8 +17,10 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationSlicer
   ${_rendering}/vtkPreIntegrationTableTextures
   ${_rendering}/vtkPreIntegrationVolumeTexture)
-set(sources)
-set(private_headers)
+set(sources
+  ${_filters}/vtkPreIntegrationTableInternals.cxx)
+set(private_headers
+  ${_filters}/vtkPreIntegrationTableInternals.h)
 
 # The mapper's GLSL, compiled into the library as C strings.
 foreach (_shader IN ITEMS

@@ -38,5 +38,9 @@ endforeach ()
 # The quality harness: VTK's ray caster at sample distances 2 .. 0.1 against the reference.
 preint_add_python_test(ReferenceHarnessSweep TestQualitySweep.py)
 
+preint_add_python_test(TableAccuracy TestTableAccuracy.py)
+preint_add_python_test(TableErrors TestTableErrors.py)
+preint_add_python_test(TableMTime TestTableMTime.py)
+
 # vtkPreIntegratedVolumeMapper from Python, as a drop-in for vtkSmartVolumeMapper.
 preint_add_python_test(PreIntegratedVolumeMapper TestPreIntegratedVolumeMapper.py)
