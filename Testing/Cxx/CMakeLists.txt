@@ -2,6 +2,7 @@
 # also compare against Testing/Data/Baseline/<Test>.png.
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
+  TestPreIntegrationSlicer.cxx
   TestPreIntegrationTableSmoke.cxx
   TestPreIntegrationTableAccuracy.cxx
   TestPreIntegrationTableMethods.cxx
@@ -14,6 +15,28 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
 # Regression-image tests (baseline Testing/Data/Baseline/<Test>.png).
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegrationTableImage.cxx
+  )
+
+# vtkPreIntegratedVolumeMapper: regression images (both classification modes, with
+# numeric checks) and numeric tests.
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  TestPreIntegratedVolumeMapper.cxx
+  TestPreIntegratedVolumeMapperOpaque.cxx
+  TestPreIntegratedVolumeMapperPostClassification.cxx
+  )
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  NO_VALID
+  TestPreIntegratedVolumeMapperAutoAdjust.cxx
+  TestPreIntegratedVolumeMapperBadInput.cxx
+  TestPreIntegratedVolumeMapperClipping.cxx
+  TestPreIntegratedVolumeMapperConvergence.cxx
+  TestPreIntegratedVolumeMapperEmptySpace.cxx
+  TestPreIntegratedVolumeMapperEquivalences.cxx
+  TestPreIntegratedVolumeMapperGeometry.cxx
+  TestPreIntegratedVolumeMapperResources.cxx
+  TestPreIntegratedVolumeMapperReuse.cxx
+  TestPreIntegratedVolumeMapperTypes.cxx
+  TestPreIntegratedVolumeMapperUploads.cxx
   )
 
 # vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).

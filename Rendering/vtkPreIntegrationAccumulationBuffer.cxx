@@ -1,0 +1,157 @@
+#include "vtkPreIntegrationAccumulationBuffer.h"
+
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkPreIntegrationCompositeFS.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+vtkPreIntegrationAccumulationBuffer::vtkPreIntegrationAccumulationBuffer() = default;
+
+vtkPreIntegrationAccumulationBuffer::~vtkPreIntegrationAccumulationBuffer() = default;
+
+bool vtkPreIntegrationAccumulationBuffer::Begin(
+  vtkOpenGLRenderWindow* window, int w, int h, bool previous, std::string& error)
+{
+  vtkOpenGLState* state = window->GetState();
+  if (!this->Framebuffer || w != this->Size[0] || h != this->Size[1] ||
+    previous != (this->Previous != nullptr))
+  {
+    this->ReleaseGraphicsResources(window);
+    this->Color = vtkSmartPointer<vtkTextureObject>::New();
+    this->Color->SetContext(window);
+    this->Color->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Color->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Color->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Color->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->Color->SetInternalFormat(GL_RGBA32F);
+    this->Color->SetFormat(GL_RGBA);
+    this->Color->SetDataType(GL_FLOAT);
+    if (!this->Color->Allocate2D(w, h, 4, VTK_FLOAT))
+    {
+      error = "could not allocate the float accumulation texture";
+      this->ReleaseGraphicsResources(window);
+      return false;
+    }
+    if (previous)
+    {
+      this->Previous = vtkSmartPointer<vtkTextureObject>::New();
+      this->Previous->SetContext(window);
+      this->Previous->SetMinificationFilter(vtkTextureObject::Nearest);
+      this->Previous->SetMagnificationFilter(vtkTextureObject::Nearest);
+      this->Previous->SetInternalFormat(GL_RG32F);
+      this->Previous->SetFormat(GL_RG);
+      this->Previous->SetDataType(GL_FLOAT);
+      if (!this->Previous->Allocate2D(w, h, 2, VTK_FLOAT))
+      {
+        error = "could not allocate the sample reuse texture";
+        this->ReleaseGraphicsResources(window);
+        return false;
+      }
+    }
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(window);
+    state->PushFramebufferBindings();
+    this->Framebuffer->Bind(GL_FRAMEBUFFER);
+    this->Framebuffer->AddColorAttachment(0, this->Color);
+    if (previous)
+    {
+      this->Framebuffer->AddColorAttachment(1, this->Previous);
+    }
+    const bool complete = this->Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    state->PopFramebufferBindings();
+    if (!complete)
+    {
+      error = "the float accumulation framebuffer is incomplete";
+      this->ReleaseGraphicsResources(window);
+      return false;
+    }
+    this->Size[0] = w;
+    this->Size[1] = h;
+  }
+  state->PushFramebufferBindings();
+  this->Framebuffer->Bind(GL_FRAMEBUFFER);
+  state->vtkglViewport(0, 0, w, h);
+  state->vtkglScissor(0, 0, w, h);
+  if (previous)
+  {
+    const GLfloat black[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    const GLfloat none[4] = { 0.0f, -10.0f, 0.0f, 0.0f };
+    this->Framebuffer->ActivateDrawBuffers(2);
+    glClearBufferfv(GL_COLOR, 0, black);
+    glClearBufferfv(GL_COLOR, 1, none);
+  }
+  else
+  {
+    this->Framebuffer->ActivateDrawBuffer(0);
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
+  return true;
+}
+
+void vtkPreIntegrationAccumulationBuffer::DrawToBoth(bool both)
+{
+  if (both && this->Previous)
+  {
+    this->Framebuffer->ActivateDrawBuffers(2);
+  }
+  else
+  {
+    this->Framebuffer->ActivateDrawBuffer(0);
+  }
+}
+
+bool vtkPreIntegrationAccumulationBuffer::End(
+  vtkOpenGLRenderWindow* window, int x, int y, int w, int h, std::string& error)
+{
+  vtkOpenGLState* state = window->GetState();
+  state->PopFramebufferBindings();
+  state->vtkglViewport(x, y, w, h);
+  state->vtkglScissor(x, y, w, h);
+  if (!this->Quad)
+  {
+    this->Quad.reset(
+      new vtkOpenGLQuadHelper(window, nullptr, vtkPreIntegrationCompositeFS, ""));
+  }
+  if (!this->Quad->Program)
+  {
+    error = "could not compile the compositing shader";
+    return false;
+  }
+  window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  this->Color->Activate();
+  this->Quad->Program->SetUniformi("accumulation", this->Color->GetTextureUnit());
+  this->Quad->Render();
+  this->Color->Deactivate();
+  return true;
+}
+
+void vtkPreIntegrationAccumulationBuffer::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(window);
+    this->Quad.reset();
+  }
+  if (this->Framebuffer)
+  {
+    this->Framebuffer->ReleaseGraphicsResources(window);
+    this->Framebuffer = nullptr;
+  }
+  if (this->Color)
+  {
+    this->Color->ReleaseGraphicsResources(window);
+    this->Color = nullptr;
+  }
+  if (this->Previous)
+  {
+    this->Previous->ReleaseGraphicsResources(window);
+    this->Previous = nullptr;
+  }
+  this->Size[0] = this->Size[1] = 0;
+}
