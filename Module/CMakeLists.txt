@@ -4,16 +4,34 @@ set(_filters "${CMAKE_CURRENT_SOURCE_DIR}/../Filters")
 set(_rendering "${CMAKE_CURRENT_SOURCE_DIR}/../Rendering")
 
 set(classes
-  ${_filters}/vtkPreIntegrationTable)
+  ${_filters}/vtkPreIntegrationTable
+  ${_rendering}/vtkPreIntegratedVolumeMapper)
 if (PREINTEGRATION_USE_OPENIMAGEIO) # option and find_package in the top-level CMakeLists.txt
   list(APPEND classes ${_filters}/vtkOIIOImageStackReader)
 endif ()
 
-set(private_classes)
+set(private_classes
+  ${_rendering}/vtkPreIntegrationAccumulationBuffer
+  ${_rendering}/vtkPreIntegrationBricks
+  ${_rendering}/vtkPreIntegrationDepthCopy
+  ${_rendering}/vtkPreIntegrationSlicer
+  ${_rendering}/vtkPreIntegrationTableTextures
+  ${_rendering}/vtkPreIntegrationVolumeTexture)
 set(sources
   ${_filters}/vtkPreIntegrationTableInternals.cxx)
 set(private_headers
   ${_filters}/vtkPreIntegrationTableInternals.h)
+
+# The mapper's GLSL, compiled into the library as C strings.
+foreach (_shader IN ITEMS
+    vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS vtkPreIntegrationCompositeFS)
+  vtk_encode_string(
+    INPUT         "${_rendering}/${_shader}.glsl"
+    HEADER_OUTPUT _shader_header
+    SOURCE_OUTPUT _shader_source)
+  list(APPEND sources "${_shader_source}")
+  list(APPEND private_headers "${_shader_header}")
+endforeach ()
 
 vtk_module_add_module(PreIntegration::PreIntegration
   CLASSES         ${classes}

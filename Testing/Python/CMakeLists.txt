@@ -41,3 +41,6 @@ preint_add_python_test(ReferenceHarnessSweep TestQualitySweep.py)
 preint_add_python_test(TableAccuracy TestTableAccuracy.py)
 preint_add_python_test(TableErrors TestTableErrors.py)
 preint_add_python_test(TableMTime TestTableMTime.py)
+
+# vtkPreIntegratedVolumeMapper from Python, as a drop-in for vtkSmartVolumeMapper.
+preint_add_python_test(PreIntegratedVolumeMapper TestPreIntegratedVolumeMapper.py)

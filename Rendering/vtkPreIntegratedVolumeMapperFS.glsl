@@ -1,0 +1,167 @@
+//VTK::System::Dec
+//VTK::PreIntegration::Defines
+#ifdef REUSE_BACK_SAMPLES
+#extension GL_EXT_shader_framebuffer_fetch : require
+#extension GL_ARB_explicit_attrib_location : require
+#endif
+
+// Fragment shader of vtkPreIntegratedVolumeMapper: one slab per fragment, from the
+// fragment (front) to the next slice plane along the viewing ray (back), shortened where
+// the ray leaves the box, meets opaque geometry or a clipping plane, then classified by
+// the pre-integration table (PREINTEGRATED) or by the opacity-corrected 1D transfer
+// function at the front sample (post-classification). Output is premultiplied RGBA for
+// glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA), slices drawn back to front.
+//
+// Defines: SLICE_PASS (else the entry pass: the slab from the box's entry point to the
+// first slice plane behind it), PERSPECTIVE, PREINTEGRATED, OPAQUE_DEPTH (the renderer
+// has other props: end slabs at the depth buffer), NUMBER_OF_CLIP_PLANES,
+// REUSE_BACK_SAMPLES (slice pass, pre-integrated, GL_EXT_shader_framebuffer_fetch): the
+// back sample of slice m at a pixel is the front sample of slice m + 1 (drawn just
+// before, farther) at the same pixel, kept with its slice index in a second colour
+// attachment; the volume texture is read again only where that slice did not cover the
+// pixel or the slab is shortened. Blending is then done here, on the fetched colour.
+// Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
+
+uniform sampler3D volumeTex;
+uniform sampler2D tableTex;    // N x N (front, back) or N x 1: mean colour, -log2(1 - alpha)
+#ifdef OPAQUE_DEPTH
+uniform sampler2D depthTex;    // the opaque geometry's window depth in the viewport
+#endif
+uniform vec2 scalarScaleBias;  // table coordinate = texel value * x + y
+uniform vec3 boxLo;            // the box in texture coordinates
+uniform vec3 boxHi;
+uniform vec2 viewportOrigin;
+uniform vec2 depthToEye;       // projection terms A, B: window depth -> eye z
+uniform float sampleDistance;  // slice spacing d (eye units)
+#ifndef SLICE_PASS
+uniform mat4 eyeToTexture;
+uniform float sliceTop;        // slice planes are z = sliceTop - (m + 1/2) d
+#endif
+#if NUMBER_OF_CLIP_PLANES > 0
+uniform vec4 clipPlanes[NUMBER_OF_CLIP_PLANES]; // texture coordinates, kept where >= 0
+#endif
+
+in vec3 tcFront;
+#ifdef SLICE_PASS
+in vec3 tcBack;
+#endif
+#ifdef REUSE_BACK_SAMPLES
+flat in float sliceIndex;
+layout(location = 0) inout vec4 accumulated;    // premultiplied RGBA so far
+layout(location = 1) inout vec4 previousFront; // (table coordinate, slice index, -, -)
+#endif
+#if defined(PERSPECTIVE) || !defined(SLICE_PASS)
+in vec3 posEye;
+#endif
+
+//VTK::Output::Dec
+
+float eyeDepth(float windowDepth)
+{
+  float zn = 2.0 * windowDepth - 1.0;
+#ifdef PERSPECTIVE
+  return -depthToEye.y / (zn + depthToEye.x);
+#else
+  return (zn - depthToEye.y) / depthToEye.x;
+#endif
+}
+
+void main()
+{
+  vec3 tcF = tcFront;
+#ifdef SLICE_PASS
+  vec3 tcB = tcBack;
+  float slabZ = sampleDistance; // eye-z extent of the slab
+#ifdef PERSPECTIVE
+  float zF = posEye.z;
+  float rayLength = sampleDistance * length(posEye) / -posEye.z;
+#else
+  float zF = eyeDepth(gl_FragCoord.z);
+  float rayLength = sampleDistance;
+#endif
+#else
+  float zF = posEye.z;
+  float zP =
+    sliceTop - sampleDistance * (ceil((sliceTop - zF) / sampleDistance - 0.5) + 0.5);
+#ifdef PERSPECTIVE
+  vec3 posBack = posEye * (zP / zF);
+#else
+  vec3 posBack = vec3(posEye.xy, zP);
+#endif
+  vec3 tcB = (eyeToTexture * vec4(posBack, 1.0)).xyz;
+  float rayLength = distance(posEye, posBack);
+  float slabZ = max(zF - zP, 1e-30);
+#endif
+
+  // Fraction of the slab inside the box (the front is inside) ...
+  vec3 dir = tcB - tcF;
+  vec3 over = max(max(tcB - boxHi, boxLo - tcB), 0.0);
+  vec3 inside = 1.0 - over / max(abs(dir), vec3(1e-12));
+  float f = min(min(inside.x, inside.y), inside.z);
+#ifdef OPAQUE_DEPTH
+  // ... and in front of opaque geometry (a slab behind it gets length 0).
+  float zSurface = eyeDepth(texelFetch(depthTex, ivec2(gl_FragCoord.xy - viewportOrigin), 0).r);
+  f = min(f, (zF - zSurface) / slabZ);
+#endif
+  f = clamp(f, 0.0, 1.0);
+
+#if NUMBER_OF_CLIP_PLANES > 0
+  float t0 = 0.0;
+  float t1 = f;
+  for (int i = 0; i < NUMBER_OF_CLIP_PLANES; ++i)
+  {
+    float gF = dot(clipPlanes[i], vec4(tcF, 1.0));
+    float gB = dot(clipPlanes[i], vec4(tcF + f * dir, 1.0));
+    float cross = gF / (gF - gB) * f;
+    if (gF < 0.0)
+    {
+      t0 = max(t0, gB > 0.0 ? cross : 2.0);
+    }
+    else if (gB < 0.0)
+    {
+      t1 = min(t1, cross);
+    }
+  }
+  if (t1 <= t0)
+  {
+    discard;
+  }
+  tcB = tcF + t1 * dir;
+  tcF = tcF + t0 * dir;
+  f = t1 - t0;
+  bool frontMoved = t0 > 0.0;
+#else
+  tcB = tcF + f * dir;
+  bool frontMoved = false;
+#endif
+  // Slab length in units of the table's slab length.
+  float len = f * rayLength / sampleDistance;
+
+  float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
+#ifdef PREINTEGRATED
+#ifdef REUSE_BACK_SAMPLES
+  vec4 previous = previousFront;
+  float uB = previous.x;
+  if (abs(previous.y - (sliceIndex + 1.0)) > 0.5 || f < 1.0)
+  {
+    uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+  }
+  // A front moved by a clipping plane is not the next slab's back.
+  previousFront = vec4(uF, frontMoved ? -10.0 : sliceIndex, 0.0, 0.0);
+#else
+  float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+#endif
+  vec4 c = texture(tableTex, vec2(uF, uB));
+#else
+  vec4 c = texture(tableTex, vec2(uF, 0.5));
+#endif
+  // c = (mean colour, optical depth in log2 units) of a table slab; a slab len times as
+  // long has opacity 1 - (1 - alpha)^len = 1 - exp2(-len depth), colour mean * opacity.
+  float a = 1.0 - exp2(-len * c.a);
+  c.rgb *= a;
+#ifdef REUSE_BACK_SAMPLES
+  accumulated = vec4(c.rgb, a) + (1.0 - a) * accumulated;
+#else
+  gl_FragData[0] = vec4(c.rgb, a);
+#endif
+}

@@ -1,0 +1,129 @@
+#include "vtkPreIntegrationTableTextures.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkPreIntegrationTable.h"
+#include "vtkTextureObject.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+
+bool vtkPreIntegrationTableTextures::Key::operator==(const Key& o) const
+{
+  return this->Property == o.Property && this->PropertyMTime == o.PropertyMTime &&
+    this->InputMTime == o.InputMTime && this->Method == o.Method &&
+    this->TableSize == o.TableSize && this->UseInputRange == o.UseInputRange &&
+    this->Range[0] == o.Range[0] && this->Range[1] == o.Range[1];
+}
+
+vtkPreIntegrationTableTextures::vtkPreIntegrationTableTextures() = default;
+
+vtkPreIntegrationTableTextures::~vtkPreIntegrationTableTextures() = default;
+
+const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get(
+  vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* table, int mode, double distance,
+  bool& uploaded, std::string& error)
+{
+  uploaded = false;
+  Key key;
+  key.Property = table->GetVolumeProperty();
+  key.PropertyMTime = key.Property ? key.Property->GetMTime() : 0;
+  vtkImageData* input = vtkImageData::SafeDownCast(table->GetInputDataObject(0, 0));
+  key.InputMTime = input ? input->GetMTime() : 0;
+  key.Method = table->GetMethod();
+  key.TableSize = table->GetTableSize();
+  key.UseInputRange = table->GetUseInputScalarRange();
+  table->GetScalarRange(key.Range);
+  if (!(key == this->CurrentKey))
+  {
+    this->ReleaseGraphicsResources(window);
+    this->CurrentKey = key;
+  }
+  for (const Entry& e : this->Entries)
+  {
+    if (e.Mode == mode && e.Distance == distance && e.Texture->GetHandle())
+    {
+      return &e;
+    }
+  }
+
+  table->SetSampleDistance(distance);
+  table->Update();
+  vtkImageData* out = table->GetOutput();
+  vtkFloatArray* values =
+    out ? vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars()) : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (out)
+  {
+    out->GetDimensions(dims);
+  }
+  if (!values || values->GetNumberOfComponents() != 4 || dims[0] < 2 || dims[0] != dims[1])
+  {
+    error = "the pre-integration table could not be computed";
+    return nullptr;
+  }
+  const int n = dims[0];
+  Entry e;
+  e.Mode = mode;
+  e.Distance = distance;
+  e.Size = n;
+  e.Range[0] = out->GetOrigin()[0];
+  e.Range[1] = out->GetOrigin()[0] + out->GetSpacing()[0] * (n - 1);
+  e.Texture = vtkSmartPointer<vtkTextureObject>::New();
+  e.Texture->SetContext(window);
+  e.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  e.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  e.Texture->SetMinificationFilter(vtkTextureObject::Linear);
+  e.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  e.Texture->SetInternalFormat(GL_RGBA32F);
+  e.Texture->SetFormat(GL_RGBA);
+  e.Texture->SetDataType(GL_FLOAT);
+  // Each entry (C, alpha) of the table is stored as (C / alpha, -log2(1 - alpha)): the
+  // slab's mean colour and optical depth. A slab l times as long then has opacity
+  // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment.
+  const vtkIdType count = mode == 0 ? static_cast<vtkIdType>(n) * n : n;
+  std::vector<float> encoded(4 * static_cast<size_t>(count));
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    // Post-classification uses the diagonal: slabs of constant scalar, VTK's
+    // opacity-corrected transfer function.
+    const vtkIdType src = mode == 0 ? i : i * n + i;
+    const float* v = values->GetPointer(4 * src);
+    const double alpha = std::min(std::max(static_cast<double>(v[3]), 0.0), 1.0);
+    const double mean = alpha > 0.0 ? 1.0 / alpha : 0.0;
+    float* out = encoded.data() + 4 * i;
+    out[0] = static_cast<float>(v[0] * mean);
+    out[1] = static_cast<float>(v[1] * mean);
+    out[2] = static_cast<float>(v[2] * mean);
+    out[3] = static_cast<float>(-std::log2(std::max(1.0 - alpha, 1e-30)));
+  }
+  const bool ok = e.Texture->Create2DFromRaw(n, mode == 0 ? n : 1, 4, VTK_FLOAT, encoded.data());
+  if (!ok)
+  {
+    error = "could not create the table texture";
+    e.Texture->ReleaseGraphicsResources(window);
+    return nullptr;
+  }
+  uploaded = true;
+  if (this->Entries.size() >= 8) // a spacing sweep must not pile textures up
+  {
+    this->Entries.front().Texture->ReleaseGraphicsResources(window);
+    this->Entries.erase(this->Entries.begin());
+  }
+  this->Entries.push_back(e);
+  return &this->Entries.back();
+}
+
+void vtkPreIntegrationTableTextures::ReleaseGraphicsResources(vtkWindow* window)
+{
+  for (Entry& e : this->Entries)
+  {
+    e.Texture->ReleaseGraphicsResources(window);
+  }
+  this->Entries.clear();
+  this->CurrentKey = Key();
+}

@@ -1,0 +1,61 @@
+/**
+ * @class   vtkPreIntegrationVolumeTexture
+ * @brief   Uploads one scalar component as a 3D texture in its own type (private helper).
+ *
+ * unsigned/signed char and unsigned/signed short become normalised R8 / R8_SNORM / R16 /
+ * R16_SNORM textures, float becomes R32F; other types are converted to float (the caller
+ * is told, to warn). With promote8Bit, 8-bit scalars are uploaded as 16-bit with the same
+ * normalised values (257 c unsigned; 256 c signed, exact but for -128, read as -127.996): Mesa's llvmpipe filters 8-bit
+ * textures only to whole scalar units, which caps the quality of sharp transfer functions.
+ * Signed normalised formats read their most negative value as -1 (-128 as -127 in R8_SNORM,
+ * -32768 as -32767 in R16_SNORM).
+ * A texel value v read by texture() is the scalar v * GetValueScale().
+ * Non-finite values are refused. The range of the finite scalars is recorded.
+ */
+#ifndef vtkPreIntegrationVolumeTexture_h
+#define vtkPreIntegrationVolumeTexture_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkDataArray;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkPreIntegrationVolumeTexture
+{
+public:
+  vtkPreIntegrationVolumeTexture();
+  ~vtkPreIntegrationVolumeTexture();
+
+  /**
+   * Uploads component 0 of scalars (dims[0] * dims[1] * dims[2] tuples, x fastest).
+   * On failure returns false and sets error; converted is set when the data had to be
+   * converted to float.
+   */
+  bool Upload(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
+    bool promote8Bit, std::string& error, bool& converted);
+
+  vtkTextureObject* GetTexture() const { return this->Texture; }
+  double GetValueScale() const { return this->ValueScale; }
+  const double* GetScalarRange() const { return this->Range; }
+  /** The type of the scalar values held: the input's, or float when converted. */
+  int GetScalarType() const { return this->ScalarType; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkPreIntegrationVolumeTexture(const vtkPreIntegrationVolumeTexture&) = delete;
+  void operator=(const vtkPreIntegrationVolumeTexture&) = delete;
+
+  vtkSmartPointer<vtkTextureObject> Texture;
+  double ValueScale = 1.0;
+  double Range[2] = { 0.0, 1.0 };
+  int ScalarType = VTK_VOID;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationVolumeTexture.h
