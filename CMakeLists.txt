@@ -122,6 +122,8 @@ if (PREINTEGRATION_WRAP_PYTHON)
     BUILD_STATIC        OFF
     INSTALL_HEADERS     OFF)
   add_subdirectory(Module/Python)
+  # preint-render, the command-line renderer (Python; needs the wrapped package).
+  add_subdirectory(Examples/Python)
 endif ()
 
 add_subdirectory(Module/cmake)
