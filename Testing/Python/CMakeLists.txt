@@ -24,6 +24,12 @@ if (PREINTEGRATION_USE_OPENIMAGEIO)
   preint_add_python_test(OIIOStackErrors TestOIIOStackErrors.py)
   preint_add_python_test(OIIOStackStreaming TestOIIOStackStreaming.py)
   preint_add_python_test(OIIOStackSpacing TestOIIOStackSpacing.py)
+  # preint-render, driven end to end as a subprocess (cli_testing.py holds the helpers).
+  set(_preint_cli "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/preint-render")
+  foreach (_cli_test IN ITEMS Render OutputEXR TransferFunctions Presets Hounsfield UsageErrors
+                              InputErrors)
+    preint_add_python_test(CLI${_cli_test} TestCLI${_cli_test}.py "${_preint_cli}")
+  endforeach ()
 endif ()
 
 # The float64 reference (preint_reference.py) against closed forms, and validated

@@ -264,7 +264,8 @@ def run(argv):
     start = time.perf_counter()
     volume = inputs.read(spec, args, messages, progress)
     progress.done("read %s in %.2f s" % (spec.label(), time.perf_counter() - start))
-    print("volume: %s" % volume.description)
+    if not args.print_tf:   # --print-tf: stdout is the JSON alone
+        print("volume: %s" % volume.description)
 
     hu = transfer.detect_hu(args.hu, volume.scalar_type, volume.scalar_range)
     tf = transfer.resolve_auto(tf_choice, hu)

@@ -102,7 +102,7 @@ def classify(inputs, file_range=None):
             file_range = _pattern_range(path)
         return InputSpec("pattern", [path], pattern=path, file_range=tuple(file_range))
     if file_range is not None:
-        raise UsageError("--range goes with a printf pattern (e.g. slice_%04d.png); "
+        raise UsageError("--range goes with a printf pattern (e.g. slice_%%04d.png); "
                          "%s has no %%d conversion" % path)
     if os.path.isdir(path):
         return InputSpec("directory", [path])
@@ -200,7 +200,7 @@ def read(spec, args, messages, progress):
         reader.SetFileName(spec.paths[0])
     messages.watch(reader)
     reader.AddObserver(vtkCommand.ProgressEvent, lambda caller, event: progress.update(
-        "reading %s: %3.0f%%" % (label, 100.0 * caller.GetProgress())))
+        "reading %s: %3.0f%%" % (label, 100.0 * caller.GetProgress()), caller.GetProgress()))
     progress.update("reading %s ..." % label, force=True)
     with capture_native_stderr() as native:
         reader.Update()

@@ -21,20 +21,25 @@ class Progress:
         self.min_interval = min_interval
         self._width = 0
         self._last = 0.0
+        self._step = None
         ACTIVE[:] = [self]
         try:
             self._stream = os.fdopen(os.dup(sys.stderr.fileno()), "w", buffering=1)
         except (OSError, ValueError, AttributeError):
             self._stream = sys.stderr
 
-    def update(self, text, force=False):
-        """Rewrites the line (at most every min_interval seconds unless forced)."""
+    def update(self, text, fraction=None, force=False):
+        """Rewrites the line: at most every min_interval seconds, unless forced or `fraction`
+        (0..1) reached a new tenth, so that short jobs still show their steps."""
         if not self.enabled:
             return
         now = time.monotonic()
-        if not force and now - self._last < self.min_interval:
+        step = None if fraction is None else int(10 * fraction + 1e-9)
+        if not force and now - self._last < self.min_interval and (
+                step is None or step == self._step):
             return
         self._last = now
+        self._step = step
         pad = max(0, self._width - len(text))
         self._stream.write("\r" + text + " " * pad)
         self._stream.flush()
