@@ -84,11 +84,12 @@ def write_png_stack(directory, volume, name="slice_%03d.png", fmt=None):
     return pattern
 
 
-def write_stack(directory, volume, ext, fmt, name="slice_%03d", attributes=None):
+def write_stack(directory, volume, ext, fmt, name="slice_%03d", attributes=None, first=0):
+    """One image of OIIO type fmt per z slice, numbered from `first`, top row first."""
     os.makedirs(directory, exist_ok=True)
     pattern = os.path.join(directory, name + ext)
     for k in range(volume.shape[0]):
-        write_image(pattern % k, volume[k, ::-1], fmt, attributes)
+        write_image(pattern % (first + k), volume[k, ::-1], fmt, attributes)
     return pattern
 
 
