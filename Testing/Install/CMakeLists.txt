@@ -14,4 +14,5 @@ add_test(NAME PreIntegration-InstallTree
     -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstallTree.cmake")
 set_tests_properties(PreIntegration-InstallTree PROPERTIES
   LABELS "PreIntegration;Install"
+  RESOURCE_LOCK PreIntegrationInstall # cmake --install of the same build tree
   TIMEOUT 300)

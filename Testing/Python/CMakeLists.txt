@@ -34,6 +34,10 @@ if (PREINTEGRATION_USE_OPENIMAGEIO)
   # <repo>/../shared/data.
   preint_add_python_test(CLIRealCT TestCLIRealCT.py "${_preint_cli}")
   set_tests_properties(PreIntegrationPython-CLIRealCT PROPERTIES SKIP_RETURN_CODE 77)
+  # `make install` + the installed command (no PYTHONPATH, through a symbolic link too).
+  preint_add_python_test(CLIInstall TestCLIInstall.py "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}")
+  set_tests_properties(PreIntegrationPython-CLIInstall PROPERTIES
+    RESOURCE_LOCK PreIntegrationInstall LABELS "PreIntegration;Python;Install")
 endif ()
 
 # The float64 reference (preint_reference.py) against closed forms, and validated

@@ -161,8 +161,8 @@ def make_parser():
                           "upload and table build, ms/frame is the median of the others")
     run.add_argument("--no-labels", action="store_true", help="no labels on --compare panels")
     run.add_argument("-q", "--quiet", action="store_true", help="no progress line")
-    run.add_argument("--version", action="version",
-                     version="%s %s" % (PROGRAM, __version__))
+    run.add_argument("--version", action="store_true",
+                     help="print the version and where the packages come from, and exit")
     return p
 
 
@@ -184,6 +184,20 @@ def list_presets():
         preset = PRESETS[name]
         lines.append("%s: %s [%s positions]" % (name, preset["description"], preset["space"]))
     return "\n".join(lines)
+
+
+def version_text():
+    import preint_render
+    try:
+        import preintegration
+        from vtkmodules.vtkCommonCore import vtkVersion
+        module = "preintegration %s: %s (VTK %s)" % (
+            preintegration.__version__, os.path.dirname(preintegration.__file__),
+            vtkVersion.GetVTKVersion())
+    except ImportError as e:
+        module = "preintegration: not importable (%s)" % e
+    return "%s %s\npreint_render: %s\n%s" % (PROGRAM, __version__,
+                                             os.path.dirname(preint_render.__file__), module)
 
 
 def display_needed():
@@ -234,6 +248,9 @@ def ensure_display(argv):
 def run(argv):
     parser = make_parser()
     args = parser.parse_args(argv)
+    if args.version:
+        print(version_text())
+        return 0
     if args.list_tfs:
         print(list_presets())
         return 0
