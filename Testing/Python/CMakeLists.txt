@@ -26,8 +26,8 @@ if (PREINTEGRATION_USE_OPENIMAGEIO)
   preint_add_python_test(OIIOStackSpacing TestOIIOStackSpacing.py)
   # preint-render, driven end to end as a subprocess (cli_testing.py holds the helpers).
   set(_preint_cli "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/preint-render")
-  foreach (_cli_test IN ITEMS Render Formats OutputEXR TransferFunctions Presets Hounsfield UsageErrors
-                              InputErrors)
+  foreach (_cli_test IN ITEMS Render Camera Formats OutputEXR TransferFunctions Presets
+                              Hounsfield UsageErrors InputErrors)
     preint_add_python_test(CLI${_cli_test} TestCLI${_cli_test}.py "${_preint_cli}")
   endforeach ()
   # A real CT volume as a TIFF stack: skipped (77) without $PREINTEGRATION_DATA_DIR or

@@ -1,6 +1,7 @@
 """preint-render end to end: a PNG stack written here in (pattern, --range, directory, list
 of files), a PNG out; its content; pre vs post against a finely sampled reference; --compare;
-the camera options; progress and timing output; no X display (runs itself under xvfb-run)."""
+progress and timing output; the default output name; no X display (runs itself under
+xvfb-run). (The camera options: TestCLICamera.py.)"""
 import json
 import os
 import shutil
@@ -104,42 +105,11 @@ plain = C.read_png8(out("nolabels.png"))
 check(np.array_equal(plain[:, :w], renders[("post", 1)]) and
       np.array_equal(plain[:, w + 2:], renders[("pre", 1)]), "--no-labels panels differ")
 
-# 5. The camera: azimuth 180 looks from behind, elevation 90 from above; zoom enlarges.
-def mask(path):
-    return C.read_png8(path).max(axis=2) > 0
-
-
-masks = {}
-for name, args in (("front", []), ("back", ["--azimuth", 180]), ("top", ["--elevation", 90]),
-                   ("zoom", ["--zoom", 1.5])):
-    C.run_ok([pattern, "-o", out("cam_%s.png" % name)] + common + args)
-    masks[name] = mask(out("cam_%s.png" % name))
-# The ball is centred; the box (x max) is right of it from the front, left from behind.
-def column(m):
-    return np.nonzero(m)[1].mean() / m.shape[1]
-
-
-check(column(masks["front"]) > 0.51 and column(masks["back"]) < 0.49,
-      "azimuth 180 should move the box from right (%.3f) to left (%.3f)"
-      % (column(masks["front"]), column(masks["back"])))
-# The box (x max, y min, z min) is at the bottom right from the front, at the top right
-# from above (view-up -z).
-def box_row(m):
-    rows, cols = np.nonzero(m[:, int(0.65 * m.shape[1]):])
-    check(len(rows) > 10, "the box is not in the picture")
-    return rows.mean() / m.shape[0]
-
-
-check(box_row(masks["front"]) > 0.55, "front: the box should be low (%.2f)" % box_row(masks["front"]))
-check(box_row(masks["top"]) < 0.45, "elevation 90: the box should be high (%.2f)"
-      % box_row(masks["top"]))
-check(masks["zoom"].sum() > 1.8 * masks["front"].sum(), "zoom 1.5 did not enlarge the volume")
-
-# 6. The default output name: INPUT's name + .png in the current directory.
+# 5. The default output name: INPUT's name + .png in the current directory.
 C.run_ok([os.path.dirname(pattern)] + common, cwd=work)
 check(os.path.isfile(os.path.join(work, "stack.png")), "no default output stack.png")
 
-# 7. Without an X display, it runs itself under xvfb-run (Debian's VTK needs X).
+# 6. Without an X display, it runs itself under xvfb-run (Debian's VTK needs X).
 if shutil.which("xvfb-run"):
     env = C.clean_env()
     env.pop("DISPLAY", None)

@@ -123,8 +123,11 @@ def make_parser():
                         "is the smallest spacing / F")
     p.add_argument("--size", type=_size, default=(512, 512), metavar="WxH",
                    help="picture size (default 512x512)")
+    p.add_argument("--up", choices=("x", "y", "z", "-x", "-y", "-z"), default="y",
+                   help="the data axis pointing up before --azimuth/--elevation: y (default, "
+                        "looking down -z) or z (looking along +y: a coronal view of CT/MRI)")
     p.add_argument("--azimuth", type=_finite, default=0.0, metavar="A",
-                   help="degrees about the view-up axis (default 0: looking down -z, y up)")
+                   help="degrees about the up axis (default 0)")
     p.add_argument("--elevation", type=_finite, default=0.0, metavar="E",
                    help="degrees towards the view-up axis, after the azimuth")
     p.add_argument("--zoom", type=_positive, default=1.0, metavar="F",
@@ -303,7 +306,7 @@ def run(argv):
     sample_distance = unit_distance / args.slices_per_voxel
     scene = Scene(volume, placed.volume_property(unit_distance), args.size, sample_distance,
                   messages)
-    scene.set_camera(args.azimuth, args.elevation, args.zoom)
+    scene.set_camera(args.azimuth, args.elevation, args.zoom, args.up)
     modes = ["post", "pre"] if args.compare else [args.mode]
     panels = []
     for mode in modes:

@@ -11,15 +11,25 @@ from preint_render.messages import CLIError
 MODES = {"pre": "pre-integrated", "post": "post-classification"}
 
 
-def camera_vectors(azimuth, elevation):
-    """Direction (focal point -> camera) and view-up for VTK's default view (camera on +z,
-    y up) turned by `azimuth` degrees about the up axis, then `elevation` degrees towards
-    the up axis. Unlike vtkCamera::Elevation the view-up turns too, so +-90 is well defined."""
+# The view before --azimuth/--elevation for each --up axis: (toward the camera, view-up).
+# y: VTK's default (camera on +z); z: a coronal view of a medical volume (camera on -y).
+BASE_VIEWS = {
+    "y": ((0, 0, 1), (0, 1, 0)), "-y": ((0, 0, 1), (0, -1, 0)),
+    "z": ((0, -1, 0), (0, 0, 1)), "-z": ((0, 1, 0), (0, 0, -1)),
+    "x": ((0, 0, 1), (1, 0, 0)), "-x": ((0, 0, 1), (-1, 0, 0)),
+}
+
+
+def camera_vectors(azimuth, elevation, up="y"):
+    """Direction (focal point -> camera) and view-up: the --up base view turned by
+    `azimuth` degrees about the up axis, then `elevation` degrees towards it. Unlike
+    vtkCamera::Elevation the view-up turns too, so +-90 is well defined."""
+    d0, u0 = (np.array(v, dtype=float) for v in BASE_VIEWS[up])
+    r0 = np.cross(u0, d0)
     a, e = math.radians(azimuth), math.radians(elevation)
-    toward = np.array([math.sin(a), 0.0, math.cos(a)])  # after the azimuth
-    up = np.array([0.0, 1.0, 0.0])
-    direction = math.cos(e) * toward + math.sin(e) * up
-    view_up = -math.sin(e) * toward + math.cos(e) * up
+    toward = math.cos(a) * d0 + math.sin(a) * r0
+    direction = math.cos(e) * toward + math.sin(e) * u0
+    view_up = -math.sin(e) * toward + math.cos(e) * u0
     return direction, view_up
 
 
@@ -58,8 +68,8 @@ class Scene:
         self.window.SetSize(*size)
         self.window.AddRenderer(self.renderer)
 
-    def set_camera(self, azimuth, elevation, zoom):
-        direction, view_up = camera_vectors(azimuth, elevation)
+    def set_camera(self, azimuth, elevation, zoom, up="y"):
+        direction, view_up = camera_vectors(azimuth, elevation, up)
         camera = self.renderer.GetActiveCamera()
         camera.SetFocalPoint(0.0, 0.0, 0.0)
         camera.SetPosition(*direction)
