@@ -1,6 +1,5 @@
 """preint-render: the command line and the run (read, classify, render, write)."""
 import argparse
-import json
 import math
 import os
 import re
@@ -297,10 +296,15 @@ def run(argv):
     if args.print_tf:
         obj = placed.to_json()
         obj["unit_distance"] = placed.unit_distance or unit_distance
-        print(json.dumps(obj, indent=2))
+        obj["description"] = "%s (%s positions placed on %s%s)" % (
+            tf.description or tf.name, tf.space, volume.description,
+            "; " + note if note else "; window %g..%g" % window if tf.space == "relative"
+            else "")
+        print(transfer.dumps(obj))
         return 0
-    print("transfer function: %s (%s positions%s)" % (tf.name, tf.space,
-                                                       "; " + note if note else ""))
+    print("transfer function: %s (%s positions%s), unit distance %g" % (
+        tf.name, tf.space, "; " + note if note else "",
+        placed.unit_distance or unit_distance))
 
     from preint_render.render import MODES, Scene
     sample_distance = unit_distance / args.slices_per_voxel
@@ -346,6 +350,12 @@ def main(argv=None):
         sys.stdout.flush()
         sys.stderr.write("%s: error: %s\n" % (PROGRAM, e))
         return e.code
+    except BrokenPipeError:   # stdout closed early (| head): stop quietly
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except OSError:
+            pass
+        return EXIT_FAILURE
     except KeyboardInterrupt:
         clear_active()
         sys.stderr.write("\n%s: interrupted\n" % PROGRAM)

@@ -192,6 +192,21 @@ class TransferFunction:
         return prop
 
 
+def dumps(obj):
+    """JSON with one point per line."""
+    lines = ["{"]
+    items = list(obj.items())
+    for i, (key, value) in enumerate(items):
+        comma = "," if i < len(items) - 1 else ""
+        if isinstance(value, list):
+            points = ",\n".join("    " + json.dumps(p) for p in value)
+            lines.append("  %s: [\n%s\n  ]%s" % (json.dumps(key), points, comma))
+        else:
+            lines.append("  %s: %s%s" % (json.dumps(key), json.dumps(value), comma))
+    lines.append("}")
+    return "\n".join(lines)
+
+
 def _num(v):
     v = float(v)
     return int(v) if v.is_integer() and abs(v) < 1e15 else round(v, 9)
@@ -252,10 +267,11 @@ def from_json(obj, source, name=None):
     else:
         color = [(opacity[0][0], 1.0, 1.0, 1.0)]
     if space == "relative":
-        for x, _ in opacity:
-            if not 0.0 <= x <= 1.0:
-                raise UsageError("%s: a \"relative\" opacity point at x = %g is outside [0, 1]"
-                                 % (source, x))
+        for key, points in (("opacity", opacity), ("color", color if "color" in obj else [])):
+            for point in points:
+                if not 0.0 <= point[0] <= 1.0:
+                    raise UsageError("%s: a \"relative\" %s point at x = %g is outside [0, 1]"
+                                     % (source, key, point[0]))
     color_space = _choice(obj, "color_space", COLOR_SPACES, "rgb", source)
     interpolation = _choice(obj, "interpolation", INTERPOLATIONS, "linear", source)
     unit_distance = obj.get("unit_distance", "voxel")
