@@ -242,8 +242,10 @@ def ensure_display(argv):
     sys.stdout.flush()
     sys.stderr.flush()
     script = os.path.abspath(sys.argv[0])
-    command = [sys.executable, script] if os.path.isfile(script) else [sys.executable, "-m",
-                                                                       "preint_render"]
+    if os.path.isfile(script) and os.path.basename(script) != "__main__.py":
+        command = [sys.executable, script]           # the launcher
+    else:                                            # python3 -m preint_render
+        command = [sys.executable, "-m", "preint_render"]
     os.execv(xvfb, [xvfb, "-a", "-s", "-screen 0 1280x1024x24"] + command + list(argv))
 
 

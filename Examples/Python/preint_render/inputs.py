@@ -240,8 +240,9 @@ def read(spec, args, messages, progress):
         dims[0], dims[1], dims[2], image.GetScalarTypeAsString(),
         " ".join("%g" % s for s in spacing), lo, hi)
     if spec.is_stack:
-        description += " (%s %s, %d slices)" % (reader.GetInputModeAsString(),
-                                                reader.GetFileFormatName(), dims[2])
+        description += " (%s %s, %d slice%s)" % (reader.GetInputModeAsString(),
+                                                 reader.GetFileFormatName(), dims[2],
+                                                 "s" if dims[2] != 1 else "")
     return Volume(image, user_matrix, description)
 
 
