@@ -45,4 +45,10 @@ check("transfer function: ct-bone" in r.stdout, r.describe())
 check(np.array_equal(C.read_png8(out("auto_hu.png")), a), "auto should be ct-bone here")
 r = C.run_ok(base + ["-o", out("auto_u8.png")])
 check("transfer function: ramp" in r.stdout, r.describe())
+# Float data far below -1000 is not CT: ramp, and a picture.
+C.write_stack(out("far_below"), C.phantom(np.float32, offset=-1e5), ".exr", "float")
+r = C.run_ok([out("far_below")] + args_hu[1:] + ["-o", out("far_below.png")])
+check("transfer function: ramp" in r.stdout and "not recognised as CT" not in r.stdout,
+      r.describe())
+check(C.read_png8(out("far_below.png")).max() > 0, "float data at -1e5: empty picture")
 print("ok")

@@ -100,8 +100,9 @@ def detect_hu(option, scalar_type, scalar_range):
     lo, hi = scalar_range
     signed_or_float = scalar_type in ("short", "int", "long", "long long", "float", "double",
                                       "signed char", "idtype")
-    if signed_or_float and lo <= -900:
-        return HUMapping(1.0, 0.0, "auto: signed data down to %g, taken as HU" % lo)
+    # Air is about -1000 HU; padding outside the scan -1024, -2048 or -3024.
+    if signed_or_float and -3100 <= lo <= -900 and 0 < hi <= 32767:
+        return HUMapping(1.0, 0.0, "auto: signed data %g..%g, taken as HU" % (lo, hi))
     if scalar_type == "unsigned short" and lo >= 0 and 255 < hi <= 4095:
         return HUMapping(1.0, -1024.0,
                          "auto: unsigned 16-bit data up to %g, taken as HU + 1024" % hi)
