@@ -24,7 +24,8 @@ set(private_headers
 
 # The mapper's GLSL, compiled into the library as C strings.
 foreach (_shader IN ITEMS
-    vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS vtkPreIntegrationCompositeFS)
+    vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS vtkPreIntegrationCompositeFS
+    vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS)
   vtk_encode_string(
     INPUT         "${_rendering}/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

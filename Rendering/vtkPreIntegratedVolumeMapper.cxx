@@ -3,6 +3,8 @@
 #include "vtkPreIntegratedVolumeMapperFS.h"
 #include "vtkPreIntegratedVolumeMapperVS.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
+#include "vtkPreIntegrationBoundsFS.h"
+#include "vtkPreIntegrationBoundsVS.h"
 #include "vtkPreIntegrationBricks.h"
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationSlicer.h"
@@ -69,6 +71,67 @@ void ToColumnMajor(const vtkMatrix4x4* m, float out[16])
   }
 }
 
+// Saves the stencil function, operations and write mask, restores them on destruction
+// (vtkOpenGLState has no scoped saver for them).
+class StencilSaver
+{
+public:
+  StencilSaver(vtkOpenGLState* state, bool active)
+    : State(active ? state : nullptr)
+  {
+    if (this->State)
+    {
+      glGetIntegerv(GL_STENCIL_FUNC, &this->Values[0]);
+      glGetIntegerv(GL_STENCIL_REF, &this->Values[1]);
+      glGetIntegerv(GL_STENCIL_VALUE_MASK, &this->Values[2]);
+      glGetIntegerv(GL_STENCIL_FAIL, &this->Values[3]);
+      glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &this->Values[4]);
+      glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &this->Values[5]);
+      glGetIntegerv(GL_STENCIL_WRITEMASK, &this->Values[6]);
+    }
+  }
+  ~StencilSaver()
+  {
+    if (this->State)
+    {
+      const GLint* v = this->Values;
+      this->State->vtkglStencilFunc(v[0], v[1], static_cast<unsigned int>(v[2]));
+      this->State->vtkglStencilOp(v[3], v[4], v[5]);
+      this->State->vtkglStencilMask(static_cast<unsigned int>(v[6]));
+    }
+  }
+
+private:
+  vtkOpenGLState* State;
+  GLint Values[7] = { 0, 0, 0, 0, 0, 0, 0 };
+};
+
+// Whether the property's gradient opacity would change the picture: VTK's own mappers
+// create a default one (constant 1) when they query it, so only a function with some
+// value other than 1 counts.
+bool HasEffectiveGradientOpacity(vtkVolumeProperty* prop)
+{
+  if (!prop->HasGradientOpacity(0) || prop->GetDisableGradientOpacity(0))
+  {
+    return false;
+  }
+  vtkPiecewiseFunction* f = prop->GetStoredGradientOpacity(0);
+  if (!f)
+  {
+    return false;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // The validated input of a render.
 struct InputInfo
 {
@@ -86,6 +149,7 @@ struct Frame
   bool Perspective = true;
   double Corners[8][3];  // the box's corners in eye coordinates
   double ZCut = 0.0;     // eye z just behind the near plane
+  double ZFar = 0.0;     // eye z of the far plane
   double DepthA = 0.0;   // projection terms: window depth -> eye z
   double DepthB = 0.0;
   double Distance = 1.0; // slice spacing (eye = world units)
@@ -113,7 +177,8 @@ public:
   vtkPreIntegrationDepthCopy Depth;
   vtkPreIntegrationAccumulationBuffer Accumulation;
   vtkPreIntegrationBricks Bricks;
-  std::vector<std::array<double, 24>> BrickCorners; // drawn bricks of this frame, eye space
+  std::vector<std::array<double, 24>> SubBox; // the part of the box sliced, eye space
+  std::vector<std::array<int, 3>> Planes;     // per slice: m, first vertex, vertex count
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
 
   // What the volume texture holds.
@@ -128,6 +193,15 @@ public:
   vtkSmartPointer<vtkOpenGLVertexArrayObject> ExitVAO;
   vtkShaderProgram* Programs[3] = { nullptr, nullptr, nullptr }; // of the VAOs' set up
   std::vector<float> Vertices;
+
+  // Empty-space bounds: the visible bricks' boundary surface (index coordinates), uploaded
+  // when the visible set or the box changes.
+  vtkSmartPointer<vtkOpenGLBufferObject> SurfaceVBO;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> SurfaceVAO;
+  vtkShaderProgram* SurfaceProgram = nullptr; // the VAO's set up
+  std::vector<float> SurfaceVertices;
+  std::array<double, 12> SurfaceKey; // e0, box lo, box hi the surface was built for
+  bool SurfaceUploaded = false;
 
   // AutoAdjustSampleDistances: estimated full-quality draw time in seconds.
   double FullQualitySeconds = -1.0;
@@ -154,6 +228,10 @@ public:
     this->EntryVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     this->ExitVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     this->Programs[0] = this->Programs[1] = this->Programs[2] = nullptr;
+    this->SurfaceVBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->SurfaceVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    this->SurfaceProgram = nullptr;
+    this->SurfaceUploaded = false;
   }
 
   void Release(vtkWindow* w)
@@ -167,7 +245,12 @@ public:
     this->EntryVAO->ReleaseGraphicsResources();
     this->ExitVAO->ReleaseGraphicsResources();
     this->Programs[0] = this->Programs[1] = this->Programs[2] = nullptr;
+    this->SurfaceVBO->ReleaseGraphicsResources();
+    this->SurfaceVAO->ReleaseGraphicsResources();
+    this->SurfaceProgram = nullptr;
+    this->SurfaceUploaded = false;
     this->FramebufferFetch = -1;
+    this->StencilExport = -1;
     this->UploadedArray = nullptr;
   }
 
@@ -180,26 +263,47 @@ public:
   void Draw(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     const InputInfo& info, const Frame& frame,
     const vtkPreIntegrationTableTextures::Entry& table);
+  // The empty-space bounds into the depth/stencil attachment (bound and cleared).
+  bool DrawBounds(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    const Frame& frame, double zTop, bool nearBound, bool farBound);
+  int GroupSize = 1; // slices per stencil group
 
-  // Whether the context offers what the back-sample reuse needs (asked once per window).
+  // Whether the context offers what the back-sample reuse needs, and what the
+  // empty-space bounds need (asked once per window).
   int FramebufferFetch = -1;
+  int StencilExport = -1;
+  void QueryExtensions()
+  {
+    bool fetch = false, location = false, stencil = false, early = false;
+    GLint n = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint i = 0; i < n; ++i)
+    {
+      const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+      const std::string name = e ? e : "";
+      fetch = fetch || name == "GL_EXT_shader_framebuffer_fetch";
+      location = location || name == "GL_ARB_explicit_attrib_location";
+      stencil = stencil || name == "GL_ARB_shader_stencil_export";
+      early = early || name == "GL_ARB_shader_image_load_store";
+    }
+    this->FramebufferFetch = fetch && location ? 1 : 0;
+    this->StencilExport = stencil && early ? 1 : 0;
+  }
   bool SupportsFramebufferFetch()
   {
     if (this->FramebufferFetch < 0)
     {
-      bool fetch = false, location = false;
-      GLint n = 0;
-      glGetIntegerv(GL_NUM_EXTENSIONS, &n);
-      for (GLint i = 0; i < n; ++i)
-      {
-        const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
-        const std::string name = e ? e : "";
-        fetch = fetch || name == "GL_EXT_shader_framebuffer_fetch";
-        location = location || name == "GL_ARB_explicit_attrib_location";
-      }
-      this->FramebufferFetch = fetch && location ? 1 : 0;
+      this->QueryExtensions();
     }
     return this->FramebufferFetch == 1;
+  }
+  bool SupportsBounds()
+  {
+    if (this->StencilExport < 0)
+    {
+      this->QueryExtensions();
+    }
+    return this->StencilExport == 1;
   }
 
   enum Pass
@@ -209,10 +313,14 @@ public:
     ExitPass = 2
   };
 
-  static std::string ShaderSource(
-    const char* source, int pass, const Frame& frame, bool preIntegrated, bool reuse)
+  static std::string ShaderSource(const char* source, int pass, const Frame& frame,
+    bool preIntegrated, bool reuse, bool earlyTests = false)
   {
     std::ostringstream defs;
+    if (earlyTests && pass == SlicePass)
+    {
+      defs << "#define EARLY_TESTS\n";
+    }
     if (reuse && pass == SlicePass)
     {
       defs << "#define REUSE_BACK_SAMPLES\n";
@@ -321,7 +429,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(
   {
     this->WarnOnce(self, "Shading is not supported and is ignored.");
   }
-  if (info.Property->HasGradientOpacity(0) && !info.Property->GetDisableGradientOpacity(0))
+  if (HasEffectiveGradientOpacity(info.Property))
   {
     this->WarnOnce(self, "Gradient opacity is not supported and is ignored.");
   }
@@ -498,6 +606,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
   const double zFar = frame.Perspective ? -B / (1.0 + A) : (1.0 - B) / A;
   frame.DepthA = A;
   frame.DepthB = B;
+  frame.ZFar = zFar;
   // Just behind the near plane, so that the near cross section is not clipped.
   frame.ZCut = zNear - std::max(1e-3 * std::abs(zNear - zFar), 1e-6 * std::abs(zNear));
 
@@ -600,38 +709,108 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   vtkOpenGLRenderWindow* win, const InputInfo& info, const Frame& frame,
   const vtkPreIntegrationTableTextures::Entry& table)
 {
-  // Empty-space skipping: slice only the bricks a visible slab can touch, when that saves
-  // a good part of the volume (more bricks mean more, smaller polygons).
-  this->BrickCorners.clear();
+  // Empty-space skipping (see vtkPreIntegrationBricks): when a good part of the bricks is
+  // invisible, only the sub-box around the visible ones is sliced, and per pixel only the
+  // slices between the nearest and the farthest visible brick on the pixel's ray are
+  // shaded (a depth/stencil test, early, rejects the others before the shader runs).
   self->LastSkippedBrickFraction = 0.0;
-  if (self->SkipEmptySpace && this->Bricks.GetNumberOfBricks() > 1)
+  bool skip = false;
+  double subLo[3], subHi[3];
+  const int e0[3] = { info.Extent[0], info.Extent[2], info.Extent[4] };
+  const bool thin[3] = { info.Extent[1] == info.Extent[0], info.Extent[3] == info.Extent[2],
+    info.Extent[5] == info.Extent[4] };
+  if (self->SkipEmptySpace && this->Bricks.GetNumberOfBricks() > 1 && this->SupportsBounds())
   {
     const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
-    const double drawn = this->Bricks.Classify(info.Property->GetScalarOpacity(0), bin);
-    if (drawn < 0.85)
+    const double visible = this->Bricks.Classify(info.Property->GetScalarOpacity(0), bin);
+    double vb[6];
+    if (visible < 0.85)
     {
-      self->LastSkippedBrickFraction = 1.0 - drawn;
-      const int e0[3] = { info.Extent[0], info.Extent[2], info.Extent[4] };
-      const bool thin[3] = { info.Extent[1] == info.Extent[0], info.Extent[3] == info.Extent[2],
-        info.Extent[5] == info.Extent[4] };
-      this->Bricks.GetDrawnCorners(e0, thin, frame.BoxLoIndex, frame.BoxHiIndex,
-        frame.IndexToEye->GetData(), this->BrickCorners);
+      self->LastSkippedBrickFraction = 1.0 - visible;
+      if (!this->Bricks.GetVisibleBounds(vb))
+      {
+        self->LastNumberOfSlices = 0;
+        return; // everything is transparent
+      }
+      skip = true;
+      // The sub-box: the visible bricks and a margin of one slab (in voxels), so that every
+      // slice the bounds let through is drawn.
+      const double* m = frame.IndexToEye->GetData();
+      double minLen = VTK_DOUBLE_MAX;
+      for (int k = 0; k < 3; ++k)
+      {
+        if (!thin[k])
+        {
+          const double len = std::sqrt(m[k] * m[k] + m[4 + k] * m[4 + k] + m[8 + k] * m[8 + k]);
+          minLen = len > 0.0 ? std::min(minLen, len) : minLen;
+        }
+      }
+      const double margin = minLen < VTK_DOUBLE_MAX ? std::ceil(frame.Distance / minLen) + 1.0 : 1.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        subLo[k] = thin[k] ? frame.BoxLoIndex[k]
+                           : std::max(frame.BoxLoIndex[k], e0[k] + vb[2 * k] - margin);
+        subHi[k] = thin[k] ? frame.BoxHiIndex[k]
+                           : std::min(frame.BoxHiIndex[k], e0[k] + vb[2 * k + 1] + margin);
+        if (!(subHi[k] > subLo[k]))
+        {
+          self->LastNumberOfSlices = 0;
+          return; // the visible bricks are cropped away
+        }
+      }
+      // The boundary surface, rebuilt when the visible set or the box changes.
+      std::array<double, 12> key;
+      for (int k = 0; k < 3; ++k)
+      {
+        key[k] = e0[k];
+        key[3 + k] = frame.BoxLoIndex[k];
+        key[6 + k] = frame.BoxHiIndex[k];
+        key[9 + k] = thin[k];
+      }
+      if (this->Bricks.TakeChanged() || key != this->SurfaceKey || !this->SurfaceUploaded)
+      {
+        this->SurfaceVertices.clear();
+        this->Bricks.BuildSurface(
+          e0, thin, frame.BoxLoIndex, frame.BoxHiIndex, this->SurfaceVertices);
+        this->SurfaceKey = key;
+        this->SurfaceUploaded =
+          this->SurfaceVBO->Upload(this->SurfaceVertices, vtkOpenGLBufferObject::ArrayBuffer);
+        if (!this->SurfaceUploaded)
+        {
+          vtkErrorWithObjectMacro(self, "Could not upload the empty-space geometry.");
+          return;
+        }
+      }
     }
   }
 
   this->Vertices.clear();
+  this->Planes.clear();
   double zMin = 0.0, zTop = 0.0;
   vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zTop);
   int slices = 0;
-  if (self->LastSkippedBrickFraction > 0.0)
+  if (skip)
   {
+    // The sub-box on the whole box's plane lattice (anchored at its nearest corner).
+    this->SubBox.resize(1);
+    for (int c = 0; c < 8; ++c)
+    {
+      const double p[4] = { (c & 1) ? subHi[0] : subLo[0], (c & 2) ? subHi[1] : subLo[1],
+        (c & 4) ? subHi[2] : subLo[2], 1.0 };
+      double e[4];
+      frame.IndexToEye->MultiplyPoint(p, e);
+      for (int k = 0; k < 3; ++k)
+      {
+        this->SubBox[0][3 * c + k] = e[k] / e[3];
+      }
+    }
     slices = vtkPreIntegrationSlicer::BuildBrickSlices(
-      this->BrickCorners, zTop, frame.Distance, frame.ZCut, this->Vertices);
+      this->SubBox, zTop, frame.Distance, frame.ZCut, this->Vertices, &this->Planes);
   }
   else
   {
     slices = vtkPreIntegrationSlicer::BuildSlices(
-      frame.Corners, frame.Distance, frame.ZCut, this->Vertices, zTop);
+      frame.Corners, frame.Distance, frame.ZCut, this->Vertices, zTop, &this->Planes);
   }
   const int sliceVerts = static_cast<int>(this->Vertices.size() / 3);
   const int entryVerts = vtkPreIntegrationSlicer::BuildEntry(
@@ -648,6 +827,20 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   if (sliceVerts + entryVerts == 0)
   {
     return; // behind the camera
+  }
+
+  // Which bounds apply: the near one when the near plane does not cut the surface (its
+  // nearest point is then in front of the camera), the far one when the far plane does
+  // not (the volume's corners tell, the surface lies inside the box).
+  bool nearBound = false, farBound = false;
+  if (skip)
+  {
+    nearBound = farBound = true;
+    for (int c = 0; c < 8; ++c)
+    {
+      nearBound = nearBound && frame.Corners[c][2] < frame.ZCut;
+      farBound = farBound && frame.Corners[c][2] > frame.ZFar;
+    }
   }
 
   std::string error;
@@ -670,21 +863,31 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   vtkOpenGLState* state = win->GetState();
   vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable stencilTestSaver(state, GL_STENCIL_TEST);
   vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
   vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
   vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+  vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
   vtkOpenGLState::ScopedglScissor scissorSaver(state);
   vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
+  StencilSaver stencilSaver(state, skip);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_STENCIL_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglDisable(GL_CULL_FACE);
-  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse, error))
+  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse, skip, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
+    return;
+  }
+  if (skip && !this->DrawBounds(self, win, frame, zTop, nearBound, farBound))
+  {
+    this->Accumulation.Abort(win);
     return;
   }
 
@@ -712,6 +915,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     static_cast<float>(frame.DepthB) };
   const float viewportOrigin[2] = { 0.0f, 0.0f }; // the float target is the viewport
   const int numClip = static_cast<int>(frame.ClipPlanes.size() / 4);
+  const int groupSize = this->GroupSize;
 
   // Back to front: the exit slabs (reuse only), the slices, the entry slabs.
   for (const int pass : { ExitPass, SlicePass, EntryPass })
@@ -723,10 +927,11 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     {
       continue;
     }
+    const bool tested = slicePass && skip;
     const std::string vs =
-      ShaderSource(vtkPreIntegratedVolumeMapperVS, pass, frame, preIntegrated, reuse);
+      ShaderSource(vtkPreIntegratedVolumeMapperVS, pass, frame, preIntegrated, reuse, tested);
     const std::string fs =
-      ShaderSource(vtkPreIntegratedVolumeMapperFS, pass, frame, preIntegrated, reuse);
+      ShaderSource(vtkPreIntegratedVolumeMapperFS, pass, frame, preIntegrated, reuse, tested);
     if (reuse)
     {
       // The reusing slice pass blends in its shader and keeps its front samples.
@@ -739,6 +944,26 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
         state->vtkglEnable(GL_BLEND);
       }
       this->Accumulation.DrawToBoth(slicePass);
+    }
+    // Only the slices are bounded; the entry and exit slabs are one layer each.
+    if (tested && farBound)
+    {
+      state->vtkglEnable(GL_DEPTH_TEST);
+      state->vtkglDepthFunc(GL_LEQUAL);
+    }
+    else
+    {
+      state->vtkglDisable(GL_DEPTH_TEST);
+    }
+    if (tested && nearBound)
+    {
+      state->vtkglEnable(GL_STENCIL_TEST);
+      state->vtkglStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      state->vtkglStencilMask(0);
+    }
+    else
+    {
+      state->vtkglDisable(GL_STENCIL_TEST);
     }
     vtkShaderProgram* program =
       win->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
@@ -787,7 +1012,27 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     {
       program->SetUniform4fv("clipPlanes", numClip, frame.ClipPlanes.data());
     }
-    glDrawArrays(GL_TRIANGLES, first, count);
+    if (tested && nearBound)
+    {
+      // One draw per group of slices: the stencil test lets group g through where the
+      // near bound's group is <= g.
+      for (size_t i = 0; i < this->Planes.size();)
+      {
+        const int g = this->Planes[i][0] / groupSize;
+        const int start = this->Planes[i][1];
+        int end = start;
+        for (; i < this->Planes.size() && this->Planes[i][0] / groupSize == g; ++i)
+        {
+          end = this->Planes[i][1] + this->Planes[i][2];
+        }
+        state->vtkglStencilFunc(GL_GEQUAL, std::min(g, 254), 0xFF);
+        glDrawArrays(GL_TRIANGLES, start, end - start);
+      }
+    }
+    else
+    {
+      glDrawArrays(GL_TRIANGLES, first, count);
+    }
     vao->Release();
   }
 
@@ -797,6 +1042,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   }
   table.Texture->Deactivate();
   volumeTex->Deactivate();
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_STENCIL_TEST);
   state->vtkglEnable(GL_BLEND); // the composite blends (the reusing pass did not)
   if (!this->Accumulation.End(win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2],
         frame.Viewport[3], error))
@@ -805,6 +1052,97 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     return;
   }
   self->LastNumberOfSlices = slices;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::DrawBounds(vtkPreIntegratedVolumeMapper* self,
+  vtkOpenGLRenderWindow* win, const Frame& frame, double zTop, bool nearBound, bool farBound)
+{
+  // Stencil groups: slice m is in group m / GroupSize, at most 255 groups (8 bits; 255
+  // itself marks pixels whose ray meets no visible brick).
+  int mMax = 0;
+  for (const auto& p : this->Planes)
+  {
+    mMax = std::max(mMax, p[0]);
+  }
+  this->GroupSize = std::max(1, (mMax + 254) / 254);
+  const int count = static_cast<int>(this->SurfaceVertices.size() / 3);
+  vtkOpenGLState* state = win->GetState();
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  float indexToEye[16];
+  ToColumnMajor(frame.IndexToEye, indexToEye);
+  const float depthAB[2] = { static_cast<float>(frame.DepthA), static_cast<float>(frame.DepthB) };
+  bool ok = true;
+  for (const bool nearPass : { true, false })
+  {
+    if (!nearPass)
+    {
+      // The far bound: cleared to 0 (nothing), or to 1 (everything) without one.
+      const float clearDepth = farBound ? 0.0f : 1.0f;
+      glClearBufferfv(GL_DEPTH, 0, &clearDepth);
+    }
+    if ((nearPass && !nearBound) || (!nearPass && !farBound) || count == 0)
+    {
+      continue;
+    }
+    if (nearPass)
+    {
+      state->vtkglDepthFunc(GL_LESS);
+      state->vtkglEnable(GL_STENCIL_TEST);
+      state->vtkglStencilFunc(GL_ALWAYS, 0, 0xFF);
+      state->vtkglStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      state->vtkglStencilMask(0xFF);
+    }
+    else
+    {
+      state->vtkglDepthFunc(GL_GREATER);
+      state->vtkglDisable(GL_STENCIL_TEST);
+    }
+    std::string defs = nearPass ? "#define NEAR_BOUND\n" : "";
+    if (frame.Perspective)
+    {
+      defs += "#define PERSPECTIVE\n";
+    }
+    std::string fs = vtkPreIntegrationBoundsFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::PreIntegration::Defines", defs);
+    vtkShaderProgram* program =
+      win->GetShaderCache()->ReadyShaderProgram(vtkPreIntegrationBoundsVS, fs.c_str(), "");
+    if (!program)
+    {
+      vtkErrorWithObjectMacro(self, "Could not compile the empty-space shaders.");
+      ok = false;
+      break;
+    }
+    if (this->SurfaceProgram != program)
+    {
+      this->SurfaceVAO->ShaderProgramChanged();
+      this->SurfaceProgram = program;
+    }
+    this->SurfaceVAO->Bind();
+    if (!this->SurfaceVAO->AddAttributeArray(
+          program, this->SurfaceVBO, "vertexIC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false))
+    {
+      vtkErrorWithObjectMacro(self, "Could not bind the empty-space geometry.");
+      this->SurfaceVAO->Release();
+      ok = false;
+      break;
+    }
+    program->SetUniformMatrix4x4("indexToEye", indexToEye);
+    program->SetUniformMatrix4x4("projection", const_cast<float*>(frame.Projection));
+    program->SetUniformf("sliceTop", static_cast<float>(zTop));
+    program->SetUniformf("sampleDistance", static_cast<float>(frame.Distance));
+    program->SetUniformf("groupSize", static_cast<float>(this->GroupSize));
+    program->SetUniform2f("depthAB", depthAB);
+    glDrawArrays(GL_TRIANGLES, 0, count);
+    this->SurfaceVAO->Release();
+  }
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_STENCIL_TEST);
+  return ok;
 }
 
 //------------------------------------------------------------------------------

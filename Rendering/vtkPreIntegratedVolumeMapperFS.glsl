@@ -4,6 +4,9 @@
 #extension GL_EXT_shader_framebuffer_fetch : require
 #extension GL_ARB_explicit_attrib_location : require
 #endif
+#ifdef EARLY_TESTS
+#extension GL_ARB_shader_image_load_store : require
+#endif
 
 // Fragment shader of vtkPreIntegratedVolumeMapper: one slab per fragment, from the
 // fragment (front) to the next slice plane along the viewing ray (back), shortened where
@@ -24,6 +27,13 @@
 // the opaque surface, to that point). Blending is done here, on the fetched colour.
 // (Without a branch: llvmpipe runs both sides of a branch for every fragment.)
 // Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
+// EARLY_TESTS (slices with empty-space bounds): the depth/stencil test runs before the
+// shader (llvmpipe would run it after, with framebuffer fetch), so that rejected
+// fragments cost no texture fetch.
+
+#ifdef EARLY_TESTS
+layout(early_fragment_tests) in;
+#endif
 
 uniform sampler3D volumeTex;
 uniform sampler2D tableTex;    // N x N (front, back) or N x 1: mean colour, -log2(1 - alpha)

@@ -14,12 +14,12 @@ vtkPreIntegrationAccumulationBuffer::vtkPreIntegrationAccumulationBuffer() = def
 
 vtkPreIntegrationAccumulationBuffer::~vtkPreIntegrationAccumulationBuffer() = default;
 
-bool vtkPreIntegrationAccumulationBuffer::Begin(
-  vtkOpenGLRenderWindow* window, int w, int h, bool previous, std::string& error)
+bool vtkPreIntegrationAccumulationBuffer::Begin(vtkOpenGLRenderWindow* window, int w, int h,
+  bool previous, bool depthStencil, std::string& error)
 {
   vtkOpenGLState* state = window->GetState();
   if (!this->Framebuffer || w != this->Size[0] || h != this->Size[1] ||
-    previous != (this->Previous != nullptr))
+    previous != (this->Previous != nullptr) || depthStencil != (this->DepthStencil != nullptr))
   {
     this->ReleaseGraphicsResources(window);
     this->Color = vtkSmartPointer<vtkTextureObject>::New();
@@ -53,6 +53,19 @@ bool vtkPreIntegrationAccumulationBuffer::Begin(
         return false;
       }
     }
+    if (depthStencil)
+    {
+      this->DepthStencil = vtkSmartPointer<vtkTextureObject>::New();
+      this->DepthStencil->SetContext(window);
+      this->DepthStencil->SetMinificationFilter(vtkTextureObject::Nearest);
+      this->DepthStencil->SetMagnificationFilter(vtkTextureObject::Nearest);
+      if (!this->DepthStencil->AllocateDepthStencil(w, h))
+      {
+        error = "could not allocate the depth/stencil texture";
+        this->ReleaseGraphicsResources(window);
+        return false;
+      }
+    }
     this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     this->Framebuffer->SetContext(window);
     state->PushFramebufferBindings();
@@ -61,6 +74,12 @@ bool vtkPreIntegrationAccumulationBuffer::Begin(
     if (previous)
     {
       this->Framebuffer->AddColorAttachment(1, this->Previous);
+    }
+    if (depthStencil)
+    {
+      // (vtkOpenGLFramebufferObject attaches depth textures to the depth point only)
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D,
+        this->DepthStencil->GetHandle(), 0);
     }
     const bool complete = this->Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
     state->PopFramebufferBindings();
@@ -91,7 +110,18 @@ bool vtkPreIntegrationAccumulationBuffer::Begin(
     state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
     state->vtkglClear(GL_COLOR_BUFFER_BIT);
   }
+  if (depthStencil)
+  {
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglStencilMask(0xFF);
+    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 255);
+  }
   return true;
+}
+
+void vtkPreIntegrationAccumulationBuffer::Abort(vtkOpenGLRenderWindow* window)
+{
+  window->GetState()->PopFramebufferBindings();
 }
 
 void vtkPreIntegrationAccumulationBuffer::DrawToBoth(bool both)
@@ -153,5 +183,16 @@ void vtkPreIntegrationAccumulationBuffer::ReleaseGraphicsResources(vtkWindow* wi
     this->Previous->ReleaseGraphicsResources(window);
     this->Previous = nullptr;
   }
+  if (this->DepthStencil)
+  {
+    this->DepthStencil->ReleaseGraphicsResources(window);
+    this->DepthStencil = nullptr;
+  }
   this->Size[0] = this->Size[1] = 0;
+}
+
+vtkIdType vtkPreIntegrationAccumulationBuffer::GetMemorySize() const
+{
+  const vtkIdType pixels = static_cast<vtkIdType>(this->Size[0]) * this->Size[1];
+  return pixels * ((this->Color ? 16 : 0) + (this->Previous ? 8 : 0) + (this->DepthStencil ? 4 : 0));
 }

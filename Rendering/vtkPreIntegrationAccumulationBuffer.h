@@ -13,6 +13,7 @@
 #define vtkPreIntegrationAccumulationBuffer_h
 
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <memory>
 #include <string>
@@ -33,10 +34,16 @@ public:
    * Binds the w x h float target (allocated or resized as needed), sets the viewport
    * and scissor to it and clears it. With previous, a second RG32F attachment is bound
    * too (both drawn to) and cleared to (0, -10): the front samples kept for reuse by
-   * the next slice. The caller saves and restores viewport, scissor and clear colour.
+   * the next slice. With depthStencil, a depth/stencil attachment (24/8 bits) is bound
+   * too, cleared to depth 1 and stencil 255 (the empty-space bounds). The caller saves
+   * and restores viewport, scissor, clear colour, depth and stencil state.
    * Returns false and sets error on failure (nothing is bound then).
    */
-  bool Begin(vtkOpenGLRenderWindow* window, int w, int h, bool previous, std::string& error);
+  bool Begin(vtkOpenGLRenderWindow* window, int w, int h, bool previous, bool depthStencil,
+    std::string& error);
+
+  /** Rebinds the framebuffers bound before Begin, without compositing (after an error). */
+  void Abort(vtkOpenGLRenderWindow* window);
 
   /** Draw to both attachments (true) or to the colour one only. */
   void DrawToBoth(bool both);
@@ -50,12 +57,16 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
+  /** Bytes of the textures held (colour, previous samples, depth/stencil). */
+  vtkIdType GetMemorySize() const;
+
 private:
   vtkPreIntegrationAccumulationBuffer(const vtkPreIntegrationAccumulationBuffer&) = delete;
   void operator=(const vtkPreIntegrationAccumulationBuffer&) = delete;
 
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Previous;
+  vtkSmartPointer<vtkTextureObject> DepthStencil;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   int Size[2] = { 0, 0 };

@@ -9,6 +9,8 @@
 
 namespace
 {
+constexpr int MaximumBricksPerAxis = 32;
+
 // Min/max over the texel box [lo, hi] (inclusive) of a contiguous array.
 template <typename T>
 void BoxRange(const T* v, const int size[3], const int lo[3], const int hi[3], double& mn,
@@ -54,16 +56,20 @@ void vtkPreIntegrationBricks::Build(vtkDataArray* scalars, const int size[3], bo
 {
   for (int k = 0; k < 3; ++k)
   {
-    this->Size[k] = size[k];
     const int length = cells ? size[k] : size[k] - 1; // index range [0, length]
-    this->BrickSize[k] = std::max(4, (length + 7) / 8);
+    // Fine enough to follow the shape of the visible region, coarse enough for a small
+    // boundary surface (at most 32 bricks per axis, at least 4 voxels each).
+    this->BrickSize[k] = std::max(4, (length + MaximumBricksPerAxis - 1) / MaximumBricksPerAxis);
     this->Count[k] = length > 0 ? (length + this->BrickSize[k] - 1) / this->BrickSize[k] : 1;
     this->Length[k] = length;
   }
   const int n = this->GetNumberOfBricks();
   this->Min.assign(n, 0.0);
   this->Max.assign(n, 0.0);
-  this->Drawn.clear();
+  this->VisibleFlags.assign(n, 1);
+  this->NumberOfVisible = n;
+  this->Classified = false;
+  this->Changed = true;
   const bool contiguous = scalars->HasStandardMemoryLayout();
   for (int bz = 0; bz < this->Count[2]; ++bz)
   {
@@ -119,88 +125,123 @@ void vtkPreIntegrationBricks::Build(vtkDataArray* scalars, const int size[3], bo
 
 double vtkPreIntegrationBricks::Classify(vtkPiecewiseFunction* opacity, double binWidth)
 {
-  this->Drawn.clear();
   const int n = this->GetNumberOfBricks();
   if (n == 0)
   {
     return 1.0;
   }
-  std::vector<char> visible(n);
+  if (this->Classified && opacity == this->ClassifiedFunction &&
+    opacity->GetMTime() == this->ClassifiedMTime && binWidth == this->ClassifiedBin)
+  {
+    return static_cast<double>(this->NumberOfVisible) / n;
+  }
+  this->ClassifiedFunction = opacity;
+  this->ClassifiedMTime = opacity->GetMTime();
+  this->ClassifiedBin = binWidth;
+  this->Classified = true;
+  int visible = 0;
+  bool changed = false;
   for (int i = 0; i < n; ++i)
   {
-    visible[i] = MaxOn(opacity, this->Min[i] - binWidth, this->Max[i] + binWidth) > 0.0;
+    const char v = MaxOn(opacity, this->Min[i] - binWidth, this->Max[i] + binWidth) > 0.0;
+    changed = changed || v != this->VisibleFlags[i];
+    this->VisibleFlags[i] = v;
+    visible += v;
+  }
+  this->Changed = this->Changed || changed;
+  this->NumberOfVisible = visible;
+  return static_cast<double>(visible) / n;
+}
+
+bool vtkPreIntegrationBricks::GetVisibleBounds(double bounds[6]) const
+{
+  int lo[3] = { this->Count[0], this->Count[1], this->Count[2] };
+  int hi[3] = { -1, -1, -1 };
+  for (int z = 0; z < this->Count[2]; ++z)
+  {
+    for (int y = 0; y < this->Count[1]; ++y)
+    {
+      for (int x = 0; x < this->Count[0]; ++x)
+      {
+        if (this->Visible(x, y, z))
+        {
+          const int b[3] = { x, y, z };
+          for (int k = 0; k < 3; ++k)
+          {
+            lo[k] = std::min(lo[k], b[k]);
+            hi[k] = std::max(hi[k], b[k]);
+          }
+        }
+      }
+    }
+  }
+  if (hi[0] < 0)
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    bounds[2 * k] = lo[k] * this->BrickSize[k];
+    bounds[2 * k + 1] = std::min((hi[k] + 1) * this->BrickSize[k], this->Length[k]);
+  }
+  return true;
+}
+
+int vtkPreIntegrationBricks::BuildSurface(const int e0[3], const bool thin[3],
+  const double lo[3], const double hi[3], std::vector<float>& out) const
+{
+  const size_t start = out.size();
+  // Brick edges along each axis: brick b spans [edge(b), edge(b + 1)].
+  std::vector<float> edges[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int b = 0; b <= this->Count[k]; ++b)
+    {
+      const double e = thin[k] ? (b == 0 ? lo[k] : hi[k])
+                               : e0[k] + std::min(b * this->BrickSize[k], this->Length[k]);
+      edges[k].push_back(static_cast<float>(e));
+    }
   }
   const int* c = this->Count;
-  for (int bz = 0; bz < c[2]; ++bz)
+  for (int z = 0; z < c[2]; ++z)
   {
-    for (int by = 0; by < c[1]; ++by)
+    for (int y = 0; y < c[1]; ++y)
     {
-      for (int bx = 0; bx < c[0]; ++bx)
+      for (int x = 0; x < c[0]; ++x)
       {
-        bool draw = false;
-        for (int dz = -1; dz <= 1 && !draw; ++dz)
+        if (!this->Visible(x, y, z))
         {
-          for (int dy = -1; dy <= 1 && !draw; ++dy)
+          continue;
+        }
+        const int b[3] = { x, y, z };
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          for (int side = 0; side < 2; ++side)
           {
-            for (int dx = -1; dx <= 1 && !draw; ++dx)
+            int nb[3] = { x, y, z };
+            nb[axis] += side ? 1 : -1;
+            if (this->Visible(nb[0], nb[1], nb[2]))
             {
-              const int x = bx + dx, y = by + dy, z = bz + dz;
-              draw = x >= 0 && y >= 0 && z >= 0 && x < c[0] && y < c[1] && z < c[2] &&
-                visible[x + c[0] * (y + c[1] * z)];
+              continue; // an inner face
+            }
+            // The face's corners: the brick's corners with this axis fixed.
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            const float w = edges[axis][b[axis] + side];
+            const float us[2] = { edges[u][b[u]], edges[u][b[u] + 1] };
+            const float vs[2] = { edges[v][b[v]], edges[v][b[v] + 1] };
+            const int quad[6][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 0 }, { 1, 1 }, { 0, 1 } };
+            for (const auto& q : quad)
+            {
+              float p[3];
+              p[axis] = w;
+              p[u] = us[q[0]];
+              p[v] = vs[q[1]];
+              out.insert(out.end(), p, p + 3);
             }
           }
         }
-        if (draw)
-        {
-          const int b[3] = { bx, by, bz };
-          std::array<int, 6> box;
-          for (int k = 0; k < 3; ++k)
-          {
-            box[2 * k] = b[k] * this->BrickSize[k];
-            box[2 * k + 1] = std::min((b[k] + 1) * this->BrickSize[k], this->Length[k]);
-          }
-          this->Drawn.push_back(box);
-        }
       }
     }
   }
-  return static_cast<double>(this->Drawn.size()) / n;
-}
-
-void vtkPreIntegrationBricks::GetDrawnCorners(const int e0[3], const bool thin[3],
-  const double lo[3], const double hi[3], const double indexToEye[16],
-  std::vector<std::array<double, 24>>& corners) const
-{
-  corners.clear();
-  for (const std::array<int, 6>& b : this->Drawn)
-  {
-    double a[3], z[3];
-    bool empty = false;
-    for (int k = 0; k < 3; ++k)
-    {
-      a[k] = thin[k] ? lo[k] : std::max(lo[k], static_cast<double>(e0[k] + b[2 * k]));
-      z[k] = thin[k] ? hi[k] : std::min(hi[k], static_cast<double>(e0[k] + b[2 * k + 1]));
-      empty = empty || !(z[k] > a[k]);
-    }
-    if (empty)
-    {
-      continue; // cropped away
-    }
-    std::array<double, 24> box;
-    for (int c = 0; c < 8; ++c)
-    {
-      const double p[3] = { (c & 1) ? z[0] : a[0], (c & 2) ? z[1] : a[1], (c & 4) ? z[2] : a[2] };
-      double e[4];
-      for (int r = 0; r < 4; ++r)
-      {
-        e[r] = indexToEye[4 * r] * p[0] + indexToEye[4 * r + 1] * p[1] +
-          indexToEye[4 * r + 2] * p[2] + indexToEye[4 * r + 3];
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        box[3 * c + k] = e[k] / e[3];
-      }
-    }
-    corners.push_back(box);
-  }
+  return static_cast<int>((out.size() - start) / 3);
 }

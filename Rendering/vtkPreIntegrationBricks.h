@@ -1,20 +1,27 @@
 /**
  * @class   vtkPreIntegrationBricks
- * @brief   Empty-space skipping: bricks of the volume whose slabs are all transparent
+ * @brief   Empty-space skipping: bricks of the volume where every slab is transparent
  *          (private helper).
  *
- * The image's box is cut into at most 8 x 8 x 8 bricks along the index axes. A brick
- * records the [min, max] of the scalars any sample inside it can interpolate (its voxels
- * and a one-voxel margin). For a transfer function, a brick is invisible when the scalar
- * opacity is zero on [min - w, max + w], w one table bin (so that no table entry a slab
- * in the brick reads, bilinear interpolation included, is non-zero): every slab whose
- * scalars stay in that range is exactly transparent. A brick is drawn when it or one of
- * its 26 neighbours is visible: a slab (at most one brick long) ending in a visible brick
- * starts in a drawn one. Drawn bricks are sliced on the same plane lattice as the whole
- * box and share their faces exactly, so the picture is the same as without skipping.
+ * The image's box is cut into bricks along the index axes (at most 32 per axis, at least
+ * 4 voxels each). A brick records the [min, max] of the scalars any sample inside it can
+ * interpolate (its voxels and a one-voxel margin). For a transfer function, a brick is
+ * invisible when the scalar opacity is zero on [min - w, max + w], w one table bin (so
+ * that no table entry a slab in the brick reads, bilinear interpolation included, is
+ * non-zero).
+ *
+ * A slab (a segment of a ray) whose points all lie in invisible bricks is transparent:
+ * the trilinear scalar is continuous along it, so every scalar between its end values is
+ * taken somewhere on it, inside some brick's range. The mapper therefore needs, per
+ * pixel, only the part of its ray between the first and the last visible brick it
+ * meets: the nearest and farthest points of the boundary surface of the visible bricks'
+ * union (BuildSurface), drawn into a depth/stencil buffer. The surface is made of whole
+ * brick faces sharing their corners exactly, so it rasterises without cracks.
  */
 #ifndef vtkPreIntegrationBricks_h
 #define vtkPreIntegrationBricks_h
+
+#include "vtkType.h"
 
 #include <array>
 #include <vector>
@@ -28,41 +35,64 @@ public:
   /**
    * Brick min/max of component 0 of scalars, size[3] values (x fastest): point values
    * (cells false) on the index range [0, n - 1], or cell values on [0, n] (cell c spans
-   * [c, c + 1]), relative to the extent's start. Bricks cut that range at multiples of B.
+   * [c, c + 1]), relative to the extent's start. Bricks cut that range at multiples of
+   * the brick size.
    */
   void Build(vtkDataArray* scalars, const int size[3], bool cells);
 
   /**
-   * Marks the bricks to draw for the opacity function and the table bin width; returns
-   * the fraction of bricks drawn (1 when there are no bricks).
+   * Marks the visible bricks for the opacity function and the table bin width (only when
+   * one of them, or the bricks, changed since the last call); returns the fraction of
+   * bricks that are visible (1 when there are no bricks).
    */
   double Classify(vtkPiecewiseFunction* opacity, double binWidth);
 
-  /**
-   * The drawn bricks as index ranges {x0, x1, y0, y1, z0, z1} relative to the extent's
-   * start (the caller offsets and clips them to its box).
-   */
-  const std::vector<std::array<int, 6>>& GetDrawnBricks() const { return this->Drawn; }
+  /** Whether Classify changed the visible set since the last call of this function. */
+  bool TakeChanged()
+  {
+    const bool c = this->Changed;
+    this->Changed = false;
+    return c;
+  }
 
   int GetNumberOfBricks() const { return this->Count[0] * this->Count[1] * this->Count[2]; }
+  int GetNumberOfVisibleBricks() const { return this->NumberOfVisible; }
+  const int* GetBrickSize() const { return this->BrickSize; }
 
   /**
-   * The eye-space corners (8 x 3, corner c = x + 2y + 4z) of the drawn bricks, offset by
-   * the extent's start e0[3], clipped to the (cropped) box [lo, hi] in index coordinates
-   * (an axis one sample thick, thin[k], takes the box's range), through indexToEye
-   * (row-major 4x4).
+   * The bounding box of the visible bricks, index coordinates relative to the extent's
+   * start ({x0, x1, y0, y1, z0, z1}); false when no brick is visible.
    */
-  void GetDrawnCorners(const int e0[3], const bool thin[3], const double lo[3],
-    const double hi[3], const double indexToEye[16],
-    std::vector<std::array<double, 24>>& corners) const;
+  bool GetVisibleBounds(double bounds[6]) const;
+
+  /**
+   * Appends the triangles (xyz floats, 3 vertices each) of the boundary surface of the
+   * union of the visible bricks, in index coordinates: brick faces offset by the extent's
+   * start e0[3]; an axis one sample thick (thin[k]) spans [lo[k], hi[k]]. Returns the
+   * number of vertices appended.
+   */
+  int BuildSurface(const int e0[3], const bool thin[3], const double lo[3], const double hi[3],
+    std::vector<float>& out) const;
 
 private:
-  int Size[3] = { 0, 0, 0 };
+  bool Visible(int x, int y, int z) const
+  {
+    return x >= 0 && y >= 0 && z >= 0 && x < this->Count[0] && y < this->Count[1] &&
+      z < this->Count[2] && this->VisibleFlags[x + this->Count[0] * (y + this->Count[1] * z)];
+  }
+
   int BrickSize[3] = { 1, 1, 1 };
   int Count[3] = { 0, 0, 0 };
   int Length[3] = { 0, 0, 0 }; // index range [0, Length] per axis
   std::vector<double> Min, Max;
-  std::vector<std::array<int, 6>> Drawn;
+  std::vector<char> VisibleFlags;
+  int NumberOfVisible = 0;
+  bool Changed = true;
+  // What the visible set was classified for.
+  vtkPiecewiseFunction* ClassifiedFunction = nullptr;
+  vtkMTimeType ClassifiedMTime = 0;
+  double ClassifiedBin = -1.0;
+  bool Classified = false;
 };
 
 #endif

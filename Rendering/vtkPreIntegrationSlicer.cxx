@@ -189,8 +189,8 @@ int vtkPreIntegrationSlicer::SliceBox(const double corners[8][3], double z, doub
   return m;
 }
 
-int vtkPreIntegrationSlicer::BuildSlices(
-  const double corners[8][3], double d, double zCut, std::vector<float>& out, double& zTop)
+int vtkPreIntegrationSlicer::BuildSlices(const double corners[8][3], double d, double zCut,
+  std::vector<float>& out, double& zTop, std::vector<std::array<int, 3>>* planes)
 {
   double zMin, zMax;
   ZRange(corners, zMin, zMax);
@@ -214,8 +214,13 @@ int vtkPreIntegrationSlicer::BuildSlices(
     const int n = SliceBox(corners, z, poly);
     if (n >= 3)
     {
+      const int first = static_cast<int>(out.size() / 3);
       AppendFan(poly, n, out);
       ++slices;
+      if (planes)
+      {
+        planes->push_back({ static_cast<int>(m), first, static_cast<int>(out.size() / 3) - first });
+      }
     }
   }
   return slices;
@@ -230,7 +235,8 @@ int vtkPreIntegrationSlicer::BuildExit(
 }
 
 int vtkPreIntegrationSlicer::BuildBrickSlices(const std::vector<std::array<double, 24>>& bricks,
-  double zTop, double d, double zCut, std::vector<float>& out)
+  double zTop, double d, double zCut, std::vector<float>& out,
+  std::vector<std::array<int, 3>>* planes)
 {
   if (bricks.empty() || !(d > 0.0))
   {
@@ -245,7 +251,7 @@ int vtkPreIntegrationSlicer::BuildBrickSlices(const std::vector<std::array<doubl
   }
   const long mLast = static_cast<long>(std::ceil((zTop - zMin) / d - 0.5)) - 1;
   const long mFirst = std::max(0L, static_cast<long>(std::floor((zTop - zCut) / d - 0.5)) + 1);
-  int planes = 0;
+  int count = 0;
   double poly[12][3];
   for (long m = mLast; m >= mFirst; --m)
   {
@@ -255,6 +261,7 @@ int vtkPreIntegrationSlicer::BuildBrickSlices(const std::vector<std::array<doubl
       continue;
     }
     bool any = false;
+    const int first = static_cast<int>(out.size() / 3);
     for (size_t b = 0; b < bricks.size(); ++b)
     {
       if (z < zLo[b] || z > zHi[b])
@@ -268,9 +275,16 @@ int vtkPreIntegrationSlicer::BuildBrickSlices(const std::vector<std::array<doubl
         any = true;
       }
     }
-    planes += any ? 1 : 0;
+    if (any)
+    {
+      ++count;
+      if (planes)
+      {
+        planes->push_back({ static_cast<int>(m), first, static_cast<int>(out.size() / 3) - first });
+      }
+    }
   }
-  return planes;
+  return count;
 }
 
 int vtkPreIntegrationSlicer::BuildEntry(

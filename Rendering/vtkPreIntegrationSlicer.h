@@ -36,19 +36,23 @@ public:
   /**
    * Appends the triangles of every slice (xyz floats, 3 vertices per triangle) to out,
    * farthest first. Returns the number of non-empty slices. zTop receives the eye z of
-   * the nearest corner (the lattice anchor).
+   * the nearest corner (the lattice anchor). planes, when given, receives per non-empty
+   * slice {m, first vertex, vertex count} (the plane's index m, vertices counted from
+   * the start of out).
    */
-  static int BuildSlices(
-    const double corners[8][3], double d, double zCut, std::vector<float>& out, double& zTop);
+  static int BuildSlices(const double corners[8][3], double d, double zCut,
+    std::vector<float>& out, double& zTop, std::vector<std::array<int, 3>>* planes = nullptr);
 
   /**
    * Like BuildSlices for several boxes (bricks; 24 doubles = 8 corners each) that tile
    * part of a box whose nearest corner is at zTop (the lattice anchor, so the planes are
    * those of BuildSlices on the whole box). Each plane's polygons are emitted together,
-   * farthest plane first. Returns the number of planes that met a brick.
+   * farthest plane first. Returns the number of planes that met a brick; planes as for
+   * BuildSlices.
    */
   static int BuildBrickSlices(const std::vector<std::array<double, 24>>& bricks, double zTop,
-    double d, double zCut, std::vector<float>& out);
+    double d, double zCut, std::vector<float>& out,
+    std::vector<std::array<int, 3>>* planes = nullptr);
 
   /**
    * Appends the triangles of the entry surface (see class description) to out.
