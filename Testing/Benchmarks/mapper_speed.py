@@ -1,122 +1,74 @@
 #!/usr/bin/env python3
-"""Frame times of vtkPreIntegratedVolumeMapper against vtkGPUVolumeRayCastMapper.
+"""Interleaved frame times of a few mappers on one benchmark scene (a development tool;
+bench_mapper.py is the report).
 
-usage: mapper_speed.py [--n 256] [--size 512] [--dtype uint8] [--tf sharp|smooth]
-                       [--frames 15] [--rounds 2] [--mappers gpu,post,pre,...]
+usage: mapper_speed.py [--scene 256x256x280|phantom256|...] [--tf sharp|smooth]
+                       [--size 512] [--frames 7] [--rounds 2]
+                       [--mappers gpu:1,post:1,pre:1,pre:1:SkipEmptySpace=0,fixed:1]
 
-One CT-like phantom (preint_reference.phantom_volume) of n^3 voxels in a size x size
-window, the camera turning 5 degrees per frame. Each mapper renders `frames` frames after
-one warm-up frame; a frame is timed from Render() to a one-pixel read-back (which waits for
-llvmpipe to finish). The rounds are interleaved (gpu, post, pre, gpu, post, pre, ...) so
-that a busy machine hurts all alike; the minimum over frames is the least disturbed
-figure, the median the typical one; the CPU time of the process (llvmpipe renders in its
-threads) is the least sensitive to other processes. Mappers:
-  gpu         vtkGPUVolumeRayCastMapper, sample distance 1 (voxel), no auto-adjust
-  post, pre   ours, post-classification / pre-integrated, one slice per voxel
-  pre-noreuse pre-integrated reading the volume twice per fragment
-  pre-noskip  pre-integrated without empty-space skipping
-  pre8        pre-integrated with 8-bit textures (PromoteEightBitScalarsOff)
-Run under Xvfb with -noreset, with PYTHONPATH holding the build's python/ and Testing/Python.
+A mapper is kind:d[:Setting=value...]: kind gpu (vtkGPUVolumeRayCastMapper, no
+auto-adjust, no jitter), fixed (vtkFixedPointVolumeRayCastMapper), post or pre (ours,
+post-classification / pre-integrated) at sample distance / slice spacing d (world units
+= voxels here); Settings are calls of our mapper's setters (ReuseBackSamples=0,
+SkipEmptySpace=0, PromoteEightBitScalars=0, ...). Scenes: the keys of scenes.SIZES
+(real data when present, else the phantom), or phantomN (the n^3 8-bit phantom, as the
+mapper's first measurements used). The camera turns 5 degrees per frame.
+Run under Xvfb (-noreset) with PYTHONPATH holding the build's python/, Testing/Python
+and Testing/Benchmarks (run.py sets the latter two itself; this script does too).
 """
 import argparse
-import time
+import os
+import sys
 
-import numpy as np
-import vtk
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [HERE, os.path.join(HERE, "..", "Python")]
 
-import preint_reference as R
-from preintegration import vtkPreIntegratedVolumeMapper
-
-
-def make_mapper(name):
-    if name == "gpu":
-        m = vtk.vtkGPUVolumeRayCastMapper()
-        m.AutoAdjustSampleDistancesOff()
-        m.SetSampleDistance(1.0)
-        return m
-    m = vtkPreIntegratedVolumeMapper()
-    if name == "post":
-        m.SetClassificationModeToPostClassification()
-    elif name == "pre-noreuse":
-        m.ReuseBackSamplesOff()
-    elif name == "pre-noskip":
-        m.SkipEmptySpaceOff()
-    elif name == "pre8":
-        m.PromoteEightBitScalarsOff()
-    elif name != "pre":
-        raise SystemExit("unknown mapper " + name)
-    return m
+import preint_reference as R  # noqa: E402
+import scenes  # noqa: E402
+import timing  # noqa: E402
 
 
-KEEP = []  # VTK 9.1's GPU mapper misbehaves when destroyed after its window's Finalize
-
-
-def run(name, image, prop, size, frames):
-    mapper = make_mapper(name)
-    mapper.SetInputData(image)
-    volume = vtk.vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    renderer = vtk.vtkRenderer()
-    renderer.AddVolume(volume)
-    window = vtk.vtkRenderWindow()
-    window.SetSize(size, size)
-    window.SetMultiSamples(0)
-    window.AddRenderer(renderer)
-    renderer.ResetCamera()
-    camera = renderer.GetActiveCamera()
-    camera.Azimuth(20)
-    camera.Elevation(10)
-    pixel = vtk.vtkUnsignedCharArray()
-    window.Render()
-    window.GetPixelData(0, 0, 0, 0, 0, pixel, 0)
-    times, cpu = [], []
-    for _ in range(frames):
-        camera.Azimuth(5)
-        renderer.ResetCameraClippingRange()
-        t0, c0 = time.perf_counter(), time.process_time()
-        window.Render()
-        window.GetPixelData(0, 0, 0, 0, 0, pixel, 0)
-        times.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
-    KEEP.append((mapper, volume, renderer, window))
-    extra = ""
-    if isinstance(mapper, vtkPreIntegratedVolumeMapper):
-        extra = "slices %d, skipped bricks %.0f %%, reuse %s" % (
-            mapper.GetLastNumberOfSlices(), 100 * mapper.GetLastSkippedBrickFraction(),
-            "yes" if mapper.GetLastReusedBackSamples() else "no")
-    return 1e3 * np.min(times), 1e3 * np.median(times), 1e3 * np.median(cpu), extra
+def parse_mapper(text):
+    parts = text.split(":")
+    settings = {}
+    for p in parts[2:]:
+        k, v = p.split("=")
+        settings[k] = int(v) if v.lstrip("-").isdigit() else float(v)
+    return timing.MapperSpec(parts[0], float(parts[1]) if len(parts) > 1 else 1.0,
+                             label=text, **settings)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n", type=int, default=256)
-    ap.add_argument("--size", type=int, default=512)
-    ap.add_argument("--dtype", default="uint8", choices=("uint8", "uint16"))
+    ap.add_argument("--scene", default="256x256x280")
     ap.add_argument("--tf", default="sharp", choices=("sharp", "smooth"))
-    ap.add_argument("--frames", type=int, default=15)
+    ap.add_argument("--size", type=int, default=512)
+    ap.add_argument("--frames", type=int, default=7)
     ap.add_argument("--rounds", type=int, default=2)
-    ap.add_argument("--mappers", default="gpu,post,pre")
+    ap.add_argument("--mappers", default="gpu:1,post:1,pre:1")
     args = ap.parse_args()
-    image = R.phantom_volume((args.n,) * 3, dtype=args.dtype)
-    prop = (R.phantom_sharp_property if args.tf == "sharp" else R.phantom_smooth_property)(image)
-    names = args.mappers.split(",")
-    best, bestCpu = {}, {}
-    for r in range(args.rounds):
-        for name in names:
-            mn, med, cpu, extra = run(name, image, prop, args.size, args.frames)
-            best[name] = min(best.get(name, 1e30), mn)
-            bestCpu[name] = min(bestCpu.get(name, 1e30), cpu)
-            print("round %d %-12s min %7.1f  median %7.1f ms/frame, CPU %7.1f ms/frame  %s"
-                  % (r + 1, name, mn, med, cpu, extra), flush=True)
-    print("best of rounds, min wall ms/frame: " +
-          ", ".join("%s %.1f" % (k, v) for k, v in best.items()))
-    print("best of rounds, median CPU ms/frame (all threads): " +
-          ", ".join("%s %.1f" % (k, v) for k, v in bestCpu.items()))
-    for a, b in (("pre", "post"), ("pre", "gpu"), ("post", "gpu")):
-        if a in best and b in best:
-            print("%s / %s = %.3f wall, %.3f CPU"
-                  % (a, b, best[a] / best[b], bestCpu[a] / bestCpu[b]))
+    if args.scene.startswith("phantom"):
+        n = int(args.scene[len("phantom"):] or 256)
+        image = R.phantom_volume((n, n, n))
+        prop = (R.phantom_sharp_property if args.tf == "sharp" else R.phantom_smooth_property)(image)
+        print("scene: %d^3 8-bit phantom, %s TF" % (n, args.tf))
+    else:
+        sizes = dict(scenes.SIZES, **scenes.QUICK_SIZES)
+        v = scenes.load(args.scene, sizes[args.scene])
+        image, prop = v.image, v.props[args.tf]
+        print("scene: %s, %s, %s TF" % (args.scene, v.source, args.tf))
+    specs = [parse_mapper(m) for m in args.mappers.split(",")]
+    views = scenes.camera_path(image, args.frames)
+    res = timing.interleaved(image, prop, specs, views, args.size, args.rounds,
+                             progress=lambda s: print(s, flush=True))
+    base = res[specs[0].label]
+    for s in specs:
+        r = res[s.label]
+        extra = ""
+        if r["slices"] is not None:
+            extra = "  slices %d, skipped bricks %.0f %%" % (r["slices"], 100 * r["skipped"])
+        print("%-34s median %7.1f  min %7.1f  CPU %7.1f ms/frame  %.3f x %s%s" % (
+            s.label, r["ms"], r["min"], r["cpu"], r["ms"] / base["ms"], specs[0].label, extra))
 
 
 if __name__ == "__main__":
