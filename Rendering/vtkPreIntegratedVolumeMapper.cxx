@@ -1172,6 +1172,28 @@ const char* vtkPreIntegratedVolumeMapper::GetClassificationModeAsString()
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeTextureMemorySize()
+{
+  return this->Internals->Volume.GetMemorySize();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetTableTextureMemorySize()
+{
+  return this->Internals->Tables.GetMemorySize();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetOtherGraphicsMemorySize()
+{
+  const vtkInternals& in = *this->Internals;
+  const vtkIdType buffers = static_cast<vtkIdType>(sizeof(float)) *
+    ((in.VBO->GetHandle() ? in.Vertices.size() : 0) +
+      (in.SurfaceUploaded ? in.SurfaceVertices.size() : 0));
+  return in.Accumulation.GetMemorySize() + in.Depth.GetMemorySize() + buffers;
+}
+
+//------------------------------------------------------------------------------
 vtkPreIntegrationTable* vtkPreIntegratedVolumeMapper::GetPreIntegrationTable()
 {
   return this->Internals->Table;
@@ -1317,5 +1339,9 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";
   os << indent << "GLErrorCount: " << this->GLErrorCount << "\n";
+  os << indent << "GraphicsMemory (volume, tables, other): "
+     << this->Internals->Volume.GetMemorySize() << ", "
+     << this->Internals->Tables.GetMemorySize() << ", " << this->GetOtherGraphicsMemorySize()
+     << " bytes\n";
   os << indent << "PreIntegrationTable: " << this->Internals->Table.Get() << "\n";
 }

@@ -163,6 +163,21 @@ public:
 
   ///@{
   /**
+   * Bytes the mapper holds in graphics memory (after a render; 0 after
+   * ReleaseGraphicsResources): the volume texture (1, 2 or 4 bytes per voxel: 2 for 8-bit
+   * data with PromoteEightBitScalars), the table textures (16 N^2 bytes per cached
+   * spacing, 16 N for post-classification), and the rest: the float render target (16
+   * bytes per viewport pixel, 8 more with back-sample reuse, 4 more with empty-space
+   * skipping), the opaque-depth copy (8 bytes per pixel, with opaque geometry only) and
+   * the vertex buffers.
+   */
+  vtkIdType GetVolumeTextureMemorySize();
+  vtkIdType GetTableTextureMemorySize();
+  vtkIdType GetOtherGraphicsMemorySize();
+  ///@}
+
+  ///@{
+  /**
    * When on, the mapper checks glGetError after drawing, reports errors with
    * vtkErrorMacro and counts them. Also turned on by the environment variable
    * PREINTEGRATION_CHECK_GL_ERRORS=1. Default off (glGetError stalls some drivers).

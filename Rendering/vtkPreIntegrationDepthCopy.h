@@ -11,6 +11,7 @@
 #define vtkPreIntegrationDepthCopy_h
 
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <string>
 
@@ -34,6 +35,12 @@ public:
   vtkTextureObject* GetTexture() const { return this->Depth; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
+
+  /** Bytes of the copy (depth and its colour companion, 4 bytes per pixel each). */
+  vtkIdType GetMemorySize() const
+  {
+    return this->Framebuffer ? 8 * static_cast<vtkIdType>(this->Size[0]) * this->Size[1] : 0;
+  }
 
 private:
   vtkPreIntegrationDepthCopy(const vtkPreIntegrationDepthCopy&) = delete;

@@ -118,6 +118,16 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   return &this->Entries.back();
 }
 
+vtkIdType vtkPreIntegrationTableTextures::GetMemorySize() const
+{
+  vtkIdType bytes = 0;
+  for (const Entry& e : this->Entries)
+  {
+    bytes += 16 * static_cast<vtkIdType>(e.Size) * (e.Mode == 0 ? e.Size : 1);
+  }
+  return bytes;
+}
+
 void vtkPreIntegrationTableTextures::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (Entry& e : this->Entries)

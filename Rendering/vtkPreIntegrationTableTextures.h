@@ -52,6 +52,9 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
+  /** Bytes of the cached table textures. */
+  vtkIdType GetMemorySize() const;
+
 private:
   vtkPreIntegrationTableTextures(const vtkPreIntegrationTableTextures&) = delete;
   void operator=(const vtkPreIntegrationTableTextures&) = delete;

@@ -196,10 +196,12 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
   {
     error = "could not create the 3D texture (out of GPU memory?)";
     this->Texture->ReleaseGraphicsResources(window);
+    this->MemorySize = 0;
     return false;
   }
   this->ValueScale = format.Scale;
   this->ScalarType = converted ? VTK_FLOAT : scalars->GetDataType();
+  this->MemorySize = count * data->GetDataTypeSize();
   return true;
 }
 
@@ -210,4 +212,5 @@ void vtkPreIntegrationVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
     this->Texture->ReleaseGraphicsResources(window);
   }
   this->ScalarType = VTK_VOID;
+  this->MemorySize = 0;
 }

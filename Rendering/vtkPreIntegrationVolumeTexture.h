@@ -44,6 +44,8 @@ public:
   const double* GetScalarRange() const { return this->Range; }
   /** The type of the scalar values held: the input's, or float when converted. */
   int GetScalarType() const { return this->ScalarType; }
+  /** Bytes of the texture (0 when none). */
+  vtkIdType GetMemorySize() const { return this->MemorySize; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -55,6 +57,7 @@ private:
   double ValueScale = 1.0;
   double Range[2] = { 0.0, 1.0 };
   int ScalarType = VTK_VOID;
+  vtkIdType MemorySize = 0;
 };
 
 #endif

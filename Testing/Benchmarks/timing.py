@@ -21,6 +21,25 @@ except ImportError:  # the bench CLI reports the missing build
     vtkPreIntegratedVolumeMapper = None
 
 
+def clone_property(prop):
+    """A fresh copy of a property's colour, scalar opacity, unit distance and
+    interpolation. Not vtkVolumeProperty.DeepCopy: it calls GetGradientOpacity on the
+    source, which creates a default gradient-opacity function there, and VTK's GPU ray
+    caster then shades with gradient opacity (3-4 times slower). The fixed-point ray
+    caster does the same to the property it renders; each mapper gets its own copy."""
+    out = vtk.vtkVolumeProperty()
+    otf = vtk.vtkPiecewiseFunction()
+    otf.DeepCopy(prop.GetScalarOpacity(0))
+    ctf = vtk.vtkColorTransferFunction()
+    ctf.DeepCopy(prop.GetRGBTransferFunction(0))
+    out.SetScalarOpacity(otf)
+    out.SetColor(ctf)
+    out.SetScalarOpacityUnitDistance(prop.GetScalarOpacityUnitDistance(0))
+    out.SetInterpolationType(prop.GetInterpolationType())
+    out.ShadeOff()
+    return out
+
+
 class MapperSpec:
     """kind: 'post' | 'pre' (ours), 'gpu' (vtkGPUVolumeRayCastMapper), 'fixed'
     (vtkFixedPointVolumeRayCastMapper); d: sample distance / slice spacing (world units);
@@ -88,7 +107,7 @@ class Bench:
             mapper.SetInputData(self.image)
             vol = vtk.vtkVolume()
             vol.SetMapper(mapper)
-            vol.SetProperty(self.prop)
+            vol.SetProperty(clone_property(self.prop))
             self.volumes[spec.label] = vol
         return self.volumes[spec.label]
 

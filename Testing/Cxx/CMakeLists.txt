@@ -33,6 +33,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperEmptySpace.cxx
   TestPreIntegratedVolumeMapperEquivalences.cxx
   TestPreIntegratedVolumeMapperGeometry.cxx
+  TestPreIntegratedVolumeMapperMemory.cxx
   TestPreIntegratedVolumeMapperResources.cxx
   TestPreIntegratedVolumeMapperReuse.cxx
   TestPreIntegratedVolumeMapperTypes.cxx
