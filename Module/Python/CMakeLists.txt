@@ -1,5 +1,7 @@
 # Pure-Python part of the 'preintegration' package, next to the wrapped extension.
-set(_preint_py_files preintegration/__init__.py)
+set(_preint_py_files
+  preintegration/__init__.py
+  preintegration/reference.py)
 foreach (_f IN LISTS _preint_py_files)
   configure_file("${CMAKE_CURRENT_SOURCE_DIR}/${_f}"
     "${CMAKE_BINARY_DIR}/${PREINTEGRATION_PYTHON_DESTINATION}/${_f}" COPYONLY)

@@ -49,7 +49,7 @@ endif ()
 if (WITH_PYTHON)
   run("import the installed Python package" "${CMAKE_COMMAND}" -E env
     "PYTHONPATH=${prefix}/${PYTHON_DESTINATION}" "${PYTHON}" -c
-    "import os, sys, vtk, preintegration\nfrom preintegration import vtkPreIntegrationTable\nassert os.path.realpath(preintegration.__file__).startswith(os.path.realpath(sys.argv[1])), preintegration.__file__\nt = vtkPreIntegrationTable()\np = vtk.vtkVolumeProperty()\nt.SetVolumeProperty(p)\nt.Update()\nassert t.GetOutput().GetDimensions() == (256, 256, 1)\nprint('installed package', preintegration.__file__)"
+    "import os, sys, vtk, preintegration\nfrom preintegration import vtkPreIntegrationTable\nassert os.path.realpath(preintegration.__file__).startswith(os.path.realpath(sys.argv[1])), preintegration.__file__\nt = vtkPreIntegrationTable()\np = vtk.vtkVolumeProperty()\nt.SetVolumeProperty(p)\nt.Update()\nassert t.GetOutput().GetDimensions() == (256, 256, 1)\nfrom preintegration import reference\nassert os.path.realpath(reference.__file__).startswith(os.path.realpath(sys.argv[1])), reference.__file__\nassert reference.psnr(reference.to_uint8([[[0.5, 0.5, 0.5]]]), [[[0.5, 0.5, 0.5]]]) > 40\nprint('installed package', preintegration.__file__)"
     "${prefix}")
   message("${run_output}")
 endif ()
