@@ -44,3 +44,9 @@ preint_add_python_test(TableMTime TestTableMTime.py)
 
 # vtkPreIntegratedVolumeMapper from Python, as a drop-in for vtkSmartVolumeMapper.
 preint_add_python_test(PreIntegratedVolumeMapper TestPreIntegratedVolumeMapper.py)
+
+# Image quality of the mapper against the float64 reference (issue 3's targets; README
+# "Quality"): both modes, sharp and smooth TFs, on each standard scene.
+foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
+  preint_add_python_test(MapperQuality-${_scene} TestMapperQuality.py ${_scene})
+endforeach ()
