@@ -50,3 +50,8 @@ preint_add_python_test(PreIntegratedVolumeMapper TestPreIntegratedVolumeMapper.p
 foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
   preint_add_python_test(MapperQuality-${_scene} TestMapperQuality.py ${_scene})
 endforeach ()
+# The C++ regression-image scene from Python, against the same baselines, with numeric
+# checks (baseline, CPU slicing emulation, reference).
+foreach (_mode IN ITEMS pre-integrated post-classification)
+  preint_add_python_test(MapperRegressionImage-${_mode} TestMapperRegressionImage.py ${_mode})
+endforeach ()
