@@ -30,7 +30,14 @@ post-classification ray integrations of the same data at the same distance, each
 its best: the comparison says whether our post-classification mode is a fair
 baseline. VTK as shipped (8-bit texture, unrefined tables) is printed for information.
 
+Also printed: the same slicing done on the CPU (slicing_emulation.py: the scalar
+sampled only on the mapper's planes, each slab integrated exactly for a linear scalar,
+or classified at its front sample), i.e. the quality the algorithm itself reaches at
+these slices, and (column vs_ideal_s) each of our frames against it; checked: our
+pre-integrated frames are >= 45 dB from it (they render their algorithm).
+
 Every table is printed before any check fails, so the log always shows the numbers.
+Columns: psnr/ssim against the reference, ms of one render (setup included).
 """
 import argparse
 import math
@@ -38,12 +45,14 @@ import sys
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
+import slicing_emulation
 
 SHARP_PRE = 40.0       # dB, pre-integrated, 1 slice per voxel
 SHARP_PRE_HALF = 34.0  # dB, pre-integrated, 0.5 slice per voxel
 CLEARLY_WORSE = 6.0    # dB, post-classification below pre-integrated
 VTK_AGREEMENT = 1.5    # dB, |post-classification - VTK ray caster|
 SMOOTH = 45.0          # dB, both modes on the smooth TF
+IDEAL = 45.0           # dB, pre-integrated frames against the CPU emulation of slicing
 
 
 class Watch:
@@ -110,8 +119,20 @@ def measure(name, tf, size, n):
                                   R.gpu_raycast_factory(d))], ref)[0]
     row["key"] = "vtk_shipped"
     rows.append(row)
+    # What the algorithm itself gives at these slices (CPU, exact tables, same planes):
+    # the gap between ours and the reference that no implementation can close.
+    if name != "geometry":  # the emulation has no opaque geometry
+        for key, mode, dist in (("pre1", "pre-integrated", d), ("pre2", "pre-integrated", 2 * d),
+                                ("post1", "post-classification", d)):
+            ideal = R.to_uint8(slicing_emulation.emulate(scene, dist, mode))  # as stored
+            by_key = {r["key"]: r for r in rows}
+            by_key[key]["vs_ideal"] = R.psnr(by_key[key]["image"], ideal)
+            rows.append({"key": "ideal_" + key, "label": "ideal %s slicing at d=%g (CPU "
+                         "emulation, 8-bit)" % (mode, dist), "psnr": R.psnr(ideal, ref),
+                         "ssim": R.ssim(ideal, ref), "ms": float("nan")})
     for r in rows:
         r.setdefault("gl_errors", 0)
+        r["vs_ideal_s"] = "%.2f" % r["vs_ideal"] if "vs_ideal" in r else "-"
     meta = {"d": d, "reference_s": scene.notes["reference_s"], "events": watch.messages,
             "scene": scene}
     return rows, meta
@@ -140,6 +161,11 @@ def check(name, tf, rows, meta):
         for key, what in (("pre1", "pre-integrated"), ("post1", "post-classification")):
             target("%s 1 slice/voxel >= %g dB" % (what, SMOOTH), by[key]["psnr"],
                    by[key]["psnr"] >= SMOOTH)
+    for key in ("pre1", "pre2"):
+        if "vs_ideal" in by[key]:
+            target("%s renders its algorithm (vs CPU slicing emulation >= %g dB)"
+                   % (by[key]["label"].split(" (")[0], IDEAL), by[key]["vs_ideal"],
+                   by[key]["vs_ideal"] >= IDEAL)
     d = meta["d"]
     target("automatic spacing is one slice per voxel", by["pre1"]["effective_d"],
            math.isclose(by["pre1"]["effective_d"], d, rel_tol=1e-9))
@@ -169,7 +195,9 @@ def main(argv=None):
     for name in names:
         for tf in tfs:
             rows, meta = measure(name, tf, args.size, args.n)
-            print(R.format_table(rows, title="%s-%s: %s, %dx%d, d = %g (reference %.1f s)" % (
+            print(R.format_table(rows, columns=(
+                ("label", "%s"), ("psnr", "%.2f"), ("ssim", "%.4f"), ("ms", "%.0f"),
+                ("vs_ideal_s", "%s")), title="%s-%s: %s, %dx%d, d = %g (reference %.1f s)" % (
                 name, tf, R.STANDARD_SCENES[name], args.size, args.size, meta["d"],
                 meta["reference_s"])))
             print()

@@ -15,23 +15,28 @@ between two such points is then classified
 
 So the difference between the mapper and this emulation is the mapper's own error
 (tables, texture precision, geometry), and the difference between this emulation and
-the reference is the algorithm's (the scalar is not linear between slices). Slow
-(a Python loop over rays): for small test images.
+the reference is the algorithm's (the scalar is not linear between slices).
 """
 import numpy as np
 from scipy import ndimage
 
 from preintegration import reference as R
 
+MODES = ("pre-integrated", "post-classification")
 
-def emulate(scene, sample_distance, mode="pre-integrated", sub=16, phase=0.5):
+
+def emulate(scene, sample_distance, mode="pre-integrated", sub=16, phase=0.5,
+            chunk_rays=2000):
     """The (H, W, 3) float RGB image a slicing renderer should give for the scene.
 
     phase: the first plane lies phase * d behind the box's nearest corner (the
-    mapper: 0.5).
+    mapper: 0.5). No opaque geometry (the scene's actors are ignored).
     """
-    if mode not in ("pre-integrated", "post-classification"):
-        raise ValueError("mode must be 'pre-integrated' or 'post-classification'")
+    if mode not in MODES:
+        raise ValueError("mode must be one of %s" % (MODES,))
+    d = float(sample_distance)
+    if not d > 0:
+        raise ValueError("sample_distance must be > 0")
     ren, vol, image = scene.renderer, scene.volume, scene.image
     width, height = scene.size
     data, ext = R._image_scalars(image)
@@ -54,40 +59,65 @@ def emulate(scene, sample_distance, mode="pre-integrated", sub=16, phase=0.5):
             t0 = np.maximum(t0, np.minimum(ta, tb))
             t1 = np.minimum(t1, np.maximum(ta, tb))
     _, corners = R._world_bounds(image, vol)
-    z0 = float((corners @ dop).min()) + phase * sample_distance  # the first plane
+    z0 = float((corners @ dop).min()) + phase * d  # the first plane
+    hit = np.nonzero(t1 > t0)[0]
+    cos = dw[hit] @ dop
+    zo = o[hit] @ dop
+    k_first = np.ceil((zo + t0[hit] * cos - z0) / d)
+    k_last = np.floor((zo + t1[hit] * cos - z0) / d)
+    planes = np.maximum(0, k_last - k_first + 1).astype(np.int64)
+
     rgb = np.zeros((len(o), 3))
     depth = np.zeros(len(o))
-    frac = np.arange(sub) / float(sub)
-    for r in np.nonzero(t1 > t0)[0]:
-        cos = float(dw[r] @ dop)
-        zo = float(o[r] @ dop)
-        za, zb = zo + t0[r] * cos, zo + t1[r] * cos
-        k = np.arange(np.ceil((za - z0) / sample_distance),
-                      np.floor((zb - z0) / sample_distance) + 1)
-        tp = (z0 + k * sample_distance - zo) / cos
-        tp = tp[(tp > t0[r]) & (tp < t1[r])]
-        t = np.concatenate([[t0[r]], tp, [t1[r]]])
-        p = o_idx[r] + t[:, None] * d_idx[r] - bmin
+    for c0 in range(0, len(hit), chunk_rays):
+        sl = slice(c0, c0 + chunk_rays)
+        rays = hit[sl]
+        npts = planes[sl] + 2  # entry, the planes, exit
+        first = np.concatenate([[0], np.cumsum(npts)[:-1]])
+        j = np.arange(int(npts.sum())) - np.repeat(first, npts)
+        ta, tb = np.repeat(t0[rays], npts), np.repeat(t1[rays], npts)
+        tp = (z0 + (np.repeat(k_first[sl], npts) + j - 1) * d - np.repeat(zo[sl], npts)) \
+            / np.repeat(cos[sl], npts)
+        t = np.clip(np.where(j == 0, ta, np.where(j == np.repeat(npts, npts) - 1, tb, tp)), ta, tb)
+        p = np.repeat(o_idx[rays], npts, axis=0) + t[:, None] * np.repeat(d_idx[rays], npts, axis=0)
+        p -= bmin
         s = ndimage.map_coordinates(data, [p[:, 2], p[:, 1], p[:, 0]], order=1,
                                     mode="nearest", prefilter=False)
-        h = np.diff(t)
+        # Segments between consecutive points of a ray (the pair across two rays dropped).
+        keep = np.ones(len(s) - 1, dtype=bool)
+        keep[(first + npts - 1)[:-1]] = False
+        seg_f, seg_b, seg_h = s[:-1][keep], s[1:][keep], np.diff(t)[keep]
+        seg_ray = np.repeat(np.arange(len(rays)), npts - 1)
         if mode == "pre-integrated":
-            # Each slab in `sub` pieces, the scalar linear from its front to its back.
-            sf = np.append((s[:-1, None] + frac * np.diff(s)[:, None]).ravel(), s[-1])
-            hf = np.repeat(h / sub, sub)
-            tau, active, ctau = tables.slab_means_along(sf)
-            colour = np.zeros((len(hf), 3))
-            colour[active] = ctau / tau[active, None]
+            # sub pieces per visible segment, the scalar linear from its front to its
+            # back (a segment whose mean extinction is 0 is one empty piece).
+            cnt = np.where(tables.slab_means(seg_f, seg_b)[:, 0] > 0, sub, 1)
+            seg_start = np.concatenate([[0], np.cumsum(cnt)[:-1]])
+            q = np.arange(int(cnt.sum())) - np.repeat(seg_start, cnt)
+            f, b, n = np.repeat(seg_f, cnt), np.repeat(seg_b, cnt), np.repeat(cnt, cnt)
+            tau = np.zeros(len(q))
+            ctau = np.zeros((len(q), 3))
+            vis = np.nonzero(n > 1)[0]
+            means = tables.slab_means(f[vis] + (b[vis] - f[vis]) * q[vis] / sub,
+                                      f[vis] + (b[vis] - f[vis]) * (q[vis] + 1) / sub)
+            tau[vis], ctau[vis] = means[:, 0], means[:, 1:]
+            h = np.repeat(seg_h / cnt, cnt)
+            piece_ray = np.repeat(seg_ray, cnt)
         else:
-            v = tables.values(s[:-1])  # tau, c*tau at the front samples
-            tau, hf = v[:, 0], h
-            colour = np.zeros((len(hf), 3))
-            active = np.nonzero(tau > 0)[0]
-            colour[active] = v[active, 1:] / tau[active, None]
-        od = tau * hf
-        before = np.concatenate([[0.0], np.cumsum(od)[:-1]])
-        rgb[r] = ((-np.expm1(-od) * np.exp(-before))[:, None] * colour).sum(axis=0)
-        depth[r] = od.sum()
+            v = tables.values(seg_f)
+            tau, ctau, h, piece_ray = v[:, 0], v[:, 1:], seg_h, seg_ray
+        od = tau * h
+        cod = np.cumsum(od)
+        n_pieces = np.bincount(piece_ray, minlength=len(rays))
+        start = np.concatenate([[0], np.cumsum(n_pieces)[:-1]])
+        base = np.concatenate([[0.0], cod])[start]
+        before = cod - od - np.repeat(base, n_pieces)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            colour = np.where(tau[:, None] > 0, ctau / tau[:, None], 0.0)
+        w = -np.expm1(-od) * np.exp(-before)
+        for c in range(3):
+            rgb[rays, c] = np.bincount(piece_ray, w * colour[:, c], minlength=len(rays))
+        depth[rays] = np.bincount(piece_ray, od, minlength=len(rays))
     alpha = -np.expm1(-depth)
     bg = np.array(ren.GetBackground())
     return np.clip(rgb + (1.0 - alpha)[:, None] * bg, 0.0, 1.0).reshape(height, width, 3)
