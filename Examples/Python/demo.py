@@ -1,19 +1,157 @@
 #!/usr/bin/env python3
-"""Demo: the pre-integration table of a two-spike transfer function, as a PNG.
+"""Demo: post-classification | pre-integrated | reference, on a CT-like phantom.
 
-Each pixel (x, y) is the premultiplied colour of a slab whose front scalar is x and
-back scalar is y, composited over black.
+Renders a CT-like phantom generated in code (no download) with a sharp transfer
+function (narrow opacity spikes on skin, organs and bone) by vtkPreIntegratedVolumeMapper
+at one slice per voxel, once per classification mode, computes the float64 CPU
+reference of the same view, and writes one PNG with the three side by side, labelled.
+Prints ms/frame (median of several frames after warm-up) and the PSNR of each mode
+against the reference.
+
+    make demo                                  # build/demo.png
+    PYTHONPATH=build/python /usr/bin/python3 Examples/Python/demo.py --output demo.png
+    ... demo.py --table --output table.png     # the pre-integration table picture
+
+Importable: ``demo.run(output, size=..., n=...)`` returns the numbers and frames.
+Needs an X display (Debian's VTK): under ``xvfb-run`` when headless.
 """
 import argparse
 import os
+import statistics
 import sys
 import time
 
+import numpy as np
 import vtk
-from preintegration import vtkPreIntegrationTable
+from vtk.util import numpy_support
+
+from preintegration import reference as R
+from preintegration import vtkPreIntegratedVolumeMapper, vtkPreIntegrationTable
+
+MODES = (("post-classification", vtkPreIntegratedVolumeMapper.PostClassification),
+         ("pre-integrated", vtkPreIntegratedVolumeMapper.PreIntegrated))
+GAP = 2                 # pixels between panels
+STRIP_COLOUR = (32, 32, 32)
 
 
-def two_spike_property():
+def phantom_scene(n=128, size=256):
+    """The phantom (n^3, 8-bit), its sharp transfer function and the camera."""
+    image = R.phantom_volume((n, n, n))
+    prop = R.phantom_sharp_property(image)
+    return R.make_scene(image, prop, (size, size), azimuth=30, elevation=20, zoom=1.6,
+                        name="phantom")
+
+
+def time_mode(scene, mode, frames=7, warmup=2):
+    """Render with our mapper in the given mode; (frame uint8, median ms, mapper)."""
+    mapper = vtkPreIntegratedVolumeMapper()
+    mapper.SetClassificationMode(mode)  # SampleDistance left automatic: 1 slice/voxel
+    mapper.SetInputData(scene.image)
+    scene.volume.SetMapper(mapper)
+    camera = scene.renderer.GetActiveCamera()
+    times = []
+    for i in range(warmup + frames):
+        camera.Modified()
+        t = time.perf_counter()
+        scene.window.Render()
+        scene.window.WaitForCompletion()
+        if i >= warmup:
+            times.append(1e3 * (time.perf_counter() - t))
+    return R.grab_rgb(scene.window), statistics.median(times), mapper
+
+
+def text_image(text, font_size, colour=(1.0, 1.0, 1.0)):
+    """The text rendered by VTK (FreeType) as (h, w) coverage in [0, 1], top row first."""
+    prop = vtk.vtkTextProperty()
+    prop.SetFontFamilyToArial()
+    prop.SetFontSize(font_size)
+    prop.SetColor(*colour)
+    out = vtk.vtkImageData()
+    dims = [0, 0]
+    if not vtk.vtkTextRenderer().RenderString(prop, text, out, dims, 72):
+        raise RuntimeError("could not render the label %r" % text)
+    w, h, _ = out.GetDimensions()
+    rgba = numpy_support.vtk_to_numpy(out.GetPointData().GetScalars()).reshape(h, w, 4)
+    return rgba[:dims[1], :dims[0], 3][::-1].astype(float) / 255.0
+
+
+def label_strip(lines, width, font_size):
+    """A dark strip with the given lines of white text, (h, width, 3) uint8."""
+    line_h = int(round(1.45 * font_size))
+    strip = np.empty((line_h * len(lines) + font_size // 2, width, 3))
+    strip[:] = STRIP_COLOUR
+    for i, line in enumerate(lines):
+        cov = text_image(line, font_size)
+        y, x = font_size // 4 + i * line_h, max(2, font_size // 2)
+        cov = cov[:strip.shape[0] - y, :width - x]
+        region = strip[y:y + cov.shape[0], x:x + cov.shape[1]]
+        region[:] = region * (1.0 - cov[..., None]) + 255.0 * cov[..., None]
+    return np.clip(np.rint(strip), 0, 255).astype(np.uint8)
+
+
+def compose(panels, labels, font_size):
+    """Panels (each (H, W, 3) uint8) side by side, GAP apart, each with its label strip
+    on top. Returns the picture and the panels' (x, y) positions in it."""
+    h, w = panels[0].shape[:2]
+    strips = [label_strip(lines, w, font_size) for lines in labels]
+    sh = max(s.shape[0] for s in strips)
+    out = np.zeros((sh + h, len(panels) * w + (len(panels) - 1) * GAP, 3), np.uint8)
+    out[:] = 96  # the gaps
+    positions = []
+    for i, (panel, strip) in enumerate(zip(panels, strips)):
+        x = i * (w + GAP)
+        out[:sh, x:x + w] = STRIP_COLOUR
+        out[:strip.shape[0], x:x + w] = strip
+        out[sh:, x:x + w] = panel
+        positions.append((x, sh))
+    return out, positions
+
+
+def run(output="demo.png", size=256, n=128, frames=7, warmup=2, log=print):
+    """Render the demo and write the PNG. Returns a dict with the numbers and frames:
+    output, size (panel w, h), positions (each panel's top-left in the PNG), labels,
+    psnr / ms (per mode), slices, reference_s, images (per panel, uint8)."""
+    scene = phantom_scene(n, size)
+    log("phantom %dx%dx%d (8-bit), sharp transfer function, %dx%d per panel" % (
+        n, n, n, size, size))
+    result = {"output": os.path.abspath(output), "size": (size, size), "psnr": {}, "ms": {},
+              "slices": {}, "images": {}}
+    for name, mode in MODES:
+        img, ms, mapper = time_mode(scene, mode, frames, warmup)
+        result["images"][name] = img
+        result["ms"][name] = ms
+        result["slices"][name] = mapper.GetLastNumberOfSlices()
+        log("%-20s %7.1f ms/frame (median of %d after %d warm-up), %d slices at d = %g" % (
+            name + ":", ms, frames, warmup, mapper.GetLastNumberOfSlices(),
+            mapper.GetEffectiveSampleDistance()))
+    log("computing the float64 reference (CPU, steps of 1/16 voxel) ...")
+    t = time.perf_counter()
+    ref = R.render_reference(scene.renderer, scene.volume, scene.image, size=scene.size,
+                             progress=True)
+    result["reference_s"] = time.perf_counter() - t
+    result["images"]["reference"] = R.to_uint8(ref)
+    for name, _ in MODES:
+        result["psnr"][name] = R.psnr(result["images"][name], ref)
+        log("%-20s PSNR %.2f dB against the reference" % (name + ":", result["psnr"][name]))
+    font = max(9, int(round(size / 19.0)))
+    labels = [[name, "1 slice/voxel: %.1f dB, %.0f ms" % (result["psnr"][name],
+                                                        result["ms"][name])]
+              for name, _ in MODES]
+    labels.append(["reference", "float64 CPU: %.0f s" % result["reference_s"]])
+    picture, positions = compose([result["images"][k] for k in
+                                  ("post-classification", "pre-integrated", "reference")],
+                                 labels, font)
+    R.save_png(picture, output)
+    result.update(positions=positions, labels=labels)
+    log("wrote %s (%dx%d)" % (result["output"], picture.shape[1], picture.shape[0]))
+    scene.window.Finalize()
+    return result
+
+
+def table_picture(output, sample_distance=4.0, log=print):
+    """The pre-integration table of a two-spike transfer function as a PNG: pixel (x, y)
+    is the premultiplied colour of a slab with front scalar x, back scalar y, over black.
+    """
     otf = vtk.vtkPiecewiseFunction()
     for s, a in [(0, 0), (70, 0), (80, 0.6), (90, 0), (170, 0), (180, 0.9), (190, 0), (255, 0)]:
         otf.AddPoint(s, a)
@@ -25,22 +163,12 @@ def two_spike_property():
     prop = vtk.vtkVolumeProperty()
     prop.SetScalarOpacity(otf)
     prop.SetColor(ctf)
-    return prop
-
-
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--output", default="demo.png")
-    parser.add_argument("--sample-distance", type=float, default=4.0)
-    args = parser.parse_args(argv)
-
     table = vtkPreIntegrationTable()
-    table.SetVolumeProperty(two_spike_property())
-    table.SetSampleDistance(args.sample_distance)
+    table.SetVolumeProperty(prop)
+    table.SetSampleDistance(sample_distance)
     t0 = time.perf_counter()
     table.Update()
     ms = 1e3 * (time.perf_counter() - t0)
-
     rgb = vtk.vtkImageExtractComponents()
     rgb.SetInputConnection(table.GetOutputPort())
     rgb.SetComponents(0, 1, 2)
@@ -51,12 +179,32 @@ def main(argv=None):
     to8.ClampOverflowOn()
     writer = vtk.vtkPNGWriter()
     writer.SetInputConnection(to8.GetOutputPort())
-    writer.SetFileName(args.output)
+    writer.SetFileName(output)
     writer.Write()
     dims = table.GetOutput().GetDimensions()
-    print("table %dx%d (%s, d=%g) built in %.1f ms" % (
-        dims[0], dims[1], table.GetMethodAsString(), args.sample_distance, ms))
-    print("wrote %s" % os.path.abspath(args.output))
+    log("table %dx%d (%s, d=%g) built in %.1f ms" % (
+        dims[0], dims[1], table.GetMethodAsString(), sample_distance, ms))
+    log("wrote %s" % os.path.abspath(output))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--output", default="demo.png")
+    parser.add_argument("--size", type=int, default=256, help="panel size in pixels")
+    parser.add_argument("--n", type=int, default=128, help="the phantom is n^3 voxels")
+    parser.add_argument("--frames", type=int, default=7, help="timed frames per mode")
+    parser.add_argument("--warmup", type=int, default=2, help="untimed frames first")
+    parser.add_argument("--table", action="store_true",
+                        help="write the pre-integration table picture instead")
+    parser.add_argument("--sample-distance", type=float, default=4.0,
+                        help="slab length of the --table picture")
+    args = parser.parse_args(argv)
+    if args.table:
+        table_picture(args.output, args.sample_distance)
+        return 0
+    if args.size < 16 or args.n < 8 or args.frames < 1 or args.warmup < 0:
+        parser.error("need --size >= 16, --n >= 8, --frames >= 1, --warmup >= 0")
+    run(args.output, args.size, args.n, args.frames, args.warmup)
     return 0
 
 

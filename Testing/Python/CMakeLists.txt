@@ -55,3 +55,5 @@ endforeach ()
 foreach (_mode IN ITEMS pre-integrated post-classification)
   preint_add_python_test(MapperRegressionImage-${_mode} TestMapperRegressionImage.py ${_mode})
 endforeach ()
+# The demo (make demo) at a small size: three labelled panels, pre beats post.
+preint_add_python_test(Demo TestDemo.py)
