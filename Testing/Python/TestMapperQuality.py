@@ -205,14 +205,17 @@ def main(argv=None):
                 for i, r in enumerate(rows):
                     R.save_png(r["image"], "%s/%s-%s_%s.png" % (args.save, name, tf, r["key"]))
             results += check(name, tf, rows, meta)
-            by = {r["key"]: r["psnr"] for r in rows}
+            by = {r["key"]: "%.1f" % r["psnr"] for r in rows}
+            for key in ("ideal_pre1", "ideal_pre2"):
+                by.setdefault(key, "-")
             summary.append(dict(scene=name, tf=tf, **by))
     print(R.format_table(summary, columns=(
-        ("scene", "%s"), ("tf", "%s"), ("pre1", "%.1f"), ("pre2", "%.1f"), ("post1", "%.1f"),
-        ("vtk", "%.1f"), ("vtk_shipped", "%.1f")), title="PSNR (dB) against the reference: "
-        "pre1/pre2 = ours pre-integrated at 1 / 0.5 slice per voxel, post1 = ours "
-        "post-classification at 1, vtk = VTK's ray caster at d (float data, refined "
-        "tables), vtk_shipped = as shipped"))
+        ("scene", "%s"), ("tf", "%s"), ("pre1", "%s"), ("pre2", "%s"), ("post1", "%s"),
+        ("vtk", "%s"), ("vtk_shipped", "%s"), ("ideal_pre1", "%s"), ("ideal_pre2", "%s")),
+        title="PSNR (dB) against the reference: pre1/pre2 = ours pre-integrated at 1 / 0.5 "
+        "slice per voxel, post1 = ours post-classification at 1, vtk = VTK's ray caster at "
+        "d (float data, refined tables), vtk_shipped = as shipped, ideal_pre1/2 = the CPU "
+        "emulation of pre-integrated slicing at 1 / 0.5 slice per voxel"))
     print()
     failed = [r for r in results if not r[2]]
     for what, value, ok in results:
