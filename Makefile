@@ -7,7 +7,10 @@ BUILD   ?= build
 PREFIX  ?= /usr/local
 PYTHON  ?= /usr/bin/python3
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
-XVFB    ?= xvfb-run -a -s "-screen 0 1280x1024x24"
+# -noreset: by default Xvfb resets when its last client disconnects, and a test that
+# closes its window and opens another can connect during the reset ("bad X server
+# connection. Aborting."), intermittently.
+XVFB    ?= xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 CMAKE_ARGS ?=
 
 export PYTHONPATH := $(CURDIR)/$(BUILD)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
