@@ -34,7 +34,8 @@ Also printed: the same slicing done on the CPU (slicing_emulation.py: the scalar
 sampled only on the mapper's planes, each slab integrated exactly for a linear scalar,
 or classified at its front sample), i.e. the quality the algorithm itself reaches at
 these slices, and (column vs_ideal_s) each of our frames against it; checked: our
-pre-integrated frames are >= 45 dB from it (they render their algorithm).
+pre-integrated frames are >= 45 dB from it (they render their algorithm). By default
+only for the sharp TFs (--ideal all: the smooth ones too, slower).
 
 Every table is printed before any check fails, so the log always shows the numbers.
 Columns: psnr/ssim against the reference, ms of one render (setup included).
@@ -84,7 +85,7 @@ def ours(watch, mode, sample_distance=None):
     return make
 
 
-def measure(name, tf, size, n):
+def measure(name, tf, size, n, ideal=True):
     """Rows (dicts: label, psnr, ssim, ms, key) of one scene and transfer function."""
     scene = R.standard_scene(name, tf, size=(size, size), n=n)
     d = float(min(scene.image.GetSpacing()))
@@ -121,7 +122,7 @@ def measure(name, tf, size, n):
     rows.append(row)
     # What the algorithm itself gives at these slices (CPU, exact tables, same planes):
     # the gap between ours and the reference that no implementation can close.
-    if name != "geometry":  # the emulation has no opaque geometry
+    if ideal and name != "geometry":  # the emulation has no opaque geometry
         for key, mode, dist in (("pre1", "pre-integrated", d), ("pre2", "pre-integrated", 2 * d),
                                 ("post1", "post-classification", d)):
             ideal = R.to_uint8(slicing_emulation.emulate(scene, dist, mode))  # as stored
@@ -182,6 +183,8 @@ def main(argv=None):
     ap.add_argument("--size", type=int, default=160)
     ap.add_argument("--n", type=int, default=64)
     ap.add_argument("--tf", choices=("sharp", "smooth", "both"), default="both")
+    ap.add_argument("--ideal", choices=("sharp", "all", "none"), default="sharp",
+                    help="which TFs get the CPU slicing emulation (slow on smooth TFs)")
     ap.add_argument("--save", default=None, help="write each frame as PNG into this folder")
     ap.add_argument("--no-check", action="store_true", help="only print the tables")
     args = ap.parse_args(argv)
@@ -194,7 +197,8 @@ def main(argv=None):
     results, summary = [], []
     for name in names:
         for tf in tfs:
-            rows, meta = measure(name, tf, args.size, args.n)
+            rows, meta = measure(name, tf, args.size, args.n,
+                                 args.ideal == "all" or (args.ideal == "sharp" and tf == "sharp"))
             print(R.format_table(rows, columns=(
                 ("label", "%s"), ("psnr", "%.2f"), ("ssim", "%.4f"), ("ms", "%.0f"),
                 ("vs_ideal_s", "%s")), title="%s-%s: %s, %dx%d, d = %g (reference %.1f s)" % (
