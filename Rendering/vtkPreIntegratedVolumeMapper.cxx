@@ -209,10 +209,11 @@ public:
     ExitPass = 2
   };
 
-  static std::string ShaderSource(
-    const char* source, int pass, const Frame& frame, bool preIntegrated, bool reuse)
+  static std::string ShaderSource(const char* source, int pass, const Frame& frame,
+    bool preIntegrated, bool reuse, int samplesPerSlab)
   {
     std::ostringstream defs;
+    defs << "#define SAMPLES_PER_SLAB " << (preIntegrated ? samplesPerSlab : 1) << "\n";
     if (reuse && pass == SlicePass)
     {
       defs << "#define REUSE_BACK_SAMPLES\n";
@@ -724,9 +725,11 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
       continue;
     }
     const std::string vs =
-      ShaderSource(vtkPreIntegratedVolumeMapperVS, pass, frame, preIntegrated, reuse);
+      ShaderSource(vtkPreIntegratedVolumeMapperVS, pass, frame, preIntegrated, reuse,
+        self->SamplesPerSlab);
     const std::string fs =
-      ShaderSource(vtkPreIntegratedVolumeMapperFS, pass, frame, preIntegrated, reuse);
+      ShaderSource(vtkPreIntegratedVolumeMapperFS, pass, frame, preIntegrated, reuse,
+        self->SamplesPerSlab);
     if (reuse)
     {
       // The reusing slice pass blends in its shader and keeps its front samples.
@@ -924,8 +927,12 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   bool uploaded = false;
   std::string error;
+  // Pre-integrated sub-slabs: the table is made for their length d / k.
+  const double tableDistance = this->ClassificationMode == PreIntegrated
+    ? frame.Distance / this->SamplesPerSlab
+    : frame.Distance;
   const vtkPreIntegrationTableTextures::Entry* entry = in.Tables.Get(
-    win, table, this->ClassificationMode, frame.Distance, uploaded, error);
+    win, table, this->ClassificationMode, tableDistance, uploaded, error);
   if (!entry)
   {
     vtkErrorMacro("Cannot classify the volume: " << error << ".");
@@ -974,6 +981,7 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PromoteEightBitScalars: " << this->PromoteEightBitScalars << "\n";
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "ReuseBackSamples: " << this->ReuseBackSamples << "\n";
+  os << indent << "SamplesPerSlab: " << this->SamplesPerSlab << "\n";
   os << indent << "LastSkippedBrickFraction: " << this->LastSkippedBrickFraction << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";

@@ -144,6 +144,20 @@ public:
   bool GetLastReusedBackSamples() { return this->LastReusedBackSamples; }
   ///@}
 
+  ///@{
+  /**
+   * Pre-integrated mode: the number of pre-integrated sub-slabs per slab (default 1).
+   * With k > 1 each fragment also reads the scalar at k - 1 points inside its slab and
+   * composites k lookups of a table made for d / k, so the scalar is taken as linear
+   * over d / k instead of d: the quality of k times as many slices (pre-integration
+   * assumes the scalar linear between two samples, which trilinear data is not), at
+   * the fragment cost of k - 1 more 3D and k - 1 more 2D fetches, with the slices,
+   * rasterisation and blending of d. Ignored in PostClassification mode.
+   */
+  vtkSetClampMacro(SamplesPerSlab, int, 1, 8);
+  vtkGetMacro(SamplesPerSlab, int);
+  ///@}
+
   /**
    * The internal table filter (its input is a two-value image carrying the data's type
    * and scalar range). Its settings (Method, TableSize, ...) are honoured; its output is
@@ -188,6 +202,7 @@ protected:
   vtkTypeBool PromoteEightBitScalars = 1;
   vtkTypeBool SkipEmptySpace = 1;
   vtkTypeBool ReuseBackSamples = 1;
+  int SamplesPerSlab = 1;
   bool LastReusedBackSamples = false;
   double LastSkippedBrickFraction = 0.0;
   int VolumeUploadCount = 0;

@@ -72,6 +72,37 @@ float eyeDepth(float windowDepth)
 #endif
 }
 
+#ifdef PREINTEGRATED
+// The slab from tcF (scalar uF) to tcB (uB), len table slabs long, as premultiplied
+// RGBA: SAMPLES_PER_SLAB sub-slabs, each looked up in the table (made for slabs of
+// d / SAMPLES_PER_SLAB, so each sub-slab is len of them long), composited front to back.
+// The table's entries are (mean colour, optical depth in log2 units): a slab len times
+// as long has opacity 1 - exp2(-len depth), colour mean * opacity.
+vec4 classifySlab(vec3 tcF, vec3 tcB, float uF, float uB, float len)
+{
+#if SAMPLES_PER_SLAB > 1
+  vec3 subStep = (tcB - tcF) / float(SAMPLES_PER_SLAB);
+  float uPrev = uF;
+  vec4 acc = vec4(0.0);
+  for (int i = 1; i <= SAMPLES_PER_SLAB; ++i)
+  {
+    float uNext = i == SAMPLES_PER_SLAB
+      ? uB
+      : texture(volumeTex, tcF + float(i) * subStep).r * scalarScaleBias.x + scalarScaleBias.y;
+    vec4 t = texture(tableTex, vec2(uPrev, uNext));
+    float ta = 1.0 - exp2(-len * t.a);
+    acc += (1.0 - acc.a) * vec4(t.rgb * ta, ta);
+    uPrev = uNext;
+  }
+  return acc;
+#else
+  vec4 c = texture(tableTex, vec2(uF, uB));
+  float a = 1.0 - exp2(-len * c.a);
+  return vec4(c.rgb * a, a);
+#endif
+}
+#endif
+
 #ifdef EXIT_PASS
 void main()
 {
@@ -102,9 +133,7 @@ void main()
   float len = inBox ? distance(planeEye, exitEye) / sampleDistance : 0.0;
   float uF = texture(volumeTex, tcP).r * scalarScaleBias.x + scalarScaleBias.y;
   float uB = texture(volumeTex, tcX).r * scalarScaleBias.x + scalarScaleBias.y;
-  vec4 c = texture(tableTex, vec2(uF, uB));
-  float a = 1.0 - exp2(-len * c.a);
-  gl_FragData[0] = vec4(c.rgb * a, a);
+  gl_FragData[0] = classifySlab(tcP, tcX, uF, uB, len);
 }
 #else
 void main()
@@ -193,18 +222,18 @@ void main()
 #else
   float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
 #endif
-  vec4 c = texture(tableTex, vec2(uF, uB));
+  vec4 src = classifySlab(tcF, tcB, uF, uB, len);
 #else
-  vec4 c = texture(tableTex, vec2(uF, 0.5));
-#endif
   // c = (mean colour, optical depth in log2 units) of a table slab; a slab len times as
   // long has opacity 1 - (1 - alpha)^len = 1 - exp2(-len depth), colour mean * opacity.
+  vec4 c = texture(tableTex, vec2(uF, 0.5));
   float a = 1.0 - exp2(-len * c.a);
-  c.rgb *= a;
+  vec4 src = vec4(c.rgb * a, a);
+#endif
 #ifdef REUSE_BACK_SAMPLES
-  accumulated = vec4(c.rgb, a) + (1.0 - a) * accumulated;
+  accumulated = src + (1.0 - src.a) * accumulated;
 #else
-  gl_FragData[0] = vec4(c.rgb, a);
+  gl_FragData[0] = src;
 #endif
 }
 #endif
