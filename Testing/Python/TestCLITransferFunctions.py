@@ -1,34 +1,15 @@
 """preint-render's JSON transfer functions: a file's colours, opacity (in data values), unit
 distance and interpolation reach the picture; relative functions span --window; --list-tfs.
 (Presets and the HU mapping: TestCLIPresets.py.)"""
-import json
-import os
 
 import numpy as np
 
 import cli_testing as C
 from cli_testing import check
 
-SIZE = (64, 56)
-work = C.temp_dir("CLITransferFunctions")
-pattern = C.write_png_stack(os.path.join(work, "stack"), C.phantom())
-base = [pattern, "--size", "%dx%d" % SIZE, "--frames", 1, "--azimuth", 25, "--elevation", 15]
-
-
-def out(name):
-    return os.path.join(work, name)
-
-
-def tf_file(name, obj):
-    path = out(name + ".json")
-    with open(path, "w") as f:
-        json.dump(obj, f, indent=1)
-    return path
-
-
-def render(name, extra, args=None):
-    C.run_ok((args or base) + ["-o", out(name + ".png")] + extra)
-    return C.read_png8(out(name + ".png"))
+ws = C.Workspace("CLITransferFunctions")
+SIZE, work, pattern, base = ws.SIZE, ws.work, ws.pattern, ws.base
+out, tf_file, render = ws.out, ws.tf_file, ws.render
 
 
 # 1. A JSON TF in data values: pure red where the ball is (100), transparent elsewhere.

@@ -1,5 +1,6 @@
 """Helpers for the preint-render tests: run the command as a subprocess (argv[1] is the
 launcher), write phantom volumes as image stacks and volume files, read pictures back."""
+import json
 import os
 import re
 import subprocess
@@ -158,3 +159,29 @@ def check_error(args, code, expected, **kwargs):
           "more than one message line on stderr:\n" + result.describe())
     check(expected in shown[-1], "the message lacks %r: %r" % (expected, shown[-1]))
     return shown[-1]
+
+
+class Workspace:
+    """A test's folder with a PNG stack of the phantom, and the CLI rendering it."""
+
+    SIZE = (64, 56)
+
+    def __init__(self, name):
+        self.work = temp_dir(name)
+        self.pattern = write_png_stack(os.path.join(self.work, "stack"), phantom())
+        self.base = [self.pattern, "--size", "%dx%d" % self.SIZE, "--frames", 1,
+                     "--azimuth", 25, "--elevation", 15]
+
+    def out(self, name):
+        return os.path.join(self.work, name)
+
+    def tf_file(self, name, obj):
+        path = self.out(name + ".json")
+        with open(path, "w") as f:
+            json.dump(obj, f, indent=1)
+        return path
+
+    def render(self, name, extra, args=None):
+        run_ok((args or self.base) + ["-o", self.out(name + ".png")] + extra)
+        return read_png8(self.out(name + ".png"))
+
