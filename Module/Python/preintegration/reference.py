@@ -603,7 +603,7 @@ def phantom_volume(dims=(64, 64, 64), dtype="uint8", spacing=(1.0, 1.0, 1.0),
     organ2 = ((x - 0.32) / 0.2) ** 2 + ((y + 0.05) / 0.28) ** 2 + ((z - 0.15) / 0.25) ** 2 <= 1
     v = np.where(organ1 | organ2, L["organ"], v)
     r = np.sqrt((x / 0.7) ** 2 + (y / 0.58) ** 2 + (z / 0.72) ** 2)
-    # Half-thickness 0.12 (3.8 voxels at 64^3): thick enough that after the blur the
+    # Half-thickness 0.12 (about 5 voxels thick at 64^3): thick enough that after the blur the
     # bone still reaches its level (0.07 peaked at 0.71 < 0.85, and the bone spike sat
     # on the ridge of a 3-voxel shell, a case no slab sampling resolves).
     shell = (np.abs(r - 1.0) < 0.12) & (np.abs(z) < 0.55)
