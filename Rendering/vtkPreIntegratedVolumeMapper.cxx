@@ -314,9 +314,10 @@ public:
   };
 
   static std::string ShaderSource(const char* source, int pass, const Frame& frame,
-    bool preIntegrated, bool reuse, bool earlyTests = false)
+    bool preIntegrated, bool reuse, int samplesPerSlab, bool earlyTests = false)
   {
     std::ostringstream defs;
+    defs << "#define SAMPLES_PER_SLAB " << (preIntegrated ? samplesPerSlab : 1) << "\n";
     if (earlyTests && pass == SlicePass)
     {
       defs << "#define EARLY_TESTS\n";
@@ -929,9 +930,11 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     }
     const bool tested = slicePass && skip;
     const std::string vs =
-      ShaderSource(vtkPreIntegratedVolumeMapperVS, pass, frame, preIntegrated, reuse, tested);
+      ShaderSource(vtkPreIntegratedVolumeMapperVS, pass, frame, preIntegrated, reuse,
+        self->SamplesPerSlab, tested);
     const std::string fs =
-      ShaderSource(vtkPreIntegratedVolumeMapperFS, pass, frame, preIntegrated, reuse, tested);
+      ShaderSource(vtkPreIntegratedVolumeMapperFS, pass, frame, preIntegrated, reuse,
+        self->SamplesPerSlab, tested);
     if (reuse)
     {
       // The reusing slice pass blends in its shader and keeps its front samples.
@@ -1284,8 +1287,12 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   bool uploaded = false;
   std::string error;
+  // Pre-integrated sub-slabs: the table is made for their length d / k.
+  const double tableDistance = this->ClassificationMode == PreIntegrated
+    ? frame.Distance / this->SamplesPerSlab
+    : frame.Distance;
   const vtkPreIntegrationTableTextures::Entry* entry = in.Tables.Get(
-    win, table, this->ClassificationMode, frame.Distance, uploaded, error);
+    win, table, this->ClassificationMode, tableDistance, uploaded, error);
   if (!entry)
   {
     vtkErrorMacro("Cannot classify the volume: " << error << ".");
@@ -1334,6 +1341,7 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PromoteEightBitScalars: " << this->PromoteEightBitScalars << "\n";
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "ReuseBackSamples: " << this->ReuseBackSamples << "\n";
+  os << indent << "SamplesPerSlab: " << this->SamplesPerSlab << "\n";
   os << indent << "LastSkippedBrickFraction: " << this->LastSkippedBrickFraction << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";

@@ -39,7 +39,7 @@ public:
   /** Bytes of the copy (depth and its colour companion, 4 bytes per pixel each). */
   vtkIdType GetMemorySize() const
   {
-    return this->Framebuffer ? 8 * static_cast<vtkIdType>(this->Size[0]) * this->Size[1] : 0;
+    return 8 * static_cast<vtkIdType>(this->Size[0]) * this->Size[1]; // 0 when released
   }
 
 private:

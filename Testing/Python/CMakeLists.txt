@@ -58,3 +58,16 @@ preint_add_python_test(TableMTime TestTableMTime.py)
 
 # vtkPreIntegratedVolumeMapper from Python, as a drop-in for vtkSmartVolumeMapper.
 preint_add_python_test(PreIntegratedVolumeMapper TestPreIntegratedVolumeMapper.py)
+
+# Image quality of the mapper against the float64 reference (issue 3's targets; README
+# "Quality"): both modes, sharp and smooth TFs, on each standard scene.
+foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
+  preint_add_python_test(MapperQuality-${_scene} TestMapperQuality.py ${_scene})
+endforeach ()
+# The C++ regression-image scene from Python, against the same baselines, with numeric
+# checks (baseline, CPU slicing emulation, reference).
+foreach (_mode IN ITEMS pre-integrated post-classification)
+  preint_add_python_test(MapperRegressionImage-${_mode} TestMapperRegressionImage.py ${_mode})
+endforeach ()
+# The demo (make demo) at a small size: three labelled panels, pre beats post.
+preint_add_python_test(Demo TestDemo.py)
