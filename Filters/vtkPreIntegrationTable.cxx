@@ -68,7 +68,7 @@ int vtkPreIntegrationTable::GetEffectiveTableSize()
     case VTK_UNSIGNED_CHAR:
       return 256;
     default:
-      return 1024;
+      return 512;
   }
 }
 

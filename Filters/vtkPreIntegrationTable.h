@@ -127,11 +127,13 @@ public:
 
   /**
    * The table size used for execution: TableSize when set (non-zero), otherwise 256 when
-   * there is no input or its scalars are 8-bit (one entry per value), and 1024 for wider
+   * there is no input or its scalars are 8-bit (one entry per value), and 512 for wider
    * types (16-bit, float: the transfer function is still integrated at 16 samples per bin
-   * and at its nodes, so nothing narrower than a bin is lost, only smeared over one bin;
-   * 1024^2 builds in tens of ms and takes 16 MB). The input's type is known after
-   * UpdateInformation().
+   * and at its nodes, so nothing narrower than a bin is lost, only smeared over one bin).
+   * Not larger: the mapper's frame time grows with the table's size (texture cache;
+   * Testing/Benchmarks/RESULTS.md: +3 % over N = 256 at 512, +16 % at 1024 on a 16-bit
+   * CT), while the image did not change (31.31 dB either way). The input's type is known
+   * after UpdateInformation().
    */
   int GetEffectiveTableSize();
 
