@@ -12,7 +12,9 @@ def run(args):
     exe = pathlib.Path(args.build) / "bin" / "PreIntegrationTableBenchmark"
     if not exe.exists():
         raise RuntimeError("%s not built (make build)" % exe)
-    cmd = [str(exe), "--sizes", ",".join(map(str, SIZES)), "--runs", str(max(10, args.runs)),
+    sizes = (256,) if args.quick else SIZES
+    cmd = [str(exe), "--sizes", ",".join(map(str, sizes)),
+           "--runs", str(args.runs if args.quick else max(10, args.runs)),
            "--max-brute-force", "1024"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     rows = {}
@@ -36,7 +38,7 @@ def run(args):
         "| ---: | ---: | ---: | ---: | ---: |",
     ]
     noisy = []
-    for n in SIZES:
+    for n in sizes:
         cells = []
         for method in ("Exact", "IntegralFunctions", "BruteForce"):
             r = rows.get((method, n))

@@ -6,7 +6,11 @@ run(args) -> markdown text. run.py replaces (or appends) the text between
 "<!-- BEGIN <name> -->" and "<!-- END <name> -->" in RESULTS.md, so each benchmark owns
 its section and leaves the others alone.
 
-  Testing/Benchmarks/run.py [--build build] [--only table] [--runs 11] [--no-write]
+  Testing/Benchmarks/run.py [--build build] [--only table|mapper|quality] [--runs 11]
+                            [--frames 5] [--rounds 2] [--quick] [--no-write]
+
+--quick (the ctest smoke test, label Benchmark): small synthetic scenes, few frames; it
+writes build/bench/RESULTS-quick.md and its plot there, never RESULTS.md or docs/.
 
 The machine is shared: run it when `uptime` shows a low load, and rerun when a section
 says its numbers look noisy.
@@ -61,10 +65,25 @@ def main(argv=None):
     parser.add_argument("--build", default=str(ROOT / "build"), help="build directory")
     parser.add_argument("--only", action="append", help="run only these benchmarks")
     parser.add_argument("--runs", type=int, default=11, help="runs per measurement (>= 10)")
+    parser.add_argument("--frames", type=int, default=5,
+                        help="timed frames per mapper and round (after a warm-up)")
+    parser.add_argument("--rounds", type=int, default=2, help="interleaved rounds")
+    parser.add_argument("--quick", action="store_true",
+                        help="smoke test: small scenes, few frames, output under the build")
     parser.add_argument("--no-write", action="store_true", help="print, do not write RESULTS.md")
     args = parser.parse_args(argv)
     args.machine = machine()
-    sys.path.insert(0, str(HERE))
+    if args.quick:
+        args.frames, args.rounds, args.runs = min(args.frames, 2), 1, min(args.runs, 3)
+        args.out_dir = pathlib.Path(args.build) / "bench"
+        results = args.out_dir / "RESULTS-quick.md"
+    else:
+        args.out_dir = ROOT / "docs" / "images"
+        results = HERE / "RESULTS.md"
+    args.cache_dir = pathlib.Path(args.build) / "bench" / "cache"
+    for d in (args.out_dir, args.cache_dir):
+        d.mkdir(parents=True, exist_ok=True)
+    sys.path[:0] = [str(HERE), str(ROOT / "Testing" / "Python")]
     names = sorted(p.stem[len("bench_"):] for p in HERE.glob("bench_*.py"))
     if args.only:
         names = [n for n in names if n in args.only]
@@ -82,8 +101,8 @@ def main(argv=None):
             continue
         print(text)
         if not args.no_write:
-            write_section(HERE / "RESULTS.md", name, text)
-            print("(written to %s)" % (HERE / "RESULTS.md"))
+            write_section(results, name, text)
+            print("(written to %s)" % results, flush=True)
     return status
 
 

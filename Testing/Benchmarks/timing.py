@@ -43,10 +43,13 @@ def clone_property(prop):
 class MapperSpec:
     """kind: 'post' | 'pre' (ours), 'gpu' (vtkGPUVolumeRayCastMapper), 'fixed'
     (vtkFixedPointVolumeRayCastMapper); d: sample distance / slice spacing (world units);
-    settings: extra setter calls on our mapper (e.g. {'SkipEmptySpace': 0})."""
+    settings: extra setter calls on our mapper (e.g. {'SkipEmptySpace': 0}); image: an
+    input replacing the bench's (e.g. a float copy); prop_hook(prop): edits this
+    mapper's copy of the property (e.g. refine_vtk_tables)."""
 
-    def __init__(self, kind, d, label=None, **settings):
+    def __init__(self, kind, d, label=None, image=None, prop_hook=None, **settings):
         self.kind, self.d, self.settings = kind, float(d), settings
+        self.image, self.prop_hook = image, prop_hook
         self.label = label or "%s d=%g" % (kind, d)
 
     def make(self):
@@ -104,10 +107,13 @@ class Bench:
     def volume(self, spec):
         if spec.label not in self.volumes:
             mapper = spec.make()
-            mapper.SetInputData(self.image)
+            mapper.SetInputData(spec.image if spec.image is not None else self.image)
             vol = vtk.vtkVolume()
             vol.SetMapper(mapper)
-            vol.SetProperty(clone_property(self.prop))
+            prop = clone_property(self.prop)
+            if spec.prop_hook is not None:
+                spec.prop_hook(prop)
+            vol.SetProperty(prop)
             self.volumes[spec.label] = vol
         return self.volumes[spec.label]
 
@@ -144,18 +150,28 @@ def max_rss_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-def interleaved(image, prop, specs, views, size, rounds=2, progress=None):
+def interleaved(image, prop, specs, views, size, rounds=2, progress=None, bench=None):
     """Median ms/frame of each spec over all rounds' frames.
 
     Returns {label: dict(ms=median wall ms, cpu=median CPU ms, min=min wall ms,
     frames=count, slices=median slices (ours), skipped=brick fraction skipped (ours),
-    mapper=the mapper)}.
+    memory=(volume, tables, other) graphics bytes while it was shown (ours),
+    mapper=the mapper)}. Every switch of mapper releases the previous one's graphics
+    resources (vtkRenderer does so when a volume is removed), so each run of a mapper
+    starts with its untimed warm-up frame. bench: an existing Bench of (image, prop,
+    size) to use, e.g. to render its volumes again afterwards.
     """
-    bench = Bench(image, prop, size)
+    bench = bench or Bench(image, prop, size)
     acc = {s.label: ([], [], []) for s in specs}
+    memory = {}
     for r in range(rounds):
         for s in specs:
             wall, cpu, slices = bench.run(s, views)
+            if s.ours:  # while shown: removing a volume from the renderer releases it
+                m = bench.volumes[s.label].GetMapper()
+                memory[s.label] = (m.GetVolumeTextureMemorySize(),
+                                   m.GetTableTextureMemorySize(),
+                                   m.GetOtherGraphicsMemorySize())
             acc[s.label][0].extend(wall)
             acc[s.label][1].extend(cpu)
             acc[s.label][2].extend(slices)
@@ -172,5 +188,5 @@ def interleaved(image, prop, specs, views, size, rounds=2, progress=None):
             min=1e3 * min(wall), frames=len(wall),
             slices=statistics.median(slices) if slices else None,
             skipped=mapper.GetLastSkippedBrickFraction() if s.ours else None,
-            mapper=mapper)
+            memory=memory.get(s.label), mapper=mapper)
     return out

@@ -1,0 +1,145 @@
+"""Frame times of the paper's Table 1 scenes: ours against VTK's ray casters, side by side.
+
+For each scene (scenes.py: the paper's three sizes, real CT when present) and each
+transfer function (sharp, smooth), in one window at 512 x 512, interleaved (timing.py):
+
+  ours post-classification and pre-integrated at one slice per voxel (d = 1),
+  vtkGPUVolumeRayCastMapper at sample distance 1 voxel,
+  vtkFixedPointVolumeRayCastMapper at sample distance 1 voxel,
+  ours post and pre at the paper's slice count (d = mean box depth / slices).
+
+Median ms/frame over rounds x frames views of a camera turning 5 degrees per frame.
+Also: the graphics memory our mapper holds (GetVolumeTextureMemorySize & co.).
+"""
+import statistics
+
+import scenes
+import timing
+
+TITLE = "Mapper frame times (the paper's Table 1)"
+#: issue 4's targets
+MAX_PRE_OVER_GPU = 1.0
+MAX_PRE_OVERHEAD = 0.15
+
+
+def _specs(paper_d):
+    return [
+        timing.MapperSpec("post", 1.0, "post d=1"),
+        timing.MapperSpec("pre", 1.0, "pre d=1"),
+        timing.MapperSpec("gpu", 1.0, "gpu d=1"),
+        timing.MapperSpec("fixed", 1.0, "fixed d=1"),
+        timing.MapperSpec("post", paper_d, "post paper"),
+        timing.MapperSpec("pre", paper_d, "pre paper"),
+    ]
+
+
+def _mb(nbytes):
+    return nbytes / float(1 << 20)
+
+
+def run(args):
+    size = 128 if args.quick else 512
+    volumes = scenes.load_all(quick=args.quick)
+    rows, memory = [], []
+    for v in volumes:
+        views = scenes.camera_path(v.image, args.frames)
+        depth = statistics.mean(scenes.box_depths(v.image, views[1:]))
+        paper_d = depth / v.paper_slices
+        for tf in ("sharp", "smooth"):
+            print("%s (%s), %s TF, %d x %d:" % (v.key, v.source, tf, size, size), flush=True)
+            res = timing.interleaved(v.image, v.props[tf], _specs(paper_d), views, size,
+                                     args.rounds, progress=lambda s: print(s, flush=True))
+            rows.append((v, tf, paper_d, res))
+            if tf == "sharp":
+                m = res["pre d=1"]
+                memory.append((v,) + tuple(m["memory"]) +
+                              (m["mapper"].GetPreIntegrationTable().GetEffectiveTableSize(),))
+    return _report(args, size, rows, memory)
+
+
+def _report(args, size, rows, memory):
+    frames = rows[0][3]["pre d=1"]["frames"] if rows else 0
+    out = [
+        "## %s" % TITLE,
+        "",
+        "%s." % args.machine,
+        "",
+        "`Testing/Benchmarks/run.py --only mapper%s`: %d x %d window, median wall-clock "
+        "ms/frame of %d frames (%d rounds, interleaved: every mapper in the same window, "
+        "taking turns) of a camera turning 5° per frame, after a warm-up frame; a frame is "
+        "Render() plus a one-pixel read-back, so it includes waiting for llvmpipe. d is "
+        "the slice spacing / sample distance in voxels. Ours: empty-space skipping and "
+        "back-sample reuse on (the defaults), 1 sample per slab. VTK's mappers: no "
+        "auto-adjust, no jittering, image sample distance 1."
+        % (" --quick" if args.quick else "", size, size, frames, args.rounds),
+        "",
+        "### One sample per voxel (d = 1)",
+        "",
+        "| scene | TF | ours post | ours pre | VTK GPU ray caster | VTK fixed point | "
+        "pre / GPU | pre / post | bricks skipped |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    misses = []
+    for v, tf, _, r in rows:
+        post, pre, gpu, fixed = (r[k]["ms"] for k in ("post d=1", "pre d=1", "gpu d=1",
+                                                      "fixed d=1"))
+        out.append("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.2f× | %+.0f %% | %.0f %% |" % (
+            v.key, tf, post, pre, gpu, fixed, pre / gpu, 100 * (pre / post - 1),
+            100 * r["pre d=1"]["skipped"]))
+        if pre / gpu > MAX_PRE_OVER_GPU:
+            misses.append("%s %s: pre / GPU = %.2f× (target ≤ %.1f×)"
+                          % (v.key, tf, pre / gpu, MAX_PRE_OVER_GPU))
+        if pre / post - 1 > MAX_PRE_OVERHEAD:
+            misses.append("%s %s: pre-integration overhead %+.0f %% (target ≤ %d %%)"
+                          % (v.key, tf, 100 * (pre / post - 1), 100 * MAX_PRE_OVERHEAD))
+    out += [
+        "",
+        "### The paper's slice counts",
+        "",
+        "d = mean depth of the volume's box along the views / the paper's slice count. The "
+        "paper's fps are an ATI Radeon X800 (2004) at 512 x 512; ours are Mesa llvmpipe on "
+        "the CPU, so compare the ratios, not the fps.",
+        "",
+        "| scene | source | slices (d) | ours post fps | ours pre fps | pre / post fps | "
+        "paper slicing fps | paper pre-int. fps | paper pre / post |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for v, tf, paper_d, r in rows:
+        if tf != "sharp":
+            continue
+        post, pre = r["post paper"]["ms"], r["pre paper"]["ms"]
+        fp = v.paper_fps
+        out.append("| %s | %s | %d (%.2f) | %.1f | %.1f | %.2f | %.1f | %.1f | %.2f |" % (
+            v.key, v.source, r["pre paper"]["slices"], paper_d, 1e3 / post, 1e3 / pre,
+            post / pre, fp[0], fp[1], fp[1] / fp[0]))
+    out += [
+        "",
+        "### Graphics memory of our mapper (pre-integrated, sharp TF)",
+        "",
+        "| scene | volume texture | table textures (N) | other (render targets, buffers) | "
+        "total | volume as RGBA8 (not made) |",
+        "| --- | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for v, vol, table, other, n in memory:
+        nx, ny, nz = v.dims
+        out.append("| %s (%s) | %.1f MB | %.2f MB (%d) | %.1f MB | %.1f MB | %.1f MB |" % (
+            v.key, v.image.GetScalarTypeAsString(), _mb(vol), _mb(table), n, _mb(other),
+            _mb(vol + table + other), _mb(4 * nx * ny * nz)))
+    out += [
+        "",
+        "8-bit volumes are held as 16-bit (PromoteEightBitScalars, on by default: Mesa "
+        "filters 8-bit textures only to whole scalar units, which costs sharp transfer "
+        "functions several dB); SetPromoteEightBitScalars(0) halves the volume texture. "
+        "No RGBA copy of the volume exists: classification is a table lookup per fragment.",
+        "",
+    ]
+    if args.quick:
+        out.append("(--quick: a smoke test of tiny scenes; its times are not measurements "
+                   "and the targets are not judged.)")
+    elif misses:
+        out.append("Targets missed: " + "; ".join(misses) + ".")
+    else:
+        out.append("Targets (pre ≤ %.1f× the GPU ray caster at d = 1, pre-integration "
+                   "overhead ≤ %d %%): met on every scene." % (MAX_PRE_OVER_GPU,
+                                                             100 * MAX_PRE_OVERHEAD))
+    return "\n".join(out)

@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""ctest's smoke test of the benchmarks (label Benchmark): `run.py --quick` end to end.
+
+Runs every benchmark on tiny synthetic scenes (build/bench/RESULTS-quick.md and
+build/bench/bench-quality.png, never RESULTS.md) and checks that the report is whole:
+each section present, the mapper table has its six scene rows, the plot is a fresh PNG,
+and the quality sweep says what the product is for (pre-integrated well above
+post-classification at one slice per voxel). Times are not judged: tiny scenes measure
+overheads, not rendering.
+
+usage: smoke_test.py BUILD_DIR
+"""
+import pathlib
+import re
+import subprocess
+import sys
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+def main():
+    build = pathlib.Path(sys.argv[1]).resolve()
+    t0 = time.time()
+    proc = subprocess.run([sys.executable, str(HERE / "run.py"), "--quick", "--build", str(build)],
+                          capture_output=True, text=True)
+    print(proc.stdout[-6000:])
+    if proc.returncode != 0:
+        print(proc.stderr[-4000:])
+        fail("run.py --quick exited with %d" % proc.returncode)
+    report = (build / "bench" / "RESULTS-quick.md").read_text()
+    for name in ("table", "mapper", "quality"):
+        if "<!-- BEGIN %s -->" % name not in report:
+            fail("section %s missing" % name)
+    rows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| (?:sharp|smooth) \|", report, re.M)
+    if len(rows) != 6:
+        fail("mapper table: %d scene rows, expected 6" % len(rows))
+    plot = build / "bench" / "bench-quality.png"
+    if not plot.exists() or plot.stat().st_mtime < t0 or plot.read_bytes()[:8] != b"\x89PNG\r\n\x1a\n":
+        fail("no fresh PNG plot at %s" % plot)
+
+    def psnr_at_1(label):
+        m = re.search(r"^\| %s \|(.*)$" % re.escape(label), report, re.M)
+        header = re.search(r"^\| series \|(.*)$", report, re.M)
+        if not m or not header:
+            fail("quality row %r missing" % label)
+        cols = [c.strip() for c in header.group(1).split("|")]
+        cells = [c.strip() for c in m.group(1).split("|")]
+        return float(cells[cols.index("×1")].split("/")[0])
+
+    pre, post = psnr_at_1("ours pre-integrated"), psnr_at_1("ours post-classification")
+    print("quick sweep at 1 slice/voxel: pre-integrated %.2f dB, post-classification %.2f dB"
+          % (pre, post))
+    if not pre >= post + 6.0:
+        fail("pre-integrated is not clearly better than post-classification")
+    print("ok (%.0f s)" % (time.time() - t0))
+
+
+if __name__ == "__main__":
+    main()
