@@ -60,16 +60,8 @@ int vtkPreIntegrationTable::GetEffectiveTableSize()
   {
     return this->TableSize;
   }
-  switch (this->InputScalarType)
-  {
-    case -1:
-    case VTK_CHAR:
-    case VTK_SIGNED_CHAR:
-    case VTK_UNSIGNED_CHAR:
-      return 256;
-    default:
-      return 512;
-  }
+  // With an input, also 8-bit: its interpolated scalars fall between the grey values.
+  return this->InputScalarType == -1 ? 256 : 512;
 }
 
 vtkMTimeType vtkPreIntegrationTable::GetMTime()

@@ -126,14 +126,14 @@ public:
   ///@}
 
   /**
-   * The table size used for execution: TableSize when set (non-zero), otherwise 256 when
-   * there is no input or its scalars are 8-bit (one entry per value), and 512 for wider
-   * types (16-bit, float: the transfer function is still integrated at 16 samples per bin
-   * and at its nodes, so nothing narrower than a bin is lost, only smeared over one bin).
-   * Not larger: the mapper's frame time grows with the table's size (texture cache;
-   * Testing/Benchmarks/RESULTS.md: +3 % over N = 256 at 512, +16 % at 1024 on a 16-bit
-   * CT), while the image did not change (31.31 dB either way). The input's type is known
-   * after UpdateInformation().
+   * The table size used for execution: TableSize when set (non-zero), otherwise 256
+   * without input and 512 with one, whatever its type. 8-bit data too: interpolated
+   * scalars fall between the grey values, and a table of one entry per value, looked up
+   * bilinearly, capped the mapper at ~46 dB on 8-bit CT with narrow spikes (512: 54-59
+   * dB). Not larger: the mapper's frame time grows with the table (texture cache: +3 %
+   * at 512 and +16 % at 1024 over 256 on the benchmark scenes). The transfer function is
+   * integrated at 16 samples per bin and at its nodes, so nothing narrower than a bin is
+   * lost, only smeared over one bin. The input's type is known after UpdateInformation().
    */
   int GetEffectiveTableSize();
 

@@ -71,7 +71,7 @@ int TestPreIntegrationTableInput(int, char*[])
   table->SetVolumeProperty(property);
   table->SetSampleDistance(2.0);
 
-  // Automatic size: 256 without input and for 8-bit scalars, 512 for wider ones.
+  // Automatic size: 256 without input, 512 with one (8-bit scalars too).
   table->UpdateInformation();
   if (table->GetEffectiveTableSize() != 256)
   {
@@ -81,7 +81,7 @@ int TestPreIntegrationTableInput(int, char*[])
   {
     int Type;
     int Size;
-  } types[] = { { VTK_UNSIGNED_CHAR, 256 }, { VTK_SIGNED_CHAR, 256 }, { VTK_SHORT, 512 },
+  } types[] = { { VTK_UNSIGNED_CHAR, 512 }, { VTK_SIGNED_CHAR, 512 }, { VTK_SHORT, 512 },
     { VTK_UNSIGNED_SHORT, 512 }, { VTK_FLOAT, 512 }, { VTK_DOUBLE, 512 } };
   for (const auto& t : types)
   {

@@ -13,11 +13,11 @@ vtkRegressionTestImage), and, since that comparison tolerates a lot, numerically
 * against the same baseline: PSNR >= 45 dB (the C++ test renders the same pixels, to
   1 level: 83-87 dB; vtkTesting alone would accept +-105 levels);
 * against slicing_emulation (the algorithm on the CPU, same planes, exact transfer
-  functions): pre-integrated >= 45 dB, post-classification >= 33 dB. Measured 50.0 and
-  37.1: for 8-bit data the automatic table has 256 entries, one per scalar unit, and
-  post-classification's point samples of +-2-unit spikes are sensitive to how that
-  table is interpolated (63.6 dB for both modes with SetTableSize(4096)); planes a
-  quarter slab off give 41.8 and 20.1 dB;
+  functions): pre-integrated >= 52 dB, post-classification >= 42 dB. Measured 59.6 and
+  47.0 with the automatic 512-entry table (50.0 and 37.1 with 256 entries, one per
+  scalar unit: post-classification's point samples of +-2-unit spikes are sensitive to
+  how the table is interpolated; 63.6 dB for both modes with SetTableSize(4096)); planes
+  a quarter slab off give 41.8 and 20.1 dB;
 * against the float64 reference: printed, and pre-integrated at least 6 dB better than
   post-classification (the quality tests, TestMapperQuality.py, assert the targets).
 """
@@ -33,9 +33,9 @@ import slicing_emulation
 
 SIZE = 200
 MODES = {"pre-integrated": (vtkPreIntegratedVolumeMapper.PreIntegrated,
-                            "TestPreIntegratedVolumeMapper.png", 45.0),
+                            "TestPreIntegratedVolumeMapper.png", 52.0),
          "post-classification": (vtkPreIntegratedVolumeMapper.PostClassification,
-                                 "TestPreIntegratedVolumeMapperPostClassification.png", 33.0)}
+                                 "TestPreIntegratedVolumeMapperPostClassification.png", 42.0)}
 
 
 def wavelet_uchar():
