@@ -7,7 +7,7 @@ run(args) -> markdown text. run.py replaces (or appends) the text between
 its section and leaves the others alone.
 
   Testing/Benchmarks/run.py [--build build] [--only table|mapper|quality] [--runs 11]
-                            [--frames 5] [--rounds 2] [--quick] [--no-write]
+                            [--frames 7] [--rounds 3] [--quick] [--no-write]
 
 --quick (the ctest smoke test, label Benchmark): small synthetic scenes, few frames; it
 writes build/bench/RESULTS-quick.md and its plot there, never RESULTS.md or docs/.
@@ -65,9 +65,9 @@ def main(argv=None):
     parser.add_argument("--build", default=str(ROOT / "build"), help="build directory")
     parser.add_argument("--only", action="append", help="run only these benchmarks")
     parser.add_argument("--runs", type=int, default=11, help="runs per measurement (>= 10)")
-    parser.add_argument("--frames", type=int, default=5,
+    parser.add_argument("--frames", type=int, default=7,
                         help="timed frames per mapper and round (after a warm-up)")
-    parser.add_argument("--rounds", type=int, default=2, help="interleaved rounds")
+    parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds")
     parser.add_argument("--quick", action="store_true",
                         help="smoke test: small scenes, few frames, output under the build")
     parser.add_argument("--no-write", action="store_true", help="print, do not write RESULTS.md")
