@@ -20,7 +20,8 @@ set(private_classes
 set(sources
   ${_filters}/vtkPreIntegrationTableInternals.cxx)
 set(private_headers
-  ${_filters}/vtkPreIntegrationTableInternals.h)
+  ${_filters}/vtkPreIntegrationTableInternals.h
+  ${_rendering}/vtkPreIntegrationAbandon.h)
 
 # The mapper's GLSL, compiled into the library as C strings.
 foreach (_shader IN ITEMS

@@ -2,6 +2,7 @@
 
 #include "vtkPreIntegratedVolumeMapperFS.h"
 #include "vtkPreIntegratedVolumeMapperVS.h"
+#include "vtkPreIntegrationAbandon.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
 #include "vtkPreIntegrationBoundsFS.h"
 #include "vtkPreIntegrationBoundsVS.h"
@@ -13,6 +14,7 @@
 #include "vtkPreIntegrationVolumeTexture.h"
 
 #include "vtkActor2D.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -180,6 +182,9 @@ public:
   std::vector<std::array<double, 24>> SubBox; // the part of the box sliced, eye space
   std::vector<std::array<int, 3>> Planes;     // per slice: m, first vertex, vertex count
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
+  bool HasGLObjects = false;                    // made in Window since the last release
+  vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window
+  unsigned long WindowObserverTag = 0;
 
   // What the volume texture holds.
   vtkDataArray* UploadedArray = nullptr;
@@ -218,9 +223,7 @@ public:
 
   vtkInternals() { this->NewBuffers(); }
 
-  // Fresh vertex buffer and arrays. They have no release callback: after their window is
-  // gone their names may belong to other objects of the next context, so they are dropped
-  // without a GL call, not deleted there.
+  // Fresh vertex buffers and arrays.
   void NewBuffers()
   {
     this->VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
@@ -252,6 +255,54 @@ public:
     this->FramebufferFetch = -1;
     this->StencilExport = -1;
     this->UploadedArray = nullptr;
+    this->HasGLObjects = false;
+  }
+
+  // Forgets every GL object without a GL call: their window's context is gone (and their
+  // names with it, which by now may be another window's). The wrappers that would delete
+  // names in the current context anyway are kept forever (vtkPreIntegrationAbandon).
+  void Drop()
+  {
+    this->Volume.Drop();
+    this->Tables.Drop();
+    this->Depth.Drop();
+    this->Accumulation.Drop();
+    for (vtkObject* o : { static_cast<vtkObject*>(this->VBO), static_cast<vtkObject*>(this->SliceVAO),
+           static_cast<vtkObject*>(this->EntryVAO), static_cast<vtkObject*>(this->ExitVAO),
+           static_cast<vtkObject*>(this->SurfaceVBO), static_cast<vtkObject*>(this->SurfaceVAO) })
+    {
+      vtkPreIntegrationAbandon(o);
+    }
+    this->NewBuffers();
+    this->FramebufferFetch = -1;
+    this->StencilExport = -1;
+    this->UploadedArray = nullptr;
+    this->HasGLObjects = false;
+  }
+
+  // The window our GL objects live in is watched: when it is about to be deleted (its
+  // context still alive) they are released there, even if this mapper is not in any of
+  // its renderers any more (vtkRenderWindow::Finalize releases only the props it holds).
+  void Watch(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win)
+  {
+    this->WindowObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+    this->WindowObserver->SetClientData(self);
+    this->WindowObserver->SetCallback(
+      [](vtkObject* caller, unsigned long, void* clientData, void*)
+      {
+        static_cast<vtkPreIntegratedVolumeMapper*>(clientData)->ReleaseGraphicsResources(
+          static_cast<vtkWindow*>(caller));
+      });
+    this->WindowObserverTag = win->AddObserver(vtkCommand::DeleteEvent, this->WindowObserver);
+  }
+
+  void Unwatch()
+  {
+    if (this->Window && this->WindowObserver)
+    {
+      this->Window->RemoveObserver(this->WindowObserverTag);
+    }
+    this->WindowObserver = nullptr;
   }
 
   bool ValidateInput(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
@@ -1165,12 +1216,17 @@ vtkPreIntegratedVolumeMapper::vtkPreIntegratedVolumeMapper()
 //------------------------------------------------------------------------------
 vtkPreIntegratedVolumeMapper::~vtkPreIntegratedVolumeMapper()
 {
-  // GL objects must be freed in their context; normally the window did it already
-  // (vtkRenderWindow::Finalize releases every prop's resources).
+  // GL objects must be freed in their context: the window's DeleteEvent or Finalize
+  // normally did it already; never delete them in whatever context is current.
   if (this->Internals->Window)
   {
     this->ReleaseGraphicsResources(this->Internals->Window);
   }
+  else if (this->Internals->HasGLObjects)
+  {
+    this->Internals->Drop();
+  }
+  this->Internals->Unwatch();
 }
 
 //------------------------------------------------------------------------------
@@ -1210,16 +1266,24 @@ vtkPreIntegrationTable* vtkPreIntegratedVolumeMapper::GetPreIntegrationTable()
 //------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (vtkOpenGLRenderWindow* glWin = vtkOpenGLRenderWindow::SafeDownCast(window))
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLRenderWindow* glWin = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!glWin || (in.Window && glWin != in.Window))
   {
-    glWin->MakeCurrent();
+    return; // our objects live in another window: deleting them here would hit its names
   }
-  // The shader programs belong to the window's shader cache, which frees them.
-  this->Internals->Release(window);
-  if (window == this->Internals->Window)
+  glWin->MakeCurrent();
+  if (glWin->IsCurrent())
   {
-    this->Internals->Window = nullptr;
+    // The shader programs belong to the window's shader cache, which frees them.
+    in.Release(window);
   }
+  else if (in.HasGLObjects)
+  {
+    in.Drop(); // the context is already gone (Finalize without us)
+  }
+  in.Unwatch();
+  in.Window = nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -1253,14 +1317,14 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->ReleaseGraphicsResources(in.Window);
       win->MakeCurrent();
     }
-    else
+    else if (in.HasGLObjects)
     {
-      // Never rendered, or the window died without releasing us: textures and
-      // framebuffers released themselves with it; drop the buffers unreleased.
-      in.NewBuffers();
-      in.Release(win);
+      in.Drop(); // the window died without releasing us (its DeleteEvent unobserved)
     }
+    in.WindowObserver = nullptr; // it went with the old window
     in.Window = win;
+    in.HasGLObjects = true;
+    in.Watch(this, win);
   }
 
   InputInfo info;

@@ -118,9 +118,7 @@ public:
 
   ///@{
   /**
-   * Empty-space skipping (default off, experimental: see README "Known issues": in one
-   * test sequence a second mapper with skipping in the same window rendered nothing, the
-   * cause is not found yet): the volume is cut into at most 32 x 32 x 32 bricks
+   * Empty-space skipping (default on): the volume is cut into at most 32 x 32 x 32 bricks
    * with the [min, max] of their scalars; bricks where the scalar opacity is zero (and
    * not next to a brick where it is not) are not sliced, when that leaves out more than
    * 15 % of them. The picture is the same; only fewer fragments are drawn.
@@ -217,7 +215,7 @@ protected:
   vtkTypeBool AutoAdjustSampleDistances = 0;
   vtkTypeBool CheckGLErrors = 0;
   vtkTypeBool PromoteEightBitScalars = 1;
-  vtkTypeBool SkipEmptySpace = 0; // experimental, see the setter
+  vtkTypeBool SkipEmptySpace = 1;
   vtkTypeBool ReuseBackSamples = 1;
   int SamplesPerSlab = 1;
   bool LastReusedBackSamples = false;

@@ -1,6 +1,7 @@
 #include "vtkPreIntegrationAccumulationBuffer.h"
 
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkPreIntegrationAbandon.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -159,6 +160,18 @@ bool vtkPreIntegrationAccumulationBuffer::End(
   this->Quad->Render();
   this->Color->Deactivate();
   return true;
+}
+
+void vtkPreIntegrationAccumulationBuffer::Drop()
+{
+  // The quad's vertex array would be deleted in the current context: kept, like the rest.
+  this->Quad.release(); // NOLINT(bugprone-unused-return-value): a deliberate leak
+  vtkPreIntegrationAbandon(this->Framebuffer);
+  this->Framebuffer = nullptr;
+  this->Color = nullptr;
+  this->Previous = nullptr;
+  this->DepthStencil = nullptr;
+  this->Size[0] = this->Size[1] = 0;
 }
 
 void vtkPreIntegrationAccumulationBuffer::ReleaseGraphicsResources(vtkWindow* window)

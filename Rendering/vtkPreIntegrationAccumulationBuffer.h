@@ -56,6 +56,8 @@ public:
   bool End(vtkOpenGLRenderWindow* window, int x, int y, int w, int h, std::string& error);
 
   void ReleaseGraphicsResources(vtkWindow* window);
+  /** Forgets everything without a GL call (the window is gone; see vtkPreIntegrationAbandon). */
+  void Drop();
 
   /** Bytes of the textures held (colour, previous samples, depth/stencil). */
   vtkIdType GetMemorySize() const;

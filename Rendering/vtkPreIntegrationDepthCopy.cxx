@@ -1,5 +1,7 @@
 #include "vtkPreIntegrationDepthCopy.h"
 
+#include "vtkPreIntegrationAbandon.h"
+
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -98,6 +100,16 @@ bool vtkPreIntegrationDepthCopy::Capture(
   state->vtkglBlitFramebuffer(x, y, x + w, y + h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   state->PopDrawFramebufferBinding();
   return true;
+}
+
+void vtkPreIntegrationDepthCopy::Drop()
+{
+  vtkPreIntegrationAbandon(this->Framebuffer);
+  this->Framebuffer = nullptr;
+  this->Depth = nullptr;
+  this->Color = nullptr;
+  this->Size[0] = this->Size[1] = 0;
+  this->Format = -1;
 }
 
 void vtkPreIntegrationDepthCopy::ReleaseGraphicsResources(vtkWindow* window)

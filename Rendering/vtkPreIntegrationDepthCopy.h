@@ -35,6 +35,8 @@ public:
   vtkTextureObject* GetTexture() const { return this->Depth; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
+  /** Forgets everything without a GL call (the window is gone; see vtkPreIntegrationAbandon). */
+  void Drop();
 
   /** Bytes of the copy (depth and its colour companion, 4 bytes per pixel each). */
   vtkIdType GetMemorySize() const

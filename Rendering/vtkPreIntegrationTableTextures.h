@@ -51,6 +51,8 @@ public:
     double distance, bool& uploaded, std::string& error);
 
   void ReleaseGraphicsResources(vtkWindow* window);
+  /** Forgets the textures without a GL call (their window is gone). */
+  void Drop() { this->Entries.clear(); }
 
   /** Bytes of the cached table textures. */
   vtkIdType GetMemorySize() const;

@@ -205,6 +205,14 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
   return true;
 }
 
+void vtkPreIntegrationVolumeTexture::Drop()
+{
+  // vtkTextureObject deletes nothing once its (weakly held) window is gone.
+  this->Texture = nullptr;
+  this->ScalarType = VTK_VOID;
+  this->MemorySize = 0;
+}
+
 void vtkPreIntegrationVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
 {
   if (this->Texture)

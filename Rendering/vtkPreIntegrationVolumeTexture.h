@@ -48,6 +48,8 @@ public:
   vtkIdType GetMemorySize() const { return this->MemorySize; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
+  /** Forgets the texture without a GL call (its window is gone, and its name with it). */
+  void Drop();
 
 private:
   vtkPreIntegrationVolumeTexture(const vtkPreIntegrationVolumeTexture&) = delete;

@@ -26,7 +26,7 @@ def _specs(paper_d):
     return [
         timing.MapperSpec("post", 1.0, "post d=1"),
         timing.MapperSpec("pre", 1.0, "pre d=1"),
-        timing.MapperSpec("pre", 1.0, "pre d=1 skip", SkipEmptySpace=1),
+        timing.MapperSpec("pre", 1.0, "pre d=1 noskip", SkipEmptySpace=0),
         timing.MapperSpec("gpu", 1.0, "gpu d=1"),
         timing.MapperSpec("fixed", 1.0, "fixed d=1"),
         timing.MapperSpec("post", paper_d, "post paper"),
@@ -69,25 +69,25 @@ def _report(args, size, rows, memory):
         "ms/frame of %d frames (%d rounds, interleaved: every mapper in the same window, "
         "taking turns) of a camera turning 5° per frame, after a warm-up frame; a frame is "
         "Render() plus a one-pixel read-back, so it includes waiting for llvmpipe. d is "
-        "the slice spacing / sample distance in voxels. Ours: the defaults (back-sample "
-        "reuse on, 1 sample per slab, empty-space skipping off); \"pre, skipping\" turns "
-        "on the experimental empty-space skipping (README \"Known issues\"). VTK's mappers: no "
+        "the slice spacing / sample distance in voxels. Ours: the defaults (empty-space "
+        "skipping and back-sample reuse on, 1 sample per slab); the last column is "
+        "pre-integrated with empty-space skipping off. VTK's mappers: no "
         "auto-adjust, no jittering, image sample distance 1."
         % (" --quick" if args.quick else "", size, size, frames, args.rounds),
         "",
         "### One sample per voxel (d = 1)",
         "",
         "| scene | TF | ours post | ours pre | VTK GPU ray caster | VTK fixed point | "
-        "pre / GPU | pre / post | ours pre, skipping (bricks skipped) |",
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "pre / GPU | pre / post | bricks skipped | ours pre, no skipping |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     misses = []
     for v, tf, _, r in rows:
         post, pre, gpu, fixed = (r[k]["ms"] for k in ("post d=1", "pre d=1", "gpu d=1",
                                                       "fixed d=1"))
-        out.append("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.2f× | %+.0f %% | %.1f (%.0f %%) |" % (
+        out.append("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.2f× | %+.0f %% | %.0f %% | %.1f |" % (
             v.key, tf, post, pre, gpu, fixed, pre / gpu, 100 * (pre / post - 1),
-            r["pre d=1 skip"]["ms"], 100 * r["pre d=1 skip"]["skipped"]))
+            100 * r["pre d=1"]["skipped"], r["pre d=1 noskip"]["ms"]))
         if pre / gpu > MAX_PRE_OVER_GPU:
             misses.append("%s %s: pre / GPU = %.2f× (target ≤ %.1f×)"
                           % (v.key, tf, pre / gpu, MAX_PRE_OVER_GPU))

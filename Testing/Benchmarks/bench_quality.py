@@ -229,6 +229,8 @@ def _report(args, size, results, plot):
     if args.quick:
         out.append("(--quick: a smoke test of a tiny scene; not a measurement.)")
         return "\n".join(out)
+    out.append("Targets (time to 40 dB ≥ %g× faster than VTK's GPU ray caster; ours: the "
+               "faster of the two pre-integrated series):" % TARGET_SPEEDUP_40DB)
     for key, label, vt, ot in verdicts:
         if ot is None:
             out.append("- %s vs %s: ours does not reach 40 dB: target **missed**." % (key, label))

@@ -34,6 +34,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperEquivalences.cxx
   TestPreIntegratedVolumeMapperGeometry.cxx
   TestPreIntegratedVolumeMapperMemory.cxx
+  TestPreIntegratedVolumeMapperWindowLifetime.cxx
   TestPreIntegratedVolumeMapperResources.cxx
   TestPreIntegratedVolumeMapperReuse.cxx
   TestPreIntegratedVolumeMapperTypes.cxx
