@@ -3,22 +3,26 @@
 #ifndef PreIntegrationMapperTestUtilities_h
 #define PreIntegrationMapperTestUtilities_h
 
+#include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
+#include "vtkFloatArray.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkImageShiftScale.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkPreIntegratedVolumeMapper.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkRTAnalyticSource.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -226,6 +230,45 @@ inline vtkSmartPointer<vtkPreIntegratedVolumeMapper> Ours(vtkImageData* img, int
   m->SetClassificationMode(mode);
   m->CheckGLErrorsOn();
   return m;
+}
+
+// A copy of the image with float scalars (same values): VTK's ray caster on llvmpipe
+// filters 8-bit textures only to whole scalar units, so references use float data.
+inline vtkSmartPointer<vtkImageData> FloatCopy(vtkImageData* img)
+{
+  auto f = vtkSmartPointer<vtkImageData>::New();
+  f->DeepCopy(img);
+  vtkNew<vtkFloatArray> values;
+  values->DeepCopy(img->GetPointData()->GetScalars());
+  f->GetPointData()->SetScalars(values);
+  return f;
+}
+
+// An opaque sphere added to the renderer (returned for its property).
+inline vtkActor* AddOpaqueSphere(
+  vtkRenderer* ren, double x, double y, double z, double radius, int resolution = 32)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(x, y, z);
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  vtkNew<vtkPolyDataMapper> pm;
+  pm->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(pm);
+  ren->AddActor(actor);
+  return actor;
+}
+
+// The camera inside the (64^3 wavelet's) volume, looking at its centre.
+inline void PlaceCameraInside(vtkRenderer* ren)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetFocalPoint(0.0, 0.0, 0.0);
+  cam->SetPosition(4.0, 6.0, 10.0);
+  cam->SetViewAngle(60.0);
+  cam->SetClippingRange(0.5, 200.0);
 }
 
 // Counts the error and warning events of an object.

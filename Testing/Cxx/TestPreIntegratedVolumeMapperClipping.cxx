@@ -3,7 +3,6 @@
 // is clipped away is empty; unsupported cropping flags are warned about and ignored.
 #include "PreIntegrationMapperTestUtilities.h"
 
-#include "vtkFloatArray.h"
 #include "vtkPlane.h"
 
 #include <cstdio>
@@ -13,16 +12,6 @@ namespace
 {
 using namespace preint_test;
 const int Size = 150;
-
-vtkSmartPointer<vtkImageData> FloatCopy(vtkImageData* img)
-{
-  auto f = vtkSmartPointer<vtkImageData>::New();
-  f->DeepCopy(img);
-  vtkNew<vtkFloatArray> values;
-  values->DeepCopy(img->GetPointData()->GetScalars());
-  f->GetPointData()->SetScalars(values);
-  return f;
-}
 
 // straight: looking down -z, x to the right; else an oblique view (no box face seen
 // edge-on, where the two renderers may differ on a one-pixel line).

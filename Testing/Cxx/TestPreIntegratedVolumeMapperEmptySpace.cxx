@@ -4,12 +4,9 @@
 // perspective and parallel, camera inside, cropped, clipped, with opaque geometry).
 #include "PreIntegrationMapperTestUtilities.h"
 
-#include "vtkActor.h"
 #include "vtkImageCast.h"
 #include "vtkImageGaussianSource.h"
 #include "vtkPlane.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkSphereSource.h"
 
 #include <cstdio>
 #include <functional>
@@ -82,18 +79,7 @@ int TestPreIntegratedVolumeMapperEmptySpace(int, char*[])
           m->AddClippingPlane(plane);
         } },
       { "opaque sphere",
-        [](Scene& s, vtkVolumeMapper*) {
-          vtkNew<vtkSphereSource> sphere;
-          sphere->SetCenter(8.0, -5.0, 3.0);
-          sphere->SetRadius(7.0);
-          sphere->SetThetaResolution(32);
-          sphere->SetPhiResolution(32);
-          vtkNew<vtkPolyDataMapper> pm;
-          pm->SetInputConnection(sphere->GetOutputPort());
-          vtkNew<vtkActor> actor;
-          actor->SetMapper(pm);
-          s.Renderer->AddActor(actor);
-        } },
+        [](Scene& s, vtkVolumeMapper*) { AddOpaqueSphere(s.Renderer, 8.0, -5.0, 3.0, 7.0); } },
     };
 
   for (const auto& c : cases)

@@ -55,15 +55,8 @@ int TestPreIntegratedVolumeMapperGeometry(int, char*[])
     },
     45.0, glErrors);
 
-  Compare("camera inside", img, prop,
-    [](Scene& s) {
-      vtkCamera* cam = s.Renderer->GetActiveCamera();
-      cam->SetFocalPoint(0.0, 0.0, 0.0);
-      cam->SetPosition(4.0, 6.0, 10.0);
-      cam->SetViewAngle(60.0);
-      cam->SetClippingRange(0.5, 200.0);
-    },
-    40.0, glErrors);
+  Compare("camera inside", img, prop, [](Scene& s) { PlaceCameraInside(s.Renderer); }, 40.0,
+    glErrors);
 
   Compare("two volumes", img, prop,
     [](Scene& s) {

@@ -5,12 +5,10 @@
 #include "PreIntegrationMapperTestUtilities.h"
 
 #include "vtkActor.h"
-#include "vtkFloatArray.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
-#include "vtkSphereSource.h"
 #include "vtkTesting.h"
 
 #include <cstdio>
@@ -21,17 +19,7 @@ using namespace preint_test;
 
 void AddGeometry(vtkRenderer* ren, double planeZ)
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(4.0, -3.0, 2.0);
-  sphere->SetRadius(14.0);
-  sphere->SetThetaResolution(48);
-  sphere->SetPhiResolution(48);
-  vtkNew<vtkPolyDataMapper> sm;
-  sm->SetInputConnection(sphere->GetOutputPort());
-  vtkNew<vtkActor> sa;
-  sa->SetMapper(sm);
-  sa->GetProperty()->SetColor(0.9, 0.9, 0.3);
-  ren->AddActor(sa);
+  AddOpaqueSphere(ren, 4.0, -3.0, 2.0, 14.0, 48)->GetProperty()->SetColor(0.9, 0.9, 0.3);
 
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-45.0, -45.0, planeZ);
@@ -43,16 +31,6 @@ void AddGeometry(vtkRenderer* ren, double planeZ)
   pa->SetMapper(pm);
   pa->GetProperty()->SetColor(0.3, 0.5, 0.9);
   ren->AddActor(pa);
-}
-
-vtkSmartPointer<vtkImageData> FloatCopy(vtkImageData* img)
-{
-  auto f = vtkSmartPointer<vtkImageData>::New();
-  f->DeepCopy(img);
-  vtkNew<vtkFloatArray> values;
-  values->DeepCopy(img->GetPointData()->GetScalars());
-  f->GetPointData()->SetScalars(values);
-  return f;
 }
 }
 

@@ -5,10 +5,7 @@
 // turn it off.
 #include "PreIntegrationMapperTestUtilities.h"
 
-#include "vtkActor.h"
 #include "vtkPlane.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkSphereSource.h"
 
 #include <cstdio>
 #include <functional>
@@ -22,27 +19,8 @@ int TestPreIntegratedVolumeMapperReuse(int, char*[])
   const std::vector<std::pair<std::string, std::function<void(Scene&)>>> cases = {
     { "perspective", [](Scene&) {} },
     { "parallel", [](Scene& s) { s.Renderer->GetActiveCamera()->ParallelProjectionOn(); } },
-    { "camera inside",
-      [](Scene& s) {
-        vtkCamera* cam = s.Renderer->GetActiveCamera();
-        cam->SetFocalPoint(0.0, 0.0, 0.0);
-        cam->SetPosition(4.0, 6.0, 10.0);
-        cam->SetViewAngle(60.0);
-        cam->SetClippingRange(0.5, 200.0);
-      } },
-    { "opaque sphere",
-      [](Scene& s) {
-        vtkNew<vtkSphereSource> sphere;
-        sphere->SetCenter(5.0, 0.0, 3.0);
-        sphere->SetRadius(16.0);
-        sphere->SetThetaResolution(32);
-        sphere->SetPhiResolution(32);
-        vtkNew<vtkPolyDataMapper> pm;
-        pm->SetInputConnection(sphere->GetOutputPort());
-        vtkNew<vtkActor> actor;
-        actor->SetMapper(pm);
-        s.Renderer->AddActor(actor);
-      } },
+    { "camera inside", [](Scene& s) { PlaceCameraInside(s.Renderer); } },
+    { "opaque sphere", [](Scene& s) { AddOpaqueSphere(s.Renderer, 5.0, 0.0, 3.0, 16.0); } },
     { "rotated volume",
       [](Scene& s) {
         s.Volume->SetOrientation(20.0, 35.0, 10.0);
