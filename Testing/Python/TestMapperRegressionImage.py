@@ -40,14 +40,7 @@ MODES = {"pre-integrated": (vtkPreIntegratedVolumeMapper.PreIntegrated,
 
 def wavelet_uchar():
     """preint_test::Wavelet(VTK_UNSIGNED_CHAR) of PreIntegrationMapperTestUtilities.h."""
-    src = vtk.vtkRTAnalyticSource()
-    src.SetWholeExtent(-32, 31, -32, 31, -32, 31)
-    ss = vtk.vtkImageShiftScale()
-    ss.SetInputConnection(src.GetOutputPort())
-    ss.SetShift(-37.0)
-    ss.SetScale(255.0 / 240.0)
-    ss.ClampOverflowOn()
-    ss.SetOutputScalarTypeToUnsignedChar()
+    ss = R.rt_analytic_uchar(64)
     ss.Update()
     img = vtk.vtkImageData()
     img.DeepCopy(ss.GetOutput())

@@ -12,21 +12,15 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
+from preintegration import reference as R
+
 from preintegration import vtkPreIntegratedVolumeMapper, vtkPreIntegrationTable
 
 SIZE = 160
 
 
 def volume_data():
-    src = vtk.vtkRTAnalyticSource()
-    src.SetWholeExtent(-24, 23, -24, 23, -24, 23)
-    scale = vtk.vtkImageShiftScale()
-    scale.SetInputConnection(src.GetOutputPort())
-    scale.SetShift(-37.0)
-    scale.SetScale(255.0 / 240.0)
-    scale.ClampOverflowOn()
-    scale.SetOutputScalarTypeToUnsignedChar()
-    return scale
+    return R.rt_analytic_uchar(48)
 
 
 def smooth_property():

@@ -637,6 +637,22 @@ def rt_analytic_volume(n=64):
     return img
 
 
+def rt_analytic_uchar(n=64):
+    """vtkRTAnalyticSource on [-n/2, n/2 - 1]^3 mapped into unsigned char as the C++
+    tests' preint_test::Wavelet(VTK_UNSIGNED_CHAR): (v - 37) * 255/240, clamped.
+    Returns the vtkImageShiftScale (not updated), for pipelines and copies alike."""
+    src = vtk.vtkRTAnalyticSource()
+    h = n // 2
+    src.SetWholeExtent(-h, n - h - 1, -h, n - h - 1, -h, n - h - 1)
+    ss = vtk.vtkImageShiftScale()
+    ss.SetInputConnection(src.GetOutputPort())
+    ss.SetShift(-37.0)
+    ss.SetScale(255.0 / 240.0)
+    ss.ClampOverflowOn()
+    ss.SetOutputScalarTypeToUnsignedChar()
+    return ss
+
+
 def sharp_property(spikes, half_width=2.0, unit_distance=1.0, interpolation="linear"):
     """Narrow opacity spikes: spikes = [(centre, peak_opacity, (r, g, b)), ...].
 
