@@ -68,6 +68,11 @@ void vtkPreIntegrationBricks::Build(vtkDataArray* scalars, const int size[3], bo
   this->Max.assign(n, 0.0);
   this->VisibleFlags.assign(n, 1);
   this->NumberOfVisible = n;
+  for (int k = 0; k < 3; ++k)
+  {
+    this->VisibleLo[k] = 0;
+    this->VisibleHi[k] = this->Count[k] - 1;
+  }
   this->Classified = false;
   this->Changed = true;
   const bool contiguous = scalars->HasStandardMemoryLayout();
@@ -141,12 +146,32 @@ double vtkPreIntegrationBricks::Classify(vtkPiecewiseFunction* opacity, double b
   this->Classified = true;
   int visible = 0;
   bool changed = false;
-  for (int i = 0; i < n; ++i)
+  for (int k = 0; k < 3; ++k)
   {
-    const char v = MaxOn(opacity, this->Min[i] - binWidth, this->Max[i] + binWidth) > 0.0;
-    changed = changed || v != this->VisibleFlags[i];
-    this->VisibleFlags[i] = v;
-    visible += v;
+    this->VisibleLo[k] = this->Count[k];
+    this->VisibleHi[k] = -1;
+  }
+  for (int z = 0, i = 0; z < this->Count[2]; ++z)
+  {
+    for (int y = 0; y < this->Count[1]; ++y)
+    {
+      for (int x = 0; x < this->Count[0]; ++x, ++i)
+      {
+        const char v = MaxOn(opacity, this->Min[i] - binWidth, this->Max[i] + binWidth) > 0.0;
+        changed = changed || v != this->VisibleFlags[i];
+        this->VisibleFlags[i] = v;
+        visible += v;
+        if (v)
+        {
+          const int b[3] = { x, y, z };
+          for (int k = 0; k < 3; ++k)
+          {
+            this->VisibleLo[k] = std::min(this->VisibleLo[k], b[k]);
+            this->VisibleHi[k] = std::max(this->VisibleHi[k], b[k]);
+          }
+        }
+      }
+    }
   }
   this->Changed = this->Changed || changed;
   this->NumberOfVisible = visible;
@@ -155,34 +180,15 @@ double vtkPreIntegrationBricks::Classify(vtkPiecewiseFunction* opacity, double b
 
 bool vtkPreIntegrationBricks::GetVisibleBounds(double bounds[6]) const
 {
-  int lo[3] = { this->Count[0], this->Count[1], this->Count[2] };
-  int hi[3] = { -1, -1, -1 };
-  for (int z = 0; z < this->Count[2]; ++z)
-  {
-    for (int y = 0; y < this->Count[1]; ++y)
-    {
-      for (int x = 0; x < this->Count[0]; ++x)
-      {
-        if (this->Visible(x, y, z))
-        {
-          const int b[3] = { x, y, z };
-          for (int k = 0; k < 3; ++k)
-          {
-            lo[k] = std::min(lo[k], b[k]);
-            hi[k] = std::max(hi[k], b[k]);
-          }
-        }
-      }
-    }
-  }
-  if (hi[0] < 0)
+  if (this->VisibleHi[0] < 0)
   {
     return false;
   }
   for (int k = 0; k < 3; ++k)
   {
-    bounds[2 * k] = lo[k] * this->BrickSize[k];
-    bounds[2 * k + 1] = std::min((hi[k] + 1) * this->BrickSize[k], this->Length[k]);
+    bounds[2 * k] = this->VisibleLo[k] * this->BrickSize[k];
+    bounds[2 * k + 1] =
+      std::min((this->VisibleHi[k] + 1) * this->BrickSize[k], this->Length[k]);
   }
   return true;
 }

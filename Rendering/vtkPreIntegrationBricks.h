@@ -60,8 +60,9 @@ public:
   const int* GetBrickSize() const { return this->BrickSize; }
 
   /**
-   * The bounding box of the visible bricks, index coordinates relative to the extent's
-   * start ({x0, x1, y0, y1, z0, z1}); false when no brick is visible.
+   * The bounding box of the visible bricks (kept by Build and Classify), index
+   * coordinates relative to the extent's start ({x0, x1, y0, y1, z0, z1}); false when no
+   * brick is visible.
    */
   bool GetVisibleBounds(double bounds[6]) const;
 
@@ -87,6 +88,8 @@ private:
   std::vector<double> Min, Max;
   std::vector<char> VisibleFlags;
   int NumberOfVisible = 0;
+  int VisibleLo[3] = { 0, 0, 0 }; // brick index box of the visible bricks (empty: hi < 0)
+  int VisibleHi[3] = { -1, -1, -1 };
   bool Changed = true;
   // What the visible set was classified for.
   vtkPiecewiseFunction* ClassifiedFunction = nullptr;
