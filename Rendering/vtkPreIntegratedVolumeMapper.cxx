@@ -48,6 +48,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <initializer_list>
 #include <set>
 #include <sstream>
 #include <string>
@@ -267,9 +268,8 @@ public:
     this->Tables.Drop();
     this->Depth.Drop();
     this->Accumulation.Drop();
-    for (vtkObject* o : { static_cast<vtkObject*>(this->VBO), static_cast<vtkObject*>(this->SliceVAO),
-           static_cast<vtkObject*>(this->EntryVAO), static_cast<vtkObject*>(this->ExitVAO),
-           static_cast<vtkObject*>(this->SurfaceVBO), static_cast<vtkObject*>(this->SurfaceVAO) })
+    for (vtkObject* o : std::initializer_list<vtkObject*>{ this->VBO, this->SliceVAO,
+           this->EntryVAO, this->ExitVAO, this->SurfaceVBO, this->SurfaceVAO })
     {
       vtkPreIntegrationAbandon(o);
     }

@@ -41,7 +41,7 @@ only for the sharp TFs (--ideal all: the smooth ones too, slower).
 Why the 40 / 34 dB targets are asserted with SetSamplesPerSlab(2): pre-integration
 takes the scalar as linear between its two samples, which trilinear data is not. With
 the default single sample per slab (the paper's method, the fastest) these scenes give
-29-40 dB at one slice per voxel, and the CPU emulation of ideal slicing gives the same
+32-42 dB at one slice per voxel, and the CPU emulation of ideal slicing gives the same
 to 0.3 dB, so no implementation of that method reaches 40 dB here. Two pre-integrated
 sub-slabs per slice (one more 3D fetch per fragment, same slices) halve the length over
 which the scalar is taken as linear. The default configuration is still checked: it
