@@ -240,7 +240,9 @@ def main(argv=None):
                 meta["reference_s"])))
             print()
             if args.save:
-                for i, r in enumerate(rows):
+                for r in rows:
+                    if "image" not in r:  # the CPU emulation rows keep no frame
+                        continue
                     R.save_png(r["image"], "%s/%s-%s_%s.png" % (args.save, name, tf, r["key"]))
             results += check(name, tf, rows, meta)
             by = {r["key"]: "%.1f" % r["psnr"] for r in rows}
