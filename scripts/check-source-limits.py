@@ -68,7 +68,7 @@ def blank_comments_and_strings(text):
 
 
 def c_functions(text):
-    """Yields (name, first line, last line) of every function body in C-like text."""
+    """Yields (name, line of the name, line of the closing brace) of every function."""
     code = blank_comments_and_strings(text)
     # Preprocessor lines are not code (a '#define X() {' would confuse the matcher).
     code = re.sub(r"(?m)^[ \t]*#.*$", lambda m: " " * len(m.group(0)), code)
@@ -115,7 +115,8 @@ def _classify_brace(code, pos):
     name = word.group(1)
     if name == "]" or name.split("::")[-1] in CONTROL:
         return (False, "", pos)
-    return (True, name, pos)
+    # The function starts at its name (the signature's line), not at its brace.
+    return (True, name, pos - len(before) + word.start(1))
 
 
 def python_functions(text, path):
