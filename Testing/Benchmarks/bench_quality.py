@@ -17,6 +17,7 @@ and 45 dB is interpolated (log time, linear dB) between the two sweep points aro
 """
 import hashlib
 import math
+import os
 import pathlib
 
 import numpy as np
@@ -176,10 +177,9 @@ def _fmt_time(t):
 
 def _report(args, size, results, plot):
     all_rates = sorted({r for _, series in results for ser in series for r in ser.rates})
-    try:
-        plot_ref = plot.relative_to(pathlib.Path(__file__).resolve().parent)
-    except ValueError:
-        plot_ref = plot
+    # Relative to the report (RESULTS.md here, RESULTS-quick.md beside the plot).
+    report_dir = args.out_dir if args.quick else pathlib.Path(__file__).resolve().parent
+    plot_ref = os.path.relpath(plot, report_dir)
     out = [
         "## %s" % TITLE,
         "",
