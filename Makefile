@@ -2,6 +2,7 @@
 #   make demo     render the demo picture (installs dependencies, builds first)
 #   make test     install dependencies, build, run every test under Xvfb
 #   make bench    run the benchmarks (not part of the tests)
+#   make docs     HTML API documentation (Doxygen) in build/docs/html (not part of the tests)
 #   make install PREFIX=/some/prefix
 BUILD   ?= build
 PREFIX  ?= /usr/local
@@ -14,7 +15,7 @@ CMAKE_ARGS ?=
 
 export PYTHONPATH := $(CURDIR)/$(BUILD)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all deps configure build test demo bench install clean
+.PHONY: all deps configure build test demo bench docs install clean
 
 all: build
 
@@ -41,6 +42,22 @@ demo: deps
 bench: deps
 	@$(MAKE) --no-print-directory build
 	$(XVFB) $(PYTHON) Testing/Benchmarks/run.py $(BENCH_ARGS)
+
+# Doxygen is not one of scripts/install-deps.sh's packages (the tests do not need it):
+# installed here, only when missing, the same way (apt-get, sudo when not root).
+docs:
+	@command -v doxygen >/dev/null 2>&1 || { \
+	  echo "docs: installing doxygen"; \
+	  sudo=""; [ "$$(id -u)" -eq 0 ] || sudo=sudo; \
+	  export DEBIAN_FRONTEND=noninteractive; \
+	  $$sudo apt-get update -qq && \
+	  $$sudo apt-get install -y -qq --no-install-recommends doxygen; }
+	@mkdir -p $(BUILD)/docs
+	( cat docs/Doxyfile; \
+	  echo "OUTPUT_DIRECTORY = $(BUILD)/docs"; \
+	  echo "PROJECT_NUMBER = $$(git describe --always --dirty 2>/dev/null || echo unknown)" \
+	) | doxygen -
+	@echo "docs: $(BUILD)/docs/html/index.html"
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
