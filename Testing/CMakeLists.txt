@@ -5,15 +5,25 @@ if (PREINTEGRATION_WRAP_PYTHON)
 endif ()
 add_subdirectory(Install)
 
+# The documentation's links and images (README.md, docs/*.md, RESULTS.md) resolve, anchors
+# included, and no absolute path of a build machine appears (scripts/check-docs.py).
+# Standard library only: any Python 3 runs it.
+if (Python3_EXECUTABLE)
+  set(_preint_python "${Python3_EXECUTABLE}")
+else ()
+  set(_preint_python /usr/bin/python3)
+endif ()
+add_test(NAME PreIntegration-DocsLinks
+  COMMAND "${_preint_python}" "${CMAKE_SOURCE_DIR}/scripts/check-docs.py"
+          "${CMAKE_SOURCE_DIR}" --build-dir "${CMAKE_BINARY_DIR}")
+set_tests_properties(PreIntegration-DocsLinks PROPERTIES LABELS "PreIntegration;Docs")
+
 # The contributor's size rules (docs/contributing.md): no file over 800 lines, no function
 # over 150, a header comment in each file of Filters/, Rendering/, Module/, Examples/.
-if (NOT Python3_EXECUTABLE)
-  find_package(Python3 REQUIRED COMPONENTS Interpreter)
-endif ()
 add_test(NAME PreIntegration-SourceLimits
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check-source-limits.py"
+  COMMAND "${_preint_python}" "${CMAKE_SOURCE_DIR}/scripts/check-source-limits.py"
     "${CMAKE_SOURCE_DIR}")
 add_test(NAME PreIntegration-SourceLimitsChecker
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Source/TestSourceLimitsChecker.py")
+  COMMAND "${_preint_python}" "${CMAKE_CURRENT_SOURCE_DIR}/Source/TestSourceLimitsChecker.py")
 set_tests_properties(PreIntegration-SourceLimits PreIntegration-SourceLimitsChecker
   PROPERTIES LABELS "PreIntegration;Source")
