@@ -14,6 +14,9 @@ against the reference.
 
 Importable: ``demo.run(output, size=..., n=...)`` returns the numbers and frames.
 Needs an X display (Debian's VTK): under ``xvfb-run`` when headless.
+
+It uses the mapper through its public setters and the reference through the public
+names of ``preintegration.reference`` only; neither knows of this demo.
 """
 import argparse
 import os

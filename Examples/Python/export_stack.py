@@ -8,6 +8,8 @@ printed (pass it to preint-render --slice-spacing).
     PYTHONPATH=build/python /usr/bin/python3 Examples/Python/export_stack.py \\
         ../shared/data/prone.mha /tmp/prone_tiff --format tif
 """
+# Kept out of the docstring, which is the --help text: the reading is preint_render.inputs';
+# this script owns the slicing and the writing (OpenImageIO) and knows no rendering.
 import argparse
 import os
 import sys

@@ -1,4 +1,8 @@
-"""preint-render: the command line and the run (read, classify, render, write)."""
+"""preint-render: the command line and the run (read, classify, render, write).
+
+Owns the options, their checks and the order of the run; the reading, the transfer
+functions, the rendering and the writing are inputs.py, transfer.py, render.py and
+output.py, which it calls and which never import it."""
 import argparse
 import math
 import os

@@ -1,5 +1,8 @@
 """INPUT: what it is (a VTK volume file, or an image stack: directory, pattern, list of files,
-multi-page file) and reading it into a one-component vtkImageData."""
+multi-page file) and reading it into a one-component vtkImageData.
+
+Knows the readers (VTK's, vtkOIIOImageStackReader, OpenImageIO) and the input options;
+knows nothing of transfer functions, rendering or the output picture."""
 import os
 import re
 

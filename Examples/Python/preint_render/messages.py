@@ -1,5 +1,8 @@
 """Errors as one-line messages: the CLI's exception, VTK's error/warning events, and the
-native stderr of readers that print instead of reporting (MetaIO)."""
+native stderr of readers that print instead of reporting (MetaIO).
+
+The modules that report errors import it; it imports none of them, and knows nothing of
+volumes, rendering or the command's options."""
 import contextlib
 import os
 import re

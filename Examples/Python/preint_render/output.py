@@ -1,4 +1,7 @@
-"""The picture: side-by-side panels with labels, written as 8-bit PNG or float EXR."""
+"""The picture: side-by-side panels with labels, written as 8-bit PNG or float EXR.
+
+Gets float frames (numpy arrays) and labels; knows nothing of the volume, the camera, the
+mapper or the command line."""
 import os
 
 import numpy as np

@@ -1,4 +1,6 @@
-"""One progress line on stderr that rewrites itself ("\\r"), then ends with a newline."""
+"""One progress line on stderr that rewrites itself ("\\r"), then ends with a newline.
+
+Knows only stderr and the clock: nothing of VTK or of what it reports."""
 import os
 import sys
 import time

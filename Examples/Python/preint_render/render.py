@@ -1,5 +1,8 @@
 """The scene (one vtkVolume with vtkPreIntegratedVolumeMapper, black background), the camera,
-rendering into a float framebuffer and reading it back unquantised, frame timing."""
+rendering into a float framebuffer and reading it back unquantised, frame timing.
+
+Knows VTK's rendering and the mapper; knows nothing of the command line, of readers and
+file formats, or of how the picture is laid out and written (output.py)."""
 import math
 import statistics
 import time

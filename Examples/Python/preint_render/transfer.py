@@ -1,5 +1,8 @@
 """Transfer functions: the presets, the JSON format, validation, and their placement on the
-data's values (data values, fractions of a window, or Hounsfield units)."""
+data's values (data values, fractions of a window, or Hounsfield units).
+
+Builds a vtkVolumeProperty from a description and the data's range; knows nothing of
+readers, the camera, the mapper or the output picture."""
 import json
 import math
 import os
