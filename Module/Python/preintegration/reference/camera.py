@@ -8,9 +8,9 @@ compositing, no rendering (it never renders a window) and nothing of the mapper.
 """
 import numpy as np
 
+
 def _vtk_mat(m):
     return np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)], dtype=float)
-
 
 
 def index_to_world_matrix(image, volume=None):

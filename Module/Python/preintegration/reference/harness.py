@@ -4,8 +4,9 @@ Owns Scene and make_scene (renderer, offscreen window, camera and vtkVolume for 
 view), factories of mappers configured by setter calls, render_with (one VTK render
 with a mapper), geometry_layer and reference_for (the cached reference of a scene,
 with opaque geometry), quality_rows and format_table. It is the only part that
-renders with VTK mappers, and knows them only as factories; the integrator it
-calls knows nothing of this module.
+renders with VTK, and knows mappers only through factories and setter calls (nothing
+of vtkPreIntegratedVolumeMapper's internals); the integrator it calls knows nothing of
+this module.
 """
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ import vtk
 from .camera import index_to_world_matrix
 from .images import grab_rgb, grab_zbuffer, psnr, save_png, ssim
 from .integrate import DEFAULT_STEP, render_reference
+
 
 @dataclass
 class Scene:

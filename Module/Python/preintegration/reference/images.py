@@ -12,6 +12,7 @@ import vtk
 from scipy import ndimage
 from vtk.util import numpy_support
 
+
 def grab_rgb(render_window):
     """The window's back buffer as an (H, W, 3) uint8 array, row 0 at the top."""
     w2i = vtk.vtkWindowToImageFilter()

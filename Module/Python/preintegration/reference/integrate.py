@@ -4,8 +4,9 @@ Owns the ray set-up in index space (clipping each ray to the volume's point box,
 z-buffer's end of the rays), trilinear sampling of the scalars, the sub-slab
 integration of the emission-absorption model with the pre-integrated means of
 transfer.py, front-to-back compositing and the composite over the background.
-Knows a vtkRenderer's camera (through camera.py), a vtkVolume and its vtkImageData;
-it never renders a window, knows no VTK rendering and nothing of the mapper.
+Reads a vtkRenderer (its size, background and camera, through camera.py), a vtkVolume
+and its vtkImageData; it never renders a window, knows no VTK rendering and nothing of
+the mapper.
 """
 import sys
 import time
@@ -171,6 +172,7 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
         if zb.shape != (height, width):
             raise ValueError("zbuffer must be %dx%d" % (height, width))
         t_max = np.minimum(t_max, _depth_to_distance(zb, origins, inv, width, height).reshape(-1))
+
     bmin, t0, t1 = _clip_to_box(o_idx, d_idx, t_max, ext)
     hit = np.nonzero(t1 > t0)[0]
     speed = np.linalg.norm(d_idx, axis=1)  # voxels per world unit

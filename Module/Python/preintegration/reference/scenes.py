@@ -12,6 +12,7 @@ from .harness import make_scene
 from .volumes import (phantom_sharp_property, phantom_smooth_property, phantom_volume,
                       rt_analytic_volume, sharp_property, smooth_property)
 
+
 def rt_sharp_property():
     """Two +-2 spikes on vtkRTAnalyticSource's scalars (range ~32..286)."""
     return sharp_property([(130.0, 0.35, (1.0, 0.55, 0.25)),

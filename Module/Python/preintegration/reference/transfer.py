@@ -2,9 +2,9 @@
 
 Owns TransferTables (alpha_u, colour, extinction tau and their cumulative integrals
 over the data's scalar range, and the sub-slab means the integrator asks for) and
-the emulation of VTK 9.1's GPU 1D textures (diagnostics only). Knows a
-vtkVolumeProperty and scalars, and nothing of cameras, rays, images, windows or any
-mapper: the reference knows nothing of the mapper.
+the emulation of VTK 9.1's GPU 1D textures (diagnostics only: a formula, not a call
+into VTK's mapper). Knows a vtkVolumeProperty and scalars, and nothing of cameras,
+rays, images or windows; like the whole reference it knows nothing of the mapper.
 """
 import math
 

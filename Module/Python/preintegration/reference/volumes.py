@@ -10,6 +10,7 @@ import vtk
 from scipy import ndimage
 from vtk.util import numpy_support
 
+
 def _numpy_to_image(vol, spacing=(1, 1, 1), origin=(0, 0, 0), extent_start=(0, 0, 0)):
     nz, ny, nx = vol.shape
     img = vtk.vtkImageData()
