@@ -14,19 +14,33 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationAccumulationBuffer
   ${_rendering}/vtkPreIntegrationBricks
   ${_rendering}/vtkPreIntegrationDepthCopy
+  ${_rendering}/vtkPreIntegrationEmptySpace
+  ${_rendering}/vtkPreIntegrationSlabPasses
+  ${_rendering}/vtkPreIntegrationSlabShaders
   ${_rendering}/vtkPreIntegrationSlicer
   ${_rendering}/vtkPreIntegrationTableTextures
   ${_rendering}/vtkPreIntegrationVolumeTexture)
 set(sources
-  ${_filters}/vtkPreIntegrationTableInternals.cxx)
+  ${_filters}/vtkPreIntegrationTableInternals.cxx
+  # The mapper's vtkInternals, by job (see vtkPreIntegratedVolumeMapperInternals.h).
+  ${_rendering}/vtkPreIntegratedVolumeMapperDraw.cxx
+  ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
+  ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx)
 set(private_headers
   ${_filters}/vtkPreIntegrationTableInternals.h
-  ${_rendering}/vtkPreIntegrationAbandon.h)
+  ${_rendering}/vtkPreIntegratedVolumeMapperInternals.h
+  ${_rendering}/vtkPreIntegrationAbandon.h
+  ${_rendering}/vtkPreIntegrationFrame.h)
 
-# The mapper's GLSL, compiled into the library as C strings.
+# The mapper's GLSL, compiled into the library as C strings. The slab passes' fragment
+# shader is a common part (vtkPreIntegratedVolumeMapperFS) and the pieces each variant
+# adds, composed by vtkPreIntegrationSlabShaders when the shader is built.
 foreach (_shader IN ITEMS
-    vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS vtkPreIntegrationCompositeFS
-    vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS)
+    vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS
+    vtkPreIntegrationPreIntegratedFS vtkPreIntegrationPreIntegratedSlabFS
+    vtkPreIntegrationPostClassificationFS vtkPreIntegrationClipPlanesFS
+    vtkPreIntegrationEarlyTestsFS vtkPreIntegrationExitPassFS
+    vtkPreIntegrationCompositeFS vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS)
   vtk_encode_string(
     INPUT         "${_rendering}/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

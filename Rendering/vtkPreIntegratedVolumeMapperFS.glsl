@@ -4,9 +4,7 @@
 #extension GL_EXT_shader_framebuffer_fetch : require
 #extension GL_ARB_explicit_attrib_location : require
 #endif
-#ifdef EARLY_TESTS
-#extension GL_ARB_shader_image_load_store : require
-#endif
+//VTK::PreIntegration::EarlyTests::Dec
 
 // Fragment shader of vtkPreIntegratedVolumeMapper: one slab per fragment, from the
 // fragment (front) to the next slice plane along the viewing ray (back), shortened where
@@ -27,13 +25,15 @@
 // the opaque surface, to that point). Blending is done here, on the fetched colour.
 // (Without a branch: llvmpipe runs both sides of a branch for every fragment.)
 // Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
-// EARLY_TESTS (slices with empty-space bounds): the depth/stencil test runs before the
-// shader (llvmpipe would run it after, with framebuffer fetch), so that rejected
-// fragments cost no texture fetch.
-
-#ifdef EARLY_TESTS
-layout(early_fragment_tests) in;
-#endif
+// EARLY_TESTS (slices with empty-space bounds): the empty-space piece
+// (vtkPreIntegrationEarlyTestsFS.glsl) is inserted with the extensions.
+//
+// This is the common part; the mapper inserts the pieces each variant adds at the
+// PreIntegration tags: the pre-integrated classification (classifySlab and its use in
+// main, vtkPreIntegrationPreIntegrated*FS.glsl) or the post-classification one
+// (vtkPreIntegrationPostClassificationFS.glsl), the clipping planes
+// (vtkPreIntegrationClipPlanesFS.glsl) and the exit pass's main
+// (vtkPreIntegrationExitPassFS.glsl). This part knows no transfer-function math.
 
 uniform sampler3D volumeTex;
 uniform sampler2D tableTex;    // N x N (front, back) or N x 1: mean colour, -log2(1 - alpha)
@@ -82,69 +82,10 @@ float eyeDepth(float windowDepth)
 #endif
 }
 
-#ifdef PREINTEGRATED
-// The slab from tcF (scalar uF) to tcB (uB), len table slabs long, as premultiplied
-// RGBA: SAMPLES_PER_SLAB sub-slabs, each looked up in the table (made for slabs of
-// d / SAMPLES_PER_SLAB, so each sub-slab is len of them long), composited front to back.
-// The table's entries are (mean colour, optical depth in log2 units): a slab len times
-// as long has opacity 1 - exp2(-len depth), colour mean * opacity.
-vec4 classifySlab(vec3 tcF, vec3 tcB, float uF, float uB, float len)
-{
-#if SAMPLES_PER_SLAB > 1
-  vec3 subStep = (tcB - tcF) / float(SAMPLES_PER_SLAB);
-  float uPrev = uF;
-  vec4 acc = vec4(0.0);
-  for (int i = 1; i <= SAMPLES_PER_SLAB; ++i)
-  {
-    float uNext = i == SAMPLES_PER_SLAB
-      ? uB
-      : texture(volumeTex, tcF + float(i) * subStep).r * scalarScaleBias.x + scalarScaleBias.y;
-    vec4 t = texture(tableTex, vec2(uPrev, uNext));
-    float ta = 1.0 - exp2(-len * t.a);
-    acc += (1.0 - acc.a) * vec4(t.rgb * ta, ta);
-    uPrev = uNext;
-  }
-  return acc;
-#else
-  vec4 c = texture(tableTex, vec2(uF, uB));
-  float a = 1.0 - exp2(-len * c.a);
-  return vec4(c.rgb * a, a);
-#endif
-}
-#endif
+//VTK::PreIntegration::Classification::Dec
 
 #ifdef EXIT_PASS
-void main()
-{
-  // The ray's exit point: the far face's fragment, or the opaque surface in front of it.
-  vec3 exitEye = posEye;
-#ifdef OPAQUE_DEPTH
-  float zSurface = eyeDepth(texelFetch(depthTex, ivec2(gl_FragCoord.xy - viewportOrigin), 0).r);
-  float zExit = max(posEye.z, zSurface);
-#ifdef PERSPECTIVE
-  exitEye = posEye * (zExit / posEye.z);
-#else
-  exitEye = vec3(posEye.xy, zExit);
-#endif
-#endif
-  // The last slice plane at or in front of it, z_m = sliceTop - (m + 1/2) d with m >= 0.
-  float m = floor((sliceTop - exitEye.z) / sampleDistance - 0.5);
-  float zP = sliceTop - sampleDistance * (m + 0.5);
-#ifdef PERSPECTIVE
-  vec3 planeEye = exitEye * (zP / exitEye.z);
-#else
-  vec3 planeEye = vec3(exitEye.xy, zP);
-#endif
-  vec3 tcP = (eyeToTexture * vec4(planeEye, 1.0)).xyz;
-  vec3 tcX = (eyeToTexture * vec4(exitEye, 1.0)).xyz;
-  // A plane point outside the box: the ray meets no slice; the entry pass has it all.
-  bool inBox = m >= 0.0 && all(greaterThanEqual(tcP, boxLo - boxEpsilon)) &&
-    all(lessThanEqual(tcP, boxHi + boxEpsilon));
-  float len = inBox ? distance(planeEye, exitEye) / sampleDistance : 0.0;
-  float uF = texture(volumeTex, tcP).r * scalarScaleBias.x + scalarScaleBias.y;
-  float uB = texture(volumeTex, tcX).r * scalarScaleBias.x + scalarScaleBias.y;
-  gl_FragData[0] = classifySlab(tcP, tcX, uF, uB, len);
-}
+//VTK::PreIntegration::ExitPass::Impl
 #else
 void main()
 {
@@ -191,29 +132,7 @@ void main()
   f = clamp(f, 0.0, 1.0);
 
 #if NUMBER_OF_CLIP_PLANES > 0
-  float t0 = 0.0;
-  float t1 = f;
-  for (int i = 0; i < NUMBER_OF_CLIP_PLANES; ++i)
-  {
-    float gF = dot(clipPlanes[i], vec4(tcF, 1.0));
-    float gB = dot(clipPlanes[i], vec4(tcF + f * dir, 1.0));
-    float cross = gF / (gF - gB) * f;
-    if (gF < 0.0)
-    {
-      t0 = max(t0, gB > 0.0 ? cross : 2.0);
-    }
-    else if (gB < 0.0)
-    {
-      t1 = min(t1, cross);
-    }
-  }
-  if (t1 <= t0)
-  {
-    discard;
-  }
-  tcB = tcF + t1 * dir;
-  tcF = tcF + t0 * dir;
-  f = t1 - t0;
+//VTK::PreIntegration::ClipPlanes::Impl
 #else
   tcB = tcF + f * dir;
 #endif
@@ -221,25 +140,7 @@ void main()
   float len = f * rayLength / sampleDistance;
 
   float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
-#ifdef PREINTEGRATED
-#ifdef REUSE_BACK_SAMPLES
-  // The previous slice missed this pixel only next to skipped (transparent) bricks: the
-  // slab is then in a transparent region, and (uF, uF) is a transparent entry.
-  vec4 previous = previousFront;
-  float uB = abs(previous.y - (sliceIndex + 1.0)) < 0.5 ? previous.x : uF;
-  previousFront = vec4(uF, sliceIndex, 0.0, 0.0);
-  len = f < 1.0 ? 0.0 : len; // a cut slab is the exit pass's
-#else
-  float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
-#endif
-  vec4 src = classifySlab(tcF, tcB, uF, uB, len);
-#else
-  // c = (mean colour, optical depth in log2 units) of a table slab; a slab len times as
-  // long has opacity 1 - (1 - alpha)^len = 1 - exp2(-len depth), colour mean * opacity.
-  vec4 c = texture(tableTex, vec2(uF, 0.5));
-  float a = 1.0 - exp2(-len * c.a);
-  vec4 src = vec4(c.rgb * a, a);
-#endif
+//VTK::PreIntegration::Classification::Impl
 #ifdef REUSE_BACK_SAMPLES
   accumulated = src + (1.0 - src.a) * accumulated;
 #else

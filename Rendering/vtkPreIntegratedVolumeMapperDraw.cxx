@@ -1,0 +1,215 @@
+// vtkPreIntegratedVolumeMapper's draw of one frame (vtkInternals::Draw): decides the
+// empty-space skipping and the back-sample reuse, has the slices built, captures the
+// opaque depth, saves and sets the GL state, begins the accumulation target, has the
+// bounds and the slab passes drawn, and composites the result. The order of things only:
+// knows no geometry, no shader text and no transfer-function math.
+#include "vtkPreIntegratedVolumeMapperInternals.h"
+
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkTextureObject.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <string>
+
+namespace
+{
+// Saves the stencil function, operations and write mask, restores them on destruction
+// (vtkOpenGLState has no scoped saver for them).
+class StencilSaver
+{
+public:
+  StencilSaver(vtkOpenGLState* state, bool active)
+    : State(active ? state : nullptr)
+  {
+    if (this->State)
+    {
+      glGetIntegerv(GL_STENCIL_FUNC, &this->Values[0]);
+      glGetIntegerv(GL_STENCIL_REF, &this->Values[1]);
+      glGetIntegerv(GL_STENCIL_VALUE_MASK, &this->Values[2]);
+      glGetIntegerv(GL_STENCIL_FAIL, &this->Values[3]);
+      glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &this->Values[4]);
+      glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &this->Values[5]);
+      glGetIntegerv(GL_STENCIL_WRITEMASK, &this->Values[6]);
+    }
+  }
+  ~StencilSaver()
+  {
+    if (this->State)
+    {
+      const GLint* v = this->Values;
+      this->State->vtkglStencilFunc(v[0], v[1], static_cast<unsigned int>(v[2]));
+      this->State->vtkglStencilOp(v[3], v[4], v[5]);
+      this->State->vtkglStencilMask(static_cast<unsigned int>(v[6]));
+    }
+  }
+
+private:
+  vtkOpenGLState* State;
+  GLint Values[7] = { 0, 0, 0, 0, 0, 0, 0 };
+};
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapper* self,
+  vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info,
+  const vtkPreIntegrationFrame& frame, const vtkPreIntegrationTableTextures::Entry& table)
+{
+  // Empty-space skipping (see vtkPreIntegrationEmptySpace): when a good part of the bricks
+  // is invisible, only the sub-box around the visible ones is sliced, and per pixel only
+  // the slices between the nearest and the farthest visible brick on the pixel's ray are
+  // shaded (a depth/stencil test, early, rejects the others before the shader runs).
+  self->LastSkippedBrickFraction = 0.0;
+  bool skip = false;
+  double subLo[3], subHi[3];
+  if (self->SkipEmptySpace && this->EmptySpace.GetNumberOfBricks() > 1 && this->SupportsBounds())
+  {
+    const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
+    double skipped = 0.0;
+    const vtkPreIntegrationEmptySpace::Result r = this->EmptySpace.Prepare(self,
+      info.Property->GetScalarOpacity(0), bin, info.Extent, frame, skipped, subLo, subHi);
+    self->LastSkippedBrickFraction = skipped;
+    if (r == vtkPreIntegrationEmptySpace::Nothing)
+    {
+      self->LastNumberOfSlices = 0;
+      return; // everything is transparent, or the visible bricks are cropped away
+    }
+    if (r == vtkPreIntegrationEmptySpace::Error)
+    {
+      return;
+    }
+    skip = r == vtkPreIntegrationEmptySpace::Skip;
+  }
+
+  // Back-sample reuse leaves the slabs cut by the box or opaque geometry to an exit pass
+  // (clipping planes cut slabs anywhere: no reuse with them).
+  const bool preIntegrated = self->ClassificationMode == PreIntegrated;
+  const bool reuse = preIntegrated && self->ReuseBackSamples && frame.ClipPlanes.empty() &&
+    this->SupportsFramebufferFetch();
+  self->LastReusedBackSamples = reuse;
+  const vtkPreIntegrationSlabPasses::Geometry geometry =
+    this->Slabs.Build(frame, skip, subLo, subHi, reuse);
+  if (geometry.SliceVerts + geometry.EntryVerts == 0)
+  {
+    return; // behind the camera
+  }
+
+  // Which bounds apply: the near one when the near plane does not cut the surface (its
+  // nearest point is then in front of the camera), the far one when the far plane does
+  // not (the volume's corners tell, the surface lies inside the box).
+  // With few slices the two bound passes over the brick surface (its overdraw) cost more
+  // than the fragments they save: below 48 slices only the sub-box is sliced (measured
+  // on the 128^3 CT scene at 256 x 256, 85 % of its bricks empty: 22 slices 6.0 ms
+  // without the bounds vs 7.2 with, 86 slices 13.8 vs 11.3).
+  constexpr int minimumSlicesForRayBounds = 48;
+  bool nearBound = false, farBound = false;
+  if (skip && geometry.Slices >= minimumSlicesForRayBounds)
+  {
+    nearBound = farBound = true;
+    for (int c = 0; c < 8; ++c)
+    {
+      nearBound = nearBound && frame.Corners[c][2] < frame.ZCut;
+      farBound = farBound && frame.Corners[c][2] > frame.ZFar;
+    }
+  }
+
+  std::string error;
+  if (frame.UseDepth &&
+    !this->Depth.Capture(
+      win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot read the depth buffer: " << error << ".");
+    return;
+  }
+  if (!this->Slabs.Upload())
+  {
+    vtkErrorWithObjectMacro(self, "Could not upload the slice geometry.");
+    return;
+  }
+
+  // Premultiplied back-to-front blending into the float target, without depth test: the
+  // shader ends each slab at the opaque depth (a slab behind it gets length 0). Every
+  // state change is restored when the savers go out of scope.
+  vtkOpenGLState* state = win->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable stencilTestSaver(state, GL_STENCIL_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+  vtkOpenGLState::ScopedglColorMask colorMaskSaver(state);
+  vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglScissor scissorSaver(state);
+  vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
+  StencilSaver stencilSaver(state, skip);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_STENCIL_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglDisable(GL_CULL_FACE);
+  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse, skip, error))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
+    return;
+  }
+  if (skip &&
+    !this->EmptySpace.DrawBounds(
+      self, win, frame, this->Slabs.GetPlanes(), geometry.ZTop, nearBound, farBound))
+  {
+    this->Accumulation.Abort(win);
+    return;
+  }
+
+  vtkTextureObject* volumeTex = this->Volume.GetTexture();
+  const int filter = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? vtkTextureObject::Nearest
+    : vtkTextureObject::Linear;
+  volumeTex->SetMinificationFilter(filter);
+  volumeTex->SetMagnificationFilter(filter);
+  volumeTex->Activate();
+  table.Texture->Activate();
+  if (frame.UseDepth)
+  {
+    this->Depth.GetTexture()->Activate();
+  }
+
+  vtkPreIntegrationSlabPasses::Parameters p;
+  p.VolumeTexture = volumeTex;
+  p.TableTexture = table.Texture;
+  p.DepthTexture = frame.UseDepth ? this->Depth.GetTexture() : nullptr;
+  // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
+  const double n = table.Size;
+  const double width = table.Range[1] - table.Range[0];
+  p.ScalarScaleBias[0] = static_cast<float>(this->Volume.GetValueScale() * (n - 1) / (n * width));
+  p.ScalarScaleBias[1] = static_cast<float>(-table.Range[0] * (n - 1) / (n * width) + 0.5 / n);
+  p.PreIntegrated = preIntegrated;
+  p.Reuse = reuse;
+  p.Skip = skip;
+  p.NearBound = nearBound;
+  p.FarBound = farBound;
+  p.GroupSize = this->EmptySpace.GetGroupSize();
+  p.SamplesPerSlab = self->SamplesPerSlab;
+  p.Accumulation = &this->Accumulation;
+  this->Slabs.Draw(self, win, frame, geometry, p);
+
+  if (frame.UseDepth)
+  {
+    this->Depth.GetTexture()->Deactivate();
+  }
+  table.Texture->Deactivate();
+  volumeTex->Deactivate();
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_STENCIL_TEST);
+  state->vtkglEnable(GL_BLEND); // the composite blends (the reusing pass did not)
+  if (!this->Accumulation.End(win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2],
+        frame.Viewport[3], error))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot composite the volume: " << error << ".");
+    return;
+  }
+  self->LastNumberOfSlices = geometry.Slices;
+}

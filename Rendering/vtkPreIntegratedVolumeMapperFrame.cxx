@@ -1,0 +1,459 @@
+// vtkPreIntegratedVolumeMapper's frame set-up (members of its vtkInternals): the input's
+// validation, the volume texture's upload (and the bricks and the table filter's range
+// input made with it), and the per-frame vtkPreIntegrationFrame: matrices, the cropped
+// box, the slice spacing, the clipping planes, the viewport. CPU only apart from the
+// upload; knows no transfer-function math and nothing of the passes that use the frame.
+#include "vtkPreIntegratedVolumeMapperInternals.h"
+
+#include "vtkActor2D.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkOpenGLCamera.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
+#include "vtkPreIntegrationSlicer.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace
+{
+constexpr int MaximumClippingPlanes = 6;
+constexpr int MaximumLODLevel = 3;    // interactive spacing up to 2^3 times the full one
+constexpr long MaximumSlices = 16384; // beyond this the spacing is raised (with a warning)
+
+// Whether the property's gradient opacity would change the picture: VTK's own mappers
+// create a default one (constant 1) when they query it, so only a function with some
+// value other than 1 counts.
+bool HasEffectiveGradientOpacity(vtkVolumeProperty* prop)
+{
+  if (!prop->HasGradientOpacity(0) || prop->GetDisableGradientOpacity(0))
+  {
+    return false;
+  }
+  vtkPiecewiseFunction* f = prop->GetStoredGradientOpacity(0);
+  if (!f)
+  {
+    return false;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(
+  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win, vtkVolume* vol, vtkPreIntegrationInputInfo& info)
+{
+  if (self->GetNumberOfInputConnections(0) < 1)
+  {
+    vtkErrorWithObjectMacro(self, "No input: call SetInputConnection or SetInputData first.");
+    return false;
+  }
+  self->GetInputAlgorithm()->Update();
+  info.Image = vtkImageData::SafeDownCast(self->GetInput());
+  if (!info.Image)
+  {
+    vtkErrorWithObjectMacro(self, "The input is not a vtkImageData.");
+    return false;
+  }
+  int cellFlag = 0;
+  info.Scalars = vtkAbstractMapper::GetScalars(info.Image, self->ScalarMode,
+    self->ArrayAccessMode, self->ArrayId, self->ArrayName, cellFlag);
+  if (!info.Scalars || (cellFlag != 0 && cellFlag != 1))
+  {
+    vtkErrorWithObjectMacro(self, "The input has no scalars to render (point or cell data).");
+    return false;
+  }
+  info.Cells = cellFlag == 1;
+  if (info.Scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorWithObjectMacro(self,
+      "Only single-component scalars are supported; the array '"
+        << (info.Scalars->GetName() ? info.Scalars->GetName() : "") << "' has "
+        << info.Scalars->GetNumberOfComponents()
+        << " components (extract one, e.g. with vtkImageExtractComponents).");
+    return false;
+  }
+  info.Image->GetExtent(info.Extent);
+  for (int k = 0; k < 3; ++k)
+  {
+    const int n = info.Extent[2 * k + 1] - info.Extent[2 * k] + 1;
+    if (n < 1)
+    {
+      vtkErrorWithObjectMacro(self, "The input is empty.");
+      return false;
+    }
+    info.TextureSize[k] = info.Cells ? std::max(n - 1, 1) : n;
+  }
+  const vtkIdType count =
+    static_cast<vtkIdType>(info.TextureSize[0]) * info.TextureSize[1] * info.TextureSize[2];
+  if (info.Scalars->GetNumberOfTuples() != count)
+  {
+    vtkErrorWithObjectMacro(self, "The scalars do not match the image extent.");
+    return false;
+  }
+  const int maxSize = vtkTextureObject::GetMaximumTextureSize3D(win);
+  if (maxSize > 0 &&
+    *std::max_element(info.TextureSize, info.TextureSize + 3) > maxSize)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The volume (" << info.TextureSize[0] << " x " << info.TextureSize[1] << " x "
+                     << info.TextureSize[2] << ") exceeds GL_MAX_3D_TEXTURE_SIZE (" << maxSize
+                     << "); resample it (e.g. with vtkImageResample).");
+    return false;
+  }
+  info.Property = vol->GetProperty();
+  vtkPiecewiseFunction* opacity = info.Property->GetScalarOpacity(0);
+  if (!opacity || opacity->GetSize() == 0)
+  {
+    vtkErrorWithObjectMacro(self, "The volume property has no scalar opacity points.");
+    return false;
+  }
+  if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    this->WarnOnce(self, "Only the composite blend mode is supported; rendering composite.");
+  }
+  if (info.Property->GetShade(0))
+  {
+    this->WarnOnce(self, "Shading is not supported and is ignored.");
+  }
+  if (HasEffectiveGradientOpacity(info.Property))
+  {
+    this->WarnOnce(self, "Gradient opacity is not supported and is ignored.");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(
+  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info)
+{
+  if (this->Volume.GetTexture() && this->Volume.GetTexture()->GetHandle() &&
+    this->UploadedArray == info.Scalars &&
+    info.Scalars->GetMTime() <= this->UploadTime.GetMTime() &&
+    std::equal(info.TextureSize, info.TextureSize + 3, this->UploadedSize) &&
+    this->UploadedPromoted == (self->PromoteEightBitScalars != 0))
+  {
+    return true;
+  }
+  std::string error;
+  bool converted = false;
+  this->UploadedArray = nullptr;
+  if (!this->Volume.Upload(win, info.Scalars, info.TextureSize,
+        self->PromoteEightBitScalars != 0, error, converted))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
+    return false;
+  }
+  if (converted)
+  {
+    vtkWarningWithObjectMacro(self,
+      "Scalars of type " << info.Scalars->GetDataTypeAsString()
+                         << " are converted to float for rendering.");
+  }
+  ++self->VolumeUploadCount;
+  this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
+  this->UploadedArray = info.Scalars;
+  std::copy(info.TextureSize, info.TextureSize + 3, this->UploadedSize);
+  this->UploadedPromoted = self->PromoteEightBitScalars != 0;
+  this->UploadTime.Modified();
+
+  // The table filter sees the data's type and range through a two-point image, changed
+  // only when they change (new values in the same range keep the tables).
+  const double* r = this->Volume.GetScalarRange();
+  const bool flat = !(r[1] > r[0]);
+  const int type = flat ? VTK_FLOAT : this->Volume.GetScalarType();
+  const double lo = flat ? r[0] - 0.5 : r[0];
+  const double hi = flat ? r[1] + 0.5 : r[1];
+  vtkDataArray* old = this->RangeProxy->GetPointData()->GetScalars();
+  if (!old || old->GetDataType() != type || old->GetTuple1(0) != lo || old->GetTuple1(1) != hi)
+  {
+    vtkSmartPointer<vtkDataArray> values;
+    values.TakeReference(vtkDataArray::CreateDataArray(type));
+    values->SetNumberOfTuples(2);
+    values->SetTuple1(0, lo);
+    values->SetTuple1(1, hi);
+    this->RangeProxy->SetDimensions(2, 1, 1);
+    this->RangeProxy->GetPointData()->SetScalars(values);
+    this->RangeProxy->Modified();
+  }
+  return true;
+}
+
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolumeMapper* self,
+  vtkRenderer* ren, vtkVolume* vol, const vtkPreIntegrationInputInfo& info,
+  vtkPreIntegrationFrame& frame)
+{
+  vtkNew<vtkMatrix4x4> indexToWorld, eyeToClip, indexToTex;
+  this->SetupMatrices(ren, vol, info, frame, indexToWorld, eyeToClip);
+  if (!this->SetupBox(self, info, frame, indexToTex))
+  {
+    return false; // cropped away
+  }
+
+  // Eye z of the near and far planes; window depth -> eye z terms.
+  const double A = eyeToClip->GetElement(2, 2);
+  const double B = eyeToClip->GetElement(2, 3);
+  const double zNear = frame.Perspective ? B / (1.0 - A) : (-1.0 - B) / A;
+  const double zFar = frame.Perspective ? -B / (1.0 + A) : (1.0 - B) / A;
+  frame.DepthA = A;
+  frame.DepthB = B;
+  frame.ZFar = zFar;
+  // Just behind the near plane, so that the near cross section is not clipped.
+  frame.ZCut = zNear - std::max(1e-3 * std::abs(zNear - zFar), 1e-6 * std::abs(zNear));
+
+  this->SetupSpacing(self, vol, info.Extent, indexToWorld, frame);
+
+  vtkNew<vtkMatrix4x4> texToIndex, texToWorld;
+  vtkMatrix4x4::Invert(indexToTex, texToIndex);
+  vtkMatrix4x4::Multiply4x4(indexToWorld, texToIndex, texToWorld);
+  this->SetupClipPlanes(self, texToWorld, frame);
+
+  vtkNew<vtkMatrix4x4> eyeToIndex, eyeToTex;
+  vtkMatrix4x4::Invert(frame.IndexToEye, eyeToIndex);
+  vtkMatrix4x4::Multiply4x4(indexToTex, eyeToIndex, eyeToTex);
+  vtkPreIntegrationToColumnMajor(eyeToClip, frame.Projection);
+  vtkPreIntegrationToColumnMajor(eyeToTex, frame.EyeToTexture);
+  SetupViewport(ren, frame);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::SetupMatrices(vtkRenderer* ren, vtkVolume* vol,
+  const vtkPreIntegrationInputInfo& info, vtkPreIntegrationFrame& frame,
+  vtkMatrix4x4* indexToWorld, vtkMatrix4x4* eyeToClip)
+{
+  // Index space -> world -> eye, with the matrices VTK draws opaque geometry with.
+  vtkMatrix4x4* volumeMatrix = vol->GetMatrix();
+  vtkNew<vtkMatrix4x4> worldToEye, indexToEye;
+  vtkMatrix4x4::Multiply4x4(volumeMatrix, info.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+  vtkCamera* cam = ren->GetActiveCamera();
+  if (vtkOpenGLCamera* glCam = vtkOpenGLCamera::SafeDownCast(cam))
+  {
+    vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
+    vtkMatrix3x3* normal;
+    glCam->GetKeyMatrices(ren, wcvc, normal, vcdc, wcdc); // stored transposed for OpenGL
+    vtkMatrix4x4::Transpose(wcvc, worldToEye);
+    vtkMatrix4x4::Transpose(vcdc, eyeToClip);
+  }
+  else
+  {
+    worldToEye->DeepCopy(cam->GetModelViewTransformMatrix());
+    eyeToClip->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+  }
+  vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
+  frame.IndexToEye->DeepCopy(indexToEye);
+  frame.Perspective = !cam->GetParallelProjection();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupBox(vtkPreIntegratedVolumeMapper* self,
+  const vtkPreIntegrationInputInfo& info, vtkPreIntegrationFrame& frame,
+  vtkMatrix4x4* indexToTex)
+{
+  const int* extent = info.Extent;
+  const int* size = info.TextureSize;
+  // The box in index space: the points' extent, or the cells'; an axis one sample thick
+  // gets a slab one voxel thick around it. Texture coordinate = (i - e0 + o) / n.
+  double boxLo[3], boxHi[3], offset[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const int e0 = extent[2 * k], e1 = extent[2 * k + 1];
+    const bool thick = e1 > e0;
+    boxLo[k] = thick ? e0 : e0 - 0.5;
+    boxHi[k] = thick ? e1 : e0 + 0.5;
+    offset[k] = (thick && info.Cells) ? 0.0 : 0.5;
+  }
+  if (self->Cropping)
+  {
+    this->Crop(self, info.Image, boxLo, boxHi);
+  }
+  if (!(boxHi[0] > boxLo[0] && boxHi[1] > boxLo[1] && boxHi[2] > boxLo[2]))
+  {
+    return false; // cropped away
+  }
+  std::copy(boxLo, boxLo + 3, frame.BoxLoIndex);
+  std::copy(boxHi, boxHi + 3, frame.BoxHiIndex);
+  for (int k = 0; k < 3; ++k)
+  {
+    indexToTex->SetElement(k, k, 1.0 / size[k]);
+    indexToTex->SetElement(k, 3, (offset[k] - extent[2 * k]) / size[k]);
+    frame.BoxLo[k] = static_cast<float>((boxLo[k] - extent[2 * k] + offset[k]) / size[k]);
+    frame.BoxHi[k] = static_cast<float>((boxHi[k] - extent[2 * k] + offset[k]) / size[k]);
+  }
+  for (int c = 0; c < 8; ++c)
+  {
+    const double p[4] = { (c & 1) ? boxHi[0] : boxLo[0], (c & 2) ? boxHi[1] : boxLo[1],
+      (c & 4) ? boxHi[2] : boxLo[2], 1.0 };
+    double e[4];
+    frame.IndexToEye->MultiplyPoint(p, e);
+    for (int k = 0; k < 3; ++k)
+    {
+      frame.Corners[c][k] = e[k] / e[3];
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::Crop(
+  vtkPreIntegratedVolumeMapper* self, vtkImageData* image, double boxLo[3], double boxHi[3])
+{
+  if (self->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
+  {
+    this->WarnOnce(self, "Only VTK_CROP_SUBVOLUME cropping is supported; other cropping "
+                         "region flags are ignored.");
+    return;
+  }
+  // Cropping planes are in data (physical) coordinates: exact in index space for
+  // axis-aligned direction matrices.
+  vtkMatrix3x3* dir = image->GetDirectionMatrix();
+  bool axisAligned = true;
+  for (int r = 0; r < 3; ++r)
+  {
+    int nonZero = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      nonZero += dir->GetElement(r, c) != 0.0;
+    }
+    axisAligned = axisAligned && nonZero == 1;
+  }
+  if (!axisAligned)
+  {
+    this->WarnOnce(self, "Cropping is ignored for images with a rotated direction matrix.");
+    return;
+  }
+  const double* p = self->CroppingRegionPlanes;
+  double a[3], b[3];
+  image->TransformPhysicalPointToContinuousIndex(p[0], p[2], p[4], a);
+  image->TransformPhysicalPointToContinuousIndex(p[1], p[3], p[5], b);
+  for (int k = 0; k < 3; ++k)
+  {
+    boxLo[k] = std::max(boxLo[k], std::min(a[k], b[k]));
+    boxHi[k] = std::min(boxHi[k], std::max(a[k], b[k]));
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVolumeMapper* self,
+  vtkVolume* vol, const int extent[6], vtkMatrix4x4* indexToWorld, vtkPreIntegrationFrame& frame)
+{
+  // Slice spacing: automatic = the smallest voxel edge in world units; interactive renders
+  // may use 2, 4 or 8 times that (AutoAdjustSampleDistances).
+  double d = self->SampleDistance;
+  if (!(d > 0.0))
+  {
+    d = VTK_DOUBLE_MAX;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (extent[2 * k + 1] > extent[2 * k])
+      {
+        const double col[3] = { indexToWorld->GetElement(0, k), indexToWorld->GetElement(1, k),
+          indexToWorld->GetElement(2, k) };
+        const double len = vtkMath::Norm(col);
+        d = len > 0.0 ? std::min(d, len) : d;
+      }
+    }
+    d = d == VTK_DOUBLE_MAX ? 1.0 : d;
+  }
+  int level = 0;
+  if (self->AutoAdjustSampleDistances && vol->GetAllocatedRenderTime() < 1.0 &&
+    this->FullQualitySeconds > 0.0)
+  {
+    while (level < MaximumLODLevel &&
+      this->FullQualitySeconds / (1 << level) > vol->GetAllocatedRenderTime())
+    {
+      ++level;
+    }
+  }
+  d *= (1 << level);
+  frame.Level = level;
+  double zMin, zMax;
+  vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zMax);
+  if ((zMax - zMin) / d > MaximumSlices)
+  {
+    d = (zMax - zMin) / MaximumSlices;
+    this->WarnOnce(self, "The sample distance gives too many slices; it is raised.");
+  }
+  frame.Distance = d;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::SetupClipPlanes(
+  vtkPreIntegratedVolumeMapper* self, vtkMatrix4x4* texToWorld, vtkPreIntegrationFrame& frame)
+{
+  // Clipping planes, world -> texture coordinates (kept where >= 0):
+  // plane_tex = texToWorld^T plane_world.
+  frame.ClipPlanes.clear();
+  if (self->ClippingPlanes)
+  {
+    const int np = self->ClippingPlanes->GetNumberOfItems();
+    if (np > MaximumClippingPlanes)
+    {
+      this->WarnOnce(self, "Only the first 6 clipping planes are used.");
+    }
+    for (int i = 0; i < std::min(np, MaximumClippingPlanes); ++i)
+    {
+      vtkPlane* plane = self->ClippingPlanes->GetItem(i);
+      double n[3], o[3];
+      plane->GetNormal(n);
+      plane->GetOrigin(o);
+      const double pw[4] = { n[0], n[1], n[2], -vtkMath::Dot(n, o) };
+      for (int c = 0; c < 4; ++c)
+      {
+        double sum = 0.0;
+        for (int r = 0; r < 4; ++r)
+        {
+          sum += texToWorld->GetElement(r, c) * pw[r];
+        }
+        frame.ClipPlanes.push_back(static_cast<float>(sum));
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::SetupViewport(
+  vtkRenderer* ren, vtkPreIntegrationFrame& frame)
+{
+  ren->GetTiledSizeAndOrigin(
+    &frame.Viewport[2], &frame.Viewport[3], &frame.Viewport[0], &frame.Viewport[1]);
+
+  // Only other props can have written depth (volumes do not): without any, the depth
+  // copy and its per-fragment lookup are skipped.
+  frame.UseDepth = ren->GetPreserveDepthBuffer() != 0;
+  vtkCollectionSimpleIterator it;
+  vtkPropCollection* props = ren->GetViewProps();
+  props->InitTraversal(it);
+  for (vtkProp* p = props->GetNextProp(it); p && !frame.UseDepth; p = props->GetNextProp(it))
+  {
+    frame.UseDepth = p->GetVisibility() && !vtkVolume::SafeDownCast(p) &&
+      !vtkActor2D::SafeDownCast(p);
+  }
+}

@@ -1,0 +1,140 @@
+/**
+ * @file    vtkPreIntegratedVolumeMapperInternals.h
+ * @brief   The declaration of vtkPreIntegratedVolumeMapper::vtkInternals (private header),
+ *          shared by the mapper's source files.
+ *
+ * vtkInternals holds the mapper's state between renders: the helper objects, each owning
+ * one job (the volume texture, the table textures, the opaque-depth copy, the
+ * accumulation target, the empty-space bounds, the slab passes), the window the GL
+ * objects live in, and what was uploaded. Its member functions are defined by job:
+ * - vtkPreIntegratedVolumeMapperFrame.cxx: input validation, volume upload and the
+ *   per-frame set-up (matrices, box, cropping, spacing, clipping planes, viewport);
+ * - vtkPreIntegratedVolumeMapperDraw.cxx: one frame's draw (empty space, slicing, GL
+ *   state, the passes, the composite);
+ * - vtkPreIntegratedVolumeMapperResources.cxx: the GL objects' lifetime (release, drop,
+ *   the window's DeleteEvent) and the context's extensions.
+ * Only the mapper's source files include it.
+ */
+#ifndef vtkPreIntegratedVolumeMapperInternals_h
+#define vtkPreIntegratedVolumeMapperInternals_h
+
+#include "vtkPreIntegratedVolumeMapper.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPreIntegrationAccumulationBuffer.h"
+#include "vtkPreIntegrationDepthCopy.h"
+#include "vtkPreIntegrationEmptySpace.h"
+#include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationSlabPasses.h"
+#include "vtkPreIntegrationTable.h"
+#include "vtkPreIntegrationTableTextures.h"
+#include "vtkPreIntegrationVolumeTexture.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h" // vtkPreIntegrationDepthCopy::GetTexture converts
+#include "vtkTimeStamp.h"
+#include "vtkWeakPointer.h"
+
+#include <set>
+#include <string>
+
+class vtkDataArray;
+
+class vtkPreIntegratedVolumeMapper::vtkInternals
+{
+public:
+  vtkNew<vtkPreIntegrationTable> Table;
+  vtkNew<vtkImageData> RangeProxy; // two points [lo, hi] in the texture's type
+  vtkPreIntegrationVolumeTexture Volume;
+  vtkPreIntegrationTableTextures Tables;
+  vtkPreIntegrationDepthCopy Depth;
+  vtkPreIntegrationAccumulationBuffer Accumulation;
+  vtkPreIntegrationEmptySpace EmptySpace; // the bricks and the ray bounds
+  vtkPreIntegrationSlabPasses Slabs;      // the slice geometry and its passes
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
+  bool HasGLObjects = false;                    // made in Window since the last release
+  vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window
+  unsigned long WindowObserverTag = 0;
+
+  // What the volume texture holds.
+  vtkDataArray* UploadedArray = nullptr;
+  int UploadedSize[3] = { 0, 0, 0 };
+  bool UploadedPromoted = false;
+  vtkTimeStamp UploadTime;
+
+  // AutoAdjustSampleDistances: estimated full-quality draw time in seconds.
+  double FullQualitySeconds = -1.0;
+
+  std::set<std::string> Warned;
+
+  void WarnOnce(vtkPreIntegratedVolumeMapper* self, const std::string& msg)
+  {
+    if (this->Warned.insert(msg).second)
+    {
+      vtkWarningWithObjectMacro(self, << msg);
+    }
+  }
+
+  // --- Resources (vtkPreIntegratedVolumeMapperResources.cxx) ---
+
+  // Makes win the window of our GL objects (releasing them in the old one) and watches it.
+  void Attach(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win);
+  // Frees every GL object in w's context (current).
+  void Release(vtkWindow* w);
+  // Forgets every GL object without a GL call: their window's context is gone.
+  void Drop();
+  // Watches win's DeleteEvent (releases there, its context still alive).
+  void Watch(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win);
+  void Unwatch();
+  // Bytes of the accumulation target, the depth copy and the vertex buffers.
+  vtkIdType GetOtherMemorySize() const;
+
+  // Whether the context offers what the back-sample reuse needs, and what the
+  // empty-space bounds need (asked once per window).
+  int FramebufferFetch = -1;
+  int StencilExport = -1;
+  void QueryExtensions();
+  bool SupportsFramebufferFetch();
+  bool SupportsBounds();
+
+  // --- Frame set-up (vtkPreIntegratedVolumeMapperFrame.cxx) ---
+
+  bool ValidateInput(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    vtkVolume* vol, vtkPreIntegrationInputInfo& info);
+  bool UpdateVolume(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationInputInfo& info);
+  // The frame's matrices, box, spacing, clipping planes and viewport; false when the box
+  // is cropped away.
+  bool SetupFrame(vtkPreIntegratedVolumeMapper* self, vtkRenderer* ren, vtkVolume* vol,
+    const vtkPreIntegrationInputInfo& info, vtkPreIntegrationFrame& frame);
+
+  // --- Draw (vtkPreIntegratedVolumeMapperDraw.cxx) ---
+
+  void Draw(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+    const vtkPreIntegrationTableTextures::Entry& table);
+
+private:
+  // SetupFrame's steps. The matrices: index -> world, world -> eye -> clip.
+  void SetupMatrices(vtkRenderer* ren, vtkVolume* vol, const vtkPreIntegrationInputInfo& info,
+    vtkPreIntegrationFrame& frame, vtkMatrix4x4* indexToWorld, vtkMatrix4x4* eyeToClip);
+  // The (cropped) box and index -> texture; false when cropped away.
+  bool SetupBox(vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info,
+    vtkPreIntegrationFrame& frame, vtkMatrix4x4* indexToTex);
+  // The box's index range after VTK_CROP_SUBVOLUME cropping.
+  void Crop(vtkPreIntegratedVolumeMapper* self, vtkImageData* image, double boxLo[3],
+    double boxHi[3]);
+  // The slice spacing (automatic, level of detail, slice cap).
+  void SetupSpacing(vtkPreIntegratedVolumeMapper* self, vtkVolume* vol, const int extent[6],
+    vtkMatrix4x4* indexToWorld, vtkPreIntegrationFrame& frame);
+  // The clipping planes in texture coordinates.
+  void SetupClipPlanes(
+    vtkPreIntegratedVolumeMapper* self, vtkMatrix4x4* texToWorld, vtkPreIntegrationFrame& frame);
+  // Viewport and whether opaque geometry may have written depth.
+  static void SetupViewport(vtkRenderer* ren, vtkPreIntegrationFrame& frame);
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegratedVolumeMapperInternals.h

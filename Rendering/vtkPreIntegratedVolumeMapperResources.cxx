@@ -1,0 +1,185 @@
+// vtkPreIntegratedVolumeMapper's GL resources: which window holds its GL objects, their
+// release in that window's context (ReleaseGraphicsResources, the window's DeleteEvent),
+// forgetting them when that context is gone, the context's extensions, and the graphics
+// memory report. Knows nothing of what the objects are drawn with or for.
+#include "vtkPreIntegratedVolumeMapperInternals.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtk_glew.h"
+
+#include <string>
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::Attach(
+  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win)
+{
+  if (this->Window == win)
+  {
+    return;
+  }
+  if (this->Window)
+  {
+    // Moved to another window: free everything in the old context first.
+    self->ReleaseGraphicsResources(this->Window);
+    win->MakeCurrent();
+  }
+  else if (this->HasGLObjects)
+  {
+    this->Drop(); // the window died without releasing us (its DeleteEvent unobserved)
+  }
+  this->WindowObserver = nullptr; // it went with the old window
+  this->Window = win;
+  this->HasGLObjects = true;
+  this->Watch(self, win);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
+{
+  this->Volume.ReleaseGraphicsResources(w);
+  this->Depth.ReleaseGraphicsResources(w);
+  this->Accumulation.ReleaseGraphicsResources(w);
+  this->Tables.ReleaseGraphicsResources(w);
+  this->Slabs.Release();
+  this->EmptySpace.Release();
+  this->FramebufferFetch = -1;
+  this->StencilExport = -1;
+  this->UploadedArray = nullptr;
+  this->HasGLObjects = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
+{
+  // Their window's context is gone (and their names with it, which by now may be another
+  // window's). The wrappers that would delete names in the current context anyway are
+  // kept forever (vtkPreIntegrationAbandon).
+  this->Volume.Drop();
+  this->Tables.Drop();
+  this->Depth.Drop();
+  this->Accumulation.Drop();
+  this->Slabs.Drop();
+  this->EmptySpace.Drop();
+  this->FramebufferFetch = -1;
+  this->StencilExport = -1;
+  this->UploadedArray = nullptr;
+  this->HasGLObjects = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::Watch(
+  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win)
+{
+  // The window our GL objects live in is watched: when it is about to be deleted (its
+  // context still alive) they are released there, even if this mapper is not in any of
+  // its renderers any more (vtkRenderWindow::Finalize releases only the props it holds).
+  this->WindowObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  this->WindowObserver->SetClientData(self);
+  this->WindowObserver->SetCallback(
+    [](vtkObject* caller, unsigned long, void* clientData, void*)
+    {
+      static_cast<vtkPreIntegratedVolumeMapper*>(clientData)->ReleaseGraphicsResources(
+        static_cast<vtkWindow*>(caller));
+    });
+  this->WindowObserverTag = win->AddObserver(vtkCommand::DeleteEvent, this->WindowObserver);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::Unwatch()
+{
+  if (this->Window && this->WindowObserver)
+  {
+    this->Window->RemoveObserver(this->WindowObserverTag);
+  }
+  this->WindowObserver = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::QueryExtensions()
+{
+  bool fetch = false, location = false, stencil = false, early = false;
+  GLint n = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint i = 0; i < n; ++i)
+  {
+    const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+    const std::string name = e ? e : "";
+    fetch = fetch || name == "GL_EXT_shader_framebuffer_fetch";
+    location = location || name == "GL_ARB_explicit_attrib_location";
+    stencil = stencil || name == "GL_ARB_shader_stencil_export";
+    early = early || name == "GL_ARB_shader_image_load_store";
+  }
+  this->FramebufferFetch = fetch && location ? 1 : 0;
+  this->StencilExport = stencil && early ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::SupportsFramebufferFetch()
+{
+  if (this->FramebufferFetch < 0)
+  {
+    this->QueryExtensions();
+  }
+  return this->FramebufferFetch == 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::SupportsBounds()
+{
+  if (this->StencilExport < 0)
+  {
+    this->QueryExtensions();
+  }
+  return this->StencilExport == 1;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
+{
+  const vtkIdType buffers =
+    static_cast<vtkIdType>(this->Slabs.GetMemorySize() + this->EmptySpace.GetMemorySize());
+  return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeTextureMemorySize()
+{
+  return this->Internals->Volume.GetMemorySize();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetTableTextureMemorySize()
+{
+  return this->Internals->Tables.GetMemorySize();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetOtherGraphicsMemorySize()
+{
+  return this->Internals->GetOtherMemorySize();
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLRenderWindow* glWin = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!glWin || (in.Window && glWin != in.Window))
+  {
+    return; // our objects live in another window: deleting them here would hit its names
+  }
+  glWin->MakeCurrent();
+  if (glWin->IsCurrent())
+  {
+    // The shader programs belong to the window's shader cache, which frees them.
+    in.Release(window);
+  }
+  else if (in.HasGLObjects)
+  {
+    in.Drop(); // the context is already gone (Finalize without us)
+  }
+  in.Unwatch();
+  in.Window = nullptr;
+}

@@ -1,0 +1,226 @@
+// vtkPreIntegrationEmptySpace: the empty-space decision of a frame (sub-box to slice)
+// and the ray-bound passes over the visible bricks' boundary surface. Knows nothing of
+// the vtkVolumeProperty beyond the scalar opacity, nor of the slab shaders' arithmetic.
+#include "vtkPreIntegrationEmptySpace.h"
+
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPreIntegrationAbandon.h"
+#include "vtkPreIntegrationBoundsFS.h"
+#include "vtkPreIntegrationBoundsVS.h"
+#include "vtkPreIntegrationFrame.h"
+#include "vtkShaderProgram.h"
+#include "vtkType.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <string>
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationEmptySpace::vtkPreIntegrationEmptySpace()
+{
+  this->NewBuffers();
+}
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationEmptySpace::~vtkPreIntegrationEmptySpace() = default;
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationEmptySpace::NewBuffers()
+{
+  this->SurfaceVBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+  this->SurfaceVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  this->SurfaceProgram = nullptr;
+  this->SurfaceUploaded = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationEmptySpace::Release()
+{
+  this->SurfaceVBO->ReleaseGraphicsResources();
+  this->SurfaceVAO->ReleaseGraphicsResources();
+  this->SurfaceProgram = nullptr;
+  this->SurfaceUploaded = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationEmptySpace::Drop()
+{
+  for (vtkObject* o : std::initializer_list<vtkObject*>{ this->SurfaceVBO, this->SurfaceVAO })
+  {
+    vtkPreIntegrationAbandon(o);
+  }
+  this->NewBuffers();
+}
+
+//------------------------------------------------------------------------------
+size_t vtkPreIntegrationEmptySpace::GetMemorySize() const
+{
+  return sizeof(float) * (this->SurfaceUploaded ? this->SurfaceVertices.size() : 0);
+}
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationEmptySpace::Result vtkPreIntegrationEmptySpace::Prepare(vtkObject* owner,
+  vtkPiecewiseFunction* opacity, double bin, const int extent[6],
+  const vtkPreIntegrationFrame& frame, double& skippedFraction, double subLo[3],
+  double subHi[3])
+{
+  const int e0[3] = { extent[0], extent[2], extent[4] };
+  const bool thin[3] = { extent[1] == extent[0], extent[3] == extent[2],
+    extent[5] == extent[4] };
+  const double visible = this->Bricks.Classify(opacity, bin);
+  double vb[6];
+  if (!(visible < 0.85))
+  {
+    return NoSkipping;
+  }
+  skippedFraction = 1.0 - visible;
+  if (!this->Bricks.GetVisibleBounds(vb))
+  {
+    return Nothing; // everything is transparent
+  }
+  // The sub-box: the visible bricks and a margin of one slab (in voxels), so that every
+  // slice the bounds let through is drawn.
+  const double* m = frame.IndexToEye->GetData();
+  double minLen = VTK_DOUBLE_MAX;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!thin[k])
+    {
+      const double len = std::sqrt(m[k] * m[k] + m[4 + k] * m[4 + k] + m[8 + k] * m[8 + k]);
+      minLen = len > 0.0 ? std::min(minLen, len) : minLen;
+    }
+  }
+  const double margin = minLen < VTK_DOUBLE_MAX ? std::ceil(frame.Distance / minLen) + 1.0 : 1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    subLo[k] = thin[k] ? frame.BoxLoIndex[k]
+                       : std::max(frame.BoxLoIndex[k], e0[k] + vb[2 * k] - margin);
+    subHi[k] = thin[k] ? frame.BoxHiIndex[k]
+                       : std::min(frame.BoxHiIndex[k], e0[k] + vb[2 * k + 1] + margin);
+    if (!(subHi[k] > subLo[k]))
+    {
+      return Nothing; // the visible bricks are cropped away
+    }
+  }
+  // The boundary surface, rebuilt when the visible set or the box changes.
+  std::array<double, 12> key;
+  for (int k = 0; k < 3; ++k)
+  {
+    key[k] = e0[k];
+    key[3 + k] = frame.BoxLoIndex[k];
+    key[6 + k] = frame.BoxHiIndex[k];
+    key[9 + k] = thin[k];
+  }
+  if (this->Bricks.TakeChanged() || key != this->SurfaceKey || !this->SurfaceUploaded)
+  {
+    this->SurfaceVertices.clear();
+    this->Bricks.BuildSurface(e0, thin, frame.BoxLoIndex, frame.BoxHiIndex, this->SurfaceVertices);
+    this->SurfaceKey = key;
+    this->SurfaceUploaded =
+      this->SurfaceVBO->Upload(this->SurfaceVertices, vtkOpenGLBufferObject::ArrayBuffer);
+    if (!this->SurfaceUploaded)
+    {
+      vtkErrorWithObjectMacro(owner, "Could not upload the empty-space geometry.");
+      return Error;
+    }
+  }
+  return Skip;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationEmptySpace::DrawBounds(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationFrame& frame, const std::vector<std::array<int, 3>>& planes,
+  double zTop, bool nearBound, bool farBound)
+{
+  // Stencil groups: slice m is in group m / GroupSize, at most 255 groups (8 bits; 255
+  // itself marks pixels whose ray meets no visible brick).
+  int mMax = 0;
+  for (const auto& p : planes)
+  {
+    mMax = std::max(mMax, p[0]);
+  }
+  this->GroupSize = std::max(1, (mMax + 254) / 254);
+  const int count = static_cast<int>(this->SurfaceVertices.size() / 3);
+  vtkOpenGLState* state = win->GetState();
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  float indexToEye[16];
+  vtkPreIntegrationToColumnMajor(frame.IndexToEye, indexToEye);
+  const float depthAB[2] = { static_cast<float>(frame.DepthA), static_cast<float>(frame.DepthB) };
+  bool ok = true;
+  for (const bool nearPass : { true, false })
+  {
+    if (!nearPass)
+    {
+      // The far bound: cleared to 0 (nothing), or to 1 (everything) without one.
+      const float clearDepth = farBound ? 0.0f : 1.0f;
+      glClearBufferfv(GL_DEPTH, 0, &clearDepth);
+    }
+    if ((nearPass && !nearBound) || (!nearPass && !farBound) || count == 0)
+    {
+      continue;
+    }
+    if (nearPass)
+    {
+      state->vtkglDepthFunc(GL_LESS);
+      state->vtkglEnable(GL_STENCIL_TEST);
+      state->vtkglStencilFunc(GL_ALWAYS, 0, 0xFF);
+      state->vtkglStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      state->vtkglStencilMask(0xFF);
+    }
+    else
+    {
+      state->vtkglDepthFunc(GL_GREATER);
+      state->vtkglDisable(GL_STENCIL_TEST);
+    }
+    std::string defs = nearPass ? "#define NEAR_BOUND\n" : "";
+    if (frame.Perspective)
+    {
+      defs += "#define PERSPECTIVE\n";
+    }
+    std::string fs = vtkPreIntegrationBoundsFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::PreIntegration::Defines", defs);
+    vtkShaderProgram* program =
+      win->GetShaderCache()->ReadyShaderProgram(vtkPreIntegrationBoundsVS, fs.c_str(), "");
+    if (!program)
+    {
+      vtkErrorWithObjectMacro(owner, "Could not compile the empty-space shaders.");
+      ok = false;
+      break;
+    }
+    if (this->SurfaceProgram != program)
+    {
+      this->SurfaceVAO->ShaderProgramChanged();
+      this->SurfaceProgram = program;
+    }
+    this->SurfaceVAO->Bind();
+    if (!this->SurfaceVAO->AddAttributeArray(
+          program, this->SurfaceVBO, "vertexIC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false))
+    {
+      vtkErrorWithObjectMacro(owner, "Could not bind the empty-space geometry.");
+      this->SurfaceVAO->Release();
+      ok = false;
+      break;
+    }
+    program->SetUniformMatrix4x4("indexToEye", indexToEye);
+    program->SetUniformMatrix4x4("projection", const_cast<float*>(frame.Projection));
+    program->SetUniformf("sliceTop", static_cast<float>(zTop));
+    program->SetUniformf("sampleDistance", static_cast<float>(frame.Distance));
+    program->SetUniformf("groupSize", static_cast<float>(this->GroupSize));
+    program->SetUniform2f("depthAB", depthAB);
+    glDrawArrays(GL_TRIANGLES, 0, count);
+    this->SurfaceVAO->Release();
+  }
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_STENCIL_TEST);
+  return ok;
+}

@@ -1,0 +1,69 @@
+/**
+ * @file    vtkPreIntegrationFrame.h
+ * @brief   What one render of vtkPreIntegratedVolumeMapper works from (private header):
+ *          the validated input and the per-frame matrices, box and slicing set-up.
+ *
+ * Plain data, filled on the CPU by the mapper's frame set-up
+ * (vtkPreIntegratedVolumeMapperFrame.cxx) and read by the draw, the slab passes and the
+ * empty-space bounds. Knows no OpenGL and no transfer-function math.
+ */
+#ifndef vtkPreIntegrationFrame_h
+#define vtkPreIntegrationFrame_h
+
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkVolumeProperty;
+
+// The validated input of a render.
+struct vtkPreIntegrationInputInfo
+{
+  vtkImageData* Image = nullptr;
+  vtkDataArray* Scalars = nullptr;
+  bool Cells = false;
+  int Extent[6] = { 0, 0, 0, 0, 0, 0 };
+  int TextureSize[3] = { 0, 0, 0 };
+  vtkVolumeProperty* Property = nullptr;
+};
+
+// Everything a frame's draw needs, computed on the CPU.
+struct vtkPreIntegrationFrame
+{
+  bool Perspective = true;
+  double Corners[8][3];  // the box's corners in eye coordinates
+  double ZCut = 0.0;     // eye z just behind the near plane
+  double ZFar = 0.0;     // eye z of the far plane
+  double DepthA = 0.0;   // projection terms: window depth -> eye z
+  double DepthB = 0.0;
+  double Distance = 1.0; // slice spacing (eye = world units)
+  int Level = 0;         // Distance = 2^Level times the full-quality spacing
+  float Projection[16];
+  float EyeToTexture[16];
+  float BoxLo[3];
+  float BoxHi[3];
+  std::vector<float> ClipPlanes; // 4 floats per plane, texture coordinates
+  int Viewport[4] = { 0, 0, 0, 0 }; // x, y, w, h
+  bool UseDepth = true;             // opaque geometry may be in the depth buffer
+  double BoxLoIndex[3];             // the (cropped) box in index coordinates
+  double BoxHiIndex[3];
+  vtkNew<vtkMatrix4x4> IndexToEye;
+};
+
+// Column-major float copy of a (row-major) vtkMatrix4x4, for glUniformMatrix4fv.
+inline void vtkPreIntegrationToColumnMajor(const vtkMatrix4x4* m, float out[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
+    }
+  }
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationFrame.h

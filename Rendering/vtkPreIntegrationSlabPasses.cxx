@@ -1,0 +1,271 @@
+// vtkPreIntegrationSlabPasses: the frame's slice, entry and exit geometry, its vertex
+// buffer and arrays, and the back-to-front passes that draw it. Knows nothing of the
+// vtkVolumeProperty, of how the empty-space bounds were drawn, nor of window lifetimes.
+#include "vtkPreIntegrationSlabPasses.h"
+
+#include "vtkMatrix4x4.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPreIntegrationAbandon.h"
+#include "vtkPreIntegrationAccumulationBuffer.h"
+#include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationSlicer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <initializer_list>
+#include <string>
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationSlabPasses::vtkPreIntegrationSlabPasses()
+{
+  this->NewBuffers();
+}
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationSlabPasses::~vtkPreIntegrationSlabPasses() = default;
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationSlabPasses::NewBuffers()
+{
+  this->VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+  this->SliceVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  this->EntryVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  this->ExitVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  this->Programs[0] = this->Programs[1] = this->Programs[2] = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationSlabPasses::Release()
+{
+  this->VBO->ReleaseGraphicsResources();
+  this->SliceVAO->ReleaseGraphicsResources();
+  this->EntryVAO->ReleaseGraphicsResources();
+  this->ExitVAO->ReleaseGraphicsResources();
+  this->Programs[0] = this->Programs[1] = this->Programs[2] = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationSlabPasses::Drop()
+{
+  for (vtkObject* o : std::initializer_list<vtkObject*>{
+         this->VBO, this->SliceVAO, this->EntryVAO, this->ExitVAO })
+  {
+    vtkPreIntegrationAbandon(o);
+  }
+  this->NewBuffers();
+}
+
+//------------------------------------------------------------------------------
+size_t vtkPreIntegrationSlabPasses::GetMemorySize() const
+{
+  return sizeof(float) * (this->VBO->GetHandle() ? this->Vertices.size() : 0);
+}
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationSlabPasses::Geometry vtkPreIntegrationSlabPasses::Build(
+  const vtkPreIntegrationFrame& frame, bool skip, const double subLo[3], const double subHi[3],
+  bool reuse)
+{
+  Geometry g;
+  this->Vertices.clear();
+  this->Planes.clear();
+  double zMin = 0.0, zTop = 0.0;
+  vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zTop);
+  int slices = 0;
+  if (skip)
+  {
+    // The sub-box on the whole box's plane lattice (anchored at its nearest corner).
+    this->SubBox.resize(1);
+    for (int c = 0; c < 8; ++c)
+    {
+      const double p[4] = { (c & 1) ? subHi[0] : subLo[0], (c & 2) ? subHi[1] : subLo[1],
+        (c & 4) ? subHi[2] : subLo[2], 1.0 };
+      double e[4];
+      frame.IndexToEye->MultiplyPoint(p, e);
+      for (int k = 0; k < 3; ++k)
+      {
+        this->SubBox[0][3 * c + k] = e[k] / e[3];
+      }
+    }
+    slices = vtkPreIntegrationSlicer::BuildBrickSlices(
+      this->SubBox, zTop, frame.Distance, frame.ZCut, this->Vertices, &this->Planes);
+  }
+  else
+  {
+    slices = vtkPreIntegrationSlicer::BuildSlices(
+      frame.Corners, frame.Distance, frame.ZCut, this->Vertices, zTop, &this->Planes);
+  }
+  g.Slices = slices;
+  g.ZTop = zTop;
+  g.SliceVerts = static_cast<int>(this->Vertices.size() / 3);
+  g.EntryVerts = vtkPreIntegrationSlicer::BuildEntry(
+    frame.Corners, frame.Perspective, frame.ZCut, this->Vertices);
+  g.ExitVerts = reuse
+    ? vtkPreIntegrationSlicer::BuildExit(frame.Corners, frame.Perspective, frame.ZCut, this->Vertices)
+    : 0;
+  return g;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationSlabPasses::Upload()
+{
+  return this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationSlabPasses::Draw(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationFrame& frame, const Geometry& g, const Parameters& p)
+{
+  // Back to front: the exit slabs (reuse only), the slices, the entry slabs.
+  using Shaders = vtkPreIntegrationSlabShaders;
+  for (const int pass : { Shaders::ExitPass, Shaders::SlicePass, Shaders::EntryPass })
+  {
+    const int first = pass == Shaders::SlicePass
+      ? 0
+      : (pass == Shaders::EntryPass ? g.SliceVerts : g.SliceVerts + g.EntryVerts);
+    const int count = pass == Shaders::SlicePass
+      ? g.SliceVerts
+      : (pass == Shaders::EntryPass ? g.EntryVerts : g.ExitVerts);
+    if (count == 0)
+    {
+      continue;
+    }
+    if (!this->DrawPass(owner, win, frame, g.ZTop, p, pass, first, count))
+    {
+      break;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationFrame& frame, double zTop, const Parameters& p, int pass, int first,
+  int count)
+{
+  using Shaders = vtkPreIntegrationSlabShaders;
+  vtkOpenGLState* state = win->GetState();
+  const bool slicePass = pass == Shaders::SlicePass;
+  const bool tested = slicePass && p.Skip;
+  Shaders::Variant variant;
+  variant.Pass = pass;
+  variant.PreIntegrated = p.PreIntegrated;
+  variant.Reuse = p.Reuse;
+  variant.SamplesPerSlab = p.SamplesPerSlab;
+  variant.EarlyTests = tested;
+  const std::string vs = Shaders::Vertex(variant, frame);
+  const std::string fs = Shaders::Fragment(variant, frame);
+  if (p.Reuse)
+  {
+    // The reusing slice pass blends in its shader and keeps its front samples.
+    if (slicePass)
+    {
+      state->vtkglDisable(GL_BLEND);
+    }
+    else
+    {
+      state->vtkglEnable(GL_BLEND);
+    }
+    p.Accumulation->DrawToBoth(slicePass);
+  }
+  // Only the slices are bounded; the entry and exit slabs are one layer each.
+  if (tested && p.FarBound)
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
+  }
+  else
+  {
+    state->vtkglDisable(GL_DEPTH_TEST);
+  }
+  if (tested && p.NearBound)
+  {
+    state->vtkglEnable(GL_STENCIL_TEST);
+    state->vtkglStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    state->vtkglStencilMask(0);
+  }
+  else
+  {
+    state->vtkglDisable(GL_STENCIL_TEST);
+  }
+  vtkShaderProgram* program =
+    win->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  if (!program)
+  {
+    vtkErrorWithObjectMacro(owner, "Could not compile the volume shaders.");
+    return false;
+  }
+  vtkOpenGLVertexArrayObject* vao = pass == Shaders::SlicePass
+    ? this->SliceVAO
+    : (pass == Shaders::EntryPass ? this->EntryVAO : this->ExitVAO);
+  vtkShaderProgram*& lastProgram = this->Programs[pass];
+  if (lastProgram != program)
+  {
+    vao->ShaderProgramChanged(); // another variant: rebind the attribute
+    lastProgram = program;
+  }
+  vao->Bind();
+  if (!vao->AddAttributeArray(
+        program, this->VBO, "vertexEC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false))
+  {
+    vtkErrorWithObjectMacro(owner, "Could not bind the slice vertices.");
+    vao->Release();
+    return false;
+  }
+  const float depthToEye[2] = { static_cast<float>(frame.DepthA),
+    static_cast<float>(frame.DepthB) };
+  const float viewportOrigin[2] = { 0.0f, 0.0f }; // the float target is the viewport
+  const int numClip = static_cast<int>(frame.ClipPlanes.size() / 4);
+  program->SetUniformMatrix4x4("projection", const_cast<float*>(frame.Projection));
+  program->SetUniformMatrix4x4("eyeToTexture", const_cast<float*>(frame.EyeToTexture));
+  program->SetUniformf("sampleDistance", static_cast<float>(frame.Distance));
+  program->SetUniformi("volumeTex", p.VolumeTexture->GetTextureUnit());
+  program->SetUniformi("tableTex", p.TableTexture->GetTextureUnit());
+  if (frame.UseDepth)
+  {
+    program->SetUniformi("depthTex", p.DepthTexture->GetTextureUnit());
+  }
+  program->SetUniform2f("scalarScaleBias", p.ScalarScaleBias);
+  program->SetUniform3f("boxLo", frame.BoxLo);
+  program->SetUniform3f("boxHi", frame.BoxHi);
+  program->SetUniform2f("viewportOrigin", viewportOrigin);
+  program->SetUniform2f("depthToEye", depthToEye);
+  program->SetUniformf("sliceTop", static_cast<float>(zTop));
+  if (pass == Shaders::ExitPass)
+  {
+    program->SetUniformf("boxEpsilon", 1e-5f);
+  }
+  if (numClip > 0)
+  {
+    program->SetUniform4fv("clipPlanes", numClip, frame.ClipPlanes.data());
+  }
+  if (tested && p.NearBound)
+  {
+    // One draw per group of slices: the stencil test lets group g through where the
+    // near bound's group is <= g.
+    const int groupSize = p.GroupSize;
+    for (size_t i = 0; i < this->Planes.size();)
+    {
+      const int g = this->Planes[i][0] / groupSize;
+      const int start = this->Planes[i][1];
+      int end = start;
+      for (; i < this->Planes.size() && this->Planes[i][0] / groupSize == g; ++i)
+      {
+        end = this->Planes[i][1] + this->Planes[i][2];
+      }
+      state->vtkglStencilFunc(GL_GEQUAL, std::min(g, 254), 0xFF);
+      glDrawArrays(GL_TRIANGLES, start, end - start);
+    }
+  }
+  else
+  {
+    glDrawArrays(GL_TRIANGLES, first, count);
+  }
+  vao->Release();
+  return true;
+}

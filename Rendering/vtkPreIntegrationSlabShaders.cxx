@@ -1,0 +1,85 @@
+// vtkPreIntegrationSlabShaders: composes the slab passes' GLSL variants (defines and
+// pieces) from the .glsl files compiled into the library. Strings only: knows no GL state
+// and no transfer-function math.
+#include "vtkPreIntegrationSlabShaders.h"
+
+#include "vtkPreIntegratedVolumeMapperFS.h"
+#include "vtkPreIntegratedVolumeMapperVS.h"
+#include "vtkPreIntegrationClipPlanesFS.h"
+#include "vtkPreIntegrationEarlyTestsFS.h"
+#include "vtkPreIntegrationExitPassFS.h"
+#include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationPostClassificationFS.h"
+#include "vtkPreIntegrationPreIntegratedFS.h"
+#include "vtkPreIntegrationPreIntegratedSlabFS.h"
+#include "vtkShaderProgram.h"
+
+#include <sstream>
+
+//------------------------------------------------------------------------------
+std::string vtkPreIntegrationSlabShaders::WithDefines(
+  const char* source, const Variant& v, const vtkPreIntegrationFrame& frame)
+{
+  const int pass = v.Pass;
+  std::ostringstream defs;
+  defs << "#define SAMPLES_PER_SLAB " << (v.PreIntegrated ? v.SamplesPerSlab : 1) << "\n";
+  if (v.EarlyTests && pass == SlicePass)
+  {
+    defs << "#define EARLY_TESTS\n";
+  }
+  if (v.Reuse && pass == SlicePass)
+  {
+    defs << "#define REUSE_BACK_SAMPLES\n";
+  }
+  if (pass == SlicePass)
+  {
+    defs << "#define SLICE_PASS\n";
+  }
+  if (pass == ExitPass)
+  {
+    defs << "#define EXIT_PASS\n";
+  }
+  if (frame.Perspective)
+  {
+    defs << "#define PERSPECTIVE\n";
+  }
+  if (v.PreIntegrated)
+  {
+    defs << "#define PREINTEGRATED\n";
+  }
+  if (frame.UseDepth)
+  {
+    defs << "#define OPAQUE_DEPTH\n";
+  }
+  defs << "#define NUMBER_OF_CLIP_PLANES " << frame.ClipPlanes.size() / 4 << "\n";
+  std::string s = source;
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Defines", defs.str());
+  return s;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPreIntegrationSlabShaders::Vertex(
+  const Variant& v, const vtkPreIntegrationFrame& frame)
+{
+  return WithDefines(vtkPreIntegratedVolumeMapperVS, v, frame);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPreIntegrationSlabShaders::Fragment(
+  const Variant& v, const vtkPreIntegrationFrame& frame)
+{
+  std::string s = WithDefines(vtkPreIntegratedVolumeMapperFS, v, frame);
+  // Each piece where the common part has its tag (an empty string removes the tag).
+  const bool earlyTests = v.EarlyTests && v.Pass == SlicePass;
+  vtkShaderProgram::Substitute(
+    s, "//VTK::PreIntegration::EarlyTests::Dec", earlyTests ? vtkPreIntegrationEarlyTestsFS : "");
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
+    v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "");
+  vtkShaderProgram::Substitute(
+    s, "//VTK::PreIntegration::ExitPass::Impl", v.Pass == ExitPass ? vtkPreIntegrationExitPassFS : "");
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ClipPlanes::Impl",
+    frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
+    v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS : vtkPreIntegrationPostClassificationFS);
+  return s;
+}

@@ -1,0 +1,53 @@
+/**
+ * @class   vtkPreIntegrationSlabShaders
+ * @brief   The GLSL of vtkPreIntegratedVolumeMapper's slab passes, composed per variant
+ *          from the .glsl pieces (private helper).
+ *
+ * The vertex shader is one file; the fragment shader is a common part
+ * (vtkPreIntegratedVolumeMapperFS.glsl) into which the pieces a variant adds are
+ * inserted at its PreIntegration tags: the classification (pre-integrated or
+ * post-classification), the clipping planes, the empty-space early tests and the exit
+ * pass's main. Both get the variant's defines. The composed text differs from one big
+ * file with every piece under #ifdef only in comments and blank lines: the arithmetic
+ * reaching the driver is the same.
+ *
+ * Knows no OpenGL state and no transfer-function math: strings only.
+ */
+#ifndef vtkPreIntegrationSlabShaders_h
+#define vtkPreIntegrationSlabShaders_h
+
+#include <string>
+
+struct vtkPreIntegrationFrame;
+
+class vtkPreIntegrationSlabShaders
+{
+public:
+  enum Pass
+  {
+    SlicePass = 0,
+    EntryPass = 1,
+    ExitPass = 2
+  };
+
+  /** What selects a variant (besides the frame's projection, depth use and planes). */
+  struct Variant
+  {
+    int Pass = SlicePass;
+    bool PreIntegrated = true;
+    bool Reuse = false;      // back-sample reuse (slice pass: REUSE_BACK_SAMPLES)
+    int SamplesPerSlab = 1;  // pre-integrated sub-slabs
+    bool EarlyTests = false; // slice pass with the empty-space bounds
+  };
+
+  static std::string Vertex(const Variant& v, const vtkPreIntegrationFrame& frame);
+  static std::string Fragment(const Variant& v, const vtkPreIntegrationFrame& frame);
+
+private:
+  // source with its defines block filled in for the variant.
+  static std::string WithDefines(
+    const char* source, const Variant& v, const vtkPreIntegrationFrame& frame);
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationSlabShaders.h
