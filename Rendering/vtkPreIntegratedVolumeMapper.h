@@ -30,6 +30,25 @@
  * cropping flags, blend modes other than composite, shading and gradient opacity.
  * Refused with an error: no input, no scalars, more than one component, NaN or infinite
  * scalars, dimensions over GL_MAX_3D_TEXTURE_SIZE, OpenGL older than 3.2.
+ *
+ * Modes: ClassificationMode PreIntegrated (default) or PostClassification; optional
+ * per-frame helpers that leave the picture unchanged: empty-space skipping
+ * (SkipEmptySpace) and back-sample reuse (ReuseBackSamples); AutoAdjustSampleDistances
+ * for interactive renders; SamplesPerSlab for pre-integrated sub-slabs.
+ *
+ * Limits: the whole volume is one 3D texture (no bricking of the upload, so its size is
+ * bounded by GL_MAX_3D_TEXTURE_SIZE and graphics memory); at most 16384 slices per frame
+ * (the spacing is raised beyond, with a warning); at most 6 clipping planes; empty-space
+ * bounds need GL_ARB_shader_stencil_export and GL_ARB_shader_image_load_store, back-sample
+ * reuse GL_EXT_shader_framebuffer_fetch (each is skipped without them). The GL objects live
+ * in one render window at a time: moving the mapper to another window releases them in
+ * the first one.
+ *
+ * The implementation is split by job into private classes (see
+ * vtkPreIntegratedVolumeMapperInternals.h): frame set-up, slicing
+ * (vtkPreIntegrationSlicer), empty space (vtkPreIntegrationEmptySpace), the slab passes
+ * (vtkPreIntegrationSlabPasses, vtkPreIntegrationSlabShaders), the textures and the float
+ * target, and the GL resources' lifetime.
  */
 #ifndef vtkPreIntegratedVolumeMapper_h
 #define vtkPreIntegratedVolumeMapper_h
@@ -48,10 +67,14 @@ class vtkWindow;
 class VTKPREINTEGRATION_EXPORT vtkPreIntegratedVolumeMapper : public vtkVolumeMapper
 {
 public:
+  /// Creates a mapper with the defaults listed with each setting.
   static vtkPreIntegratedVolumeMapper* New();
+  /// Standard VTK type information (GetClassName, IsA, SafeDownCast, Superclass).
   vtkTypeMacro(vtkPreIntegratedVolumeMapper, vtkVolumeMapper);
+  /// Prints the settings, the last render's statistics and the graphics memory held.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The values of ClassificationMode.
   enum ClassificationModes
   {
     PreIntegrated = 0,
@@ -64,13 +87,18 @@ public:
    * PostClassification: one lookup per slice of the opacity-corrected 1D transfer
    * function (the paper's baseline, and how VTK's ray caster classifies).
    */
+  /// Sets the classification mode (clamped to PreIntegrated or PostClassification).
   vtkSetClampMacro(ClassificationMode, int, PreIntegrated, PostClassification);
+  /// The classification mode (default PreIntegrated).
   vtkGetMacro(ClassificationMode, int);
+  /// Sets the classification mode to PreIntegrated.
   void SetClassificationModeToPreIntegrated() { this->SetClassificationMode(PreIntegrated); }
+  /// Sets the classification mode to PostClassification.
   void SetClassificationModeToPostClassification()
   {
     this->SetClassificationMode(PostClassification);
   }
+  /// "PreIntegrated" or "PostClassification".
   const char* GetClassificationModeAsString();
   ///@}
 
@@ -79,7 +107,9 @@ public:
    * Distance between slices in world units. <= 0 (the default) is automatic: the
    * smallest voxel spacing in world units (one slice per voxel).
    */
+  /// Sets the slice spacing in world units (<= 0: automatic).
   vtkSetMacro(SampleDistance, double);
+  /// The slice spacing set (default 0: automatic).
   vtkGetMacro(SampleDistance, double);
   ///@}
 
@@ -98,8 +128,11 @@ public:
    * full quality. The table follows the spacing in use (one cached table per spacing).
    * Default off, as in vtkGPUVolumeRayCastMapper.
    */
+  /// Turns the interactive spacing adjustment on or off.
   vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  /// Whether the interactive spacing adjustment is on (default off).
   vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  /// AutoAdjustSampleDistancesOn() / AutoAdjustSampleDistancesOff().
   vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
   ///@}
 
@@ -111,8 +144,11 @@ public:
    * quality of sharp transfer functions. Costs twice the texture memory (2 bytes/voxel)
    * for 8-bit data. Off: 8-bit textures (1 byte/voxel).
    */
+  /// Turns the 16-bit upload of 8-bit scalars on or off.
   vtkSetMacro(PromoteEightBitScalars, vtkTypeBool);
+  /// Whether the 16-bit upload of 8-bit scalars is on (default on).
   vtkGetMacro(PromoteEightBitScalars, vtkTypeBool);
+  /// PromoteEightBitScalarsOn() / PromoteEightBitScalarsOff().
   vtkBooleanMacro(PromoteEightBitScalars, vtkTypeBool);
   ///@}
 
@@ -124,9 +160,13 @@ public:
    * 15 % of them. The picture is the same; only fewer fragments are drawn.
    * GetLastSkippedBrickFraction() tells the fraction left out by the last render.
    */
+  /// Turns empty-space skipping on or off.
   vtkSetMacro(SkipEmptySpace, vtkTypeBool);
+  /// Whether empty-space skipping is on (default on).
   vtkGetMacro(SkipEmptySpace, vtkTypeBool);
+  /// SkipEmptySpaceOn() / SkipEmptySpaceOff().
   vtkBooleanMacro(SkipEmptySpace, vtkTypeBool);
+  /// The fraction of bricks the last render left out (0 when it skipped none).
   double GetLastSkippedBrickFraction() { return this->LastSkippedBrickFraction; }
   ///@}
 
@@ -138,9 +178,13 @@ public:
    * second float attachment, so most fragments read the volume texture once instead of
    * twice. Same picture. GetLastReusedBackSamples() tells whether the last render did.
    */
+  /// Turns back-sample reuse on or off.
   vtkSetMacro(ReuseBackSamples, vtkTypeBool);
+  /// Whether back-sample reuse is on (default on).
   vtkGetMacro(ReuseBackSamples, vtkTypeBool);
+  /// ReuseBackSamplesOn() / ReuseBackSamplesOff().
   vtkBooleanMacro(ReuseBackSamples, vtkTypeBool);
+  /// Whether the last render reused back samples.
   bool GetLastReusedBackSamples() { return this->LastReusedBackSamples; }
   ///@}
 
@@ -154,7 +198,9 @@ public:
    * the fragment cost of k - 1 more 3D and k - 1 more 2D fetches, with the slices,
    * rasterisation and blending of d. Ignored in PostClassification mode.
    */
+  /// Sets the number of pre-integrated sub-slabs per slab (clamped to [1, 8]).
   vtkSetClampMacro(SamplesPerSlab, int, 1, 8);
+  /// The number of pre-integrated sub-slabs per slab (default 1).
   vtkGetMacro(SamplesPerSlab, int);
   ///@}
 
@@ -170,8 +216,11 @@ public:
    * Test observability: how many times the volume texture and a table texture were
    * uploaded, and how many slices the last render drew.
    */
+  /// How many times the volume texture was uploaded.
   vtkGetMacro(VolumeUploadCount, int);
+  /// How many times a table texture was uploaded.
   vtkGetMacro(TableUploadCount, int);
+  /// How many slices the last render drew (0 when it drew none).
   int GetLastNumberOfSlices() { return this->LastNumberOfSlices; }
   ///@}
 
@@ -185,8 +234,11 @@ public:
    * skipping), the opaque-depth copy (8 bytes per pixel, with opaque geometry only) and
    * the vertex buffers.
    */
+  /// Bytes of the volume texture.
   vtkIdType GetVolumeTextureMemorySize();
+  /// Bytes of the cached table textures.
   vtkIdType GetTableTextureMemorySize();
+  /// Bytes of the float target, the opaque-depth copy and the vertex buffers.
   vtkIdType GetOtherGraphicsMemorySize();
   ///@}
 
@@ -196,13 +248,26 @@ public:
    * vtkErrorMacro and counts them. Also turned on by the environment variable
    * PREINTEGRATION_CHECK_GL_ERRORS=1. Default off (glGetError stalls some drivers).
    */
+  /// Turns the glGetError check after drawing on or off.
   vtkSetMacro(CheckGLErrors, vtkTypeBool);
+  /// Whether the glGetError check after drawing is on (default off).
   vtkGetMacro(CheckGLErrors, vtkTypeBool);
+  /// CheckGLErrorsOn() / CheckGLErrorsOff().
   vtkBooleanMacro(CheckGLErrors, vtkTypeBool);
+  /// How many OpenGL errors the check has reported.
   vtkGetMacro(GLErrorCount, int);
   ///@}
 
+  /**
+   * Renders the volume into the renderer (called by VTK during the renderer's volume
+   * pass; the render window's context must be an OpenGL 3.2 or later one).
+   */
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  /**
+   * Frees the mapper's GL objects if they live in window (its context is made current);
+   * a call for another window does nothing, so that its objects are not deleted there.
+   * Also called when the window the objects live in is deleted.
+   */
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:

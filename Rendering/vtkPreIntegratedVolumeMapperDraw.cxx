@@ -128,6 +128,17 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     return;
   }
 
+  this->DrawSlabs(self, win, info, frame, table, geometry, skip, reuse, nearBound, farBound);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolumeMapper* self,
+  vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info,
+  const vtkPreIntegrationFrame& frame, const vtkPreIntegrationTableTextures::Entry& table,
+  const vtkPreIntegrationSlabPasses::Geometry& geometry, bool skip, bool reuse, bool nearBound,
+  bool farBound)
+{
+  std::string error;
   // Premultiplied back-to-front blending into the float target, without depth test: the
   // shader ends each slab at the opaque depth (a slab behind it gets length 0). Every
   // state change is restored when the savers go out of scope.
@@ -186,7 +197,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   const double width = table.Range[1] - table.Range[0];
   p.ScalarScaleBias[0] = static_cast<float>(this->Volume.GetValueScale() * (n - 1) / (n * width));
   p.ScalarScaleBias[1] = static_cast<float>(-table.Range[0] * (n - 1) / (n * width) + 0.5 / n);
-  p.PreIntegrated = preIntegrated;
+  p.PreIntegrated = self->ClassificationMode == PreIntegrated;
   p.Reuse = reuse;
   p.Skip = skip;
   p.NearBound = nearBound;

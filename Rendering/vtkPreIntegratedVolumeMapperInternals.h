@@ -117,6 +117,14 @@ public:
     const vtkPreIntegrationTableTextures::Entry& table);
 
 private:
+  // Draw's second half: the GL state, the accumulation target, the bounds, the passes and
+  // the composite (the state is restored on return).
+  void DrawSlabs(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+    const vtkPreIntegrationTableTextures::Entry& table,
+    const vtkPreIntegrationSlabPasses::Geometry& geometry, bool skip, bool reuse,
+    bool nearBound, bool farBound);
+
   // SetupFrame's steps. The matrices: index -> world, world -> eye -> clip.
   void SetupMatrices(vtkRenderer* ren, vtkVolume* vol, const vtkPreIntegrationInputInfo& info,
     vtkPreIntegrationFrame& frame, vtkMatrix4x4* indexToWorld, vtkMatrix4x4* eyeToClip);

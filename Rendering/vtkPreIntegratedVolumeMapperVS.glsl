@@ -6,6 +6,7 @@
 // plane's cross section). For a slice at eye depth z the slab's back end is the next slice
 // plane, z - sampleDistance, along the viewing ray: per vertex, so the fragment shader only
 // interpolates it.
+// Knows nothing of the classification, the box test or clipping (the fragment shader's).
 
 in vec3 vertexEC;
 

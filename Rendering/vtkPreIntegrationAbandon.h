@@ -9,6 +9,8 @@
  * names may belong to another window's objects, which the deletion would destroy (seen:
  * another mapper's frames came out black). Objects that could not be released in their
  * own context are handed here instead: a deliberate, small leak.
+ *
+ * Knows nothing of what the wrappers were used for.
  */
 #ifndef vtkPreIntegrationAbandon_h
 #define vtkPreIntegrationAbandon_h

@@ -1,3 +1,6 @@
+// vtkPreIntegrationAccumulationBuffer: the float render target the slabs are blended
+// into (and its reuse / depth-stencil attachments) and its composite over the
+// framebuffer. Knows nothing of slices, slabs or transfer functions.
 #include "vtkPreIntegrationAccumulationBuffer.h"
 
 #include "vtkOpenGLFramebufferObject.h"

@@ -8,6 +8,8 @@
  * The slices are therefore composited back to front into an RGBA32F texture of the
  * viewport's size, cleared to transparent black, and the result is composited once over
  * the framebuffer ("over" is associative, so this equals blending each slice there).
+ *
+ * Knows nothing of slices, slabs or transfer functions: only the target and its composite.
  */
 #ifndef vtkPreIntegrationAccumulationBuffer_h
 #define vtkPreIntegrationAccumulationBuffer_h

@@ -16,6 +16,7 @@
 // margin) behind the farthest surface point; slices are drawn with depth test LEQUAL.
 // Keeping the slab behind the far point lets a slice that is shaded find its back
 // sample's slice shaded too (back-sample reuse); that slice's slab is transparent.
+// Knows nothing of the volume's scalars or the transfer function.
 
 uniform float sliceTop;
 uniform float sampleDistance;

@@ -2,6 +2,7 @@
 
 // Vertex shader of vtkPreIntegratedVolumeMapper's empty-space bounds: the boundary
 // surface of the visible bricks, in index coordinates.
+// Knows nothing of the volume's scalars or the transfer function.
 
 in vec3 vertexIC;
 

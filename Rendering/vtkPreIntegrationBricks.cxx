@@ -1,3 +1,6 @@
+// vtkPreIntegrationBricks: the bricks' scalar ranges, their visibility for a scalar
+// opacity and the visible bricks' boundary surface. CPU only: knows no OpenGL and
+// nothing of the vtkVolumeProperty beyond the opacity function it is handed.
 #include "vtkPreIntegrationBricks.h"
 
 #include "vtkDataArray.h"

@@ -17,6 +17,8 @@
  * meets: the nearest and farthest points of the boundary surface of the visible bricks'
  * union (BuildSurface), drawn into a depth/stencil buffer. The surface is made of whole
  * brick faces sharing their corners exactly, so it rasterises without cracks.
+ *
+ * CPU only: knows no OpenGL, and of the vtkVolumeProperty only the opacity it is handed.
  */
 #ifndef vtkPreIntegrationBricks_h
 #define vtkPreIntegrationBricks_h

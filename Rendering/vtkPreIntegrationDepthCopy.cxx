@@ -1,3 +1,5 @@
+// vtkPreIntegrationDepthCopy: the copy of the framebuffer's depth in a viewport to a
+// texture, for the slabs to stop at opaque geometry. Knows nothing of the volume.
 #include "vtkPreIntegrationDepthCopy.h"
 
 #include "vtkPreIntegrationAbandon.h"

@@ -6,6 +6,8 @@
  * that crosses a surface. The copy is a glBlitFramebuffer into a depth texture of the same
  * format as the source (a blit also resolves a multisampled framebuffer), as VTK's GPU
  * ray caster does.
+ *
+ * Knows nothing of the volume, the slices or the transfer function.
  */
 #ifndef vtkPreIntegrationDepthCopy_h
 #define vtkPreIntegrationDepthCopy_h

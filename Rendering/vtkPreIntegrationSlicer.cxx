@@ -1,3 +1,6 @@
+// vtkPreIntegrationSlicer: the CPU geometry of view-aligned slices, the entry and the
+// exit surfaces of a box in eye coordinates. Knows no OpenGL, no volume and no
+// transfer function.
 #include "vtkPreIntegrationSlicer.h"
 
 #include <algorithm>

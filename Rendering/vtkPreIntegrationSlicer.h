@@ -16,6 +16,8 @@
  * meets: the box faces that face the camera, clipped to z < zCut, plus the box's cross
  * section at zCut when the near plane cuts the box (camera inside). Both are built from
  * the same edge intersections, so they share edges exactly and rasterize without overlap.
+ *
+ * CPU only: knows no OpenGL, no volume data and no transfer function.
  */
 #ifndef vtkPreIntegrationSlicer_h
 #define vtkPreIntegrationSlicer_h

@@ -1,3 +1,6 @@
+// vtkPreIntegrationTableTextures: the transfer-function textures made from
+// vtkPreIntegrationTable, cached per mode and slab length. Knows no transfer-function
+// math (the table filter computes it) and nothing of the slices.
 #include "vtkPreIntegrationTableTextures.h"
 
 #include "vtkFloatArray.h"

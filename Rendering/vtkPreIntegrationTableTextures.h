@@ -10,6 +10,8 @@
  * the interactive and the still spacing recomputes nothing, and are dropped when any
  * other input of the table (property and its functions, scalar range, table settings)
  * changes. The table filter is the only place where the transfer-function math lives.
+ *
+ * Knows no transfer-function math itself and nothing of the slices that read the textures.
  */
 #ifndef vtkPreIntegrationTableTextures_h
 #define vtkPreIntegrationTableTextures_h

@@ -1,3 +1,6 @@
+// vtkPreIntegrationVolumeTexture: the upload of one scalar component as a 3D texture in
+// its own type, its value scale and scalar range. Knows nothing of the
+// vtkVolumeProperty or of how the texture is sampled.
 #include "vtkPreIntegrationVolumeTexture.h"
 
 #include "vtkDataArray.h"

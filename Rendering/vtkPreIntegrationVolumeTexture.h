@@ -11,6 +11,8 @@
  * -32768 as -32767 in R16_SNORM).
  * A texel value v read by texture() is the scalar v * GetValueScale().
  * Non-finite values are refused. The range of the finite scalars is recorded.
+ *
+ * Knows nothing of the vtkVolumeProperty nor of how the texture is sampled.
  */
 #ifndef vtkPreIntegrationVolumeTexture_h
 #define vtkPreIntegrationVolumeTexture_h
