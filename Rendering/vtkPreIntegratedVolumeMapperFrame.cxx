@@ -65,8 +65,8 @@ bool HasEffectiveGradientOpacity(vtkVolumeProperty* prop)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(
-  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win, vtkVolume* vol, vtkPreIntegrationInputInfo& info)
+bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedVolumeMapper* self,
+  vtkOpenGLRenderWindow* win, vtkVolume* vol, vtkPreIntegrationInputInfo& info)
 {
   if (self->GetNumberOfInputConnections(0) < 1)
   {
@@ -149,8 +149,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(
 }
 
 //------------------------------------------------------------------------------
-bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(
-  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info)
+bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVolumeMapper* self,
+  vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info)
 {
   if (this->Volume.GetTexture() && this->Volume.GetTexture()->GetHandle() &&
     this->UploadedArray == info.Scalars &&

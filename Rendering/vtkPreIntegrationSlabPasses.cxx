@@ -106,9 +106,9 @@ vtkPreIntegrationSlabPasses::Geometry vtkPreIntegrationSlabPasses::Build(
   g.SliceVerts = static_cast<int>(this->Vertices.size() / 3);
   g.EntryVerts = vtkPreIntegrationSlicer::BuildEntry(
     frame.Corners, frame.Perspective, frame.ZCut, this->Vertices);
-  g.ExitVerts = reuse
-    ? vtkPreIntegrationSlicer::BuildExit(frame.Corners, frame.Perspective, frame.ZCut, this->Vertices)
-    : 0;
+  g.ExitVerts = reuse ? vtkPreIntegrationSlicer::BuildExit(
+                         frame.Corners, frame.Perspective, frame.ZCut, this->Vertices)
+                     : 0;
   return g;
 }
 

@@ -75,8 +75,8 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
     s, "//VTK::PreIntegration::EarlyTests::Dec", earlyTests ? vtkPreIntegrationEarlyTestsFS : "");
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
     v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "");
-  vtkShaderProgram::Substitute(
-    s, "//VTK::PreIntegration::ExitPass::Impl", v.Pass == ExitPass ? vtkPreIntegrationExitPassFS : "");
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ExitPass::Impl",
+    v.Pass == ExitPass ? vtkPreIntegrationExitPassFS : "");
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ClipPlanes::Impl",
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
