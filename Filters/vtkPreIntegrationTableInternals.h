@@ -1,6 +1,11 @@
 /**
  * Private to vtkPreIntegrationTable: the sampled transfer functions and the three
- * integrators (not wrapped, not installed).
+ * integrators (not wrapped, not installed). The table math knows no OpenGL and no
+ * pipeline: vtkPreIntegrationTable checks the settings, allocates the table and reports.
+ *
+ * Where it lives: the sampling in vtkPreIntegrationTableSampling.cxx, one file per
+ * integrator (vtkPreIntegrationTableExact.cxx, ...IntegralFunctions.cxx,
+ * ...BruteForce.cxx) and what they share in vtkPreIntegrationTableIntegrators.h.
  *
  * The model (DESIGN.md section 1): extinction tau(s) = -ln(1 - alpha_u(s)) / u, emission
  * c(s) tau(s), a slab of length d with the scalar linear from sf to sb.

@@ -18,8 +18,13 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationTableTextures
   ${_rendering}/vtkPreIntegrationVolumeTexture)
 set(sources
-  ${_filters}/vtkPreIntegrationTableInternals.cxx)
+  ${_filters}/vtkPreIntegrationTableBruteForce.cxx
+  ${_filters}/vtkPreIntegrationTableExact.cxx
+  ${_filters}/vtkPreIntegrationTableIntegralFunctions.cxx
+  ${_filters}/vtkPreIntegrationTableIntegrators.cxx
+  ${_filters}/vtkPreIntegrationTableSampling.cxx)
 set(private_headers
+  ${_filters}/vtkPreIntegrationTableIntegrators.h
   ${_filters}/vtkPreIntegrationTableInternals.h
   ${_rendering}/vtkPreIntegrationAbandon.h)
 

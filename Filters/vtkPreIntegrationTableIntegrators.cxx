@@ -1,0 +1,24 @@
+// The table's diagonal, written the same way by every integrator (see
+// vtkPreIntegrationTableIntegrators.h). The table math knows no OpenGL and no pipeline.
+#include "vtkPreIntegrationTableIntegrators.h"
+
+namespace vtkPreIntegrationTableInternals
+{
+
+//------------------------------------------------------------------------------
+void WriteDiagonal(const SampledTransferFunction& tf, double d, float* out)
+{
+  const int n = tf.TableSize;
+  for (int i = 0; i < n; ++i)
+  {
+    const double alpha = -std::expm1(-d * tf.NodeTau[i]);
+    float* o = out + 4 * (static_cast<size_t>(i) * n + i);
+    for (int c = 0; c < 3; ++c)
+    {
+      o[c] = static_cast<float>(tf.NodeColor[3 * i + c] * alpha);
+    }
+    o[3] = static_cast<float>(alpha);
+  }
+}
+
+}
