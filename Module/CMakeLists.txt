@@ -28,6 +28,16 @@ set(private_headers
   ${_filters}/vtkPreIntegrationTableInternals.h
   ${_rendering}/vtkPreIntegrationAbandon.h)
 
+if (PREINTEGRATION_USE_OPENIMAGEIO)
+  # The reader's jobs: finding the files, probing their headers, reading the slices.
+  list(APPEND private_classes
+    ${_filters}/vtkOIIOImageStackFiles
+    ${_filters}/vtkOIIOImageStackProbe
+    ${_filters}/vtkOIIOImageStackSlices)
+  list(APPEND private_headers
+    ${_filters}/vtkOIIOImageStackInternals.h)
+endif ()
+
 # The mapper's GLSL, compiled into the library as C strings.
 foreach (_shader IN ITEMS
     vtkPreIntegratedVolumeMapperVS vtkPreIntegratedVolumeMapperFS vtkPreIntegrationCompositeFS
