@@ -1,3 +1,6 @@
+// Public API of vtkOIIOImageStackReader, the image-stack volume reader. No OpenImageIO type
+// appears here (the private vtkOIIOImageStack* helpers hold them); the reader knows no
+// rendering.
 /**
  * @class   vtkOIIOImageStackReader
  * @brief   Reads a volume from a stack of 2D images with OpenImageIO.
@@ -12,9 +15,10 @@
  *    in natural order: slice2 < slice10) or one file whose subimages (pages of a
  *    multi-page TIFF, parts of a multi-part EXR, ...) are the slices.
  *
- * Every format OpenImageIO reads works (PNG, TIFF, JPEG, OpenEXR, ...). The output
- * scalars keep the file's pixel type: 8/16/32/64-bit signed or unsigned integers, float
- * and double; half floats become float. All slices must have the size, channel count and
+ * Every format OpenImageIO reads works (PNG, TIFF, JPEG, OpenEXR, ...). The output is a
+ * vtkImageData (no input port) whose point scalars, named "ImageFile", keep the file's
+ * pixel type: 8/16/32/64-bit signed or unsigned integers, float and double; half floats
+ * become float. All slices must have the size, channel count and
  * pixel type of the first one, otherwise reading fails with an error naming the slice.
  *
  * Colour: SetComponent() chooses what a multi-channel file gives. Luminance (-1, the
@@ -70,8 +74,11 @@ class vtkStringArray;
 class VTKPREINTEGRATION_EXPORT vtkOIIOImageStackReader : public vtkImageAlgorithm
 {
 public:
+  /// Creates a reader with no input set and the defaults below.
   static vtkOIIOImageStackReader* New();
+  /// VTK's type information (GetClassName, IsA, SafeDownCast, ...).
   vtkTypeMacro(vtkOIIOImageStackReader, vtkImageAlgorithm);
+  /// Prints the settings and what the last RequestInformation found.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Values of Component other than a channel index.
@@ -95,7 +102,9 @@ public:
   /**
    * A directory of slices or a single (multi-subimage) image file. Lowest precedence.
    */
+  /// Sets the directory or file (copied; nullptr or "" unsets it).
   vtkSetFilePathMacro(FileName);
+  /// Returns the directory or file, nullptr if none is set.
   vtkGetFilePathMacro(FileName);
   ///@}
 
@@ -104,7 +113,9 @@ public:
    * An explicit, ordered list of slice files. Highest precedence; nullptr unsets it.
    * Changing the array's contents later also re-executes the reader.
    */
+  /// Sets the list (reference counted, not copied).
   virtual void SetFileNames(vtkStringArray* names);
+  /// Returns the list, nullptr if none is set.
   vtkGetObjectMacro(FileNames, vtkStringArray);
   ///@}
 
@@ -115,9 +126,13 @@ public:
    * '%'), expanded for FileRange[0] to FileRange[1] (inclusive, first <= last). Used
    * when no FileNames are set.
    */
+  /// Sets the pattern (copied; nullptr or "" unsets it). Checked when executing.
   vtkSetStringMacro(FilePattern);
+  /// Returns the pattern, nullptr if none is set.
   vtkGetStringMacro(FilePattern);
+  /// Sets the numbers [first, last] the pattern is expanded for (default 0, 0).
   vtkSetVector2Macro(FileRange, int);
+  /// Returns the numbers [first, last].
   vtkGetVector2Macro(FileRange, int);
   ///@}
 
@@ -126,9 +141,13 @@ public:
    * What a multi-channel file gives: Luminance (-1, default), AllChannels (-2), or the
    * index of one channel (an index beyond the file's channels is an error).
    */
+  /// Sets the component mode or channel, clamped to >= AllChannels.
   vtkSetClampMacro(Component, int, AllChannels, VTK_INT_MAX);
+  /// Returns the component mode or channel.
   vtkGetMacro(Component, int);
+  /// SetComponent(Luminance).
   void SetComponentToLuminance() { this->SetComponent(Luminance); }
+  /// SetComponent(AllChannels).
   void SetComponentToAllChannels() { this->SetComponent(AllChannels); }
   ///@}
 
@@ -137,8 +156,11 @@ public:
    * Off (default): file row 0 (the top of the picture) becomes y = height - 1, so the
    * picture is upright in VTK. On: file row r becomes y = r.
    */
+  /// Sets whether file rows are kept in order (no flip).
   vtkSetMacro(FileLowerLeft, vtkTypeBool);
+  /// Returns whether file rows are kept in order.
   vtkGetMacro(FileLowerLeft, vtkTypeBool);
+  /// FileLowerLeftOn() / FileLowerLeftOff().
   vtkBooleanMacro(FileLowerLeft, vtkTypeBool);
   ///@}
 
@@ -147,9 +169,13 @@ public:
    * Spacing (default 1, 1, 1) and origin (default 0, 0, 0) of the output. DataSpacing[2]
    * is always the slice spacing; see UseFileSpacing for x and y.
    */
+  /// Sets the spacing (x, y unless taken from the file; z always).
   vtkSetVector3Macro(DataSpacing, double);
+  /// Returns the spacing that was set, not the one the output got from the file.
   vtkGetVector3Macro(DataSpacing, double);
+  /// Sets the output origin.
   vtkSetVector3Macro(DataOrigin, double);
+  /// Returns the output origin.
   vtkGetVector3Macro(DataOrigin, double);
   ///@}
 
@@ -158,8 +184,11 @@ public:
    * On (default): x/y spacing from the first slice's physical resolution when it has one
    * (in mm), overriding DataSpacing[0..1]. Off: always DataSpacing.
    */
+  /// Sets whether the file's resolution gives the x/y spacing.
   vtkSetMacro(UseFileSpacing, vtkTypeBool);
+  /// Returns whether the file's resolution gives the x/y spacing.
   vtkGetMacro(UseFileSpacing, vtkTypeBool);
+  /// UseFileSpacingOn() / UseFileSpacingOff().
   vtkBooleanMacro(UseFileSpacing, vtkTypeBool);
   ///@}
 
@@ -171,12 +200,20 @@ public:
    * name of slice k (for a multi-image file, "file[subimage k]"). Zero/empty after an
    * error.
    */
+  /// One of InputModes. Kept after an error, except NoInput for a FileName that does not
+  /// exist.
   int GetInputMode() const;
+  /// The input mode's name: "FileNames", "FilePattern", "Directory", "MultiImageFile", "None".
   const char* GetInputModeAsString() const;
+  /// The number of slices.
   int GetNumberOfSlices() const;
+  /// The channels of the files (before Component chooses from them).
   int GetNumberOfFileChannels() const;
+  /// OpenImageIO's format name of the first slice.
   const char* GetFileFormatName() const;
+  /// Whether the x/y spacing came from the first slice's resolution.
   bool GetSpacingFromFile() const;
+  /// The name of slice k; empty when k is out of range.
   std::string GetSliceName(int k) const;
   ///@}
 

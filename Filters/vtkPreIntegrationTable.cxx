@@ -1,3 +1,7 @@
+// vtkPreIntegrationTable: the filter's settings, the pipeline passes, the checks of its
+// inputs and the output's geometry and field data. The integration itself lives in
+// vtkPreIntegrationTableInternals.h (sampling and the three integrators). The table math
+// knows no OpenGL.
 #include "vtkPreIntegrationTable.h"
 
 #include "vtkDataArray.h"

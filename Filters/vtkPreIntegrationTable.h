@@ -1,3 +1,5 @@
+// Public API of vtkPreIntegrationTable, the filter that computes the pre-integration table.
+// The table math knows no OpenGL: the mapper in Rendering/ uploads this output as a texture.
 /**
  * @class   vtkPreIntegrationTable
  * @brief   Computes the 2D pre-integration lookup table of a vtkVolumeProperty.
@@ -36,7 +38,8 @@
  * scalars or whose scalars have no finite range) is reported with vtkErrorMacro and
  * yields an empty output.
  *
- * The computation runs in parallel (vtkSMPTools) and reports progress.
+ * The computation runs in parallel (vtkSMPTools) and reports progress; an abort
+ * (SetAbortExecute) leaves the output empty.
  */
 #ifndef vtkPreIntegrationTable_h
 #define vtkPreIntegrationTable_h
@@ -50,10 +53,14 @@ class vtkVolumeProperty;
 class VTKPREINTEGRATION_EXPORT vtkPreIntegrationTable : public vtkImageAlgorithm
 {
 public:
+  /// Creates a filter with the defaults below (automatic size, Exact, d = 1, [0, 255]).
   static vtkPreIntegrationTable* New();
+  /// VTK's type information (GetClassName, IsA, SafeDownCast, ...).
   vtkTypeMacro(vtkPreIntegrationTable, vtkImageAlgorithm);
+  /// Prints the settings.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The integration methods (see SetMethod()).
   enum MethodType
   {
     /// O(N^2) sliding window over per-bin sub-slabs whose colour is integrated against
@@ -71,7 +78,9 @@ public:
    * The property whose component-0 colour (RGB, or gray expanded to RGB) and scalar
    * opacity transfer functions and ScalarOpacityUnitDistance define the table.
    */
+  /// Sets the property (reference counted; nullptr unsets it).
   virtual void SetVolumeProperty(vtkVolumeProperty* property);
+  /// Returns the property, nullptr if none is set.
   vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
   ///@}
 
@@ -80,7 +89,9 @@ public:
    * Slab length d in world units; must be finite and > 0 (checked when executing).
    * Default 1.
    */
+  /// Sets the slab length d.
   vtkSetMacro(SampleDistance, double);
+  /// Returns the slab length d.
   vtkGetMacro(SampleDistance, double);
   ///@}
 
@@ -89,7 +100,9 @@ public:
    * Number of table entries N along each axis, in [2, 8192] (checked when executing), or
    * 0 (the default) for automatic: see GetEffectiveTableSize().
    */
+  /// Sets N, or 0 for automatic.
   vtkSetMacro(TableSize, int);
+  /// Returns the N that was set (0: automatic), not the effective one.
   vtkGetMacro(TableSize, int);
   ///@}
 
@@ -98,7 +111,10 @@ public:
    * Scalar range [lo, hi] covered by the table when no input is connected or
    * UseInputScalarRange is off. Default [0, 255].
    */
+  /// Sets the explicit range [lo, hi].
   vtkSetVector2Macro(ScalarRange, double);
+  /// Returns the explicit range, not the one the last execution used (see the output's
+  /// "ScalarRange" field).
   vtkGetVector2Macro(ScalarRange, double);
   ///@}
 
@@ -107,8 +123,11 @@ public:
    * Use the range of the input's active scalars (component 0) when an input is
    * connected. Default on.
    */
+  /// Sets whether the input's range is used.
   vtkSetMacro(UseInputScalarRange, vtkTypeBool);
+  /// Returns whether the input's range is used.
   vtkGetMacro(UseInputScalarRange, vtkTypeBool);
+  /// UseInputScalarRangeOn() / UseInputScalarRangeOff().
   vtkBooleanMacro(UseInputScalarRange, vtkTypeBool);
   ///@}
 
@@ -116,12 +135,19 @@ public:
   /**
    * Integration method. Default Exact.
    */
+  /// Sets the method, clamped to [Exact, BruteForce].
   vtkSetClampMacro(Method, int, Exact, BruteForce);
+  /// Returns the method.
   vtkGetMacro(Method, int);
+  /// SetMethod(Exact).
   void SetMethodToExact() { this->SetMethod(Exact); }
+  /// SetMethod(IntegralFunctions).
   void SetMethodToIntegralFunctions() { this->SetMethod(IntegralFunctions); }
+  /// SetMethod(BruteForce).
   void SetMethodToBruteForce() { this->SetMethod(BruteForce); }
+  /// The method's name ("Exact", ...), as in the output's "Method" field.
   const char* GetMethodAsString();
+  /// The name of a method value; "Unknown" for any other value.
   static const char* GetMethodAsString(int method);
   ///@}
 
