@@ -124,7 +124,6 @@ std::string vtkOIIOImageStackReader::GetSliceName(int k) const
   return this->Internals->Valid ? this->Internals->SliceName(k) : std::string();
 }
 
-
 //------------------------------------------------------------------------------
 int vtkOIIOImageStackReader::NaturalCompare(const char* a, const char* b)
 {

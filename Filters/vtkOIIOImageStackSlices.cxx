@@ -7,8 +7,11 @@
 #include "vtkImageData.h"
 #include "vtkOIIOImageStackProbe.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <vector>
 
 namespace
 {

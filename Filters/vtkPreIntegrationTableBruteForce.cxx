@@ -1,7 +1,6 @@
-// The BruteForce table integrator (ComputeBruteForce), O(N^3 x 16), for validation: every
-// entry composites all the sampled pieces between its two table values. It sees the
-// transfer functions only as a SampledTransferFunction. The table math knows no OpenGL
-// and no pipeline.
+// The BruteForce table integrator (ComputeBruteForce), O(N^3 x 16), for validation. It
+// sees the transfer functions only as a SampledTransferFunction. The table math knows no
+// OpenGL and no pipeline.
 #include "vtkPreIntegrationTableIntegrators.h"
 
 #include "vtkSMPThreadLocal.h"
