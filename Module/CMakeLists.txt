@@ -21,16 +21,32 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationTableTextures
   ${_rendering}/vtkPreIntegrationVolumeTexture)
 set(sources
-  ${_filters}/vtkPreIntegrationTableInternals.cxx
+  # The table math, by job (see vtkPreIntegrationTableInternals.h).
+  ${_filters}/vtkPreIntegrationTableBruteForce.cxx
+  ${_filters}/vtkPreIntegrationTableExact.cxx
+  ${_filters}/vtkPreIntegrationTableIntegralFunctions.cxx
+  ${_filters}/vtkPreIntegrationTableIntegrators.cxx
+  ${_filters}/vtkPreIntegrationTableSampling.cxx
   # The mapper's vtkInternals, by job (see vtkPreIntegratedVolumeMapperInternals.h).
   ${_rendering}/vtkPreIntegratedVolumeMapperDraw.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx)
 set(private_headers
+  ${_filters}/vtkPreIntegrationTableIntegrators.h
   ${_filters}/vtkPreIntegrationTableInternals.h
   ${_rendering}/vtkPreIntegratedVolumeMapperInternals.h
   ${_rendering}/vtkPreIntegrationAbandon.h
   ${_rendering}/vtkPreIntegrationFrame.h)
+
+if (PREINTEGRATION_USE_OPENIMAGEIO)
+  # The reader's jobs: finding the files, probing their headers, reading the slices.
+  list(APPEND private_classes
+    ${_filters}/vtkOIIOImageStackFiles
+    ${_filters}/vtkOIIOImageStackProbe
+    ${_filters}/vtkOIIOImageStackSlices)
+  list(APPEND private_headers
+    ${_filters}/vtkOIIOImageStackInternals.h)
+endif ()
 
 # The mapper's GLSL, compiled into the library as C strings. The slab passes' fragment
 # shader is a common part (vtkPreIntegratedVolumeMapperFS) and the pieces each variant
