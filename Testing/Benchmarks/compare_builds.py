@@ -51,8 +51,8 @@ def main():
     ap.add_argument("--title", default="Two builds compared", help="the section's heading")
     args = ap.parse_args()
     print("A = %s\nB = %s" % (args.build_a, args.build_b))
-    import run  # this folder's report writer: machine line and sections
-    header = run.machine()
+    import run as report  # this folder's report writer: machine line and sections
+    header = report.machine()
     rows = []
     for scene in args.scenes.split(","):
         times = {"A": {}, "B": {}}
@@ -80,7 +80,7 @@ def main():
                             args.build_a, args.build_b, args.frames), "",
             "| scene | mapper:d | A ms | B ms | B/A | A runs | B runs |",
             "| --- | --- | ---: | ---: | ---: | --- | --- |"] + rows)
-        run.write_section(pathlib.Path(HERE) / "RESULTS.md", args.record, text)
+        report.write_section(pathlib.Path(HERE) / "RESULTS.md", args.record, text)
 
 
 if __name__ == "__main__":
