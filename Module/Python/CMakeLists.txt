@@ -3,10 +3,13 @@ set(_preint_py_files
   preintegration/__init__.py
   preintegration/reference/__init__.py
   preintegration/reference/camera.py
+  preintegration/reference/gradients.py
   preintegration/reference/harness.py
   preintegration/reference/images.py
   preintegration/reference/integrate.py
   preintegration/reference/scenes.py
+  preintegration/reference/shaded.py
+  preintegration/reference/shading.py
   preintegration/reference/transfer.py
   preintegration/reference/volumes.py)
 # A build tree configured before reference/ became a package still holds the old

@@ -67,6 +67,9 @@ its sample distance shrinks. Known VTK deviations, kept out of the reference:
 #   transfer.py  classification: transfer-function tables and their integrals
 #   camera.py    VTK's camera and the volume's placement: rays, index-to-world
 #   integrate.py render_reference, the integrator
+#   gradients.py VTK 9.1's gradients and the gradient-opacity table
+#   shading.py   the renderer's lights and the lighting models ("corrected", "vtk91")
+#   shaded.py    the integrator's body with shading and gradient opacity
 #   images.py    frame and depth grabs, to_uint8, PSNR, SSIM, PNG output
 #   volumes.py   synthetic volumes (phantom, wavelet) and transfer functions
 #   harness.py   scenes, mapper factories, renders and quality rows
@@ -77,11 +80,15 @@ from .camera import _depth_to_distance, _vtk_mat, camera_rays, index_to_world_ma
 from .harness import (  # noqa: F401
     Scene, _world_bounds, format_table, geometry_layer, gpu_raycast_factory, make_scene,
     mapper_factory, quality_rows, reference_for, render_with)
+from .gradients import (  # noqa: F401
+    GradientOpacityTable, effective_gradient_opacity, gradient_magnitude, gradient_offsets,
+    vtk_gradient)
 from .images import _as255, grab_rgb, grab_zbuffer, psnr, save_png, ssim, to_uint8  # noqa: F401
 from .integrate import DEFAULT_STEP, _image_scalars, render_reference  # noqa: F401
 from .scenes import (  # noqa: F401
     STANDARD_SCENES, _phantom_props, _standard_scene, as_scalar_type, rt_sharp_property,
     rt_smooth_property, standard_scene)
+from .shading import LIGHTING_MODELS, Lighting, light_complexity, renderer_lights  # noqa: F401
 from .transfer import (  # noqa: F401
     DEFAULT_EPSILON, DEFAULT_TF_SAMPLES, TransferTables, _vtk_texture_lookup)
 from .volumes import (  # noqa: F401
@@ -97,4 +104,7 @@ __all__ = [
     "standard_scene", "STANDARD_SCENES", "refine_vtk_tables", "as_scalar_type",
     "geometry_layer",
     "render_with", "reference_for", "quality_rows", "format_table", "save_png",
+    "LIGHTING_MODELS", "Lighting", "light_complexity", "renderer_lights", "vtk_gradient",
+    "gradient_offsets", "gradient_magnitude", "effective_gradient_opacity",
+    "GradientOpacityTable",
 ]

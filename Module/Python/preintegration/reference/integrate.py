@@ -17,6 +17,9 @@ from scipy import ndimage
 from vtk.util import numpy_support
 
 from .camera import _depth_to_distance, camera_rays, index_to_world_matrix
+from .gradients import effective_gradient_opacity
+from .shaded import ShadingContext, integrate_rays_shaded
+from .shading import Lighting
 from .transfer import DEFAULT_EPSILON, DEFAULT_TF_SAMPLES, TransferTables
 
 #: Default ray step, in voxels (index-space length along the ray).
@@ -128,7 +131,7 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
                      step=DEFAULT_STEP, zbuffer=None, background=None,
                      tf_samples=DEFAULT_TF_SAMPLES, epsilon=DEFAULT_EPSILON,
                      chunk_points=1_000_000, progress=None, return_alpha=False,
-                     emulate_vtk_tables=False):
+                     emulate_vtk_tables=False, lighting="corrected", lights=None):
     """Reference image of ``volume`` seen by ``renderer``'s active camera.
 
     renderer   : the vtkRenderer (camera, clipping range, viewport size, background).
@@ -144,6 +147,12 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
     progress   : True/False to force a progress line on stderr; None: only for long runs.
     emulate_vtk_tables : evaluate the transfer functions as VTK 9.1's GPU ray caster
                  does (its 1D textures; see _vtk_texture_lookup), for diagnostics.
+    lighting   : "corrected" (default) or "vtk91": the lighting model of a shaded
+                 property (prop.GetShade(0)) for light sets other than the automatic
+                 headlight (the headlight is VTK 9.1's in both; see shading.py).
+    lights     : a list of vtkLight to use instead of the renderer's lights.
+    A shaded property or an effective gradient opacity (HasGradientOpacity, not
+    disabled) takes the shaded integrator (shaded.py); otherwise the unshaded one.
     Returns an (H, W, 3) float64 RGB image in [0, 1] (and the (H, W) opacity if
     return_alpha).
     """
@@ -175,6 +184,20 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
 
     bmin, t0, t1 = _clip_to_box(o_idx, d_idx, t_max, ext)
     hit = np.nonzero(t1 > t0)[0]
+    integrate = _integrate_rays
+    go_func = effective_gradient_opacity(prop)
+    if prop.GetShade(0) or go_func is not None:
+        light = None
+        ray_l = None
+        if prop.GetShade(0):
+            light = Lighting(renderer, volume, image, prop, lighting, lights)
+            if light.complexity == 1:
+                entry = origins.reshape(-1, 3) + np.maximum(t0, 0.0)[:, None] * dirs.reshape(-1, 3)
+                ray_l = light.headlight_vectors(entry)
+        ctx = ShadingContext(data, image, light, go_func, (data.min(), data.max()), ray_l)
+
+        def integrate(*args):
+            return integrate_rays_shaded(data, tables, ctx, *args[2:])
     speed = np.linalg.norm(d_idx, axis=1)  # voxels per world unit
     nsteps = np.maximum(1, np.ceil((t1[hit] - t0[hit]) * speed[hit] / step)).astype(np.int64)
 
@@ -190,7 +213,7 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
         # A chunk of whole rays with at most chunk_points samples.
         cum = np.cumsum(nsteps[start:start + chunk_points] + 1)
         stop = start + max(1, int(np.searchsorted(cum, chunk_points, side="right")))
-        done += _integrate_rays(data, tables, o_idx, d_idx, bmin, t0, t1,
+        done += integrate(data, tables, o_idx, d_idx, bmin, t0, t1,
                                 hit[start:stop], nsteps[start:stop], rgb, depth)
         start = stop
         if show:

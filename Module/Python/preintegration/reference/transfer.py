@@ -35,10 +35,6 @@ class TransferTables:
             raise ValueError("scalar range is not finite: %r" % (scalar_range,))
         if hi - lo < 1e-6 * max(1.0, abs(lo)):  # (nearly) constant data
             lo, hi = lo - 0.5, hi + 0.5
-        if prop.GetShade():
-            raise ValueError("the reference has no shading: turn Shade off")
-        if prop.HasGradientOpacity(0):
-            raise ValueError("the reference has no gradient opacity")
         self.lo, self.hi, self.n = lo, hi, int(n)
         self.delta = (hi - lo) / (self.n - 1)
         self.unit_distance = float(prop.GetScalarOpacityUnitDistance(0))
