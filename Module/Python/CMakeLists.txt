@@ -9,6 +9,7 @@ set(_preint_py_files
   preintegration/reference/integrate.py
   preintegration/reference/scenes.py
   preintegration/reference/shaded.py
+  preintegration/reference/shaded_scenes.py
   preintegration/reference/shading.py
   preintegration/reference/transfer.py
   preintegration/reference/volumes.py)

@@ -71,3 +71,17 @@ foreach (_mode IN ITEMS pre-integrated post-classification)
 endforeach ()
 # The demo (make demo) at a small size: three labelled panels, pre beats post.
 preint_add_python_test(Demo TestDemo.py)
+
+# The shaded reference (issue 9): VTK 9.1's shading and gradient opacity, validated
+# against VTK's GPU ray caster on each shaded scene (preint_reference.SHADED_SCENES),
+# the "vtk91"/"corrected" lighting switch, a sensitivity control (1-voxel gradient
+# offsets must fail), and the equivalences (docs/quality.md "The shaded reference").
+foreach (_scene IN ITEMS headlight parallel posed lightkit positional gradient gradient-unshaded)
+  foreach (_tf IN ITEMS sharp smooth)
+    preint_add_python_test(ReferenceShading-${_scene}-${_tf}
+      TestReferenceShading.py ${_scene} ${_tf})
+  endforeach ()
+endforeach ()
+preint_add_python_test(ReferenceShading-offset-control
+  TestReferenceShading.py gradient-unshaded smooth --n 20 --offset-control)
+preint_add_python_test(ReferenceShadingEquivalences TestReferenceShadingEquivalences.py)

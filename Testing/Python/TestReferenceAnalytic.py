@@ -153,8 +153,12 @@ refused(lambda: R.render_reference(scene.renderer, scene.volume, thin, size=(8, 
 shaded = vtk.vtkVolumeProperty()
 shaded.DeepCopy(prop)
 shaded.ShadeOn()
-refused(lambda: R.render_reference(scene.renderer, scene.volume, vol, prop=shaded, size=(8, 8)),
-        "shading")
+# A shaded property is rendered (TestReferenceShading*.py checks how); a lighting model
+# that does not exist is refused.
+lit = R.render_reference(scene.renderer, scene.volume, vol, prop=shaded, size=(8, 8))
+check(lit.shape == (8, 8, 3) and bool(np.all(np.isfinite(lit))), "a shaded property renders")
+refused(lambda: R.render_reference(scene.renderer, scene.volume, vol, prop=shaded, size=(8, 8),
+                                   lighting="phong"), "unknown lighting model")
 nan = volume_from(np.full((4, 4, 4), np.nan, np.float32))
 refused(lambda: R.render_reference(scene.renderer, scene.volume, nan, size=(8, 8)), "NaN scalars")
 

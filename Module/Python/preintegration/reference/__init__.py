@@ -70,6 +70,7 @@ its sample distance shrinks. Known VTK deviations, kept out of the reference:
 #   gradients.py VTK 9.1's gradients and the gradient-opacity table
 #   shading.py   the renderer's lights and the lighting models ("corrected", "vtk91")
 #   shaded.py    the integrator's body with shading and gradient opacity
+#   shaded_scenes.py SHADED_SCENES and shaded_scene (lights, gradient opacity, poses)
 #   images.py    frame and depth grabs, to_uint8, PSNR, SSIM, PNG output
 #   volumes.py   synthetic volumes (phantom, wavelet) and transfer functions
 #   harness.py   scenes, mapper factories, renders and quality rows
@@ -88,6 +89,9 @@ from .integrate import DEFAULT_STEP, _image_scalars, render_reference  # noqa: F
 from .scenes import (  # noqa: F401
     STANDARD_SCENES, _phantom_props, _standard_scene, as_scalar_type, rt_sharp_property,
     rt_smooth_property, standard_scene)
+from .shaded_scenes import (  # noqa: F401
+    SHADE_COEFFICIENTS, SHADED_SCENES, add_light_kit, add_positional_lights,
+    phantom_gradient_opacity, shade_property, shaded_scene)
 from .shading import LIGHTING_MODELS, Lighting, light_complexity, renderer_lights  # noqa: F401
 from .transfer import (  # noqa: F401
     DEFAULT_EPSILON, DEFAULT_TF_SAMPLES, TransferTables, _vtk_texture_lookup)
@@ -106,5 +110,6 @@ __all__ = [
     "render_with", "reference_for", "quality_rows", "format_table", "save_png",
     "LIGHTING_MODELS", "Lighting", "light_complexity", "renderer_lights", "vtk_gradient",
     "gradient_offsets", "gradient_magnitude", "effective_gradient_opacity",
-    "GradientOpacityTable",
+    "GradientOpacityTable", "SHADED_SCENES", "SHADE_COEFFICIENTS", "shaded_scene",
+    "shade_property", "phantom_gradient_opacity", "add_light_kit", "add_positional_lights",
 ]

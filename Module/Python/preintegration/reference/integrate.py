@@ -19,7 +19,7 @@ from vtk.util import numpy_support
 from .camera import _depth_to_distance, camera_rays, index_to_world_matrix
 from .gradients import effective_gradient_opacity
 from .shaded import ShadingContext, integrate_rays_shaded
-from .shading import Lighting
+from .shading import LIGHTING_MODELS, Lighting
 from .transfer import DEFAULT_EPSILON, DEFAULT_TF_SAMPLES, TransferTables
 
 #: Default ray step, in voxels (index-space length along the ray).
@@ -131,7 +131,8 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
                      step=DEFAULT_STEP, zbuffer=None, background=None,
                      tf_samples=DEFAULT_TF_SAMPLES, epsilon=DEFAULT_EPSILON,
                      chunk_points=1_000_000, progress=None, return_alpha=False,
-                     emulate_vtk_tables=False, lighting="corrected", lights=None):
+                     emulate_vtk_tables=False, lighting="corrected", lights=None,
+                     gradient_offset=None):
     """Reference image of ``volume`` seen by ``renderer``'s active camera.
 
     renderer   : the vtkRenderer (camera, clipping range, viewport size, background).
@@ -151,12 +152,16 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
                  property (prop.GetShade(0)) for light sets other than the automatic
                  headlight (the headlight is VTK 9.1's in both; see shading.py).
     lights     : a list of vtkLight to use instead of the renderer's lights.
+    gradient_offset : the gradients' fetch offset in voxels, for diagnostics; default
+                 (None) VTK 9.1's n/(n-1) per axis.
     A shaded property or an effective gradient opacity (HasGradientOpacity, not
     disabled) takes the shaded integrator (shaded.py); otherwise the unshaded one.
     Returns an (H, W, 3) float64 RGB image in [0, 1] (and the (H, W) opacity if
     return_alpha).
     """
     t_start = time.perf_counter()
+    if lighting not in LIGHTING_MODELS:
+        raise ValueError("lighting must be one of %s, not %r" % (LIGHTING_MODELS, lighting))
     volume, prop, image = _scene_inputs(renderer, volume, image, prop)
     data, ext = _image_scalars(image)
     if size is None:
@@ -192,9 +197,11 @@ def render_reference(renderer, volume=None, image=None, prop=None, size=None,
         if prop.GetShade(0):
             light = Lighting(renderer, volume, image, prop, lighting, lights)
             if light.complexity == 1:
-                entry = origins.reshape(-1, 3) + np.maximum(t0, 0.0)[:, None] * dirs.reshape(-1, 3)
+                t_in = np.where(t1 > t0, t0, 0.0)  # rays that miss the box: any finite value
+                entry = origins.reshape(-1, 3) + t_in[:, None] * dirs.reshape(-1, 3)
                 ray_l = light.headlight_vectors(entry)
-        ctx = ShadingContext(data, image, light, go_func, (data.min(), data.max()), ray_l)
+        ctx = ShadingContext(data, image, light, go_func, (data.min(), data.max()), ray_l,
+                             gradient_offset)
 
         def integrate(*args):
             return integrate_rays_shaded(data, tables, ctx, *args[2:])

@@ -28,11 +28,14 @@ class ShadingContext:
     lighting : a shading.Lighting, or None (ShadeOff: colours are not lit).
     go_func  : the effective gradient-opacity vtkPiecewiseFunction, or None.
     ray_l    : (rays, 3) headlight vectors per ray (complexity 1), or None.
+    offset   : the gradients' fetch offset in voxels (diagnostics); None: n/(n-1).
     """
 
-    def __init__(self, data, image, lighting, go_func, scalar_range, ray_l=None):
+    def __init__(self, data, image, lighting, go_func, scalar_range, ray_l=None, offset=None):
         nz, ny, nx = data.shape
         self.offsets = gradient_offsets((nx, ny, nz))
+        if offset is not None:
+            self.offsets = np.full(3, float(offset))
         self.spacing = np.array(image.GetSpacing(), dtype=float)
         self.lighting = lighting
         self.go = None if go_func is None else GradientOpacityTable(go_func, scalar_range)

@@ -41,17 +41,18 @@ LIGHTING_MODELS = ("corrected", "vtk91")
 def renderer_lights(renderer):
     """The renderer's lights as VTK renders them: (lights, created).
 
-    A renderer without lights and with AutomaticLightCreation creates a headlight at
-    its first render; that light (a default vtkLight turned into a headlight) is
-    returned, without adding it to the renderer, with created = True.
+    A renderer with no light switched on and with AutomaticLightCreation appends a
+    headlight when it renders (vtkOpenGLRenderer::UpdateLights, CreateLight); that
+    light (a default vtkLight turned into a headlight) is appended to the returned
+    list, without adding it to the renderer, and created is True.
     """
     lc = renderer.GetLights()
     lc.InitTraversal()
     lights = [lc.GetNextItem() for _ in range(lc.GetNumberOfItems())]
-    if not lights and renderer.GetAutomaticLightCreation():
+    if not any(lt.GetSwitch() > 0 for lt in lights) and renderer.GetAutomaticLightCreation():
         light = vtk.vtkLight()
         light.SetLightTypeToHeadlight()
-        return [light], True
+        return lights + [light], True
     return lights, False
 
 
