@@ -181,13 +181,16 @@ def geometry_layer(scene):
         scene.volume.VisibilityOn()
 
 
-def reference_for(scene, step=DEFAULT_STEP, **kw):
+def reference_for(scene, step=DEFAULT_STEP, lighting="corrected", **kw):
     """The reference image (float RGB) of a scene, cached in the scene per settings.
 
     Opaque actors in the scene's renderer are rendered by VTK alone first; their
-    colour becomes the background and their depth ends the rays.
+    colour becomes the background and their depth ends the rays. A shaded property
+    is lit by the renderer's lights with the ``lighting`` model ("corrected" or
+    "vtk91", see shading.py; the automatic headlight is the same in both).
     """
     cache = scene.notes.setdefault("references", {})
+    kw["lighting"] = lighting
     key = (step, tuple(sorted(kw.items())))
     if key not in cache:
         t = time.perf_counter()
@@ -199,13 +202,15 @@ def reference_for(scene, step=DEFAULT_STEP, **kw):
     return cache[key]
 
 
-def quality_rows(scene, factories, reference=None, frames=1, save_dir=None):
+def quality_rows(scene, factories, reference=None, frames=1, save_dir=None,
+                 lighting="corrected"):
     """Render the scene with each factory and compare with the reference.
 
     factories: list of (label, factory). Returns a list of dicts with keys
     label, psnr, ssim, ms, image. With save_dir, writes <scene>_<i>.png files.
+    Without ``reference``, the reference is reference_for(scene, lighting=lighting).
     """
-    ref = reference_for(scene) if reference is None else reference
+    ref = reference_for(scene, lighting=lighting) if reference is None else reference
     rows = []
     for i, (label, fac) in enumerate(factories):
         img, ms = render_with(fac, scene, frames)
