@@ -40,7 +40,19 @@ centre, independently of OpenGL:
 * VTK 9.1's vtkColorTransferFunction::GetTable returns black for an entry exactly
   at the first node when the table starts below it: those entries use GetColor;
 * optional opaque geometry: a z-buffer (window depth in [0, 1]) ends each ray at
-  the surface, and a background image supplies the surface's colour.
+  the surface, and a background image supplies the surface's colour;
+* shading (``prop.GetShade(0)``) and gradient opacity (a stored, enabled function of
+  component 0) as VTK 9.1's GPU ray caster computes them per sample, in the limit of
+  a vanishing sample distance: VTK's gradients (n/(n-1)-voxel central differences),
+  G(|grad|) on the extinction, the per-sample clamp of the lit colour, the renderer's
+  lights; ``lighting="corrected"`` (default, correct Blinn-Phong in eye space) or
+  ``"vtk91"`` (VTK 9.1's formulas, mistakes included) for light sets other than the
+  automatic headlight, which is VTK 9.1's in both (gradients.py, shading.py,
+  shaded.py; scenes in shaded_scenes.py). Shaded use::
+
+      scene = R.shaded_scene("lightkit", "sharp")      # ShadeOn, a vtkLightKit
+      ref = R.reference_for(scene)                      # lighting="corrected"
+      ref91 = R.reference_for(scene, lighting="vtk91")  # what VTK 9.1 renders
 
 Conventions: float images are RGB in [0, 1], uint8 images in 0..255; every image
 is H x W x 3 with row 0 at the TOP (as written to PNG), which is what
