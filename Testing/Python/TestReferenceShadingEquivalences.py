@@ -9,6 +9,7 @@
    lights; explicit lights= equal to the renderer's give the same image.
 5. The headlight in parallel projection points at the camera position per pixel (not
    -DOP): its vectors differ across the image.
+6. "corrected" is Blinn-Phong of the true normal, checked on a linear field.
 """
 import sys
 
@@ -137,6 +138,62 @@ spread = float(np.degrees(np.arccos(np.clip(vecs @ vecs.mean(axis=0) / np.linalg
     vecs.mean(axis=0)), -1, 1))).max())
 check(spread > 1.0, "parallel projection: the headlight vectors spread %.1f deg (not -DOP)"
       % spread)
+
+
+# 6. The "corrected" model is Blinn-Phong of the true normal: a field linear in world
+# coordinates (so trilinear samples and central differences are exact) in a posed,
+# anisotropic, non-uniformly scaled volume, one directional and one positional light.
+img = R._numpy_to_image(np.zeros((9, 9, 9)), spacing=(0.7, 1.3, 1.1), origin=(2, -1, 3))
+rot = vtk.vtkTransform()
+rot.RotateWXYZ(40.0, 0.3, -1.0, 0.6)
+dm = vtk.vtkMatrix3x3()
+for i in range(3):
+    for j in range(3):
+        dm.SetElement(i, j, rot.GetMatrix().GetElement(i, j))
+img.SetDirectionMatrix(dm)
+pose = R.make_scene(img, vtk.vtkVolumeProperty(), (32, 32), azimuth=30, elevation=20,
+                    orientation=(15, -25, 40), position=(3, 1, -2), scale=(1.0, 1.4, 0.8))
+m = R.index_to_world_matrix(img, pose.volume)
+g_world = np.array([0.3, -0.5, 0.8])
+kk, jj, ii = np.meshgrid(*[np.arange(9.0)] * 3, indexing="ij")
+idx = np.stack([ii, jj, kk, np.ones_like(ii)], axis=-1)
+field = (idx @ m.T)[..., :3] @ g_world
+R.shade_property(pose.property, (0.15, 0.6, 0.4, 12.0))
+sun = light("scene")
+sun.SetPosition(5.0, 8.0, 20.0)
+sun.SetFocalPoint(0.0, 0.0, 0.0)
+lamp = light("scene", positional=True)
+lamp.SetPosition(-4.0, 10.0, 6.0)
+lamp.SetConeAngle(180.0)
+lamp.SetAttenuationValues(1.0, 0.02, 0.001)
+lamp.SetAmbientColor(0.3, 0.2, 0.1)
+lamp.SetDiffuseColor(0.9, 0.8, 0.6)
+model = R.Lighting(pose.renderer, pose.volume, img, pose.property, "corrected", [sun, lamp])
+pts = np.random.default_rng(9).uniform(2.0, 6.0, (40, 3))  # (x, y, z) index positions
+grad = R.vtk_gradient(field, pts[:, ::-1].T, img.GetSpacing())
+A, S = model.terms(grad, pts)
+n = g_world / np.linalg.norm(g_world)
+p_w = np.c_[pts, np.ones(len(pts))] @ m.T
+v = np.array(pose.renderer.GetActiveCamera().GetPosition()) - p_w[:, :3]
+v /= np.linalg.norm(v, axis=1, keepdims=True)
+want_a = np.full((len(pts), 3), 0.15 * 0.3)  # ka * the lamp's ambient colour (sun: 0)
+want_a *= np.array([1.0, 2 / 3, 1 / 3])
+want_s = np.zeros((len(pts), 3))
+for lt in (sun, lamp):
+    to = np.array(lt.GetPosition()) - (p_w[:, :3] if lt.GetPositional() else
+                                       np.array(lt.GetFocalPoint()))
+    dist = np.linalg.norm(to, axis=1) if to.ndim == 2 else np.zeros(len(pts))
+    lv = to / np.linalg.norm(to, axis=-1, keepdims=True) * np.ones((len(pts), 1))
+    a0, a1, a2 = lt.GetAttenuationValues() if lt.GetPositional() else (1.0, 0.0, 0.0)
+    att = 1.0 / (a0 + a1 * dist + a2 * dist ** 2)
+    nl = np.abs(lv @ n)
+    hv = lv + v
+    nh = np.abs((hv / np.linalg.norm(hv, axis=1, keepdims=True)) @ n)
+    want_a += 0.6 * (att * nl)[:, None] * np.array(lt.GetDiffuseColor())[None, :]
+    want_s += 0.4 * (att * nh ** 12.0)[:, None] * np.array(lt.GetSpecularColor())[None, :]
+err = max(float(np.abs(A - want_a).max()), float(np.abs(S - want_s).max()))
+check(err < 1e-9 and float(S.max()) > 1e-3, "corrected model = Blinn-Phong of the true normal "
+      "(posed, anisotropic, scaled volume; directional + positional light): %.2g" % err)
 
 if FAILED:
     sys.exit("FAILED: %d check(s)" % len(FAILED))

@@ -261,7 +261,7 @@ class Lighting:
                 lv = _normalize(to_light)
                 a = lt["atten"]
                 att = 1.0 / (a[0] + a[1] * dist + a[2] * dist * dist)
-                if lt["cone"] < 90.0:
+                if lt["cone"] <= 90.0:
                     cd = -lv @ lt["ld"]
                     inside = cd >= np.cos(np.radians(lt["cone"]))
                     att = np.where(inside, att * np.maximum(cd, 0.0) ** lt["exponent"], 0.0)
