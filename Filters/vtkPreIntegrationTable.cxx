@@ -238,6 +238,21 @@ int vtkPreIntegrationTable::RequestData(
     return 1;
   }
   float* out = table->GetPointer(0);
+  vtkNew<vtkFloatArray> frontTable;
+  float* front = nullptr;
+  if (this->ComputeFrontWeighted)
+  {
+    frontTable->SetName(vtkPreIntegrationTable::GetFrontWeightedArrayName());
+    frontTable->SetNumberOfComponents(4);
+    frontTable->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
+    front = frontTable->GetPointer(0);
+    if (frontTable->GetNumberOfTuples() != static_cast<vtkIdType>(n) * n || !front)
+    {
+      vtkErrorMacro("Could not allocate a front-weighted table of " << n << " x " << n
+                                                                    << " RGBA floats.");
+      return 1;
+    }
+  }
 
   this->UpdateProgress(0.0);
   auto progress = [this](double p) {
@@ -248,13 +263,13 @@ int vtkPreIntegrationTable::RequestData(
   switch (this->Method)
   {
     case IntegralFunctions:
-      done = vtkPreIntegrationTableInternals::ComputeIntegralFunctions(tf, d, out, progress);
+      done = vtkPreIntegrationTableInternals::ComputeIntegralFunctions(tf, d, out, front, progress);
       break;
     case BruteForce:
-      done = vtkPreIntegrationTableInternals::ComputeBruteForce(tf, d, out, progress);
+      done = vtkPreIntegrationTableInternals::ComputeBruteForce(tf, d, out, front, progress);
       break;
     default:
-      done = vtkPreIntegrationTableInternals::ComputeExact(tf, d, out, progress);
+      done = vtkPreIntegrationTableInternals::ComputeExact(tf, d, out, front, progress);
       break;
   }
   if (!done)
@@ -266,6 +281,10 @@ int vtkPreIntegrationTable::RequestData(
   output->SetOrigin(range[0], range[0], 0.0);
   output->SetSpacing(delta, delta, 1.0);
   output->GetPointData()->SetScalars(table);
+  if (front)
+  {
+    output->GetPointData()->AddArray(frontTable);
+  }
 
   vtkFieldData* fd = output->GetFieldData();
   vtkNew<vtkDoubleArray> fdD;
@@ -298,4 +317,5 @@ void vtkPreIntegrationTable::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "UseInputScalarRange: " << this->UseInputScalarRange << "\n";
   os << indent << "Method: " << this->GetMethodAsString() << "\n";
+  os << indent << "ComputeFrontWeighted: " << this->ComputeFrontWeighted << "\n";
 }

@@ -27,6 +27,19 @@
  * back scalar. Field data: "SampleDistance", "ScalarRange", "ScalarOpacityUnitDistance",
  * "Method".
  *
+ * Front-weighted table (ComputeFrontWeighted, off by default), for interpolated
+ * pre-integrated lighting (Lum, Wilson & Ma 2004): lighting evaluated at the front and the
+ * back of the slab and interpolated linearly, with weight 1 - w at the front:
+ *
+ *   A_f(sf,sb) = d * int_0^1 (1 - w) tau(s(w)) T(w) dw
+ *   C_f(sf,sb) = d * int_0^1 (1 - w) c(s(w)) tau(s(w)) T(w) dw
+ *
+ * with T(w) = exp(-d * int_0^w tau). The back shares are C - C_f and alpha - A_f, so a
+ * slab lit by (M_f, S_f) at its front and (M_b, S_b) at its back emits
+ * M_f C_f + M_b (C - C_f) + S_f A_f + S_b (alpha - A_f). When on, the output has a second
+ * 4-component float point-data array "PreIntegrationFront" (GetFrontWeightedArrayName();
+ * C_f RGB, A_f; not the active scalars) on the same grid; the first array is unchanged.
+ *
  * Input port 0 is optional: when a vtkImageData is connected and UseInputScalarRange is
  * on, the range of its active point scalars (component 0) is the table's scalar range.
  * A constant input (lo == hi) is not an error: the table then covers
@@ -151,6 +164,24 @@ public:
   static const char* GetMethodAsString(int method);
   ///@}
 
+  ///@{
+  /**
+   * Also compute the front-weighted table (C_f, A_f) as the point-data array
+   * "PreIntegrationFront" (see the class comment). Exact and BruteForce integrate it
+   * exactly (as the table); IntegralFunctions gives its analogue without attenuation
+   * inside the slab, A_f = alpha int (1 - w) tau / int tau (and C_f likewise), as
+   * approximate as its colour. About doubles Exact's time. Default off.
+   */
+  /// Sets whether the front-weighted table is computed.
+  vtkSetMacro(ComputeFrontWeighted, vtkTypeBool);
+  /// Returns whether the front-weighted table is computed.
+  vtkGetMacro(ComputeFrontWeighted, vtkTypeBool);
+  /// ComputeFrontWeightedOn() / ComputeFrontWeightedOff().
+  vtkBooleanMacro(ComputeFrontWeighted, vtkTypeBool);
+  /// The name of the front-weighted table's point-data array: "PreIntegrationFront".
+  static const char* GetFrontWeightedArrayName() { return "PreIntegrationFront"; }
+  ///@}
+
   /**
    * The table size used for execution: TableSize when set (non-zero), otherwise 256
    * without input and 512 with one, whatever its type. 8-bit data too: interpolated
@@ -189,6 +220,7 @@ protected:
   double ScalarRange[2] = { 0.0, 255.0 };
   vtkTypeBool UseInputScalarRange = 1;
   int Method = Exact;
+  vtkTypeBool ComputeFrontWeighted = 0;
 
 private:
   vtkPreIntegrationTable(const vtkPreIntegrationTable&) = delete;

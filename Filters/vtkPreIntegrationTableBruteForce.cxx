@@ -1,4 +1,5 @@
-// The BruteForce table integrator (ComputeBruteForce), O(N^3 x 16), for validation. It
+// The BruteForce table integrator (ComputeBruteForce), O(N^3 x 16), for validation: the
+// table and the front-weighted table, each entry compositing its pieces one by one. It
 // sees the transfer functions only as a SampledTransferFunction. The table math knows no
 // OpenGL and no pipeline.
 #include "vtkPreIntegrationTableIntegrators.h"
@@ -16,10 +17,11 @@ namespace
 class BruteForceKernel
 {
 public:
-  BruteForceKernel(const SampledTransferFunction& tf, double d, float* out)
+  BruteForceKernel(const SampledTransferFunction& tf, double d, float* out, float* front)
     : TF(tf)
     , D(d)
     , Out(out)
+    , FrontOut(front)
   {
   }
 
@@ -76,25 +78,91 @@ public:
         }
         of[3] = static_cast<float>(1.0 - t);
         ob[3] = static_cast<float>(1.0 - tb);
+        if (this->FrontOut)
+        {
+          this->FrontWeighted(i, j, w, this->FrontOut + 4 * (static_cast<size_t>(j) * n + i),
+            this->FrontOut + 4 * (static_cast<size_t>(i) * n + j));
+        }
       }
     }
   }
 
 private:
+  // The slabs between table values i < j, both ways, composited with the lighting weight
+  // 1 - w (w = the position in the slab, 0 at its front): sf = i, sb = j into of and
+  // sf = j, sb = i into ob. The weight is linear in the position, so on a piece (tau
+  // constant, colour linear) the integrand is quadratic: WeightedEmission.
+  void FrontWeighted(int i, int j, const std::vector<DepthWeights>& w, float* of, float* ob)
+  {
+    const SampledTransferFunction& tf = this->TF;
+    const int p0 = tf.BinStart[i];
+    const int p1 = tf.BinStart[j];
+    const double x0 = tf.X[p0];
+    const double length = tf.X[p1] - x0;
+    double t = 1.0, f[4] = { 0, 0, 0, 0 };
+    for (int p = p0; p < p1; ++p) // front to back: 1 - w from 1 at x0 to 0 at the end
+    {
+      const double a = this->D / (j - i) * tf.PieceDepth[p];
+      if (!(a > 0.0))
+      {
+        continue;
+      }
+      const double e2 = SecondMoment(a, w[p]);
+      const double l0 = 1.0 - (tf.X[p] - x0) / length;
+      const double l1 = 1.0 - (tf.X[p + 1] - x0) / length;
+      const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(p)];
+      for (int c = 0; c < 3; ++c)
+      {
+        f[c] += t * WeightedEmission(w[p], e2, l0, l1, c0[c], c0[c + 3]);
+      }
+      f[3] += t * WeightedEmission(w[p], e2, l0, l1, 1.0, 1.0);
+      t *= w[p].Transmittance;
+    }
+    double tb = 1.0, b[4] = { 0, 0, 0, 0 };
+    for (int p = p1 - 1; p >= p0; --p) // back to front: 1 - w from 0 at x0 + length
+    {
+      const double a = this->D / (j - i) * tf.PieceDepth[p];
+      if (!(a > 0.0))
+      {
+        continue;
+      }
+      const double e2 = SecondMoment(a, w[p]);
+      const double l0 = (tf.X[p + 1] - x0) / length;
+      const double l1 = (tf.X[p] - x0) / length;
+      const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(p)];
+      for (int c = 0; c < 3; ++c)
+      {
+        b[c] += tb * WeightedEmission(w[p], e2, l0, l1, c0[c + 3], c0[c]);
+      }
+      b[3] += tb * WeightedEmission(w[p], e2, l0, l1, 1.0, 1.0);
+      tb *= w[p].Transmittance;
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      of[c] = static_cast<float>(f[c]);
+      ob[c] = static_cast<float>(b[c]);
+    }
+  }
+
   const SampledTransferFunction& TF;
   const double D;
   float* const Out;
+  float* const FrontOut; // nullptr: no front-weighted table
   vtkSMPThreadLocal<std::vector<DepthWeights>> Scratch;
 };
 
 } // anonymous namespace
 
 //------------------------------------------------------------------------------
-bool ComputeBruteForce(
-  const SampledTransferFunction& tf, double d, float* out, const ProgressFunction& progress)
+bool ComputeBruteForce(const SampledTransferFunction& tf, double d, float* out, float* front,
+  const ProgressFunction& progress)
 {
   WriteDiagonal(tf, d, out);
-  BruteForceKernel kernel(tf, d, out);
+  if (front)
+  {
+    WriteFrontDiagonal(tf, d, front);
+  }
+  BruteForceKernel kernel(tf, d, out, front);
   return RunBatched(1, tf.TableSize, tf.TableSize, kernel, progress);
 }
 

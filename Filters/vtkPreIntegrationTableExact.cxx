@@ -1,7 +1,8 @@
-// The Exact table integrator (ComputeExact): owns the interval model (the colour moments
-// of every bin interval) and the sliding-window kernel over it. It sees the transfer
-// functions only as a SampledTransferFunction. The table math knows no OpenGL and no
-// pipeline.
+// The Exact table integrator (ComputeExact): the sliding-window kernel over the interval
+// model (vtkPreIntegrationTableExactModel.h), for the table and the front-weighted table.
+// It sees the transfer functions only as a SampledTransferFunction. The table math knows
+// no OpenGL and no pipeline.
+#include "vtkPreIntegrationTableExactModel.h"
 #include "vtkPreIntegrationTableIntegrators.h"
 
 #include "vtkSMPThreadLocal.h"
@@ -22,132 +23,17 @@ namespace
 // interval's sampled colour), which integrates exactly in closed form, and the P parts
 // share the transmittance exp(-A / P). P grows with the sub-slab's depth A (P = 1 for
 // thin ones); the thickest sub-slabs composite the sampled pieces themselves.
-constexpr int MaxSegments = 16;                   // P in 1, 2, 4, 8, 16
-constexpr int SegmentsPerInterval = 2 * MaxSegments - 1; // all levels
-constexpr int SegmentStride = 6;                  // mean RGB, slope RGB
-constexpr double MaxSegmentDepth = 0.1;           // a = A / P above this: next level
 constexpr int GroupSize = 8; // slab lengths k per task: their entries lie side by side
 
-struct IntervalModel
-{
-  int Intervals = 0;
-  std::vector<double> Depth;    // per interval: optical depth per unit sub-slab length
-  std::vector<double> InverseDepth; // 1 / Depth (0 where Depth is 0)
-  std::vector<double> Segments; // per interval: SegmentsPerInterval x SegmentStride
-
-  const double* Level(int m, int p) const
-  {
-    return this->Segments.data() +
-      (static_cast<size_t>(m) * SegmentsPerInterval + (p - 1)) * SegmentStride;
-  }
-
-  void Build(const SampledTransferFunction& tf)
-  {
-    this->Intervals = tf.TableSize - 1;
-    this->Depth.assign(this->Intervals, 0.0);
-    this->InverseDepth.assign(this->Intervals, 0.0);
-    this->Segments.assign(
-      static_cast<size_t>(this->Intervals) * SegmentsPerInterval * SegmentStride, 0.0);
-    vtkSMPTools::For(0, this->Intervals, [&](vtkIdType m0, vtkIdType m1) {
-      std::vector<double> phi;
-      for (vtkIdType m = m0; m < m1; ++m)
-      {
-        this->BuildInterval(tf, static_cast<int>(m), phi);
-      }
-    });
-  }
-
-  void BuildInterval(const SampledTransferFunction& tf, int m, std::vector<double>& phi)
-  {
-    const int j0 = tf.BinStart[m];
-    const int j1 = tf.BinStart[m + 1];
-    phi.assign(j1 - j0 + 1, 0.0);
-    for (int j = j0; j < j1; ++j)
-    {
-      phi[j - j0 + 1] = phi[j - j0] + tf.PieceDepth[j];
-    }
-    const double total = phi.back();
-    this->Depth[m] = total;
-    if (!(total > 0.0))
-    {
-      return;
-    }
-    this->InverseDepth[m] = 1.0 / total;
-    for (double& p : phi)
-    {
-      p /= total; // the last one is exactly 1
-    }
-    // Moments on the finest level by walking the pieces, the coarser levels by merging
-    // pairs of parts.
-    double* fine = this->Segments.data() +
-      (static_cast<size_t>(m) * SegmentsPerInterval + (MaxSegments - 1)) * SegmentStride;
-    const int p = MaxSegments;
-    // m0 = int f dt, m1 = int f t dt over each part, t its local coordinate in [0, 1]
-    for (int j = j0; j < j1; ++j)
-    {
-      const double a = phi[j - j0];
-      const double b = phi[j - j0 + 1];
-      if (!(b > a))
-      {
-        continue; // a transparent piece emits nothing
-      }
-      const double* ca = &tf.PieceColor[6 * static_cast<size_t>(j)];
-      const double* cb = ca + 3;
-      for (int part = std::min(p - 1, static_cast<int>(a * p)); part < p; ++part)
-      {
-        const double u = std::max(a, static_cast<double>(part) / p);
-        const double v = (part == p - 1) ? b : std::min(b, static_cast<double>(part + 1) / p);
-        if (v > u)
-        {
-          const double tu = u * p - part;
-          const double tv = v * p - part;
-          const double len = tv - tu;
-          const double wu = (u - a) / (b - a);
-          const double wv = (v - a) / (b - a);
-          double* x = fine + static_cast<size_t>(part) * SegmentStride;
-          for (int c = 0; c < 3; ++c)
-          {
-            const double fu = ca[c] + (cb[c] - ca[c]) * wu;
-            const double fv = ca[c] + (cb[c] - ca[c]) * wv;
-            x[c] += len * 0.5 * (fu + fv);
-            x[3 + c] += len * (fu * (2.0 * tu + tv) + fv * (tu + 2.0 * tv)) / 6.0;
-          }
-        }
-        if (v >= b)
-        {
-          break;
-        }
-      }
-    }
-    for (int q = MaxSegments / 2; q >= 1; q /= 2)
-    {
-      const double* child = this->Level(m, 2 * q);
-      double* parent = this->Segments.data() +
-        (static_cast<size_t>(m) * SegmentsPerInterval + (q - 1)) * SegmentStride;
-      for (int part = 0; part < q; ++part)
-      {
-        const double* l = child + 2 * part * SegmentStride;
-        const double* r = l + SegmentStride;
-        double* x = parent + part * SegmentStride;
-        for (int c = 0; c < 3; ++c)
-        {
-          x[c] = 0.5 * (l[c] + r[c]);
-          x[3 + c] = 0.25 * (l[3 + c] + r[c] + r[3 + c]);
-        }
-      }
-    }
-    // (mean, first moment) -> (mean, slope of the L2-best line)
-    double* all = this->Segments.data() + static_cast<size_t>(m) * SegmentsPerInterval * SegmentStride;
-    for (int part = 0; part < SegmentsPerInterval; ++part)
-    {
-      double* x = all + part * SegmentStride;
-      for (int c = 0; c < 3; ++c)
-      {
-        x[3 + c] = 12.0 * (x[3 + c] - 0.5 * x[c]);
-      }
-    }
-  }
-};
+// The front-weighted table (see SetComputeFrontWeighted) needs the first moment of the
+// position w in the slab, B = d int w c tau T dw (RGB, and A with c = 1); then
+// C_f = C - B, A_f = alpha - B. A slab of k sub-slabs m = 0 ... k - 1 has w = (m + t) / k,
+// t the position inside sub-slab m, so k B = sum_m T_<m (m C_m + M_m) with M_m the
+// sub-slab's own moment h int t c tau T dt. Runs X, Y of n_X, n_Y sub-slabs compose
+// associatively: k B_XY = k B_X + T_X (k B_Y + n_X C_Y). Within a sub-slab t is a
+// function of the optical depth phi (piecewise linear: tau is constant on each piece), so
+// M_m is integrated as the colour is, with g(phi) = t(phi) (c(phi), 1) in place of c: the
+// model holds the mean and L2-best slope of g per part.
 
 struct ExactScratch
 {
@@ -156,6 +42,10 @@ struct ExactScratch
   std::vector<double> SufT, SufF, SufB; // composites from m to the block end
   std::vector<DepthWeights> Pieces;
   std::vector<float> Front, Back; // GroupSize x N entries of sf < sb and sf > sb
+  // Front-weighted table only, RGBA per sub-slab: the moments M in both orders, the run
+  // moments k B from the block start to m and from m to the block end, both orders.
+  std::vector<double> MF, MB, PreMF, PreMB, SufMF, SufMB;
+  std::vector<float> FrontFW, BackFW; // as Front, Back
 
   void Resize(int m)
   {
@@ -174,16 +64,33 @@ struct ExactScratch
       v->assign(3 * static_cast<size_t>(m), 0.0);
     }
   }
+
+  void ResizeFrontWeighted(int m)
+  {
+    if (static_cast<int>(this->MF.size()) == 4 * m)
+    {
+      return;
+    }
+    this->FrontFW.assign(static_cast<size_t>(GroupSize) * 4 * (m + 1), 0.0f);
+    this->BackFW.assign(static_cast<size_t>(GroupSize) * 4 * (m + 1), 0.0f);
+    for (auto* v : { &this->MF, &this->MB, &this->PreMF, &this->PreMB, &this->SufMF,
+           &this->SufMB })
+    {
+      v->assign(4 * static_cast<size_t>(m), 0.0);
+    }
+  }
 };
 
 class ExactKernel
 {
 public:
-  ExactKernel(const SampledTransferFunction& tf, const IntervalModel& model, double d, float* out)
+  ExactKernel(const SampledTransferFunction& tf, const IntervalModel& model, double d,
+    float* out, float* front)
     : TF(tf)
     , Model(model)
     , D(d)
     , Out(out)
+    , FrontOut(front)
   {
   }
 
@@ -195,6 +102,10 @@ public:
   {
     ExactScratch& s = this->Scratch.Local();
     s.Resize(this->Model.Intervals);
+    if (this->FrontOut)
+    {
+      s.ResizeFrontWeighted(this->Model.Intervals);
+    }
     const int n = this->TF.TableSize;
     for (vtkIdType g = g0; g < g1; ++g)
     {
@@ -205,8 +116,19 @@ public:
         this->SubSlabs(k, s);
         this->Windows(k, s, &s.Front[static_cast<size_t>(k - k0) * 4 * n],
           &s.Back[static_cast<size_t>(k - k0) * 4 * n]);
+        if (this->FrontOut)
+        {
+          this->SubSlabMoments(k, s);
+          this->MomentRuns(k, s);
+          this->MomentWindows(k, s, &s.FrontFW[static_cast<size_t>(k - k0) * 4 * n],
+            &s.BackFW[static_cast<size_t>(k - k0) * 4 * n]);
+        }
       }
-      this->Scatter(k0, k1, s);
+      this->Scatter(k0, k1, s.Front, s.Back, this->Out);
+      if (this->FrontOut)
+      {
+        this->Scatter(k0, k1, s.FrontFW, s.BackFW, this->FrontOut);
+      }
     }
   }
 
@@ -327,22 +249,227 @@ private:
     s.T[m] = tf_;
   }
 
+  // Front-weighted table: the moments M of every sub-slab of length d / k, both orders
+  // (MB: traversed from its back, t measured from there), RGBA. As SubSlabs, with g.
+  void SubSlabMoments(int k, ExactScratch& s)
+  {
+    const double h = this->D / k;
+    const double inverseH = k / this->D;
+    for (int m = 0; m < this->Model.Intervals; ++m)
+    {
+      double* mf = &s.MF[4 * static_cast<size_t>(m)];
+      double* mb = &s.MB[4 * static_cast<size_t>(m)];
+      const double depth = h * this->Model.Depth[m];
+      if (!(depth > 0.0))
+      {
+        mf[0] = mf[1] = mf[2] = mf[3] = mb[0] = mb[1] = mb[2] = mb[3] = 0.0;
+        continue;
+      }
+      if (depth > MaxSegmentDepth * MaxSegments)
+      {
+        this->CompositeMoments(m, h, mf, mb);
+        continue;
+      }
+      const double inverseDepth = inverseH * this->Model.InverseDepth[m];
+      int p = 1;
+      while (depth > MaxSegmentDepth * p)
+      {
+        p *= 2;
+      }
+      const DepthWeights w = Weights(depth / p, p * inverseDepth);
+      const double q = w.Transmittance;
+      const double g = w.E1 - 0.5 * w.Alpha; // weight of the slope
+      const double* seg = this->Model.MomentLevel(m, p);
+      double f[4] = { 0, 0, 0, 0 }, r[4] = { 0, 0, 0, 0 };
+      for (int i = p - 1; i >= 0; --i) // front to back
+      {
+        const double* x = seg + MomentStride * i;
+        for (int c = 0; c < 4; ++c)
+        {
+          f[c] = f[c] * q + w.Alpha * x[c] + g * x[4 + c];
+        }
+      }
+      for (int i = 0; i < p; ++i) // back to front: slope reversed
+      {
+        const double* x = seg + MomentStride * i;
+        for (int c = 0; c < 4; ++c)
+        {
+          r[c] = r[c] * q + w.Alpha * x[c] - g * x[4 + c];
+        }
+      }
+      // From the back the position is 1 - t: M_b = (back-to-front composite) - r.
+      const double* b = &s.B[3 * static_cast<size_t>(m)];
+      for (int c = 0; c < 4; ++c)
+      {
+        mf[c] = f[c];
+        mb[c] = (c < 3 ? b[c] : 1.0 - s.T[m]) - r[c];
+      }
+    }
+  }
+
+  // A thick sub-slab's moments from its sampled pieces (tau constant, colour and t linear
+  // on each: WeightedEmission), both orders.
+  void CompositeMoments(int m, double h, double* mf, double* mb)
+  {
+    const SampledTransferFunction& tf = this->TF;
+    const int j0 = tf.BinStart[m];
+    const int j1 = tf.BinStart[m + 1];
+    const double x0 = tf.X[j0];
+    const double length = tf.X[j1] - x0;
+    double tf_ = 1.0, tb = 1.0;
+    std::fill(mf, mf + 4, 0.0);
+    std::fill(mb, mb + 4, 0.0);
+    for (int j = j0; j < j1; ++j)
+    {
+      const double a = h * tf.PieceDepth[j];
+      if (!(a > 0.0))
+      {
+        continue;
+      }
+      const DepthWeights w = Weights(a);
+      const double e2 = SecondMoment(a, w);
+      const double ta = (tf.X[j] - x0) / length, tb1 = (tf.X[j + 1] - x0) / length;
+      const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(j)];
+      for (int c = 0; c < 4; ++c)
+      {
+        const double ca = c < 3 ? c0[c] : 1.0, cb = c < 3 ? c0[c + 3] : 1.0;
+        mf[c] += tf_ * WeightedEmission(w, e2, ta, tb1, ca, cb);
+      }
+      tf_ *= w.Transmittance;
+    }
+    for (int j = j1 - 1; j >= j0; --j)
+    {
+      const double a = h * tf.PieceDepth[j];
+      if (!(a > 0.0))
+      {
+        continue;
+      }
+      const DepthWeights w = Weights(a);
+      const double e2 = SecondMoment(a, w);
+      const double ta = 1.0 - (tf.X[j + 1] - x0) / length, tb1 = 1.0 - (tf.X[j] - x0) / length;
+      const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(j)];
+      for (int c = 0; c < 4; ++c)
+      {
+        const double ca = c < 3 ? c0[c + 3] : 1.0, cb = c < 3 ? c0[c] : 1.0;
+        mb[c] += tb * WeightedEmission(w, e2, ta, tb1, ca, cb);
+      }
+      tb *= w.Transmittance;
+    }
+  }
+
+  // The run moments k B of the blocks of k sub-slabs, as Windows' prefixes and suffixes
+  // (after Windows, whose composites they read): RGBA, C_Y = (colour, 1 - T_Y).
+  void MomentRuns(int k, ExactScratch& s)
+  {
+    const int intervals = this->Model.Intervals;
+    auto at = [](std::vector<double>& v, int m) { return &v[4 * static_cast<size_t>(m)]; };
+    auto rgb = [](const std::vector<double>& v, int m) { return &v[3 * static_cast<size_t>(m)]; };
+    for (int start = 0; start < intervals; start += k)
+    {
+      const int end = std::min(start + k, intervals) - 1;
+      for (int m = start; m <= end; ++m) // prefixes [start, m]
+      {
+        const double t = s.T[m];
+        const double pt = m > start ? s.PreT[m - 1] : 1.0; // of [start, m - 1]
+        const double* f = rgb(s.F, m);
+        const double* yb = m > start ? rgb(s.PreB, m - 1) : nullptr;
+        const double n = m - start;
+        double* of = at(s.PreMF, m);
+        double* ob = at(s.PreMB, m);
+        const double* lf = m > start ? at(s.PreMF, m - 1) : nullptr;
+        const double* lb = m > start ? at(s.PreMB, m - 1) : nullptr;
+        for (int c = 0; c < 4; ++c)
+        {
+          const double cm = c < 3 ? f[c] : 1.0 - t;
+          const double cy = yb ? (c < 3 ? yb[c] : 1.0 - pt) : 0.0;
+          of[c] = (lf ? lf[c] : 0.0) + pt * (at(s.MF, m)[c] + n * cm); // m at the back
+          ob[c] = at(s.MB, m)[c] + t * ((lb ? lb[c] : 0.0) + cy);      // m at the front
+        }
+      }
+      for (int m = end; m >= start; --m) // suffixes [m, end]
+      {
+        const double t = s.T[m];
+        const double st = m < end ? s.SufT[m + 1] : 1.0; // of [m + 1, end]
+        const double* b = rgb(s.B, m);
+        const double* yf = m < end ? rgb(s.SufF, m + 1) : nullptr;
+        const double n = end - m;
+        double* of = at(s.SufMF, m);
+        double* ob = at(s.SufMB, m);
+        const double* lf = m < end ? at(s.SufMF, m + 1) : nullptr;
+        const double* lb = m < end ? at(s.SufMB, m + 1) : nullptr;
+        for (int c = 0; c < 4; ++c)
+        {
+          const double cm = c < 3 ? b[c] : 1.0 - t;
+          const double cy = yf ? (c < 3 ? yf[c] : 1.0 - st) : 0.0;
+          of[c] = at(s.MF, m)[c] + t * ((lf ? lf[c] : 0.0) + cy);      // m at the front
+          ob[c] = (lb ? lb[c] : 0.0) + st * (at(s.MB, m)[c] + n * cm); // m at the back
+        }
+      }
+    }
+  }
+
+  // The front-weighted entries of the slabs of k intervals, as Windows: C_f = C - B,
+  // A_f = alpha - B_A, with (suffix X of a block) over (prefix Y of the next).
+  void MomentWindows(int k, ExactScratch& s, float* front, float* back)
+  {
+    const int n = this->TF.TableSize;
+    auto at = [](const std::vector<double>& v, int m) { return &v[4 * static_cast<size_t>(m)]; };
+    auto rgb = [](const std::vector<double>& v, int m) { return &v[3 * static_cast<size_t>(m)]; };
+    const double inverseK = 1.0 / k;
+    for (int i = 0; i + k < n; ++i)
+    {
+      const int e = i + k - 1; // the slab covers intervals [i, e]
+      const int r = i % k;     // the suffix has k - r sub-slabs, the prefix r
+      const double st = s.SufT[i];
+      const double pt = r ? s.PreT[e] : 1.0;
+      const double t = r ? st * pt : st;
+      double cf[4], cb[4], bf[4], bb[4];
+      for (int c = 0; c < 4; ++c)
+      {
+        const double xf = c < 3 ? rgb(s.SufF, i)[c] : 1.0 - st;
+        const double xb = c < 3 ? rgb(s.SufB, i)[c] : 1.0 - st;
+        if (!r)
+        {
+          cf[c] = xf;
+          cb[c] = xb;
+          bf[c] = at(s.SufMF, i)[c];
+          bb[c] = at(s.SufMB, i)[c];
+          continue;
+        }
+        const double yf = c < 3 ? rgb(s.PreF, e)[c] : 1.0 - pt;
+        const double yb = c < 3 ? rgb(s.PreB, e)[c] : 1.0 - pt;
+        cf[c] = c < 3 ? xf + st * yf : 1.0 - t;
+        cb[c] = c < 3 ? yb + pt * xb : 1.0 - t;
+        bf[c] = at(s.SufMF, i)[c] + st * (at(s.PreMF, e)[c] + (k - r) * yf);
+        bb[c] = at(s.PreMB, e)[c] + pt * (at(s.SufMB, i)[c] + r * xb);
+      }
+      float* of = front + 4 * static_cast<size_t>(i);
+      float* ob = back + 4 * static_cast<size_t>(i);
+      for (int c = 0; c < 4; ++c)
+      {
+        of[c] = static_cast<float>(cf[c] - bf[c] * inverseK);
+        ob[c] = static_cast<float>(cb[c] - bb[c] * inverseK);
+      }
+    }
+  }
+
   // Row r holds the entries of sf < sb = r at columns r - k and those of sf > sb at
   // columns r + k: for consecutive k, side by side.
-  void Scatter(int k0, int k1, const ExactScratch& s)
+  void Scatter(int k0, int k1, const std::vector<float>& front, const std::vector<float>& back,
+    float* out)
   {
     const int n = this->TF.TableSize;
     for (int r = 0; r < n; ++r)
     {
-      float* row = this->Out + 4 * static_cast<size_t>(r) * n;
+      float* row = out + 4 * static_cast<size_t>(r) * n;
       for (int k = k0; k < k1 && r - k >= 0; ++k)
       {
-        const float* x = &s.Front[(static_cast<size_t>(k - k0) * n + (r - k)) * 4];
+        const float* x = &front[(static_cast<size_t>(k - k0) * n + (r - k)) * 4];
         std::copy(x, x + 4, row + 4 * (r - k));
       }
       for (int k = k0; k < k1 && r + k < n; ++k)
       {
-        const float* x = &s.Back[(static_cast<size_t>(k - k0) * n + r) * 4];
+        const float* x = &back[(static_cast<size_t>(k - k0) * n + r) * 4];
         std::copy(x, x + 4, row + 4 * (r + k));
       }
     }
@@ -440,19 +567,24 @@ private:
   const IntervalModel& Model;
   const double D;
   float* const Out;
+  float* const FrontOut; // nullptr: no front-weighted table
   vtkSMPThreadLocal<ExactScratch> Scratch;
 };
 
 } // anonymous namespace
 
 //------------------------------------------------------------------------------
-bool ComputeExact(
-  const SampledTransferFunction& tf, double d, float* out, const ProgressFunction& progress)
+bool ComputeExact(const SampledTransferFunction& tf, double d, float* out, float* front,
+  const ProgressFunction& progress)
 {
   IntervalModel model;
-  model.Build(tf);
+  model.Build(tf, front != nullptr);
   WriteDiagonal(tf, d, out);
-  ExactKernel kernel(tf, model, d, out);
+  if (front)
+  {
+    WriteFrontDiagonal(tf, d, front);
+  }
+  ExactKernel kernel(tf, model, d, out, front);
   const int groups = (tf.TableSize - 1 + GroupSize - 1) / GroupSize;
   return RunBatched(0, groups, tf.TableSize, kernel, progress);
 }

@@ -21,4 +21,26 @@ void WriteDiagonal(const SampledTransferFunction& tf, double d, float* out)
   }
 }
 
+//------------------------------------------------------------------------------
+void WriteFrontDiagonal(const SampledTransferFunction& tf, double d, float* front)
+{
+  const int n = tf.TableSize;
+  for (int i = 0; i < n; ++i)
+  {
+    const double a = d * tf.NodeTau[i];
+    double share = 0.0;
+    if (a > 0.0)
+    {
+      const DepthWeights w = Weights(a);
+      share = w.Alpha - w.E1;
+    }
+    float* o = front + 4 * (static_cast<size_t>(i) * n + i);
+    for (int c = 0; c < 3; ++c)
+    {
+      o[c] = static_cast<float>(tf.NodeColor[3 * i + c] * share);
+    }
+    o[3] = static_cast<float>(share);
+  }
+}
+
 }

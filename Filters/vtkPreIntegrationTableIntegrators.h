@@ -43,6 +43,35 @@ inline DepthWeights Weights(double a)
   return Weights(a, 1.0 / a);
 }
 
+/// e2 = int_0^1 t^2 a exp(-a t) dt of the depth a of w: the weight of a quadratic term,
+/// for the front-weighted table, whose integrand (lighting weight x colour) is quadratic
+/// on a piece. The recurrence e2 = 2 e1 / a - exp(-a) loses ~1/a^2 digits for small a,
+/// hence a series there.
+inline double SecondMoment(double a, const DepthWeights& w)
+{
+  if (a >= 0.5)
+  {
+    return 2.0 * w.E1 / a - w.Transmittance;
+  }
+  // a sum_k (-a)^k / (k! (k + 3)); 18 terms: the 19th is < 0.5^18 / 18! ~ 6e-22
+  double term = a, sum = a / 3.0;
+  for (int k = 1; k < 18; ++k)
+  {
+    term *= -a / k;
+    sum += term / (k + 3);
+  }
+  return sum;
+}
+
+/// int_0^1 l(t) c(t) a exp(-a t) dt for l and c linear on a piece of depth a (l0, c0 at
+/// its front, l1, c1 at its back): the weighted emission of a constant-tau piece.
+inline double WeightedEmission(
+  const DepthWeights& w, double e2, double l0, double l1, double c0, double c1)
+{
+  const double dl = l1 - l0, dc = c1 - c0;
+  return l0 * c0 * w.Alpha + (l0 * dc + c0 * dl) * w.E1 + dl * dc * e2;
+}
+
 /// Runs f over [first, last) in sequential batches, each in parallel, reporting progress
 /// between batches: about one batch per 2^18 table entries (small tables run in one).
 /// Returns false when progress asks to abort.
@@ -73,6 +102,10 @@ bool RunBatched(vtkIdType first, vtkIdType last, int tableSize, Functor& f,
 
 /// The constant slabs of the diagonal: alpha = 1 - exp(-d tau(s)), C = c(s) alpha.
 void WriteDiagonal(const SampledTransferFunction& tf, double d, float* out);
+
+/// The diagonal of the front-weighted table: a constant slab of depth a = d tau(s) has
+/// A_f = int_0^1 (1 - t) a exp(-a t) dt = alpha - e1 and C_f = c(s) A_f.
+void WriteFrontDiagonal(const SampledTransferFunction& tf, double d, float* front);
 
 }
 

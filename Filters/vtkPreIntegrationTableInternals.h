@@ -4,8 +4,9 @@
  * pipeline: vtkPreIntegrationTable checks the settings, allocates the table and reports.
  *
  * Where it lives: the sampling in vtkPreIntegrationTableSampling.cxx, one file per
- * integrator (vtkPreIntegrationTableExact.cxx, ...IntegralFunctions.cxx,
- * ...BruteForce.cxx) and what they share in vtkPreIntegrationTableIntegrators.h.
+ * integrator (vtkPreIntegrationTableExact.cxx with its interval model in
+ * ...ExactModel.{h,cxx}, ...IntegralFunctions.cxx, ...BruteForce.cxx) and what they share
+ * in vtkPreIntegrationTableIntegrators.h.
  *
  * The model (DESIGN.md section 1): extinction tau(s) = -ln(1 - alpha_u(s)) / u, emission
  * c(s) tau(s), a slab of length d with the scalar linear from sf to sb.
@@ -62,14 +63,16 @@ struct SampledTransferFunction
   int GetNumberOfPieces() const { return static_cast<int>(this->PieceDepth.size()); }
 };
 
-/// Each fills out (4 N N floats, premultiplied RGBA, index 4 (sb N + sf)). They return false
-/// when aborted through progress.
-bool ComputeExact(
-  const SampledTransferFunction& tf, double d, float* out, const ProgressFunction& progress);
-bool ComputeIntegralFunctions(
-  const SampledTransferFunction& tf, double d, float* out, const ProgressFunction& progress);
-bool ComputeBruteForce(
-  const SampledTransferFunction& tf, double d, float* out, const ProgressFunction& progress);
+/// Each fills out (4 N N floats, premultiplied RGBA, index 4 (sb N + sf)) and, unless it
+/// is nullptr, front (the same layout: the front-weighted table C_f RGB, A_f; see
+/// vtkPreIntegrationTable::SetComputeFrontWeighted). They return false when aborted
+/// through progress.
+bool ComputeExact(const SampledTransferFunction& tf, double d, float* out, float* front,
+  const ProgressFunction& progress);
+bool ComputeIntegralFunctions(const SampledTransferFunction& tf, double d, float* out,
+  float* front, const ProgressFunction& progress);
+bool ComputeBruteForce(const SampledTransferFunction& tf, double d, float* out, float* front,
+  const ProgressFunction& progress);
 
 }
 

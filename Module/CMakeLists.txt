@@ -24,6 +24,7 @@ set(sources
   # The table math, by job (see vtkPreIntegrationTableInternals.h).
   ${_filters}/vtkPreIntegrationTableBruteForce.cxx
   ${_filters}/vtkPreIntegrationTableExact.cxx
+  ${_filters}/vtkPreIntegrationTableExactModel.cxx
   ${_filters}/vtkPreIntegrationTableIntegralFunctions.cxx
   ${_filters}/vtkPreIntegrationTableIntegrators.cxx
   ${_filters}/vtkPreIntegrationTableSampling.cxx
@@ -32,6 +33,7 @@ set(sources
   ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx)
 set(private_headers
+  ${_filters}/vtkPreIntegrationTableExactModel.h
   ${_filters}/vtkPreIntegrationTableIntegrators.h
   ${_filters}/vtkPreIntegrationTableInternals.h
   ${_rendering}/vtkPreIntegratedVolumeMapperInternals.h

@@ -86,6 +86,35 @@ inline std::vector<double> ComputeTable(vtkVolumeProperty* property, double lo, 
   return v;
 }
 
+// The filter's table and its front-weighted table ("PreIntegrationFront"), both as
+// doubles [sb][sf][rgba]. Empty on failure.
+inline std::array<std::vector<double>, 2> ComputeTables(vtkVolumeProperty* property, double lo,
+  double hi, int n, double d, int method)
+{
+  vtkNew<vtkPreIntegrationTable> table;
+  table->SetVolumeProperty(property);
+  table->SetScalarRange(lo, hi);
+  table->SetTableSize(n);
+  table->SetSampleDistance(d);
+  table->SetMethod(method);
+  table->ComputeFrontWeightedOn();
+  table->Update();
+  vtkPointData* pd = table->GetOutput()->GetPointData();
+  auto* a = vtkFloatArray::SafeDownCast(pd->GetScalars());
+  auto* f = vtkFloatArray::SafeDownCast(
+    pd->GetArray(vtkPreIntegrationTable::GetFrontWeightedArrayName()));
+  std::array<std::vector<double>, 2> v;
+  const vtkIdType size = static_cast<vtkIdType>(n) * n;
+  if (!a || !f || a->GetNumberOfTuples() != size || f->GetNumberOfTuples() != size ||
+    f->GetNumberOfComponents() != 4)
+  {
+    return v;
+  }
+  v[0].assign(a->GetPointer(0), a->GetPointer(0) + 4 * size);
+  v[1].assign(f->GetPointer(0), f->GetPointer(0) + 4 * size);
+  return v;
+}
+
 // Piecewise-linear evaluation of the nodes of a transfer function, written independently
 // of VTK's (valid for the default midpoint 0.5 / sharpness 0, with clamping).
 struct LinearNodes
@@ -151,12 +180,16 @@ struct ReferenceIntegrator
     this->UnitDistance = p->GetScalarOpacityUnitDistance();
   }
 
-  void Slab(double sf, double sb, double d, int q, double rgba[4]) const
+  // With front: each step weighted by 1 - w (w its midpoint in the slab), i.e. the
+  // front-weighted entry (C_f, A_f).
+  void Slab(double sf, double sb, double d, int q, double rgba[4], bool front = false) const
   {
-    double trans = 1.0, acc[3] = { 0, 0, 0 };
+    double trans = 1.0, acc[3] = { 0, 0, 0 }, share = 0.0;
     for (int i = 0; i < q; ++i)
     {
-      const double s = sf + (i + 0.5) / q * (sb - sf);
+      const double w = (i + 0.5) / q;
+      const double weight = front ? 1.0 - w : 1.0;
+      const double s = sf + w * (sb - sf);
       double a[3], c[3];
       this->Opacity.Eval(s, a);
       this->Color.Eval(s, c);
@@ -165,18 +198,20 @@ struct ReferenceIntegrator
       const double alpha = -std::expm1(-tau * d / q);
       for (int k = 0; k < 3; ++k)
       {
-        acc[k] += trans * alpha * c[k];
+        acc[k] += weight * trans * alpha * c[k];
       }
+      share += weight * trans * alpha;
       trans *= 1.0 - alpha;
     }
     rgba[0] = acc[0];
     rgba[1] = acc[1];
     rgba[2] = acc[2];
-    rgba[3] = 1.0 - trans;
+    rgba[3] = front ? share : 1.0 - trans;
   }
 
-  // Whole table, row-major [sb][sf][rgba], in parallel over rows.
-  std::vector<double> Table(double lo, double hi, int n, double d, int q) const
+  // Whole table, row-major [sb][sf][rgba], in parallel over rows; with front the
+  // front-weighted table.
+  std::vector<double> Table(double lo, double hi, int n, double d, int q, bool front = false) const
   {
     std::vector<double> t(4 * static_cast<size_t>(n) * n);
     const double delta = (hi - lo) / (n - 1);
@@ -185,7 +220,7 @@ struct ReferenceIntegrator
       {
         for (int i = 0; i < n; ++i)
         {
-          this->Slab(lo + i * delta, lo + j * delta, d, q, &t[4 * (j * n + i)]);
+          this->Slab(lo + i * delta, lo + j * delta, d, q, &t[4 * (j * n + i)], front);
         }
       }
     });

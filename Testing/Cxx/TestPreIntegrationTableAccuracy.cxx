@@ -2,11 +2,56 @@
 // (ReferenceIntegrator: 2000 midpoint steps per entry, its own transfer-function
 // evaluation), on narrow spikes whose nodes are >= 4 bins apart.
 // Required: RMS <= 2e-4 over all entries and channels, max <= 2e-3 for d = 0.25, 1, 4 and
-// <= 5e-3 for d = 16 (unit distance 1).
+// <= 5e-3 for d = 16 (unit distance 1). The front-weighted table (ComputeFrontWeighted)
+// against the same quadrature with each step weighted by 1 - w: the same limits, and
+// Exact within 1e-5 of BruteForce; with the option on the first table is bit-identical.
 #include "PreIntegrationTestUtilities.h"
 
 namespace
 {
+// The front-weighted table of the same entries: Exact against the weighted quadrature
+// and against BruteForce; the first table with the option on equal to exact (option off).
+int CheckFrontWeighted(vtkVolumeProperty* property,
+  const preint_test::ReferenceIntegrator& reference, const std::vector<double>& exact, double lo,
+  double hi, int n, double d, double maxAllowed)
+{
+  const auto tables =
+    preint_test::ComputeTables(property, lo, hi, n, d, vtkPreIntegrationTable::Exact);
+  const auto brute =
+    preint_test::ComputeTables(property, lo, hi, n, d, vtkPreIntegrationTable::BruteForce);
+  const std::vector<double> ref = reference.Table(lo, hi, n, d, 2000, true);
+  if (tables[1].size() != ref.size() || brute[1].size() != ref.size())
+  {
+    std::cerr << "FAILED: no front-weighted table for d = " << d << "\n";
+    return 1;
+  }
+  int failures = 0;
+  if (tables[0] != exact)
+  {
+    std::cerr << "FAILED: d " << d << ": the first table changes with ComputeFrontWeighted on\n";
+    ++failures;
+  }
+  const preint_test::ErrorStats e = preint_test::Compare(tables[1], ref);
+  const preint_test::ErrorStats b = preint_test::Compare(tables[1], brute[1]);
+  std::cout << "  front-weighted d " << d << ": Exact vs quadrature RMS " << e.Rms << " max "
+            << e.Max << " at ";
+  preint_test::Describe(std::cout, e.MaxIndex, n);
+  std::cout << "; vs BruteForce max " << b.Max << "\n";
+  if (!(e.Rms <= 2e-4) || !(e.Max <= maxAllowed))
+  {
+    std::cerr << "FAILED: front-weighted d " << d << " RMS " << e.Rms << " (<= 2e-4) max "
+              << e.Max << " (<= " << maxAllowed << ")\n";
+    ++failures;
+  }
+  if (!(b.Max <= 1e-5))
+  {
+    std::cerr << "FAILED: front-weighted d " << d << " Exact vs BruteForce max " << b.Max
+              << " (<= 1e-5)\n";
+    ++failures;
+  }
+  return failures;
+}
+
 // Transfer functions that are not piecewise linear: midpoints and sharpness between opacity
 // nodes, an HSV colour function, opacity clamping off with nodes inside the range. The
 // reference evaluates them with VTK's own GetValue / GetColor at every step (on a sparse
@@ -117,6 +162,7 @@ int TestPreIntegrationTableAccuracy(int, char*[])
                   << " max " << e.Max << " (<= " << maxAllowed << ")\n";
         ++failures;
       }
+      failures += CheckFrontWeighted(property, reference, exact, lo, hi, n, d, maxAllowed);
     }
   }
   failures += CheckVTKEvaluation();

@@ -82,6 +82,22 @@ int TestPreIntegrationTableMTime(int, char*[])
   check("SetMethodToIntegralFunctions", true);
   table->SetMethodToExact();
   check("SetMethodToExact", true);
+  table->ComputeFrontWeightedOn();
+  check("ComputeFrontWeightedOn", true);
+  if (!table->GetOutput()->GetPointData()->GetArray("PreIntegrationFront"))
+  {
+    std::cerr << "FAILED: no PreIntegrationFront array after ComputeFrontWeightedOn\n";
+    ++failures;
+  }
+  table->SetComputeFrontWeighted(1);
+  check("SetComputeFrontWeighted(1) again", false);
+  table->ComputeFrontWeightedOff();
+  check("ComputeFrontWeightedOff", true);
+  if (table->GetOutput()->GetPointData()->GetArray("PreIntegrationFront"))
+  {
+    std::cerr << "FAILED: a PreIntegrationFront array after ComputeFrontWeightedOff\n";
+    ++failures;
+  }
 
   vtkNew<vtkPiecewiseFunction> gray;
   gray->AddPoint(0, 0.5);
