@@ -5,6 +5,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegrationSlicer.cxx
   TestPreIntegrationTableSmoke.cxx
   TestPreIntegrationTableAccuracy.cxx
+  TestPreIntegrationTableFrontWeighted.cxx
   TestPreIntegrationTableMethods.cxx
   TestPreIntegrationTableVTKCrossCheck.cxx
   TestPreIntegrationTableMTime.cxx
