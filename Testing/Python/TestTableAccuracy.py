@@ -1,5 +1,7 @@
 """vtkPreIntegrationTable from Python against the model: an independent numpy quadrature,
-the diagonal, the symmetries, BruteForce, and VTK's vtkUnstructuredGridPreIntegration."""
+the diagonal, the symmetries, BruteForce, and VTK's vtkUnstructuredGridPreIntegration; the
+front-weighted table (ComputeFrontWeighted) against the weighted quadrature, BruteForce and
+a closed form."""
 import sys
 
 import numpy as np
@@ -50,6 +52,38 @@ for d in (0.25, 1.0, 4.0, 16.0):
     check(np.abs(exact[..., :3] - exact.transpose(1, 0, 2)[..., :3]).max() > 0.05,
           "d=%g Exact colour is asymmetric" % d)
 
+# The front-weighted table (C_f, A_f): same limits as the table.
+for d in (0.25, 1.0, 4.0, 16.0):
+    first, front = ref.table(tf.property, LO, HI, N, d, "Exact", front=True)
+    _, brute = ref.table(tf.property, LO, HI, N, d, "BruteForce", front=True)
+    quad = ref.reference(tf, LO, HI, N, d, front=True)
+    rms, mx, at = ref.stats(front, quad)
+    limit = 5e-3 if d >= 16 else 2e-3
+    check(rms <= 2e-4 and mx <= limit,
+          "d=%g front-weighted Exact vs quadrature RMS %.2e (<= 2e-4) max %.2e (<= %g) at "
+          "sb,sf,c=%s" % (d, rms, mx, limit, at))
+    _, mb, _ = ref.stats(front, brute)
+    check(mb <= 1e-5, "d=%g front-weighted Exact vs BruteForce max %.2e (<= 1e-5)" % (d, mb))
+    same = np.array_equal(first, ref.table(tf.property, LO, HI, N, d, "Exact"))
+    check(same, "d=%g the table is bit-identical with ComputeFrontWeighted on" % d)
+    # The back share (alpha - A_f) exceeds the front share where the slab runs into the
+    # near-opaque plateau, and the reverse (the front hides the back) out of it.
+    excess = 2.0 * front[..., 3] - first[..., 3]  # A_f - A_b
+    check(excess.min() < -0.05 and excess.max() > 0.05,
+          "d=%g the back share dominates somewhere (%.2f), the front share elsewhere (%.2f)"
+          % (d, -excess.min(), excess.max()))
+
+# IntegralFunctions' front-weighted analogue ignores the attenuation inside the slab, as
+# its colour does: its error is O(d^2), 10x smaller d -> ~100x smaller error.
+errs = []
+for d in (0.01, 0.001):
+    _, fi = ref.table(tf.property, LO, HI, N, d, "IntegralFunctions", front=True)
+    _, fe = ref.table(tf.property, LO, HI, N, d, "Exact", front=True)
+    errs.append(np.abs(fi - fe).max())
+check(errs[1] <= 0.03 * errs[0] and errs[0] <= 1e-3,
+      "IntegralFunctions front-weighted -> Exact as d^2: %.2e at d=0.01, %.2e at d=0.001"
+      % tuple(errs))
+
 # Colour order, closed form: constant alpha_u, colour red->blue linear in s.
 otf = vtk.vtkPiecewiseFunction()
 otf.AddPoint(0, 0.4)
@@ -72,6 +106,12 @@ for d in (0.3, 3.0):
     err = np.abs(t[..., 0] - red).max()
     check(err <= 1e-5 and t[32, 0, 0] > t[0, 32, 0],
           "d=%g colour order (front hides back) matches the closed form: %.2e" % (d, err))
+    # Front-weighted: int (1 - w) c(w) a exp(-a w) dw, c linear: cf (e0 - e1) + dc (e1 - e2).
+    _, f = ref.table(prop, 0.0, 1.0, 33, d, front=True)
+    e2 = 2.0 / a ** 2 - np.exp(-a) * (1.0 + 2.0 / a + 2.0 / a ** 2)
+    red_f = r[None, :] * (alpha - e1) + (r[:, None] - r[None, :]) * (e1 - e2)
+    err = max(np.abs(f[..., 0] - red_f).max(), np.abs(f[..., 3] - (alpha - e1)).max())
+    check(err <= 1e-5, "d=%g front-weighted closed form (C_f, A_f): %.2e" % (d, err))
 
 # VTK's own pre-integration on the same model: tau linear between shared nodes.
 R, d = 64, 4.0

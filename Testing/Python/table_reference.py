@@ -43,36 +43,50 @@ class SpikyTF:
         return np.stack([np.interp(s, self.cx, self.cy[:, k]) for k in range(3)], -1)
 
 
-def table(prop, lo, hi, n, d, method="Exact"):
-    """The filter's table as float64 [sb, sf, rgba]."""
+def table(prop, lo, hi, n, d, method="Exact", front=False):
+    """The filter's table as float64 [sb, sf, rgba]; with front, (table, front-weighted
+    table "PreIntegrationFront") computed in one execution."""
     t = vtkPreIntegrationTable()
     t.SetVolumeProperty(prop)
     t.SetScalarRange(lo, hi)
     t.SetTableSize(n)
     t.SetSampleDistance(d)
     getattr(t, "SetMethodTo" + method)()
+    t.SetComputeFrontWeighted(front)
     t.Update()
-    scalars = t.GetOutput().GetPointData().GetScalars()
+    pd = t.GetOutput().GetPointData()
+    scalars = pd.GetScalars()
     if scalars is None:
         raise RuntimeError("no table")
-    return vtk_to_numpy(scalars).reshape(n, n, 4).astype(np.float64)
+    first = vtk_to_numpy(scalars).reshape(n, n, 4).astype(np.float64)
+    if not front:
+        return first
+    f = pd.GetArray(t.GetFrontWeightedArrayName())
+    if f is None:
+        raise RuntimeError("no front-weighted table")
+    return first, vtk_to_numpy(f).reshape(n, n, 4).astype(np.float64)
 
 
-def reference(tf, lo, hi, n, d, steps=2000):
-    """Midpoint-rule compositing of `steps` constant sub-slabs per entry, [sb, sf, rgba]."""
+def reference(tf, lo, hi, n, d, steps=2000, front=False):
+    """Midpoint-rule compositing of `steps` constant sub-slabs per entry, [sb, sf, rgba];
+    with front each step weighted by 1 - w (w its midpoint in the slab): (C_f, A_f)."""
     s_axis = lo + np.arange(n) * (hi - lo) / (n - 1)
     sf = s_axis[None, :]
     sb = s_axis[:, None]
     acc = np.zeros((n, n, 3))
     trans = np.ones((n, n))
     h = d / steps
+    share = np.zeros((n, n))
     for q in range(steps):
-        s = sf + (q + 0.5) / steps * (sb - sf)
+        w = (q + 0.5) / steps
+        weight = 1.0 - w if front else 1.0
+        s = sf + w * (sb - sf)
         alpha_u = np.clip(tf.alpha(s), 0.0, 1.0 - 1e-30)
         a = -np.expm1(np.log1p(-alpha_u) * h / tf.unit_distance)
-        acc += (trans * a)[..., None] * tf.rgb(s)
+        acc += (weight * trans * a)[..., None] * tf.rgb(s)
+        share += weight * trans * a
         trans *= 1.0 - a
-    return np.concatenate([acc, (1.0 - trans)[..., None]], -1)
+    return np.concatenate([acc, (share if front else 1.0 - trans)[..., None]], -1)
 
 
 def stats(a, b):
