@@ -362,48 +362,58 @@ private:
   void MomentRuns(int k, ExactScratch& s)
   {
     const int intervals = this->Model.Intervals;
-    auto at = [](std::vector<double>& v, int m) { return &v[4 * static_cast<size_t>(m)]; };
-    auto rgb = [](const std::vector<double>& v, int m) { return &v[3 * static_cast<size_t>(m)]; };
     for (int start = 0; start < intervals; start += k)
     {
       const int end = std::min(start + k, intervals) - 1;
-      for (int m = start; m <= end; ++m) // prefixes [start, m]
+      // Prefixes [start, m]: m joins at the back (forward) and at the front (reverse).
+      double pf[4] = { 0, 0, 0, 0 }, pb[4] = { 0, 0, 0, 0 }, yb[4] = { 0, 0, 0, 0 };
+      double pt = 1.0; // transmittance of [start, m - 1]
+      for (int m = start; m <= end; ++m)
       {
         const double t = s.T[m];
-        const double pt = m > start ? s.PreT[m - 1] : 1.0; // of [start, m - 1]
-        const double* f = rgb(s.F, m);
-        const double* yb = m > start ? rgb(s.PreB, m - 1) : nullptr;
         const double n = m - start;
-        double* of = at(s.PreMF, m);
-        double* ob = at(s.PreMB, m);
-        const double* lf = m > start ? at(s.PreMF, m - 1) : nullptr;
-        const double* lb = m > start ? at(s.PreMB, m - 1) : nullptr;
+        const double* f = &s.F[3 * static_cast<size_t>(m)];
+        const double* mf = &s.MF[4 * static_cast<size_t>(m)];
+        const double* mb = &s.MB[4 * static_cast<size_t>(m)];
+        const double cm[4] = { f[0], f[1], f[2], 1.0 - t };
         for (int c = 0; c < 4; ++c)
         {
-          const double cm = c < 3 ? f[c] : 1.0 - t;
-          const double cy = yb ? (c < 3 ? yb[c] : 1.0 - pt) : 0.0;
-          of[c] = (lf ? lf[c] : 0.0) + pt * (at(s.MF, m)[c] + n * cm); // m at the back
-          ob[c] = at(s.MB, m)[c] + t * ((lb ? lb[c] : 0.0) + cy);      // m at the front
+          pf[c] += pt * (mf[c] + n * cm[c]);
+          pb[c] = mb[c] + t * (pb[c] + yb[c]);
         }
+        std::copy(pf, pf + 4, &s.PreMF[4 * static_cast<size_t>(m)]);
+        std::copy(pb, pb + 4, &s.PreMB[4 * static_cast<size_t>(m)]);
+        pt = s.PreT[m];
+        const double* b = &s.PreB[3 * static_cast<size_t>(m)]; // [m ... start], next Y
+        yb[0] = b[0];
+        yb[1] = b[1];
+        yb[2] = b[2];
+        yb[3] = 1.0 - pt;
       }
-      for (int m = end; m >= start; --m) // suffixes [m, end]
+      // Suffixes [m, end]: m joins at the front (forward) and at the back (reverse).
+      double sf[4] = { 0, 0, 0, 0 }, sb[4] = { 0, 0, 0, 0 }, yf[4] = { 0, 0, 0, 0 };
+      double st = 1.0; // transmittance of [m + 1, end]
+      for (int m = end; m >= start; --m)
       {
         const double t = s.T[m];
-        const double st = m < end ? s.SufT[m + 1] : 1.0; // of [m + 1, end]
-        const double* b = rgb(s.B, m);
-        const double* yf = m < end ? rgb(s.SufF, m + 1) : nullptr;
         const double n = end - m;
-        double* of = at(s.SufMF, m);
-        double* ob = at(s.SufMB, m);
-        const double* lf = m < end ? at(s.SufMF, m + 1) : nullptr;
-        const double* lb = m < end ? at(s.SufMB, m + 1) : nullptr;
+        const double* b = &s.B[3 * static_cast<size_t>(m)];
+        const double* mf = &s.MF[4 * static_cast<size_t>(m)];
+        const double* mb = &s.MB[4 * static_cast<size_t>(m)];
+        const double cm[4] = { b[0], b[1], b[2], 1.0 - t };
         for (int c = 0; c < 4; ++c)
         {
-          const double cm = c < 3 ? b[c] : 1.0 - t;
-          const double cy = yf ? (c < 3 ? yf[c] : 1.0 - st) : 0.0;
-          of[c] = at(s.MF, m)[c] + t * ((lf ? lf[c] : 0.0) + cy);      // m at the front
-          ob[c] = (lb ? lb[c] : 0.0) + st * (at(s.MB, m)[c] + n * cm); // m at the back
+          sf[c] = mf[c] + t * (sf[c] + yf[c]);
+          sb[c] += st * (mb[c] + n * cm[c]);
         }
+        std::copy(sf, sf + 4, &s.SufMF[4 * static_cast<size_t>(m)]);
+        std::copy(sb, sb + 4, &s.SufMB[4 * static_cast<size_t>(m)]);
+        st = s.SufT[m];
+        const double* f = &s.SufF[3 * static_cast<size_t>(m)]; // [m, end], next Y
+        yf[0] = f[0];
+        yf[1] = f[1];
+        yf[2] = f[2];
+        yf[3] = 1.0 - st;
       }
     }
   }

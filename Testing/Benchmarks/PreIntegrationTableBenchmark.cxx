@@ -2,11 +2,14 @@
 //
 //   PreIntegrationTableBenchmark [--sizes 256,1024,4096] [--runs 11] [--methods all]
 //                                [--sample-distance 1] [--max-brute-force 1024]
+//                                [--front-weighted 0|1]
 //
 // Prints one tab-separated line per (method, size): method, N, runs, median ms, min ms,
 // max ms (wall clock), median CPU ms (all threads of the process: insensitive to other
 // processes' load, so a busy machine shows as wall >> CPU / threads). Each run forces a full re-execution (Modified + Update) of the filter, so it
-// includes sampling the transfer functions and allocating the output.
+// includes sampling the transfer functions and allocating the output. With
+// --front-weighted 1 the filter also computes the front-weighted table
+// (ComputeFrontWeighted) and the method is printed with a "+Front" suffix.
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -66,6 +69,7 @@ int main(int argc, char* argv[])
   int runs = 11;
   int maxBruteForce = 1024;
   double d = 1.0;
+  int frontWeighted = 0;
   for (int i = 1; i + 1 < argc; i += 2)
   {
     if (!std::strcmp(argv[i], "--sizes"))
@@ -84,6 +88,10 @@ int main(int argc, char* argv[])
     {
       d = std::atof(argv[i + 1]);
     }
+    else if (!std::strcmp(argv[i], "--front-weighted"))
+    {
+      frontWeighted = std::atoi(argv[i + 1]) ? 1 : 0;
+    }
     else if (!std::strcmp(argv[i], "--max-brute-force"))
     {
       maxBruteForce = std::atoi(argv[i + 1]);
@@ -101,6 +109,8 @@ int main(int argc, char* argv[])
   table->SetVolumeProperty(property);
   table->SetScalarRange(0, 255);
   table->SetSampleDistance(d);
+  table->SetComputeFrontWeighted(frontWeighted);
+  const char* suffix = frontWeighted ? "+Front" : "";
   std::cout << "method\tN\truns\tmedian_ms\tmin_ms\tmax_ms\tcpu_ms\n";
   for (int method : methods)
   {
@@ -110,7 +120,7 @@ int main(int argc, char* argv[])
       table->SetTableSize(n);
       if (method == vtkPreIntegrationTable::BruteForce && n > maxBruteForce)
       {
-        std::cout << table->GetMethodAsString() << "\t" << n << "\t0\tskipped\t\t\t\n";
+        std::cout << table->GetMethodAsString() << suffix << "\t" << n << "\t0\tskipped\t\t\t\n";
         continue;
       }
       table->Update(); // warm-up: allocations, thread pool
@@ -132,7 +142,8 @@ int main(int argc, char* argv[])
         return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
       };
       std::sort(ms.begin(), ms.end());
-      std::cout << table->GetMethodAsString() << "\t" << n << "\t" << r << "\t" << median(ms)
+      std::cout << table->GetMethodAsString() << suffix << "\t" << n << "\t" << r << "\t"
+                << median(ms)
                 << "\t" << ms.front() << "\t" << ms.back() << "\t" << median(cpu) << std::endl;
     }
   }

@@ -17,10 +17,13 @@ def run(args):
            "--runs", str(args.runs if args.quick else max(10, args.runs)),
            "--max-brute-force", "1024"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    # Exact with the front-weighted table (ComputeFrontWeighted), printed as "Exact+Front".
+    out += subprocess.run(cmd + ["--methods", "0", "--front-weighted", "1"],
+                          capture_output=True, text=True, check=True).stdout
     rows = {}
     for line in out.splitlines()[1:]:
         f = line.split("\t")
-        if len(f) >= 6 and f[3] != "skipped":
+        if len(f) >= 6 and f[0] != "method" and f[3] != "skipped":
             rows[(f[0], int(f[1]))] = (int(f[2]), float(f[3]), float(f[4]), float(f[5]),
                                        float(f[6]))
     lines = [
@@ -34,13 +37,14 @@ def run(args):
         "allocation. Transfer function: a ramp with two opacity spikes, non-zero almost "
         "everywhere; d = 1, scalar range [0, 255].",
         "",
-        "| N | Exact ms | IntegralFunctions ms | BruteForce ms | Exact / BruteForce |",
-        "| ---: | ---: | ---: | ---: | ---: |",
+        "| N | Exact ms | IntegralFunctions ms | BruteForce ms | Exact / BruteForce "
+        "| Exact + front-weighted ms | front-weighted cost |",
+        "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     noisy = []
     for n in sizes:
         cells = []
-        for method in ("Exact", "IntegralFunctions", "BruteForce"):
+        for method in ("Exact", "IntegralFunctions", "BruteForce", "Exact+Front"):
             r = rows.get((method, n))
             if r is None:
                 cells.append("skipped (O(N^3): minutes)")
@@ -51,7 +55,10 @@ def run(args):
                 noisy.append("%s N=%d" % (method, n))
         e, b = rows.get(("Exact", n)), rows.get(("BruteForce", n))
         ratio = "%.2g" % (e[1] / b[1]) if e and b else "-"
-        lines.append("| %d | %s | %s |" % (n, " | ".join(cells), ratio))
+        f = rows.get(("Exact+Front", n))
+        cost = "%.2g×" % (f[1] / e[1]) if e and f else "-"
+        lines.append("| %d | %s | %s | %s | %s |"
+                     % (n, " | ".join(cells[:3]), ratio, cells[3], cost))
     lines.append("")
     for n, target in TARGETS.items():
         e = rows.get(("Exact", n))
