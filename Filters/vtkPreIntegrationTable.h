@@ -170,7 +170,8 @@ public:
    * "PreIntegrationFront" (see the class comment). Exact and BruteForce integrate it
    * exactly (as the table); IntegralFunctions gives its analogue without attenuation
    * inside the slab, A_f = alpha int (1 - w) tau / int tau (and C_f likewise), as
-   * approximate as its colour. About doubles Exact's time. Default off.
+   * approximate as its colour. Costs about 3.5x Exact's CPU time (docs/table.md).
+   * Default off.
    */
   /// Sets whether the front-weighted table is computed.
   vtkSetMacro(ComputeFrontWeighted, vtkTypeBool);
