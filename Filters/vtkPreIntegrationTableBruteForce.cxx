@@ -44,6 +44,16 @@ public:
         const double a = h * tf.PieceDepth[j];
         w[j] = a > 0.0 ? Weights(a) : DepthWeights{ 1.0, 0.0, 0.0 };
       }
+      if (this->FrontOut)
+      {
+        std::vector<double>& e2 = this->SecondMoments.Local();
+        e2.resize(pieces);
+        for (int j = 0; j < pieces; ++j)
+        {
+          const double a = h * tf.PieceDepth[j];
+          e2[j] = a > 0.0 ? SecondMoment(a, w[j]) : 0.0;
+        }
+      }
       for (int i = 0; i + k < n; ++i)
       {
         const int j = static_cast<int>(i + k);
@@ -95,6 +105,7 @@ private:
   void FrontWeighted(int i, int j, const std::vector<DepthWeights>& w, float* of, float* ob)
   {
     const SampledTransferFunction& tf = this->TF;
+    const std::vector<double>& e2s = this->SecondMoments.Local();
     const int p0 = tf.BinStart[i];
     const int p1 = tf.BinStart[j];
     const double x0 = tf.X[p0];
@@ -107,7 +118,7 @@ private:
       {
         continue;
       }
-      const double e2 = SecondMoment(a, w[p]);
+      const double e2 = e2s[p];
       const double l0 = 1.0 - (tf.X[p] - x0) / length;
       const double l1 = 1.0 - (tf.X[p + 1] - x0) / length;
       const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(p)];
@@ -126,7 +137,7 @@ private:
       {
         continue;
       }
-      const double e2 = SecondMoment(a, w[p]);
+      const double e2 = e2s[p];
       const double l0 = (tf.X[p + 1] - x0) / length;
       const double l1 = (tf.X[p] - x0) / length;
       const double* c0 = &tf.PieceColor[6 * static_cast<size_t>(p)];
@@ -149,6 +160,7 @@ private:
   float* const Out;
   float* const FrontOut; // nullptr: no front-weighted table
   vtkSMPThreadLocal<std::vector<DepthWeights>> Scratch;
+  vtkSMPThreadLocal<std::vector<double>> SecondMoments; // per piece, with Scratch
 };
 
 } // anonymous namespace

@@ -43,6 +43,24 @@ inline DepthWeights Weights(double a)
   return Weights(a, 1.0 / a);
 }
 
+/// The coefficients 1 / (k! (k + 3)) of SecondMoment's series, computed at compile time.
+struct SecondMomentSeries
+{
+  static constexpr int Terms = 17;
+  double C[Terms];
+  constexpr SecondMomentSeries()
+    : C{}
+  {
+    double factorial = 1.0;
+    for (int k = 0; k < Terms; ++k)
+    {
+      factorial *= k > 0 ? k : 1;
+      this->C[k] = 1.0 / (factorial * (k + 3));
+    }
+  }
+};
+inline constexpr SecondMomentSeries SecondMomentCoefficients{};
+
 /// e2 = int_0^1 t^2 a exp(-a t) dt of the depth a of w: the weight of a quadratic term,
 /// for the front-weighted table, whose integrand (lighting weight x colour) is quadratic
 /// on a piece. The recurrence e2 = 2 e1 / a - exp(-a) loses ~1/a^2 digits for small a,
@@ -53,14 +71,13 @@ inline double SecondMoment(double a, const DepthWeights& w)
   {
     return 2.0 * w.E1 / a - w.Transmittance;
   }
-  // a sum_k (-a)^k / (k! (k + 3)); 18 terms: the 19th is < 0.5^18 / 18! ~ 6e-22
-  double term = a, sum = a / 3.0;
-  for (int k = 1; k < 18; ++k)
+  // a sum_k (-a)^k / (k! (k + 3)), Horner; 17 terms: the 18th is < 0.5^17 / 17! ~ 2e-20
+  double sum = 0.0;
+  for (int k = SecondMomentSeries::Terms - 1; k >= 0; --k)
   {
-    term *= -a / k;
-    sum += term / (k + 3);
+    sum = SecondMomentCoefficients.C[k] - a * sum;
   }
-  return sum;
+  return a * sum;
 }
 
 /// int_0^1 l(t) c(t) a exp(-a t) dt for l and c linear on a piece of depth a (l0, c0 at
