@@ -2,9 +2,11 @@
 // properties it must have, for every method where they hold: closed forms for constant
 // tau and linear colour, zero for a transparent function, 0 <= A_f <= alpha and
 // C_f <= C, A_f >= alpha / 2 when tau decreases along the slab, mirror symmetry, the
-// composition of two half slabs, the array layout, and bad input still an empty output.
+// composition of two half slabs, the array layout, progress and abort, and bad input still
+// an empty output.
 #include "PreIntegrationTestUtilities.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkTestErrorObserver.h"
 
 #include <iomanip>
@@ -243,7 +245,8 @@ void Halves()
 }
 
 // The array: named, 4 float components, N x N, not the active scalars, absent when off;
-// bad input with the option on: still an error and an empty output.
+// progress rises to 1 and an abort empties the output; bad input with the option on: still
+// an error and an empty output.
 void Layout()
 {
   vtkNew<vtkVolumeProperty> property;
@@ -267,6 +270,41 @@ void Layout()
   table->Print(print);
   Check(print.str().find("ComputeFrontWeighted: 1") != std::string::npos,
     "PrintSelf shows ComputeFrontWeighted");
+
+  // Progress: N = 1024 runs in 4 batches.
+  struct Progress
+  {
+    int Events = 0;
+    double Last = -1.0;
+    bool Abort = false;
+  } progress;
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&progress);
+  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void* callData) {
+    auto* p = static_cast<Progress*>(clientData);
+    p->Last = *static_cast<double*>(callData);
+    ++p->Events;
+    if (p->Abort && p->Last > 0.0)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  });
+  table->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  table->SetTableSize(1024);
+  table->Update();
+  Check(progress.Events >= 4 && progress.Last == 1.0 &&
+      table->GetOutput()->GetPointData()->GetArray("PreIntegrationFront"),
+    "progress with the option on: " + Num(progress.Events) + " events up to " +
+      Num(progress.Last));
+  progress.Abort = true;
+  table->Modified();
+  table->Update();
+  Check(table->GetOutput()->GetNumberOfPoints() == 0 &&
+      table->GetOutput()->GetPointData()->GetNumberOfArrays() == 0,
+    "abort with the option on: an empty output");
+  table->SetAbortExecute(0);
+  table->RemoveObserver(onProgress);
+  table->SetTableSize(40);
 
   vtkNew<vtkTest::ErrorObserver> errors;
   table->AddObserver(vtkCommand::ErrorEvent, errors);
