@@ -12,6 +12,7 @@ endif ()
 
 set(private_classes
   ${_rendering}/vtkPreIntegrationAccumulationBuffer
+  ${_rendering}/vtkPreIntegrationBlendModes
   ${_rendering}/vtkPreIntegrationBricks
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationEmptySpace
@@ -56,7 +57,10 @@ foreach (_shader IN ITEMS
     vtkPreIntegrationPreIntegratedFS vtkPreIntegrationPreIntegratedSlabFS
     vtkPreIntegrationPostClassificationFS vtkPreIntegrationClipPlanesFS
     vtkPreIntegrationEarlyTestsFS vtkPreIntegrationExitPassFS
-    vtkPreIntegrationCompositeFS vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS)
+    vtkPreIntegrationCompositeFS vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS
+    # Blend modes and cropping regions (vtkPreIntegrationBlendModes, the CROPPING pieces).
+    vtkPreIntegrationBlendFS vtkPreIntegrationBlendSlabFS vtkPreIntegrationBlendResolveFS
+    vtkPreIntegrationCroppingFS vtkPreIntegrationCroppingLoopFS vtkPreIntegrationCroppingEndFS)
   vtk_encode_string(
     INPUT         "${_rendering}/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

@@ -63,7 +63,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   self->LastSkippedBrickFraction = 0.0;
   bool skip = false;
   double subLo[3], subHi[3];
-  if (self->SkipEmptySpace && this->EmptySpace.GetNumberOfBricks() > 1 && this->SupportsBounds())
+  // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
+  // shows the extreme scalar whatever its opacity, and an average counts every sample.)
+  if (self->SkipEmptySpace && info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
+    this->EmptySpace.GetNumberOfBricks() > 1 && this->SupportsBounds())
   {
     const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
     double skipped = 0.0;
@@ -85,7 +88,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // Back-sample reuse leaves the slabs cut by the box or opaque geometry to an exit pass
   // (clipping planes cut slabs anywhere: no reuse with them).
   const bool preIntegrated = self->ClassificationMode == PreIntegrated;
+  // Nor with the blend modes or cropping masks (the reusing pass composites in its shader).
   const bool reuse = preIntegrated && self->ReuseBackSamples && frame.ClipPlanes.empty() &&
+    info.BlendMode == vtkPreIntegrationBlendModes::Composite && frame.CroppingMask == 0 &&
     this->SupportsFramebufferFetch();
   self->LastReusedBackSamples = reuse;
   const vtkPreIntegrationSlabPasses::Geometry geometry =
@@ -162,10 +167,21 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   state->vtkglDisable(GL_STENCIL_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglDisable(GL_CULL_FACE);
+  const int blendMode = info.BlendMode;
+  if (blendMode != vtkPreIntegrationBlendModes::Composite &&
+    !this->Blend.Update(win, info.Property, this->BlendRange(), error))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
+    return;
+  }
   if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse, skip, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
+  }
+  if (blendMode != vtkPreIntegrationBlendModes::Composite)
+  {
+    vtkPreIntegrationBlendModes::SetBlending(state, blendMode);
   }
   if (skip &&
     !this->EmptySpace.DrawBounds(
@@ -197,6 +213,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   const double width = table.Range[1] - table.Range[0];
   p.ScalarScaleBias[0] = static_cast<float>(this->Volume.GetValueScale() * (n - 1) / (n * width));
   p.ScalarScaleBias[1] = static_cast<float>(-table.Range[0] * (n - 1) / (n * width) + 0.5 / n);
+  if (blendMode != vtkPreIntegrationBlendModes::Composite)
+  {
+    this->SetBlendParameters(self, info, frame, p);
+  }
   p.PreIntegrated = self->ClassificationMode == PreIntegrated;
   p.Reuse = reuse;
   p.Skip = skip;
@@ -211,16 +231,57 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   {
     this->Depth.GetTexture()->Deactivate();
   }
+  if (p.BlendTexture)
+  {
+    p.BlendTexture->Deactivate();
+  }
   table.Texture->Deactivate();
   volumeTex->Deactivate();
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_STENCIL_TEST);
   state->vtkglEnable(GL_BLEND); // the composite blends (the reusing pass did not)
-  if (!this->Accumulation.End(win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2],
-        frame.Viewport[3], error))
+  const bool ended = blendMode == vtkPreIntegrationBlendModes::Composite
+    ? this->Accumulation.End(
+        win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error)
+    : (this->Accumulation.Finish(
+         win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3]),
+        this->Blend.Resolve(win, this->Accumulation.GetColorTexture(), blendMode, error));
+  if (!ended)
   {
     vtkErrorWithObjectMacro(self, "Cannot composite the volume: " << error << ".");
     return;
   }
   self->LastNumberOfSlices = geometry.Slices;
+}
+
+//------------------------------------------------------------------------------
+const double* vtkPreIntegratedVolumeMapper::vtkInternals::BlendRange()
+{
+  // VTK's normalized scalar: 0 .. 1 over the data's range (a flat volume: +-0.5 around it).
+  const double* r = this->Volume.GetScalarRange();
+  const bool flat = !(r[1] > r[0]);
+  this->BlendScalarRange[0] = flat ? r[0] - 0.5 : r[0];
+  this->BlendScalarRange[1] = flat ? r[1] + 0.5 : r[1];
+  return this->BlendScalarRange;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
+  vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info,
+  const vtkPreIntegrationFrame& frame, vtkPreIntegrationSlabPasses::Parameters& p)
+{
+  // The slabs see VTK's normalized scalar s = (v * scale - lo) / (hi - lo).
+  const double* r = this->BlendScalarRange;
+  const double width = r[1] - r[0];
+  p.ScalarScaleBias[0] = static_cast<float>(this->Volume.GetValueScale() / width);
+  p.ScalarScaleBias[1] = static_cast<float>(-r[0] / width);
+  p.BlendMode = info.BlendMode;
+  p.BlendTexture = this->Blend.GetTexture();
+  p.BlendTexture->Activate();
+  const double* avg = self->AverageIPScalarRange;
+  p.AverageRange[0] = static_cast<float>((avg[0] - r[0]) / width);
+  p.AverageRange[1] = static_cast<float>((avg[1] - r[0]) / width);
+  // VTK's additive mode scales the opacity by sample distance / unit distance per sample.
+  const double unit = info.Property->GetScalarOpacityUnitDistance(0);
+  p.AdditiveScale = static_cast<float>(unit > 0.0 ? frame.Distance / unit : frame.Distance);
 }

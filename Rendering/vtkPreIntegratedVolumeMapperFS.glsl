@@ -33,7 +33,10 @@
 // main, vtkPreIntegrationPreIntegrated*FS.glsl) or the post-classification one
 // (vtkPreIntegrationPostClassificationFS.glsl), the clipping planes
 // (vtkPreIntegrationClipPlanesFS.glsl) and the exit pass's main
-// (vtkPreIntegrationExitPassFS.glsl). This part knows no transfer-function math.
+// (vtkPreIntegrationExitPassFS.glsl); in the blend modes (BLEND_MODE) the blend pieces
+// (vtkPreIntegrationBlend*FS.glsl) instead of the classification; with CROPPING the
+// cropping pieces (vtkPreIntegrationCropping*FS.glsl) around the classification.
+// This part knows no transfer-function math.
 
 uniform sampler3D volumeTex;
 uniform sampler2D tableTex;    // N x N (front, back) or N x 1: mean colour, -log2(1 - alpha)
@@ -83,6 +86,7 @@ float eyeDepth(float windowDepth)
 }
 
 //VTK::PreIntegration::Classification::Dec
+//VTK::PreIntegration::Cropping::Dec
 
 #ifdef EXIT_PASS
 //VTK::PreIntegration::ExitPass::Impl
@@ -140,7 +144,9 @@ void main()
   float len = f * rayLength / sampleDistance;
 
   float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
+//VTK::PreIntegration::Cropping::Impl
 //VTK::PreIntegration::Classification::Impl
+//VTK::PreIntegration::Cropping::End
 #ifdef REUSE_BACK_SAMPLES
   accumulated = src + (1.0 - src.a) * accumulated;
 #else

@@ -1,7 +1,8 @@
 // vtkPreIntegratedVolumeMapper's frame set-up (members of its vtkInternals): the input's
 // validation, the volume texture's upload (and the bricks and the table filter's range
 // input made with it), and the per-frame vtkPreIntegrationFrame: matrices, the cropped
-// box, the slice spacing, the clipping planes, the viewport. CPU only apart from the
+// box (or, for cropping masks other than the sub-volume, the cropping regions), the slice
+// spacing, the clipping planes, the viewport. CPU only apart from the
 // upload; knows no transfer-function math and nothing of the passes that use the frame.
 #include "vtkPreIntegratedVolumeMapperInternals.h"
 
@@ -19,6 +20,7 @@
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
+#include "vtkPreIntegrationBlendModes.h"
 #include "vtkPreIntegrationSlicer.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderer.h"
@@ -133,9 +135,16 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     vtkErrorWithObjectMacro(self, "The volume property has no scalar opacity points.");
     return false;
   }
-  if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  info.BlendMode = vtkPreIntegrationBlendModes::FromVTK(self->BlendMode);
+  if (info.BlendMode < 0)
   {
-    this->WarnOnce(self, "Only the composite blend mode is supported; rendering composite.");
+    info.BlendMode = vtkPreIntegrationBlendModes::Composite;
+    this->WarnOnce(self,
+      std::string("The blend mode ") +
+        (self->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND ? "ISOSURFACE_BLEND"
+                                                               : std::to_string(self->BlendMode)) +
+        " is not supported (composite, maximum, minimum, average and additive intensity "
+        "are); rendering composite.");
   }
   if (info.Property->GetShade(0))
   {
@@ -292,7 +301,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupBox(vtkPreIntegratedVolume
   }
   if (self->Cropping)
   {
-    this->Crop(self, info.Image, boxLo, boxHi);
+    this->Crop(self, info, frame, boxLo, boxHi);
   }
   if (!(boxHi[0] > boxLo[0] && boxHi[1] > boxLo[1] && boxHi[2] > boxLo[2]))
   {
@@ -322,14 +331,15 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupBox(vtkPreIntegratedVolume
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegratedVolumeMapper::vtkInternals::Crop(
-  vtkPreIntegratedVolumeMapper* self, vtkImageData* image, double boxLo[3], double boxHi[3])
+void vtkPreIntegratedVolumeMapper::vtkInternals::Crop(vtkPreIntegratedVolumeMapper* self,
+  const vtkPreIntegrationInputInfo& info, vtkPreIntegrationFrame& frame, double boxLo[3],
+  double boxHi[3])
 {
-  if (self->CroppingRegionFlags != VTK_CROP_SUBVOLUME)
+  vtkImageData* image = info.Image;
+  const int flags = self->CroppingRegionFlags & 0x7ffffff; // 27 regions
+  if (flags == 0x7ffffff)
   {
-    this->WarnOnce(self, "Only VTK_CROP_SUBVOLUME cropping is supported; other cropping "
-                         "region flags are ignored.");
-    return;
+    return; // every region kept
   }
   // Cropping planes are in data (physical) coordinates: exact in index space for
   // axis-aligned direction matrices.
@@ -353,10 +363,26 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Crop(
   double a[3], b[3];
   image->TransformPhysicalPointToContinuousIndex(p[0], p[2], p[4], a);
   image->TransformPhysicalPointToContinuousIndex(p[1], p[3], p[5], b);
+  if (flags == VTK_CROP_SUBVOLUME)
+  {
+    // The sub-volume is a box: crop the box (no per-fragment test).
+    for (int k = 0; k < 3; ++k)
+    {
+      boxLo[k] = std::max(boxLo[k], std::min(a[k], b[k]));
+      boxHi[k] = std::min(boxHi[k], std::max(a[k], b[k]));
+    }
+    return;
+  }
+  // Any other mask: the region test in the shader, the planes in texture coordinates
+  // (texture coordinate = (i - e0 + o) / n, as the box's in SetupBox).
+  frame.CroppingMask = flags;
   for (int k = 0; k < 3; ++k)
   {
-    boxLo[k] = std::max(boxLo[k], std::min(a[k], b[k]));
-    boxHi[k] = std::min(boxHi[k], std::max(a[k], b[k]));
+    const int e0 = info.Extent[2 * k], e1 = info.Extent[2 * k + 1];
+    const double o = (e1 > e0 && info.Cells) ? 0.0 : 0.5;
+    const double n = info.TextureSize[k];
+    frame.CropLo[k] = static_cast<float>((std::min(a[k], b[k]) - e0 + o) / n);
+    frame.CropHi[k] = static_cast<float>((std::max(a[k], b[k]) - e0 + o) / n);
   }
 }
 

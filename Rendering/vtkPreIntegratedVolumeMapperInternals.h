@@ -25,6 +25,7 @@
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
+#include "vtkPreIntegrationBlendModes.h"
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationEmptySpace.h"
 #include "vtkPreIntegrationFrame.h"
@@ -53,6 +54,7 @@ public:
   vtkPreIntegrationAccumulationBuffer Accumulation;
   vtkPreIntegrationEmptySpace EmptySpace; // the bricks and the ray bounds
   vtkPreIntegrationSlabPasses Slabs;      // the slice geometry and its passes
+  vtkPreIntegrationBlendModes Blend;      // maximum, minimum, average, additive
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release
   vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window
@@ -125,15 +127,23 @@ private:
     const vtkPreIntegrationSlabPasses::Geometry& geometry, bool skip, bool reuse,
     bool nearBound, bool farBound);
 
+  // The blend modes' scalar range (VTK's normalized scalar) and the passes' parameters.
+  double BlendScalarRange[2] = { 0.0, 1.0 };
+  const double* BlendRange();
+  void SetBlendParameters(vtkPreIntegratedVolumeMapper* self,
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+    vtkPreIntegrationSlabPasses::Parameters& p);
+
   // SetupFrame's steps. The matrices: index -> world, world -> eye -> clip.
   void SetupMatrices(vtkRenderer* ren, vtkVolume* vol, const vtkPreIntegrationInputInfo& info,
     vtkPreIntegrationFrame& frame, vtkMatrix4x4* indexToWorld, vtkMatrix4x4* eyeToClip);
   // The (cropped) box and index -> texture; false when cropped away.
   bool SetupBox(vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info,
     vtkPreIntegrationFrame& frame, vtkMatrix4x4* indexToTex);
-  // The box's index range after VTK_CROP_SUBVOLUME cropping.
-  void Crop(vtkPreIntegratedVolumeMapper* self, vtkImageData* image, double boxLo[3],
-    double boxHi[3]);
+  // Cropping: VTK_CROP_SUBVOLUME crops the box's index range; any other region mask
+  // sets the frame's cropping mask and planes (the shader's region test).
+  void Crop(vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info,
+    vtkPreIntegrationFrame& frame, double boxLo[3], double boxHi[3]);
   // The slice spacing (automatic, level of detail, slice cap).
   void SetupSpacing(vtkPreIntegratedVolumeMapper* self, vtkVolume* vol, const int extent[6],
     vtkMatrix4x4* indexToWorld, vtkPreIntegrationFrame& frame);

@@ -41,6 +41,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Volume.ReleaseGraphicsResources(w);
   this->Depth.ReleaseGraphicsResources(w);
   this->Accumulation.ReleaseGraphicsResources(w);
+  this->Blend.ReleaseGraphicsResources(w);
   this->Tables.ReleaseGraphicsResources(w);
   this->Slabs.Release();
   this->EmptySpace.Release();
@@ -60,6 +61,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->Tables.Drop();
   this->Depth.Drop();
   this->Accumulation.Drop();
+  this->Blend.Drop();
   this->Slabs.Drop();
   this->EmptySpace.Drop();
   this->FramebufferFetch = -1;
@@ -140,7 +142,8 @@ vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
 {
   const vtkIdType buffers =
     static_cast<vtkIdType>(this->Slabs.GetMemorySize() + this->EmptySpace.GetMemorySize());
-  return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers;
+  return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers +
+    this->Blend.GetMemorySize();
 }
 
 //------------------------------------------------------------------------------

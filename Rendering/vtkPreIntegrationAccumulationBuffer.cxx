@@ -165,6 +165,15 @@ bool vtkPreIntegrationAccumulationBuffer::End(
   return true;
 }
 
+void vtkPreIntegrationAccumulationBuffer::Finish(
+  vtkOpenGLRenderWindow* window, int x, int y, int w, int h)
+{
+  vtkOpenGLState* state = window->GetState();
+  state->PopFramebufferBindings();
+  state->vtkglViewport(x, y, w, h);
+  state->vtkglScissor(x, y, w, h);
+}
+
 void vtkPreIntegrationAccumulationBuffer::Drop()
 {
   // The quad's vertex array would be deleted in the current context: kept, like the rest.

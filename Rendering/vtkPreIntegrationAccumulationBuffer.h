@@ -57,6 +57,13 @@ public:
    */
   bool End(vtkOpenGLRenderWindow* window, int x, int y, int w, int h, std::string& error);
 
+  /**
+   * Rebinds the framebuffers bound before Begin and sets the viewport (x, y, w, h)
+   * without compositing: the caller resolves GetColorTexture() itself (the blend modes).
+   */
+  void Finish(vtkOpenGLRenderWindow* window, int x, int y, int w, int h);
+  vtkTextureObject* GetColorTexture() const { return this->Color; }
+
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets everything without a GL call (the window is gone; see vtkPreIntegrationAbandon). */
   void Drop();

@@ -28,6 +28,7 @@ struct vtkPreIntegrationInputInfo
   int Extent[6] = { 0, 0, 0, 0, 0, 0 };
   int TextureSize[3] = { 0, 0, 0 };
   vtkVolumeProperty* Property = nullptr;
+  int BlendMode = 0; // vtkPreIntegrationBlendModes::Mode
 };
 
 // Everything a frame's draw needs, computed on the CPU.
@@ -51,6 +52,11 @@ struct vtkPreIntegrationFrame
   double BoxLoIndex[3];             // the (cropped) box in index coordinates
   double BoxHiIndex[3];
   vtkNew<vtkMatrix4x4> IndexToEye;
+  // Cropping by a region mask other than VTK_CROP_SUBVOLUME (0: none, or the sub-volume,
+  // which crops the box instead): bit i keeps region i; the planes in texture coordinates.
+  int CroppingMask = 0;
+  float CropLo[3] = { 0.0f, 0.0f, 0.0f };
+  float CropHi[3] = { 1.0f, 1.0f, 1.0f };
 };
 
 // Column-major float copy of a (row-major) vtkMatrix4x4, for glUniformMatrix4fv.

@@ -158,6 +158,8 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.Reuse = p.Reuse;
   variant.SamplesPerSlab = p.SamplesPerSlab;
   variant.EarlyTests = tested;
+  variant.BlendMode = p.BlendMode;
+  variant.Cropping = frame.CroppingMask != 0;
   const std::string vs = Shaders::Vertex(variant, frame);
   const std::string fs = Shaders::Fragment(variant, frame);
   if (p.Reuse)
@@ -243,6 +245,19 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   if (numClip > 0)
   {
     program->SetUniform4fv("clipPlanes", numClip, frame.ClipPlanes.data());
+  }
+  if (p.BlendMode > 0)
+  {
+    program->SetUniformi("blendTex", p.BlendTexture->GetTextureUnit());
+    program->SetUniformf("blendTexSize", 4096.0f); // vtkPreIntegrationBlendModes::TextureSize
+    program->SetUniform2f("averageRange", p.AverageRange);
+    program->SetUniformf("additiveScale", p.AdditiveScale);
+  }
+  if (frame.CroppingMask != 0)
+  {
+    program->SetUniform3f("cropLo", frame.CropLo);
+    program->SetUniform3f("cropHi", frame.CropHi);
+    program->SetUniformi("croppingMask", frame.CroppingMask);
   }
   if (tested && p.NearBound)
   {

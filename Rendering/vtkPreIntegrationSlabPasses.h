@@ -77,6 +77,11 @@ public:
     int GroupSize = 1;      // slices per stencil group
     int SamplesPerSlab = 1;
     vtkPreIntegrationAccumulationBuffer* Accumulation = nullptr; // begun
+    // Blend modes other than composite (vtkPreIntegrationBlendModes).
+    int BlendMode = 0;
+    vtkTextureObject* BlendTexture = nullptr; // active, blend modes only
+    float AverageRange[2] = { 0.0f, 1.0f };   // normalized scalars
+    float AdditiveScale = 1.0f;               // d / ScalarOpacityUnitDistance
   };
 
   /**

@@ -5,7 +5,12 @@
 
 #include "vtkPreIntegratedVolumeMapperFS.h"
 #include "vtkPreIntegratedVolumeMapperVS.h"
+#include "vtkPreIntegrationBlendFS.h"
+#include "vtkPreIntegrationBlendSlabFS.h"
 #include "vtkPreIntegrationClipPlanesFS.h"
+#include "vtkPreIntegrationCroppingEndFS.h"
+#include "vtkPreIntegrationCroppingFS.h"
+#include "vtkPreIntegrationCroppingLoopFS.h"
 #include "vtkPreIntegrationEarlyTestsFS.h"
 #include "vtkPreIntegrationExitPassFS.h"
 #include "vtkPreIntegrationFrame.h"
@@ -51,6 +56,14 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define OPAQUE_DEPTH\n";
   }
+  if (v.BlendMode > 0)
+  {
+    defs << "#define BLEND_MODE " << v.BlendMode << "\n";
+  }
+  if (v.Cropping)
+  {
+    defs << "#define CROPPING\n";
+  }
   defs << "#define NUMBER_OF_CLIP_PLANES " << frame.ClipPlanes.size() / 4 << "\n";
   std::string s = source;
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Defines", defs.str());
@@ -73,13 +86,22 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   const bool earlyTests = v.EarlyTests && v.Pass == SlicePass;
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::EarlyTests::Dec", earlyTests ? vtkPreIntegrationEarlyTestsFS : "");
+  const bool blend = v.BlendMode > 0;
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
-    v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "");
+    blend ? vtkPreIntegrationBlendFS : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : ""));
+  vtkShaderProgram::Substitute(
+    s, "//VTK::PreIntegration::Cropping::Dec", v.Cropping ? vtkPreIntegrationCroppingFS : "");
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Cropping::Impl",
+    v.Cropping ? vtkPreIntegrationCroppingLoopFS : "");
+  vtkShaderProgram::Substitute(
+    s, "//VTK::PreIntegration::Cropping::End", v.Cropping ? vtkPreIntegrationCroppingEndFS : "");
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ExitPass::Impl",
     v.Pass == ExitPass ? vtkPreIntegrationExitPassFS : "");
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ClipPlanes::Impl",
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
-    v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS : vtkPreIntegrationPostClassificationFS);
+    blend ? vtkPreIntegrationBlendSlabFS
+          : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS
+                             : vtkPreIntegrationPostClassificationFS));
   return s;
 }

@@ -6,8 +6,8 @@
  * The vertex shader is one file; the fragment shader is a common part
  * (vtkPreIntegratedVolumeMapperFS.glsl) into which the pieces a variant adds are
  * inserted at its PreIntegration tags: the classification (pre-integrated or
- * post-classification), the clipping planes, the empty-space early tests and the exit
- * pass's main. Both get the variant's defines. The composed text differs from one big
+ * post-classification, or a blend mode's slab), the clipping planes, the cropping
+ * regions, the empty-space early tests and the exit pass's main. Both get the variant's defines. The composed text differs from one big
  * file with every piece under #ifdef only in comments and blank lines: the arithmetic
  * reaching the driver is the same.
  *
@@ -38,6 +38,8 @@ public:
     bool Reuse = false;      // back-sample reuse (slice pass: REUSE_BACK_SAMPLES)
     int SamplesPerSlab = 1;  // pre-integrated sub-slabs
     bool EarlyTests = false; // slice pass with the empty-space bounds
+    int BlendMode = 0;       // vtkPreIntegrationBlendModes::Mode (0: composite)
+    bool Cropping = false;   // a cropping region mask (CROPPING)
   };
 
   static std::string Vertex(const Variant& v, const vtkPreIntegrationFrame& frame);

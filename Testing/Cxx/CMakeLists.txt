@@ -41,6 +41,13 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperUploads.cxx
   )
 
+# Blend modes (maximum, minimum, average, additive intensity) and cropping region flags
+# against VTK's ray caster (numeric), and the maximum-intensity regression image.
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  NO_VALID
+  TestPreIntegratedVolumeMapperBlendModes.cxx
+  )
+
 # vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).
 if (PREINTEGRATION_USE_OPENIMAGEIO)
   vtk_add_test_cxx(vtkPreIntegrationCxxTests tests

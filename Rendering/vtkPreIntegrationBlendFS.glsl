@@ -1,0 +1,66 @@
+// Blend-mode piece of vtkPreIntegratedVolumeMapper's fragment shader (declarations,
+// BLEND_MODE 1 maximum, 2 minimum, 3 average, 4 additive intensity): blendSlab, what one
+// slab adds to the float target, which these modes blend with GL_MAX (1, 2) or GL_FUNC_ADD
+// (3, 4) in any order. Scalars here are VTK's normalized scalars s in [0, 1] over the
+// data's range. Knows nothing of how the slab was found, of the box or of clipping; the
+// final classification is vtkPreIntegrationBlendResolveFS.glsl's.
+//
+// blendTex (N x 2): row 0 (colour, opacity) of the transfer functions at s; row 1
+// (G(s), a(s) s) with G(s) the integral of a(x) x over [0, s], a the scalar opacity.
+uniform sampler2D blendTex;
+uniform float blendTexSize;   // N
+uniform vec2 averageRange;    // the property's AverageIPScalarRange, normalized
+uniform float additiveScale;  // slab length d / ScalarOpacityUnitDistance
+
+float blendCoord(float s)
+{
+  return clamp(s, 0.0, 1.0) * (blendTexSize - 1.0) / blendTexSize + 0.5 / blendTexSize;
+}
+
+// The mean of a(s) s over [s0, s1] (exact on a linear slab up to the table's sampling).
+float meanOpacityScalar(float s0, float s1)
+{
+  if (abs(s1 - s0) < 1e-3)
+  {
+    return texture(blendTex, vec2(blendCoord(0.5 * (s0 + s1)), 0.75)).g;
+  }
+  float g0 = texture(blendTex, vec2(blendCoord(s0), 0.75)).r;
+  float g1 = texture(blendTex, vec2(blendCoord(s1), 0.75)).r;
+  return (g1 - g0) / (s1 - s0);
+}
+
+// The slab from scalar sF to sB (linear between them), len slabs of d long.
+vec4 blendSlab(float sF, float sB, float len)
+{
+  if (!(len > 0.0))
+  {
+    return vec4(0.0); // behind opaque geometry, or cut to nothing
+  }
+#if BLEND_MODE == 1
+  // (1 + s: 0 is left for "no sample")
+  return vec4(1.0 + clamp(max(sF, sB), 0.0, 1.0), 0.0, 0.0, 0.0);
+#elif BLEND_MODE == 2
+  return vec4(2.0 - clamp(min(sF, sB), 0.0, 1.0), 0.0, 0.0, 0.0);
+#elif BLEND_MODE == 3
+  // The part of the slab whose scalar is in the range, and its mean of a(s) s.
+  float ds = sB - sF;
+  float t0 = 0.0;
+  float t1 = 0.0;
+  if (abs(ds) < 1e-7)
+  {
+    t1 = (sF >= averageRange.x && sF <= averageRange.y) ? 1.0 : 0.0;
+  }
+  else
+  {
+    float ta = (averageRange.x - sF) / ds;
+    float tb = (averageRange.y - sF) / ds;
+    t0 = max(min(ta, tb), 0.0);
+    t1 = min(max(ta, tb), 1.0);
+  }
+  float frac = max(t1 - t0, 0.0);
+  float mean = frac > 0.0 ? meanOpacityScalar(sF + t0 * ds, sF + t1 * ds) : 0.0;
+  return vec4(len * frac * mean, len * frac, 0.0, 0.0);
+#else
+  return vec4(len * additiveScale * meanOpacityScalar(sF, sB), 1.0, 0.0, 0.0);
+#endif
+}

@@ -1,0 +1,14 @@
+// End of the cropping loop (vtkPreIntegrationCroppingLoopFS.glsl) in the slice and entry
+// passes' main(): combines the piece's src into the slab's, front to back: "over" for
+// composite, the blend modes' own operation otherwise (the larger encoded value for
+// maximum and minimum, the sum for average and additive). Knows nothing of the
+// classification.
+#if !defined(BLEND_MODE)
+    cropTotal += (1.0 - cropTotal.a) * src;
+#elif BLEND_MODE <= 2
+    cropTotal = max(cropTotal, src);
+#else
+    cropTotal += src;
+#endif
+  }
+  vec4 src = cropTotal;
