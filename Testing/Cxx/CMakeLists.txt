@@ -46,6 +46,10 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
   TestPreIntegratedVolumeMapperBlendModes.cxx
+  TestPreIntegratedVolumeMapperCropping.cxx
+  )
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  TestPreIntegratedVolumeMapperMIP.cxx
   )
 
 # vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).

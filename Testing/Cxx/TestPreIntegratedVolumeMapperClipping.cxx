@@ -1,6 +1,6 @@
 // Clipping planes (AddClippingPlane: the part on the normal's side is kept, slabs are
 // cut at the plane) and cropping (VTK_CROP_SUBVOLUME) agree with VTK's ray caster; what
-// is clipped away is empty; unsupported cropping flags are warned about and ignored.
+// is clipped away is empty; other cropping flags crop (no warning).
 #include "PreIntegrationMapperTestUtilities.h"
 
 #include "vtkPlane.h"
@@ -88,18 +88,20 @@ int TestPreIntegratedVolumeMapperClipping(int, char*[])
   Check(RegionSum(cropped, Size, 0, Size * 30 / 100, 0, Size) == 0, "cropped away on the left");
   Check(Lit(cropped, 4) > 1000, "the subvolume is drawn");
 
-  // Unsupported cropping flags: a warning, and the volume is drawn uncropped.
+  // Other cropping flags crop too (TestPreIntegratedVolumeMapperCropping compares each
+  // with the ray caster): no warning, and the fence differs from the whole volume.
   {
     auto m = Ours(img);
     EventCounter events;
     events.Watch(m);
     const std::vector<unsigned char> fence = Render(m, prop, [](vtkVolumeMapper* v) {
       v->CroppingOn();
-      v->SetCroppingRegionPlanes(-10.0, 20.0, -32.0, 31.0, -32.0, 5.0);
+      v->SetCroppingRegionPlanes(-10.0, 20.0, -10.0, 10.0, -32.0, 5.0);
       v->SetCroppingRegionFlagsToFence();
     });
-    Check(events.Warnings == 1 && events.Errors == 0, "fence cropping: one warning");
-    Check(PSNR(fence, full) > 60.0, "fence cropping is ignored");
+    Check(events.Warnings == 0 && events.Errors == 0, "fence cropping: no warning");
+    std::printf("fence cropping vs uncropped: PSNR %.2f dB\n", PSNR(fence, full));
+    Check(PSNR(fence, full) < 30.0, "fence cropping crops");
   }
   return Failures() != 0;
 }
