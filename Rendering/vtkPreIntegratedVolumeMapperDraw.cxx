@@ -8,13 +8,17 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkTextureObject.h"
+#include "vtkContourValues.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <string>
 
 namespace
 {
+constexpr int MaximumIsoValues = 32; // isosurface mode (ValidateInput warns beyond)
+
 // Saves the stencil function, operations and write mask, restores them on destruction
 // (vtkOpenGLState has no scoped saver for them).
 class StencilSaver
@@ -240,7 +244,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_STENCIL_TEST);
   state->vtkglEnable(GL_BLEND); // the composite blends (the reusing pass did not)
-  const bool ended = blendMode == vtkPreIntegrationBlendModes::Composite
+  const bool ended = vtkPreIntegrationBlendModes::IsComposited(blendMode)
     ? this->Accumulation.End(
         win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error)
     : (this->Accumulation.Finish(
@@ -284,4 +288,15 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
   // VTK's additive mode scales the opacity by sample distance / unit distance per sample.
   const double unit = info.Property->GetScalarOpacityUnitDistance(0);
   p.AdditiveScale = static_cast<float>(unit > 0.0 ? frame.Distance / unit : frame.Distance);
+  // The iso-values, normalized and sorted (VTK's ray caster sorts them too).
+  p.IsoValues.clear();
+  if (info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface)
+  {
+    vtkContourValues* values = info.Property->GetIsoSurfaceValues();
+    for (int i = 0; i < std::min(values->GetNumberOfContours(), MaximumIsoValues); ++i)
+    {
+      p.IsoValues.push_back(static_cast<float>((values->GetValue(i) - r[0]) / width));
+    }
+    std::sort(p.IsoValues.begin(), p.IsoValues.end());
+  }
 }

@@ -8,6 +8,7 @@
 
 #include "vtkActor2D.h"
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
@@ -141,10 +142,10 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     info.BlendMode = vtkPreIntegrationBlendModes::Composite;
     this->WarnOnce(self,
       std::string("The blend mode ") +
-        (self->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND ? "ISOSURFACE_BLEND"
-                                                               : std::to_string(self->BlendMode)) +
-        " is not supported (composite, maximum, minimum, average and additive intensity "
-        "are); rendering composite.");
+        (self->BlendMode == vtkVolumeMapper::SLICE_BLEND ? "SLICE_BLEND"
+                                                          : std::to_string(self->BlendMode)) +
+        " is not supported (composite, maximum, minimum, average and additive intensity and "
+        "isosurface are); rendering composite.");
   }
   if (info.Property->GetShade(0))
   {
@@ -153,6 +154,20 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
   if (HasEffectiveGradientOpacity(info.Property))
   {
     this->WarnOnce(self, "Gradient opacity is not supported and is ignored.");
+  }
+  if (info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface)
+  {
+    if (info.Property->GetIsoSurfaceValues()->GetNumberOfContours() > 32)
+    {
+      this->WarnOnce(self, "Only the first 32 iso-surface values are rendered.");
+    }
+    // (One warning: none where shading is refused as a whole.)
+    if (info.Property->GetShade(0) &&
+      !this->Warned.count("Shading is not supported and is ignored."))
+    {
+      this->WarnOnce(self, "Shading is not supported in the isosurface blend mode yet; the "
+                           "isosurfaces are drawn unshaded.");
+    }
   }
   return true;
 }

@@ -1,7 +1,7 @@
 // Blend-mode piece of vtkPreIntegratedVolumeMapper's fragment shader (declarations,
-// BLEND_MODE 1 maximum, 2 minimum, 3 average, 4 additive intensity): blendSlab, what one
-// slab adds to the float target, which these modes blend with GL_MAX (1, 2) or GL_FUNC_ADD
-// (3, 4) in any order. Scalars here are VTK's normalized scalars s in [0, 1] over the
+// BLEND_MODE 1 maximum, 2 minimum, 3 average, 4 additive intensity, 5 isosurface):
+// blendSlab, what one slab adds to the float target, which modes 1 to 4 blend with GL_MAX
+// (1, 2) or GL_FUNC_ADD (3, 4) in any order, and 5 composites back to front ("over"). Scalars here are VTK's normalized scalars s in [0, 1] over the
 // data's range. Knows nothing of how the slab was found, of the box or of clipping; the
 // final classification is vtkPreIntegrationBlendResolveFS.glsl's.
 //
@@ -11,6 +11,9 @@ uniform sampler2D blendTex;
 uniform float blendTexSize;   // N
 uniform vec2 averageRange;    // the property's AverageIPScalarRange, normalized
 uniform float additiveScale;  // slab length d / ScalarOpacityUnitDistance
+#if BLEND_MODE == 5 && NUMBER_OF_ISO_VALUES > 0
+uniform float isoValues[NUMBER_OF_ISO_VALUES]; // normalized, ascending
+#endif
 
 float blendCoord(float s)
 {
@@ -60,7 +63,24 @@ vec4 blendSlab(float sF, float sB, float len)
   float frac = max(t1 - t0, 0.0);
   float mean = frac > 0.0 ? meanOpacityScalar(sF + t0 * ds, sF + t1 * ds) : 0.0;
   return vec4(len * frac * mean, len * frac, 0.0, 0.0);
-#else
+#elif BLEND_MODE == 4
   return vec4(len * additiveScale * meanOpacityScalar(sF, sB), 1.0, 0.0, 0.0);
+#else
+  // Each iso-value the slab's scalar crosses (sF and sB on either side) is a hit, with the
+  // colour and the uncorrected opacity of the iso-value (unshaded), composited front to
+  // back in the order the ray meets them (ascending values when the scalar rises).
+  vec4 acc = vec4(0.0);
+#if NUMBER_OF_ISO_VALUES > 0
+  for (int i = 0; i < NUMBER_OF_ISO_VALUES; ++i)
+  {
+    float v = isoValues[sB >= sF ? i : NUMBER_OF_ISO_VALUES - 1 - i];
+    if ((sF < v) != (sB < v))
+    {
+      vec4 c = texture(blendTex, vec2(blendCoord(v), 0.25));
+      acc += (1.0 - acc.a) * vec4(c.rgb * c.a, c.a);
+    }
+  }
+#endif
+  return acc;
 #endif
 }

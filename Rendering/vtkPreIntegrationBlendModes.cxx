@@ -40,6 +40,8 @@ int vtkPreIntegrationBlendModes::FromVTK(int vtkBlendMode)
       return Average;
     case vtkVolumeMapper::ADDITIVE_BLEND:
       return Additive;
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      return IsoSurface;
     default:
       return -1;
   }
@@ -119,6 +121,10 @@ bool vtkPreIntegrationBlendModes::Update(vtkOpenGLRenderWindow* window, vtkVolum
 //------------------------------------------------------------------------------
 void vtkPreIntegrationBlendModes::SetBlending(vtkOpenGLState* state, int mode)
 {
+  if (mode == IsoSurface)
+  {
+    return; // the composite mode's premultiplied "over", set by the caller
+  }
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
   state->vtkglBlendEquation(mode == Maximum || mode == Minimum ? GL_MAX : GL_FUNC_ADD);
 }

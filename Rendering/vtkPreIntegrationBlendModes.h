@@ -1,13 +1,15 @@
 /**
  * @class   vtkPreIntegrationBlendModes
  * @brief   vtkPreIntegratedVolumeMapper's blend modes other than composite: maximum,
- *          minimum, average and additive intensity (private helper).
+ *          minimum, average and additive intensity, isosurface (private helper).
  *
  * These modes combine the slabs with an order-free operation, so each slab writes its
  * contribution to the float accumulation target with GL_MAX (maximum, minimum) or
  * GL_FUNC_ADD (average, additive) blending (vtkPreIntegrationBlendFS.glsl), and a resolve
  * pass classifies the result and composites it over the framebuffer as VTK 9.1's ray
- * caster ends its rays (vtkPreIntegrationBlendResolveFS.glsl). Owns the transfer-function
+ * caster ends its rays (vtkPreIntegrationBlendResolveFS.glsl). The isosurface mode
+ * composites its hits back to front like the composite mode (and its target is
+ * composited the same way). Owns the transfer-function
  * texture these modes read (colour and uncorrected scalar opacity, and the running
  * integral of opacity x scalar), the resolve shaders and the blend state of the passes.
  *
@@ -40,7 +42,8 @@ public:
     Maximum = 1,
     Minimum = 2,
     Average = 3,
-    Additive = 4
+    Additive = 4,
+    IsoSurface = 5
   };
 
   vtkPreIntegrationBlendModes();
@@ -59,6 +62,9 @@ public:
   bool Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* prop, const double range[2],
     std::string& error);
   vtkTextureObject* GetTexture() const { return this->Texture; }
+
+  /** Whether mode's target is composited as the composite mode's (no resolve pass). */
+  static bool IsComposited(int mode) { return mode == Composite || mode == IsoSurface; }
 
   /** Sets the passes' blending for mode (the caller restores the blend function). */
   static void SetBlending(vtkOpenGLState* state, int mode);

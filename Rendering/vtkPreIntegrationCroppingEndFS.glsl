@@ -1,9 +1,9 @@
 // End of the cropping loop (vtkPreIntegrationCroppingLoopFS.glsl) in the slice and entry
 // passes' main(): combines the piece's src into the slab's, front to back: "over" for
-// composite, the blend modes' own operation otherwise (the larger encoded value for
+// composite and isosurface, the other blend modes' own operation otherwise (the larger encoded value for
 // maximum and minimum, the sum for average and additive). Knows nothing of the
 // classification.
-#if !defined(BLEND_MODE)
+#if !defined(BLEND_MODE) || BLEND_MODE == 5
     cropTotal += (1.0 - cropTotal.a) * src;
 #elif BLEND_MODE <= 2
     cropTotal = max(cropTotal, src);

@@ -159,6 +159,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.SamplesPerSlab = p.SamplesPerSlab;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
+  variant.IsoValues = static_cast<int>(p.IsoValues.size());
   variant.Cropping = frame.CroppingMask != 0;
   const std::string vs = Shaders::Vertex(variant, frame);
   const std::string fs = Shaders::Fragment(variant, frame);
@@ -252,6 +253,11 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
     program->SetUniformf("blendTexSize", 4096.0f); // vtkPreIntegrationBlendModes::TextureSize
     program->SetUniform2f("averageRange", p.AverageRange);
     program->SetUniformf("additiveScale", p.AdditiveScale);
+    if (!p.IsoValues.empty())
+    {
+      program->SetUniform1fv(
+        "isoValues", static_cast<int>(p.IsoValues.size()), p.IsoValues.data());
+    }
   }
   if (frame.CroppingMask != 0)
   {

@@ -82,6 +82,7 @@ public:
     vtkTextureObject* BlendTexture = nullptr; // active, blend modes only
     float AverageRange[2] = { 0.0f, 1.0f };   // normalized scalars
     float AdditiveScale = 1.0f;               // d / ScalarOpacityUnitDistance
+    std::vector<float> IsoValues;             // isosurface: normalized, ascending
   };
 
   /**

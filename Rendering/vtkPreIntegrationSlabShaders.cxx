@@ -59,6 +59,7 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   if (v.BlendMode > 0)
   {
     defs << "#define BLEND_MODE " << v.BlendMode << "\n";
+    defs << "#define NUMBER_OF_ISO_VALUES " << v.IsoValues << "\n";
   }
   if (v.Cropping)
   {

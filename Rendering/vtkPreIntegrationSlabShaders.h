@@ -39,6 +39,7 @@ public:
     int SamplesPerSlab = 1;  // pre-integrated sub-slabs
     bool EarlyTests = false; // slice pass with the empty-space bounds
     int BlendMode = 0;       // vtkPreIntegrationBlendModes::Mode (0: composite)
+    int IsoValues = 0;       // isosurface mode: the number of iso-values
     bool Cropping = false;   // a cropping region mask (CROPPING)
   };
 

@@ -41,14 +41,16 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperUploads.cxx
   )
 
-# Blend modes (maximum, minimum, average, additive intensity) and cropping region flags
-# against VTK's ray caster (numeric), and the maximum-intensity regression image.
+# Blend modes (maximum, minimum, average, additive intensity, isosurface) and cropping
+# region flags against VTK's ray caster (numeric); the maximum-intensity and isosurface
+# regression images (the isosurface also against an analytic sphere).
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
   TestPreIntegratedVolumeMapperBlendModes.cxx
   TestPreIntegratedVolumeMapperCropping.cxx
   )
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  TestPreIntegratedVolumeMapperIsoSurface.cxx
   TestPreIntegratedVolumeMapperMIP.cxx
   )
 

@@ -2,10 +2,8 @@
 // caster at sample distance 0.1 (float data), in both classification modes, also with
 // opaque geometry (rays end at its depth) and with the camera inside the volume; each
 // differs from composite; the average's scalar range and the additive clamp act; the
-// isosurface mode is still refused with one warning (rendered composite).
+// slice blend mode is refused with one warning (rendered composite).
 #include "PreIntegrationMapperTestUtilities.h"
-
-#include "vtkContourValues.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -126,18 +124,17 @@ int TestPreIntegratedVolumeMapperBlendModes(int, char*[])
   Compare("additive, camera inside", img, faint, vtkVolumeMapper::ADDITIVE_BLEND, addLimits,
     none, [](Scene& s) { PlaceCameraInside(s.Renderer); });
 
-  // The isosurface mode is not supported yet: one warning, the composite picture.
+  // The slice blend mode is not supported: one warning, the composite picture.
   {
     auto m = Ours(img);
     EventCounter events;
     events.Watch(m);
-    prop->GetIsoSurfaceValues()->SetValue(0, 0.5 * (range[0] + range[1]));
-    const std::vector<unsigned char> iso =
-      Render(m, prop, vtkVolumeMapper::ISOSURFACE_BLEND, nullptr);
-    Render(m, prop, vtkVolumeMapper::ISOSURFACE_BLEND, nullptr);
-    Check(events.Warnings == 1 && events.Errors == 0, "isosurface: one warning");
-    Check(events.Last.find("ISOSURFACE_BLEND") != std::string::npos, "isosurface: named");
-    Check(PSNR(iso, composite) > 60.0, "isosurface: rendered composite");
+    const std::vector<unsigned char> slice =
+      Render(m, prop, vtkVolumeMapper::SLICE_BLEND, nullptr);
+    Render(m, prop, vtkVolumeMapper::SLICE_BLEND, nullptr);
+    Check(events.Warnings == 1 && events.Errors == 0, "slice blend: one warning");
+    Check(events.Last.find("SLICE_BLEND") != std::string::npos, "slice blend: named");
+    Check(PSNR(slice, composite) > 60.0, "slice blend: rendered composite");
   }
   return Failures() != 0;
 }
