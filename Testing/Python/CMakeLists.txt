@@ -69,5 +69,10 @@ endforeach ()
 foreach (_mode IN ITEMS pre-integrated post-classification)
   preint_add_python_test(MapperRegressionImage-${_mode} TestMapperRegressionImage.py ${_mode})
 endforeach ()
+# Blend modes and a cropping mask on a posed and an anisotropic standard scene, against
+# VTK's ray caster (docs/mapper.md, "Blend modes and cropping").
+foreach (_scene IN ITEMS rotated spacing)
+  preint_add_python_test(BlendModesVsGPURayCast-${_scene} TestBlendModesVsGPURayCast.py ${_scene})
+endforeach ()
 # The demo (make demo) at a small size: three labelled panels, pre beats post.
 preint_add_python_test(Demo TestDemo.py)
