@@ -25,9 +25,11 @@
  * mapper), origin, spacing, extents not starting at 0, the image's direction matrix, the
  * vtkVolume's matrix, perspective and parallel cameras, the camera inside the volume,
  * opaque geometry, several volumes in one renderer (drawn in the renderer's order: add
- * overlapping volumes back to front), clipping planes (AddClippingPlane, up to 6) and
- * cropping with VTK_CROP_SUBVOLUME flags. Not supported (warned once and ignored): other
- * cropping flags, blend modes other than composite, shading and gradient opacity.
+ * overlapping volumes back to front), clipping planes (AddClippingPlane, up to 6),
+ * cropping with any cropping region flags, and the blend modes composite, maximum,
+ * minimum and average intensity, additive and isosurface (unshaded), by VTK 9.1's rules
+ * (docs/mapper.md). Not supported (warned once and ignored): the slice blend mode
+ * (rendered composite), shading and gradient opacity.
  * Refused with an error: no input, no scalars, more than one component, NaN or infinite
  * scalars, dimensions over GL_MAX_3D_TEXTURE_SIZE, OpenGL older than 3.2.
  *
