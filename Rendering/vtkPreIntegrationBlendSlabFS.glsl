@@ -3,10 +3,33 @@
 // the front scalar uF and, pre-integrated, the back scalar at tcB (post-classification:
 // the front scalar over the whole slab, as VTK's ray caster takes one sample per step;
 // the isosurface mode needs both ends in either mode: a hit is a crossing between two
-// samples). Reads tcB, uF, len; writes src. Knows nothing of the box or clipping.
+// samples). Pre-integrated with SAMPLES_PER_SLAB > 1, the slab is SAMPLES_PER_SLAB
+// sub-slabs, each with its own scalars, combined by the mode's operation.
+// Reads tcF, tcB, uF, len; writes src. Knows nothing of the box or clipping.
 #if defined(PREINTEGRATED) || BLEND_MODE == 5
   float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
 #else
   float uB = uF;
 #endif
+#if SAMPLES_PER_SLAB > 1
+  vec3 blendStep = (tcB - tcF) / float(SAMPLES_PER_SLAB);
+  float blendPrevious = uF;
+  vec4 src = vec4(0.0);
+  for (int i = 1; i <= SAMPLES_PER_SLAB; ++i)
+  {
+    float blendNext = i == SAMPLES_PER_SLAB
+      ? uB
+      : texture(volumeTex, tcF + float(i) * blendStep).r * scalarScaleBias.x + scalarScaleBias.y;
+    vec4 part = blendSlab(blendPrevious, blendNext, len / float(SAMPLES_PER_SLAB));
+#if BLEND_MODE <= 2
+    src = max(src, part);
+#elif BLEND_MODE <= 4
+    src += part;
+#else
+    src += (1.0 - src.a) * part;
+#endif
+    blendPrevious = blendNext;
+  }
+#else
   vec4 src = blendSlab(uF, uB, len);
+#endif

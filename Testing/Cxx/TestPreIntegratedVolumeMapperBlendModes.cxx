@@ -1,8 +1,8 @@
 // The blend modes maximum, minimum, average and additive intensity agree with VTK's ray
 // caster at sample distance 0.1 (float data), in both classification modes, also with
 // opaque geometry (rays end at its depth) and with the camera inside the volume; each
-// differs from composite; the average's scalar range and the additive clamp act; the
-// slice blend mode is refused with one warning (rendered composite).
+// differs from composite; the average's scalar range and the additive clamp act;
+// SamplesPerSlab refines the maximum; the slice blend mode is refused with one warning (rendered composite).
 #include "PreIntegrationMapperTestUtilities.h"
 
 #include <algorithm>
@@ -123,6 +123,25 @@ int TestPreIntegratedVolumeMapperBlendModes(int, char*[])
     [](Scene& s) { PlaceCameraInside(s.Renderer); });
   Compare("additive, camera inside", img, faint, vtkVolumeMapper::ADDITIVE_BLEND, addLimits,
     none, [](Scene& s) { PlaceCameraInside(s.Renderer); });
+
+  // SamplesPerSlab splits each slab in the blend modes too: on a sharp TF the maximum
+  // missed between two samples shrinks (measured 38.8 -> 44.5 dB with 2 sub-slabs).
+  {
+    vtkSmartPointer<vtkVolumeProperty> sharp = SharpProperty(range[0], range[1]);
+    auto rc = RayCaster(FloatCopy(img), 0.1);
+    const std::vector<unsigned char> ref =
+      Render(rc, sharp, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, nullptr);
+    double p[2];
+    for (int k = 1; k <= 2; ++k)
+    {
+      auto m = Ours(img);
+      m->SetSamplesPerSlab(k);
+      p[k - 1] = PSNR(Render(m, sharp, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, nullptr), ref);
+      Check(m->GetGLErrorCount() == 0, "samples per slab: no OpenGL error");
+    }
+    std::printf("maximum intensity, sharp TF: %.2f dB, 2 samples per slab %.2f dB\n", p[0], p[1]);
+    Check(p[0] > 36.0 && p[1] > p[0] + 3.0, "maximum intensity: SamplesPerSlab 2 is closer");
+  }
 
   // The slice blend mode is not supported: one warning, the composite picture.
   {
