@@ -1,9 +1,11 @@
 // The blend modes maximum, minimum, average and additive intensity agree with VTK's ray
 // caster at sample distance 0.1 (float data), in both classification modes, also with
-// opaque geometry (rays end at its depth) and with the camera inside the volume; each
+// opaque geometry (rays end at its depth), a clipping plane and the camera inside; each
 // differs from composite; the average's scalar range and the additive clamp act;
 // SamplesPerSlab refines the maximum; the slice blend mode is refused with one warning (rendered composite).
 #include "PreIntegrationMapperTestUtilities.h"
+
+#include "vtkPlane.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -118,6 +120,16 @@ int TestPreIntegratedVolumeMapperBlendModes(int, char*[])
   Compare("maximum intensity, opaque sphere", img, prop,
     vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, mipLimits, none,
     [](Scene& s) { AddOpaqueSphere(s.Renderer, 0.0, 0.0, 0.0, 14.0); });
+  const auto clip = [](vtkVolumeMapper* m) {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(0.0, 0.0, 0.0);
+    plane->SetNormal(1.0, 1.0, 0.3);
+    m->AddClippingPlane(plane);
+  };
+  Compare("maximum intensity, clipping plane", img, prop,
+    vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, mipLimits, clip, nullptr);
+  Compare("average intensity, clipping plane", img, prop,
+    vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, avgLimits, clip, nullptr);
   Compare("minimum intensity, camera inside", img, prop,
     vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, insideLimits, none,
     [](Scene& s) { PlaceCameraInside(s.Renderer); });
