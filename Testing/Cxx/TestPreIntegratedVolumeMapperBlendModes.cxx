@@ -155,6 +155,20 @@ int TestPreIntegratedVolumeMapperBlendModes(int, char*[])
     Check(p[0] > 36.0 && p[1] > p[0] + 3.0, "maximum intensity: SamplesPerSlab 2 is closer");
   }
 
+  // The blend modes' texture (4096 x 2 RGBA32F) is counted and released.
+  {
+    auto m = Ours(img);
+    m->SetBlendModeToMaximumIntensity();
+    Scene s(m, prop, 64);
+    Grab(s.Window);
+    const vtkIdType held = m->GetOtherGraphicsMemorySize();
+    m->ReleaseGraphicsResources(s.Window);
+    std::printf("maximum intensity: other graphics memory %lld bytes, %lld after release\n",
+      static_cast<long long>(held), static_cast<long long>(m->GetOtherGraphicsMemorySize()));
+    Check(held >= 4096 * 2 * 16, "the blend texture is counted");
+    Check(m->GetOtherGraphicsMemorySize() == 0, "released");
+  }
+
   // The slice blend mode is not supported: one warning, the composite picture.
   {
     auto m = Ours(img);
