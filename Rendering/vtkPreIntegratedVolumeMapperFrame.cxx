@@ -356,6 +356,11 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Crop(vtkPreIntegratedVolumeMapp
   {
     return; // every region kept
   }
+  if (flags == 0)
+  {
+    boxHi[0] = boxLo[0]; // no region kept: cropped away
+    return;
+  }
   // Cropping planes are in data (physical) coordinates: exact in index space for
   // axis-aligned direction matrices.
   vtkMatrix3x3* dir = image->GetDirectionMatrix();

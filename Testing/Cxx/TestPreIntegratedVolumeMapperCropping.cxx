@@ -1,8 +1,9 @@
 // Cropping by every region mask (vtkVolumeMapper's sub-volume, fence, inverted fence,
 // cross, inverted cross and an arbitrary 27-bit mask) agrees with VTK's ray caster at
 // sample distance 0.1 (float data), in both classification modes, in composite and in
-// maximum intensity; the removed regions are empty in a straight view; a rotated direction
-// matrix is warned about (cropping ignored).
+// maximum intensity; the removed regions are empty in a straight view; no region kept draws
+// nothing, all 27 the whole volume; a rotated direction matrix is warned about (cropping
+// ignored).
 //
 // VTK 9.1's ray caster compares its samples' texture coordinates, which put the first and
 // last points half a texel inside [0, 1], with the planes mapped by the texture-to-data
@@ -120,6 +121,19 @@ int TestPreIntegratedVolumeMapperCropping(int, char*[])
   Check(RegionSum(cross, Size, 0, c, 0, c) == 0 && RegionSum(cross, Size, Size - c, Size, 0, c) == 0,
     "cross: the corners are empty");
   Check(RegionSum(inverted, Size, 0, c, 0, c) > 0, "inverted cross: the corners are drawn");
+
+  // No region kept: nothing drawn; every region kept: the whole volume.
+  {
+    auto none = Ours(img);
+    const std::vector<unsigned char> empty =
+      Render(none, prop, 0, Planes, vtkVolumeMapper::COMPOSITE_BLEND);
+    Check(Lit(empty, 0) == 0 && none->GetGLErrorCount() == 0, "mask 0: nothing drawn");
+    auto plain = Ours(img);
+    Scene s(plain, prop, Size);
+    const std::vector<unsigned char> whole =
+      Render(Ours(img), prop, 0x7ffffff, Planes, vtkVolumeMapper::COMPOSITE_BLEND);
+    Check(PSNR(whole, Grab(s.Window)) > 90.0, "all 27 regions: the uncropped picture");
+  }
 
   // How far VTK 9.1's own plane placement is from the planes given (measured, reported).
   {
