@@ -42,6 +42,19 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperUploads.cxx
   )
 
+# Blend modes (maximum, minimum, average, additive intensity, isosurface) and cropping
+# region flags against VTK's ray caster (numeric); the maximum-intensity and isosurface
+# regression images (the isosurface also against an analytic sphere).
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  NO_VALID
+  TestPreIntegratedVolumeMapperBlendModes.cxx
+  TestPreIntegratedVolumeMapperCropping.cxx
+  )
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  TestPreIntegratedVolumeMapperIsoSurface.cxx
+  TestPreIntegratedVolumeMapperMIP.cxx
+  )
+
 # vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).
 if (PREINTEGRATION_USE_OPENIMAGEIO)
   vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
