@@ -160,6 +160,8 @@ bool vtkPreIntegrationAccumulationBuffer::End(
   window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
   this->Color->Activate();
   this->Quad->Program->SetUniformi("accumulation", this->Color->GetTextureUnit());
+  this->Quad->Program->SetUniformf("colorScale", this->Scale);
+  this->Quad->Program->SetUniformf("colorBias", this->Bias);
   this->Quad->Render();
   this->Color->Deactivate();
   return true;

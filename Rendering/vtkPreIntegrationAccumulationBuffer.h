@@ -57,6 +57,17 @@ public:
    */
   bool End(vtkOpenGLRenderWindow* window, int x, int y, int w, int h, std::string& error);
 
+  /**
+   * The colour correction End applies to the premultiplied colour: rgb' = rgb scale +
+   * bias alpha (the mapper's FinalColorWindow / Level, as VTK's ray caster applies them).
+   * Default 1, 0: none.
+   */
+  void SetColorCorrection(float scale, float bias)
+  {
+    this->Scale = scale;
+    this->Bias = bias;
+  }
+
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets everything without a GL call (the window is gone; see vtkPreIntegrationAbandon). */
   void Drop();
@@ -74,6 +85,8 @@ private:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   int Size[2] = { 0, 0 };
+  float Scale = 1.0f;
+  float Bias = 0.0f;
 };
 
 #endif
