@@ -28,6 +28,7 @@ set(sources
   ${_filters}/vtkPreIntegrationTableIntegrators.cxx
   ${_filters}/vtkPreIntegrationTableSampling.cxx
   # The mapper's vtkInternals, by job (see vtkPreIntegratedVolumeMapperInternals.h).
+  ${_rendering}/vtkPreIntegratedVolumeMapperCompatibility.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperDraw.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx)

@@ -1,10 +1,13 @@
 // vtkPreIntegratedVolumeMapper: the public class's own code (construction, Render's
-// sequence of steps, PrintSelf). The steps live with vtkInternals, by job: frame set-up
-// (vtkPreIntegratedVolumeMapperFrame.cxx), draw (vtkPreIntegratedVolumeMapperDraw.cxx),
-// GL resources and memory report (vtkPreIntegratedVolumeMapperResources.cxx). Knows no
+// sequence of steps, PrintSelf). The compatibility API of VTK's mappers lives in
+// vtkPreIntegratedVolumeMapperCompatibility.cxx. The steps live with vtkInternals, by
+// job: frame set-up (vtkPreIntegratedVolumeMapperFrame.cxx), draw
+// (vtkPreIntegratedVolumeMapperDraw.cxx), GL resources and memory report
+// (vtkPreIntegratedVolumeMapperResources.cxx). Knows no
 // GL state of its own beyond the context checks, and no transfer-function math.
 #include "vtkPreIntegratedVolumeMapperInternals.h"
 
+#include "vtkContourValues.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -13,6 +16,7 @@
 #include "vtkVolume.h"
 #include "vtk_glew.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -41,6 +45,11 @@ vtkPreIntegratedVolumeMapper::~vtkPreIntegratedVolumeMapper()
     this->Internals->Drop();
   }
   this->Internals->Unwatch();
+  if (this->DepthPassContourValues)
+  {
+    this->DepthPassContourValues->Delete();
+  }
+  this->SetTransfer2DYAxisArray(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -60,6 +69,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
   this->LastNumberOfSlices = 0;
+  this->LastUsedRenderMode = InvalidRenderMode; // until the input is accepted
 
   vtkOpenGLRenderWindow* win =
     ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
@@ -95,6 +105,8 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  this->LastUsedRenderMode = GPURenderMode;
+  this->WarnAboutCompatibility(ren, vol);
   vtkPreIntegrationFrame frame;
   if (!in.SetupFrame(this, ren, vol, info, frame))
   {
@@ -122,13 +134,18 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->TableUploadCount += uploaded ? 1 : 0;
 
-  const bool timing = this->AutoAdjustSampleDistances != 0;
+  const bool timing = this->AdjustsSampleDistances();
   vtkNew<vtkTimerLog> timer;
   if (timing)
   {
     glFinish(); // time our draw only (llvmpipe and GPUs both work asynchronously)
     timer->StartTimer();
   }
+  // FinalColorWindow / Level as VTK's ray caster applies them (1, 0.5: none); a window
+  // closer to 0 than 1e-5 is taken as +-1e-5, as vtkSmartVolumeMapper does.
+  const float w = this->FinalColorWindow;
+  const float window = std::abs(w) >= 1e-5f ? w : (w < 0.0f ? -1e-5f : 1e-5f);
+  in.Accumulation.SetColorCorrection(1.0f / window, 0.5f - this->FinalColorLevel / window);
   in.Draw(this, win, info, frame, *entry);
   if (timing)
   {
@@ -140,6 +157,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.FullQualitySeconds =
       in.FullQualitySeconds > 0.0 ? 0.5 * (in.FullQualitySeconds + full) : full;
   }
+  this->WarnAboutMemory();
 
   if (this->CheckGLErrors)
   {
@@ -174,4 +192,5 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->Internals->Tables.GetMemorySize() << ", " << this->GetOtherGraphicsMemorySize()
      << " bytes\n";
   os << indent << "PreIntegrationTable: " << this->Internals->Table.Get() << "\n";
+  this->PrintCompatibility(os, indent);
 }

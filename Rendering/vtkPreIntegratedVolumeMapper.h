@@ -58,10 +58,13 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkContourValues;
 class vtkImageData;
 class vtkPreIntegrationTable;
+class vtkRenderWindow;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeProperty;
 class vtkWindow;
 
 class VTKPREINTEGRATION_EXPORT vtkPreIntegratedVolumeMapper : public vtkVolumeMapper
@@ -128,8 +131,8 @@ public:
    * full quality. The table follows the spacing in use (one cached table per spacing).
    * Default off, as in vtkGPUVolumeRayCastMapper.
    */
-  /// Turns the interactive spacing adjustment on or off.
-  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  /// Turns the interactive spacing adjustment on or off (clamped to 0 or 1, as in VTK).
+  vtkSetClampMacro(AutoAdjustSampleDistances, vtkTypeBool, 0, 1);
   /// Whether the interactive spacing adjustment is on (default off).
   vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
   /// AutoAdjustSampleDistancesOn() / AutoAdjustSampleDistancesOff().
@@ -258,6 +261,274 @@ public:
   vtkGetMacro(GLErrorCount, int);
   ///@}
 
+  ///@{
+  /**
+   * @name Compatibility with vtkGPUVolumeRayCastMapper / vtkSmartVolumeMapper
+   * The part of their API that scripts call, so that this mapper can replace them. Each
+   * method has the same name and signature and does the corresponding thing, or is
+   * accepted, kept (Get returns what was set, PrintSelf prints it) and has no effect
+   * because it does not apply to slicing; where VTK's picture would change with the
+   * value set, the first render warns once that it is not applied (never silently).
+   * docs/mapper.md, "Compatibility with VTK's mappers", lists every method.
+   */
+
+  /// The values of RequestedRenderMode and GetLastUsedRenderMode (vtkSmartVolumeMapper's).
+  enum RenderModes
+  {
+    DefaultRenderMode = 0,
+    RayCastRenderMode = 1,
+    GPURenderMode = 2,
+    OSPRayRenderMode = 3,
+    UndefinedRenderMode = 4,
+    InvalidRenderMode = 5
+  };
+  /// The values of MaskType (vtkGPUVolumeRayCastMapper's).
+  enum MaskTypes
+  {
+    BinaryMaskType = 0,
+    LabelMapMaskType = 1
+  };
+  /// The values of ColorRangeType and the other range types (vtkGPUVolumeRayCastMapper's).
+  enum TFRangeType
+  {
+    SCALAR = 0,
+    NATIVE = 1
+  };
+  /// The values of VectorMode (vtkSmartVolumeMapper's).
+  enum VectorModeType
+  {
+    DISABLED = -1,
+    MAGNITUDE = 0,
+    COMPONENT = 1
+  };
+
+  /**
+   * 1 when this mapper can render with window and property: an OpenGL render window
+   * with a 3.2 (core) or later context (a window not yet initialised is probed with
+   * vtkOpenGLRenderWindow::SupportsOpenGL, without touching it) and, when an input is
+   * connected, one scalar component (the input is updated to know). 0 otherwise. The
+   * property's shading, blend and gradient settings never make it 0: what is not
+   * supported is warned at render time and ignored.
+   */
+  virtual int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property);
+
+  /// vtkSmartVolumeMapper: sets the requested render mode (Default, RayCast, GPU or
+  /// OSPRay; other values are refused with an error). This mapper always renders with
+  /// OpenGL: RayCast and OSPRay are warned once at render time and render as GPU.
+  void SetRequestedRenderMode(int mode);
+  /// Requests DefaultRenderMode.
+  void SetRequestedRenderModeToDefault() { this->SetRequestedRenderMode(DefaultRenderMode); }
+  /// Requests RayCastRenderMode (software in VTK; OpenGL here, with a warning).
+  void SetRequestedRenderModeToRayCast() { this->SetRequestedRenderMode(RayCastRenderMode); }
+  /// Requests GPURenderMode (what this mapper does).
+  void SetRequestedRenderModeToGPU() { this->SetRequestedRenderMode(GPURenderMode); }
+  /// Requests OSPRayRenderMode (OpenGL here, with a warning).
+  void SetRequestedRenderModeToOSPRay() { this->SetRequestedRenderMode(OSPRayRenderMode); }
+  /// The requested render mode (default DefaultRenderMode).
+  vtkGetMacro(RequestedRenderMode, int);
+  /// UndefinedRenderMode before the first render, GPURenderMode after a render that
+  /// drew the volume, InvalidRenderMode after one that refused it (as vtkSmartVolumeMapper).
+  int GetLastUsedRenderMode() { return this->LastUsedRenderMode; }
+
+  /// Jittered ray starts: not applicable, slices are not jittered (each slab is integrated
+  /// to its end, which has no wood-grain artefacts to hide). Kept; on: a one-time warning.
+  vtkSetClampMacro(UseJittering, vtkTypeBool, 0, 1);
+  /// Whether jittering was requested (default off, as in VTK).
+  vtkGetMacro(UseJittering, vtkTypeBool);
+  /// UseJitteringOn() / UseJitteringOff().
+  vtkBooleanMacro(UseJittering, vtkTypeBool);
+
+  /// When on, the slice spacing is VTK's spacing-adjusted sample distance
+  /// (vtkVolumeMapper::SpacingAdjustedSampleDistance: half the mean voxel spacing, less
+  /// for small volumes) instead of SampleDistance. Default off.
+  vtkSetClampMacro(LockSampleDistanceToInputSpacing, vtkTypeBool, 0, 1);
+  /// Whether the spacing follows the input spacing (default off).
+  vtkGetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  /// LockSampleDistanceToInputSpacingOn() / LockSampleDistanceToInputSpacingOff().
+  vtkBooleanMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+
+  /// One ray per ImageSampleDistance pixels in VTK: not applicable, every pixel is drawn.
+  /// Kept (clamped to [0.1, 100] as in VTK); a value other than 1: a one-time warning.
+  vtkSetClampMacro(ImageSampleDistance, float, 0.1f, 100.0f);
+  /// The image sample distance set (default 1).
+  vtkGetMacro(ImageSampleDistance, float);
+  /// The smallest image sample distance of VTK's interactive adjustment: kept, no effect
+  /// (AutoAdjustSampleDistances adjusts the slice spacing here, never the image's).
+  vtkSetClampMacro(MinimumImageSampleDistance, float, 0.1f, 100.0f);
+  /// The minimum image sample distance set (default 1).
+  vtkGetMacro(MinimumImageSampleDistance, float);
+  /// The largest image sample distance of VTK's interactive adjustment: kept, no effect.
+  vtkSetClampMacro(MaximumImageSampleDistance, float, 0.1f, 100.0f);
+  /// The maximum image sample distance set (default 10).
+  vtkGetMacro(MaximumImageSampleDistance, float);
+
+  /// Window of the final colour correction, applied as VTK applies it: rgb' = rgb / W +
+  /// (0.5 - L / W) alpha on the premultiplied colour of the volume. Default 1 (none).
+  vtkSetMacro(FinalColorWindow, float);
+  /// The final colour window (default 1).
+  vtkGetMacro(FinalColorWindow, float);
+  /// Level of the final colour correction (see FinalColorWindow). Default 0.5 (none).
+  vtkSetMacro(FinalColorLevel, float);
+  /// The final colour level (default 0.5).
+  vtkGetMacro(FinalColorLevel, float);
+
+  /// Graphics memory VTK may use for the volume (it streams bricks beyond): kept; the
+  /// whole volume is one texture here, so a volume texture larger than MaxMemoryInBytes x
+  /// MaxMemoryFraction is rendered anyway, with a one-time warning. 0 (default): unset.
+  vtkSetMacro(MaxMemoryInBytes, vtkIdType);
+  /// The memory limit set (default 0: unset).
+  vtkGetMacro(MaxMemoryInBytes, vtkIdType);
+  /// The fraction of MaxMemoryInBytes the volume may use (clamped to [0.1, 1], default 0.75).
+  vtkSetClampMacro(MaxMemoryFraction, float, 0.1f, 1.0f);
+  /// The memory fraction set (default 0.75).
+  vtkGetMacro(MaxMemoryFraction, float);
+  /// Progress events during the render: kept, no effect (none are sent). Default true.
+  vtkSetMacro(ReportProgress, bool);
+  /// Whether progress reports were requested (default true).
+  vtkGetMacro(ReportProgress, bool);
+  /// vtkOpenGLGPUVolumeRayCastMapper's texture partitions: kept, no effect (one texture).
+  void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
+  /// The partitions set (default 1, 1, 1).
+  vtkGetVector3Macro(Partitions, int);
+  /// The image reduction of the last render: always 1, 1, 1 (every pixel is drawn).
+  virtual void GetReductionRatio(double ratio[3]);
+
+  /// vtkSmartVolumeMapper: the interactive threshold. A render is interactive when the
+  /// volume's allocated render time is below 1 / InteractiveUpdateRate seconds (default
+  /// 1: below 1 s); AutoAdjustSampleDistances coarsens interactive renders only.
+  vtkSetClampMacro(InteractiveUpdateRate, double, 1.0e-10, 1.0e10);
+  /// The interactive update rate (default 1).
+  vtkGetMacro(InteractiveUpdateRate, double);
+  /// vtkSmartVolumeMapper: coarser sampling in interactive renders. Here the same as
+  /// AutoAdjustSampleDistances (either turns the interactive slice spacing on). Default off.
+  vtkSetClampMacro(InteractiveAdjustSampleDistances, vtkTypeBool, 0, 1);
+  /// Whether the interactive adjustment was requested (default off).
+  vtkGetMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
+  /// InteractiveAdjustSampleDistancesOn() / InteractiveAdjustSampleDistancesOff().
+  vtkBooleanMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
+  /// vtkSmartVolumeMapper's resampling filter interpolation (used when it downsamples the
+  /// data): kept, no effect (never resampled). Default cubic, as in VTK. The volume
+  /// property's InterpolationType is what samples the volume.
+  vtkSetClampMacro(InterpolationMode, int, VTK_NEAREST_INTERPOLATION, VTK_CUBIC_INTERPOLATION);
+  /// The interpolation mode set (default VTK_CUBIC_INTERPOLATION).
+  vtkGetMacro(InterpolationMode, int);
+  /// SetInterpolationMode(VTK_NEAREST_INTERPOLATION).
+  void SetInterpolationModeToNearestNeighbor()
+  {
+    this->SetInterpolationMode(VTK_NEAREST_INTERPOLATION);
+  }
+  /// SetInterpolationMode(VTK_LINEAR_INTERPOLATION).
+  void SetInterpolationModeToLinear() { this->SetInterpolationMode(VTK_LINEAR_INTERPOLATION); }
+  /// SetInterpolationMode(VTK_CUBIC_INTERPOLATION).
+  void SetInterpolationModeToCubic() { this->SetInterpolationMode(VTK_CUBIC_INTERPOLATION); }
+  /// vtkSmartVolumeMapper: how multi-component data would become one component. Kept; for
+  /// one-component data DISABLED and COMPONENT 0 change nothing, MAGNITUDE is warned once
+  /// (not applied: the scalars render as they are); multi-component data is refused as
+  /// always (extract the component or the magnitude first, e.g.
+  /// vtkImageExtractComponents, vtkImageMagnitude).
+  void SetVectorMode(int mode);
+  /// The vector mode set (default DISABLED).
+  vtkGetMacro(VectorMode, int);
+  /// The component of COMPONENT mode (clamped to [0, 3]); kept, see SetVectorMode.
+  vtkSetClampMacro(VectorComponent, int, 0, 3);
+  /// The vector component set (default 0).
+  vtkGetMacro(VectorComponent, int);
+
+  /// VTK's isosurface depth pass before the ray cast: not applicable (no ray entry points
+  /// to move). Kept; on: a one-time warning.
+  vtkSetClampMacro(UseDepthPass, vtkTypeBool, 0, 1);
+  /// Whether the depth pass was requested (default off).
+  vtkGetMacro(UseDepthPass, vtkTypeBool);
+  /// UseDepthPassOn() / UseDepthPassOff().
+  vtkBooleanMacro(UseDepthPass, vtkTypeBool);
+  /// The depth pass's contour values (owned by the mapper; kept, see UseDepthPass).
+  vtkContourValues* GetDepthPassContourValues();
+
+  /// VTK renders into images instead of the window when on: not supported. Kept; on: the
+  /// volume is still drawn into the window, with a one-time warning.
+  vtkSetMacro(RenderToImage, vtkTypeBool);
+  /// Whether rendering to images was requested (default off).
+  vtkGetMacro(RenderToImage, vtkTypeBool);
+  /// RenderToImageOn() / RenderToImageOff().
+  vtkBooleanMacro(RenderToImage, vtkTypeBool);
+  /// The depth image's scalar type of RenderToImage: kept, no effect.
+  vtkSetMacro(DepthImageScalarType, int);
+  /// The depth image scalar type set (default VTK_FLOAT).
+  vtkGetMacro(DepthImageScalarType, int);
+  /// SetDepthImageScalarType(VTK_UNSIGNED_CHAR).
+  void SetDepthImageScalarTypeToUnsignedChar()
+  {
+    this->SetDepthImageScalarType(VTK_UNSIGNED_CHAR);
+  }
+  /// SetDepthImageScalarType(VTK_UNSIGNED_SHORT).
+  void SetDepthImageScalarTypeToUnsignedShort()
+  {
+    this->SetDepthImageScalarType(VTK_UNSIGNED_SHORT);
+  }
+  /// SetDepthImageScalarType(VTK_FLOAT).
+  void SetDepthImageScalarTypeToFloat() { this->SetDepthImageScalarType(VTK_FLOAT); }
+  /// RenderToImage's depth clamping: kept, no effect.
+  vtkSetMacro(ClampDepthToBackface, vtkTypeBool);
+  /// Whether depth clamping was requested (default off).
+  vtkGetMacro(ClampDepthToBackface, vtkTypeBool);
+  /// ClampDepthToBackfaceOn() / ClampDepthToBackfaceOff().
+  vtkBooleanMacro(ClampDepthToBackface, vtkTypeBool);
+  /// RenderToImage's depth image: not supported; an error, and image is emptied.
+  virtual void GetDepthImage(vtkImageData* image);
+  /// RenderToImage's colour image: not supported; an error, and image is emptied.
+  virtual void GetColorImage(vtkImageData* image);
+
+  /// Masks are not supported: a mask is refused with an error and not kept (nullptr is
+  /// accepted); the volume renders unmasked.
+  void SetMaskInput(vtkImageData* mask);
+  /// Always nullptr (no mask is kept).
+  vtkImageData* GetMaskInput() { return nullptr; }
+  /// The mask type: kept, no effect (no mask can be set).
+  vtkSetMacro(MaskType, int);
+  /// The mask type set (default LabelMapMaskType, as in VTK).
+  vtkGetMacro(MaskType, int);
+  /// SetMaskType(BinaryMaskType).
+  void SetMaskTypeToBinary() { this->SetMaskType(BinaryMaskType); }
+  /// SetMaskType(LabelMapMaskType).
+  void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
+  /// The label map's blend factor: kept, no effect (clamped to [0, 1], default 1).
+  vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
+  /// The mask blend factor set (default 1).
+  vtkGetMacro(MaskBlendFactor, float);
+
+  /// The colour function's range: SCALAR (default) is what this mapper does (the
+  /// functions are evaluated at the data values). NATIVE (values clamped to the function's
+  /// own range first) is kept and warned once: it differs only where the function does
+  /// not clamp outside its range.
+  vtkSetMacro(ColorRangeType, int);
+  /// The colour range type set (default SCALAR).
+  vtkGetMacro(ColorRangeType, int);
+  /// The scalar opacity function's range type (see ColorRangeType).
+  vtkSetMacro(ScalarOpacityRangeType, int);
+  /// The scalar opacity range type set (default SCALAR).
+  vtkGetMacro(ScalarOpacityRangeType, int);
+  /// The gradient opacity function's range type: kept, see ColorRangeType.
+  vtkSetMacro(GradientOpacityRangeType, int);
+  /// The gradient opacity range type set (default SCALAR).
+  vtkGetMacro(GradientOpacityRangeType, int);
+  /// The array of the 2D transfer functions' second axis: kept, no effect (2D transfer
+  /// functions are not supported).
+  vtkSetStringMacro(Transfer2DYAxisArray);
+  /// The 2D transfer function array name set (default nullptr).
+  vtkGetStringMacro(Transfer2DYAxisArray);
+
+  /// VTK 9.2's volumetric shadows (shading only): kept, no effect; see
+  /// VolumetricScatteringBlending. Clamped to [0, 1], default 0.
+  vtkSetClampMacro(GlobalIlluminationReach, float, 0.0f, 1.0f);
+  /// The global illumination reach set (default 0).
+  vtkGetMacro(GlobalIlluminationReach, float);
+  /// VTK 9.2's volumetric scattering (shading only): not supported; above 0 with shading
+  /// on, a one-time warning. Clamped to [0, 2], default 0 (none).
+  vtkSetClampMacro(VolumetricScatteringBlending, float, 0.0f, 2.0f);
+  /// The volumetric scattering blending set (default 0).
+  vtkGetMacro(VolumetricScatteringBlending, float);
+  ///@}
+
   /**
    * Renders the volume into the renderer (called by VTK during the renderer's volume
    * pass; the render window's context must be an OpenGL 3.2 or later one).
@@ -289,6 +560,60 @@ protected:
   int TableUploadCount = 0;
   int LastNumberOfSlices = 0;
   int GLErrorCount = 0;
+
+  // Compatibility with vtkGPUVolumeRayCastMapper / vtkSmartVolumeMapper (implemented in
+  // vtkPreIntegratedVolumeMapperCompatibility.cxx).
+  int RequestedRenderMode = DefaultRenderMode;
+  int LastUsedRenderMode = UndefinedRenderMode;
+  vtkTypeBool UseJittering = 0;
+  vtkTypeBool LockSampleDistanceToInputSpacing = 0;
+  float ImageSampleDistance = 1.0f;
+  float MinimumImageSampleDistance = 1.0f;
+  float MaximumImageSampleDistance = 10.0f;
+  float FinalColorWindow = 1.0f;
+  float FinalColorLevel = 0.5f;
+  vtkIdType MaxMemoryInBytes = 0;
+  float MaxMemoryFraction = 0.75f;
+  bool ReportProgress = true;
+  int Partitions[3] = { 1, 1, 1 };
+  double InteractiveUpdateRate = 1.0;
+  vtkTypeBool InteractiveAdjustSampleDistances = 0;
+  int InterpolationMode = VTK_CUBIC_INTERPOLATION;
+  int VectorMode = DISABLED;
+  int VectorComponent = 0;
+  vtkTypeBool UseDepthPass = 0;
+  vtkContourValues* DepthPassContourValues = nullptr;
+  vtkTypeBool RenderToImage = 0;
+  int DepthImageScalarType = VTK_FLOAT;
+  vtkTypeBool ClampDepthToBackface = 0;
+  int MaskType = LabelMapMaskType;
+  float MaskBlendFactor = 1.0f;
+  int ColorRangeType = SCALAR;
+  int ScalarOpacityRangeType = SCALAR;
+  int GradientOpacityRangeType = SCALAR;
+  char* Transfer2DYAxisArray = nullptr;
+  float GlobalIlluminationReach = 0.0f;
+  float VolumetricScatteringBlending = 0.0f;
+
+  // Whether the level of detail applies (AutoAdjust or InteractiveAdjustSampleDistances),
+  // and whether a render with this allocated time is an interactive one.
+  bool AdjustsSampleDistances() const
+  {
+    return this->AutoAdjustSampleDistances || this->InteractiveAdjustSampleDistances;
+  }
+  bool IsInteractiveRender(double allocatedRenderTime) const
+  {
+    return allocatedRenderTime < 1.0 / this->InteractiveUpdateRate;
+  }
+  // The slice spacing requested before the automatic choice: SampleDistance, or VTK's
+  // spacing-adjusted distance with LockSampleDistanceToInputSpacing.
+  double GetRequestedSampleDistance(vtkImageData* image);
+  // Render's compatibility checks: the one-time warnings of the settings above and of the
+  // volume's shader replacements (before the draw); the memory note (after it).
+  void WarnAboutCompatibility(vtkRenderer* ren, vtkVolume* vol);
+  void WarnAboutMemory();
+  // PrintSelf's part for the settings above.
+  void PrintCompatibility(ostream& os, vtkIndent indent);
 
 private:
   vtkPreIntegratedVolumeMapper(const vtkPreIntegratedVolumeMapper&) = delete;

@@ -365,8 +365,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVo
   vtkVolume* vol, const int extent[6], vtkMatrix4x4* indexToWorld, vtkPreIntegrationFrame& frame)
 {
   // Slice spacing: automatic = the smallest voxel edge in world units; interactive renders
-  // may use 2, 4 or 8 times that (AutoAdjustSampleDistances).
-  double d = self->SampleDistance;
+  // may use 2, 4 or 8 times that (AutoAdjust/InteractiveAdjustSampleDistances).
+  vtkImageData* image = vtkImageData::SafeDownCast(self->GetInput());
+  double d = self->GetRequestedSampleDistance(image); // SampleDistance, or locked to spacing
   if (!(d > 0.0))
   {
     d = VTK_DOUBLE_MAX;
@@ -383,8 +384,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVo
     d = d == VTK_DOUBLE_MAX ? 1.0 : d;
   }
   int level = 0;
-  if (self->AutoAdjustSampleDistances && vol->GetAllocatedRenderTime() < 1.0 &&
-    this->FullQualitySeconds > 0.0)
+  if (self->AdjustsSampleDistances() &&
+    self->IsInteractiveRender(vol->GetAllocatedRenderTime()) && this->FullQualitySeconds > 0.0)
   {
     while (level < MaximumLODLevel &&
       this->FullQualitySeconds / (1 << level) > vol->GetAllocatedRenderTime())
