@@ -71,3 +71,16 @@ foreach (_mode IN ITEMS pre-integrated post-classification)
 endforeach ()
 # The demo (make demo) at a small size: three labelled panels, pre beats post.
 preint_add_python_test(Demo TestDemo.py)
+
+# Compatibility with vtkGPUVolumeRayCastMapper / vtkSmartVolumeMapper (issue 9, item 6):
+# the API scripts call (docs/mapper.md "Compatibility with VTK's mappers"), and our Python
+# ports of VTK's own volume-rendering test scripts run with our mapper, each compared with
+# VTK's ray caster at fine sampling (a PSNR limit where the port uses only what the mapper
+# supports; the others report their PSNR and check the warnings).
+preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
+foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear
+                        interpolation-nearest jittering user-shader mip crop-cross
+                        crop-inverted-cross crop-24600 crop-fence crop-inverted-fence crop-1
+                        crop-67117057)
+  preint_add_python_test(CompatVTKScriptPort-${_port} TestVTKScriptPorts.py ${_port})
+endforeach ()

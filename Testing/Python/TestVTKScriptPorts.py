@@ -1,0 +1,495 @@
+"""Ports of VTK's own volume-rendering test scripts, run with vtkPreIntegratedVolumeMapper.
+
+usage: TestVTKScriptPorts.py PORT [--save]
+
+Each port is our Python rewrite of one of VTK's test scripts (Rendering/Volume/Testing/
+Python, Rendering/VolumeOpenGL2/Testing/Cxx), on synthetic data instead of VTK's data
+files, written against the mapper class it receives: the script's own calls
+(SetSampleDistance, UseJitteringOn, AutoAdjustSampleDistancesOn, cropping, clipping,
+shader replacements, ...) go to our mapper exactly as a user's script would send them.
+No call may raise. The same scene is rendered by VTK's vtkGPUVolumeRayCastMapper at fine
+sampling (SampleDistance 0.05 voxel, no jitter, no auto-adjust), and the PSNR between the
+two is printed; it must exceed the port's limit where the port uses only what our mapper
+supports today. Ports that use shading or other blend modes (which land in parallel
+branches) only report their PSNR and check the warnings.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+
+from preintegration import reference as R
+from preintegration import vtkPreIntegratedVolumeMapper
+
+FINE = 0.05  # VTK's sample distance, in voxels, for the comparison
+
+
+def vtk_fine(voxel):
+    """VTK's ray caster at fine sampling, whatever the script set before."""
+    def settle(m):
+        m.SetAutoAdjustSampleDistances(False)
+        m.SetLockSampleDistanceToInputSpacing(False)
+        m.SetUseJittering(False)
+        m.SetImageSampleDistance(1.0)
+        m.SetSampleDistance(FINE * voxel)
+    return settle
+
+
+def offscreen_window(w, h):
+    win = vtk.vtkRenderWindow()
+    win.SetSize(w, h)
+    win.SetMultiSamples(0)
+    win.OffScreenRenderingOn()
+    return win
+
+
+def model_transform(cls, settle, on_volume=False):
+    """TestGPURayCastModelTransformMatrix.cxx: RTAnalytic data selected as a point field
+    array, AutoAdjustSampleDistancesOn, the camera turned by its ModelTransformMatrix.
+    VTK 9.1's ray caster draws that scene wrongly (the C++ test came to VTK with the fix,
+    after 9.1: it clips the volume), so VTK's reference (on_volume) puts the same rotation
+    on the volume instead; the camera is set explicitly in both (not by ResetCamera)."""
+    src = vtk.vtkRTAnalyticSource()
+    src.SetWholeExtent(-10, 10, -10, 10, -10, 10)
+    mapper = cls()
+    mapper.SetInputConnection(src.GetOutputPort())
+    mapper.AutoAdjustSampleDistancesOn()
+    mapper.SetScalarModeToUsePointFieldData()
+    mapper.SelectScalarArray("RTData")
+    settle(mapper)
+    ctf = vtk.vtkColorTransferFunction()
+    ctf.AddRGBPoint(0, 0.23137254902, 0.298039215686, 0.752941176471)
+    ctf.AddRGBPoint(125, 0.865, 0.865, 0.865)
+    ctf.AddRGBPoint(250.0, 0.705882352941, 0.0156862745098, 0.149019607843)
+    otf = vtk.vtkPiecewiseFunction()
+    otf.AddPoint(0, 0.0)
+    otf.AddPoint(250, 0.5)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    ren = vtk.vtkRenderer()
+    ren.AddVolume(volume)
+    win = offscreen_window(200, 150)
+    win.AddRenderer(ren)
+    transform = vtk.vtkTransform()
+    transform.RotateY(60)
+    cam = ren.GetActiveCamera()
+    if on_volume:
+        volume.SetUserMatrix(transform.GetMatrix())
+    else:
+        cam.SetModelTransformMatrix(transform.GetMatrix())
+    # The C++ test's ResetCamera, fixed: both scenes must have the same camera.
+    cam.SetFocalPoint(0, 0, 0)
+    cam.SetPosition(0, 0, 60)
+    cam.SetViewUp(0, 1, 0)
+    cam.SetClippingRange(20, 100)
+    win.Render()
+    return win, [src, mapper, volume, ren]
+
+
+def rotate_clip(cls, settle):
+    """volRCRotateClip.py: a rotated volume with two clipping planes, an opaque sphere
+    with random cell colours clipped by two others, HSV colours without clamping."""
+    src = vtk.vtkRTAnalyticSource()  # headsq/quarter in VTK's script
+    src.SetWholeExtent(0, 31, 0, 31, 0, 46)
+    src.Update()
+    image = vtk.vtkImageData()
+    image.DeepCopy(src.GetOutput())
+    image.SetSpacing(2, 2, 1)
+    image.SetOrigin(-31, -31, -23)
+    lo, hi = image.GetScalarRange()
+    otf = vtk.vtkPiecewiseFunction()
+    otf.AddPoint(lo + 0.3 * (hi - lo), 0.0)
+    otf.AddPoint(hi, 0.2)
+    ctf = vtk.vtkColorTransferFunction()
+    ctf.ClampingOff()
+    ctf.AddHSVPoint(lo, 0.01, 1.0, 1.0)
+    ctf.AddHSVPoint(0.5 * (lo + hi), 0.50, 1.0, 1.0)
+    ctf.AddHSVPoint(hi, 0.99, 1.0, 1.0)
+    ctf.SetColorSpaceToHSV()
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    prop.SetInterpolationTypeToLinear()
+    mapper = cls()
+    mapper.SetInputData(image)
+    mapper.SetSampleDistance(0.3)
+    settle(mapper)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    sphere = vtk.vtkSphereSource()
+    sphere.SetRadius(33)
+    sphere.SetThetaResolution(20)
+    sphere.SetPhiResolution(40)
+    sphere.Update()
+    poly = vtk.vtkPolyData()
+    poly.DeepCopy(sphere.GetOutput())
+    rng = np.random.default_rng(1)
+    colors = vtk.vtkFloatArray()
+    for v in rng.random(poly.GetNumberOfCells()):
+        colors.InsertNextValue(float(v))
+    poly.GetCellData().SetScalars(colors)
+    sphere_mapper = vtk.vtkPolyDataMapper()
+    sphere_mapper.SetInputData(poly)
+    actor = vtk.vtkActor()
+    actor.SetMapper(sphere_mapper)
+    planes = []
+    for origin, normal in (((0, 0, -5), (0, 0, 1)), ((0, 0, 5), (0, 0, -1)),
+                           ((-5, 0, 0), (1, 0, 0)), ((5, 0, 0), (-1, 0, 0))):
+        p = vtk.vtkPlane()
+        p.SetOrigin(*origin)
+        p.SetNormal(*normal)
+        planes.append(p)
+    sphere_mapper.AddClippingPlane(planes[0])
+    sphere_mapper.AddClippingPlane(planes[1])
+    mapper.AddClippingPlane(planes[2])
+    mapper.AddClippingPlane(planes[3])
+    ren = vtk.vtkRenderer()
+    win = offscreen_window(160, 160)
+    win.AddRenderer(ren)
+    ren.GetCullers().InitTraversal()
+    ren.GetCullers().GetNextItem().SetSortingStyleToBackToFront()
+    ren.AddViewProp(actor)
+    ren.AddViewProp(volume)
+    ren.SetBackground(0.1, 0.2, 0.4)
+    win.Render()
+    cam = ren.GetActiveCamera()
+    cam.Azimuth(45)
+    cam.Elevation(15)
+    cam.Roll(45)
+    cam.Zoom(2.0)
+    for _ in range(5):
+        volume.RotateY(17)
+        volume.RotateZ(13)
+        actor.RotateX(13)
+        actor.RotateY(17)
+    ren.ResetCameraClippingRange()
+    win.Render()
+    return win, [image, mapper, volume, actor, planes, ren]
+
+
+def sphere_slc():
+    """A stand-in for VTK's Data/sphere.slc: 50^3 unsigned char, 255 at the centre
+    falling linearly to 0 at radius 25."""
+    i = np.arange(50, dtype=float) - 24.5
+    r = np.sqrt(i[:, None, None] ** 2 + i[None, :, None] ** 2 + i[None, None, :] ** 2)
+    vol = np.clip(255.0 * (1.0 - r / 25.0), 0, 255).astype(np.float32)
+    image = vtk.vtkImageData()
+    image.SetDimensions(50, 50, 50)
+    arr = numpy_support.numpy_to_vtk(vol.ravel(), deep=True)
+    arr.SetName("sphere")
+    image.GetPointData().SetScalars(arr)
+    return image
+
+
+CROP_FLAGS = {"subvolume": vtk.VTK_CROP_SUBVOLUME, "cross": vtk.VTK_CROP_CROSS,
+              "inverted-cross": vtk.VTK_CROP_INVERTED_CROSS, "24600": 24600,
+              "fence": vtk.VTK_CROP_FENCE, "inverted-fence": vtk.VTK_CROP_INVERTED_FENCE,
+              "1": 1, "67117057": 67117057}
+
+
+def crop_regions(flag_name):
+    """volRCCropRegions.py, one of its eight volumes per port: cropping planes
+    17..33 with the flags named, the volume turned by its user transform. VTK's script
+    shades; the port does not (shading lands in a parallel branch)."""
+    def build(cls, settle):
+        otf = vtk.vtkPiecewiseFunction()
+        otf.AddPoint(0, 0.0)
+        otf.AddPoint(30, 0.0)
+        otf.AddPoint(80, 0.5)
+        otf.AddPoint(255, 0.5)
+        ctf = vtk.vtkColorTransferFunction()
+        ctf.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
+        ctf.AddRGBPoint(64.0, 1.0, 0.0, 0.0)
+        ctf.AddRGBPoint(128.0, 0.0, 0.0, 1.0)
+        ctf.AddRGBPoint(192.0, 0.0, 1.0, 0.0)
+        ctf.AddRGBPoint(255.0, 0.0, 0.2, 0.0)
+        prop = vtk.vtkVolumeProperty()
+        prop.SetColor(ctf)
+        prop.SetScalarOpacity(otf)
+        prop.SetInterpolationTypeToLinear()
+        mapper = cls()
+        mapper.SetInputData(sphere_slc())
+        mapper.SetSampleDistance(0.4)
+        mapper.CroppingOn()
+        mapper.SetCroppingRegionPlanes(17, 33, 17, 33, 17, 33)
+        mapper.SetCroppingRegionFlags(int(CROP_FLAGS[flag_name]))
+        settle(mapper)
+        volume = vtk.vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(prop)
+        user = vtk.vtkTransform()
+        user.PostMultiply()
+        user.Identity()
+        user.Translate(-25, -25, -25)
+        user.RotateX(23)
+        user.RotateY(16)
+        volume.SetUserTransform(user)
+        ren = vtk.vtkRenderer()
+        ren.SetBackground(0.1, 0.2, 0.4)
+        ren.AddViewProp(volume)
+        win = offscreen_window(150, 150)
+        win.AddRenderer(ren)
+        ren.ResetCamera()
+        ren.GetActiveCamera().Zoom(1.5)
+        win.Render()
+        return win, [mapper, volume, ren]
+    return build
+
+
+def interpolation(kind):
+    """The composite pattern of VTK's GPU tests with each interpolation type (nearest,
+    linear) on an ellipsoid phantom: vtkImageEllipsoidSource, a smooth ramp."""
+    def build(cls, settle):
+        src = vtk.vtkImageEllipsoidSource()
+        src.SetWholeExtent(0, 39, 0, 39, 0, 39)
+        src.SetCenter(20, 20, 20)
+        src.SetRadius(16, 12, 9)
+        src.SetOutputScalarTypeToFloat()
+        src.SetInValue(200.0)
+        src.SetOutValue(0.0)
+        smooth = vtk.vtkImageGaussianSmooth()
+        smooth.SetInputConnection(src.GetOutputPort())
+        smooth.SetStandardDeviations(2.0, 2.0, 2.0)
+        smooth.Update()
+        otf = vtk.vtkPiecewiseFunction()
+        otf.AddPoint(20, 0.0)
+        otf.AddPoint(200, 0.4)
+        ctf = vtk.vtkColorTransferFunction()
+        ctf.AddRGBPoint(0, 0.0, 0.0, 1.0)
+        ctf.AddRGBPoint(100, 1.0, 0.5, 0.0)
+        ctf.AddRGBPoint(200, 1.0, 1.0, 1.0)
+        prop = vtk.vtkVolumeProperty()
+        prop.SetColor(ctf)
+        prop.SetScalarOpacity(otf)
+        if kind == "nearest":
+            prop.SetInterpolationTypeToNearest()
+        else:
+            prop.SetInterpolationTypeToLinear()
+        mapper = cls()
+        mapper.SetInputConnection(smooth.GetOutputPort())
+        mapper.SetBlendModeToComposite()
+        settle(mapper)
+        volume = vtk.vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(prop)
+        ren = vtk.vtkRenderer()
+        ren.AddVolume(volume)
+        win = offscreen_window(160, 160)
+        win.AddRenderer(ren)
+        ren.ResetCamera()
+        ren.GetActiveCamera().Azimuth(35)
+        ren.GetActiveCamera().Elevation(25)
+        ren.ResetCameraClippingRange()
+        win.Render()
+        return win, [smooth, mapper, volume, ren]
+    return build
+
+
+def user_shader(cls, settle):
+    """TestGPURayCastUserShader.py: shading, UseJittering(1) and fragment shader
+    replacements through the volume's vtkShaderProperty (a stand-in for the tooth)."""
+    src = vtk.vtkRTAnalyticSource()
+    src.SetWholeExtent(-16, 15, -16, 15, -16, 15)
+    src.Update()
+    lo, hi = src.GetOutput().GetScalarRange()
+    prop = vtk.vtkVolumeProperty()
+    prop.ShadeOn()
+    prop.SetInterpolationType(vtk.VTK_LINEAR_INTERPOLATION)
+    ctf = vtk.vtkColorTransferFunction()
+    ctf.AddRGBPoint(lo, 0.0, 0.0, 0.0)
+    ctf.AddRGBPoint(lo + 0.55 * (hi - lo), 0.4, 0.4, 1.0)
+    ctf.AddRGBPoint(lo + 0.7 * (hi - lo), 1.0, 1.0, 1.0)
+    ctf.AddRGBPoint(hi, 0.9, 0.1, 0.1)
+    pf = vtk.vtkPiecewiseFunction()
+    pf.AddPoint(lo, 0.0)
+    pf.AddPoint(lo + 0.55 * (hi - lo), 0.0)
+    pf.AddPoint(lo + 0.7 * (hi - lo), 0.5)
+    pf.AddPoint(hi, 0.4)
+    prop.SetScalarOpacity(pf)
+    prop.SetColor(ctf)
+    prop.SetShade(1)
+    mapper = cls()
+    mapper.SetInputConnection(src.GetOutputPort())
+    mapper.SetUseJittering(1)
+    settle(mapper)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    sp = volume.GetShaderProperty()
+    sp.AddFragmentShaderReplacement("//VTK::Base::Dec", True,
+                                    "//VTK::Base::Dec\n bool l_updateDepth;", False)
+    sp.AddFragmentShaderReplacement("//VTK::Base::Init", True,
+                                    "//VTK::Base::Init\n l_updateDepth = true;", False)
+    win = offscreen_window(160, 160)
+    ren = vtk.vtkRenderer()
+    win.AddRenderer(ren)
+    ren.AddVolume(volume)
+    ren.GetActiveCamera().Elevation(-60.0)
+    ren.ResetCamera()
+    ren.GetActiveCamera().Zoom(1.3)
+    win.Render()
+    return win, [src, mapper, volume, ren]
+
+
+def jittering(cls, settle):
+    """TestGPURayCastJittering.cxx: a coarse SampleDistance(2.0) with UseJitteringOn, no
+    auto-adjust (a smooth blob stands in for ironProt.vtk); the left viewport only."""
+    src = vtk.vtkRTAnalyticSource()
+    src.SetWholeExtent(0, 67, 0, 67, 0, 67)
+    src.SetCenter(34, 34, 34)
+    src.SetMaximum(255.0)
+    src.SetStandardDeviation(0.5)
+    mapper = cls()
+    mapper.SetInputConnection(src.GetOutputPort())
+    mapper.SetAutoAdjustSampleDistances(0)
+    mapper.SetSampleDistance(2.0)
+    mapper.UseJitteringOn()
+    settle(mapper)
+    color = vtk.vtkColorTransferFunction()
+    color.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
+    color.AddRGBPoint(64.0, 1.0, 0.0, 0.0)
+    color.AddRGBPoint(128.0, 0.0, 0.0, 1.0)
+    color.AddRGBPoint(192.0, 0.0, 1.0, 0.0)
+    color.AddRGBPoint(255.0, 0.0, 0.2, 0.0)
+    opacity = vtk.vtkPiecewiseFunction()
+    opacity.AddPoint(0.0, 0.0)
+    opacity.AddPoint(255.0, 1.0)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetInterpolationTypeToLinear()
+    prop.ShadeOff()
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    win = offscreen_window(160, 160)
+    ren = vtk.vtkRenderer()
+    win.AddRenderer(ren)
+    ren.AddVolume(volume)
+    ren.ResetCamera()
+    ren.GetActiveCamera().SetPosition(115.539, 5.50485, 89.8544)
+    ren.GetActiveCamera().SetFocalPoint(32.0598, 26.5308, 28.0257)
+    ren.ResetCameraClippingRange()
+    win.Render()
+    return win, [src, mapper, volume, ren]
+
+
+def mip(cls, settle):
+    """The maximum-intensity pattern of TestGPURayCastIndependentComponentMIP.py on one
+    component (RTAnalytic), SetBlendModeToMaximumIntensity."""
+    src = vtk.vtkRTAnalyticSource()
+    src.SetWholeExtent(-16, 15, -16, 15, -16, 15)
+    mapper = cls()
+    mapper.SetInputConnection(src.GetOutputPort())
+    mapper.SetBlendModeToMaximumIntensity()
+    settle(mapper)
+    ctf = vtk.vtkColorTransferFunction()
+    ctf.AddRGBPoint(37, 0.0, 0.0, 0.0)
+    ctf.AddRGBPoint(277, 1.0, 1.0, 1.0)
+    otf = vtk.vtkPiecewiseFunction()
+    otf.AddPoint(37, 0.0)
+    otf.AddPoint(277, 1.0)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    prop.SetInterpolationTypeToLinear()
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    win = offscreen_window(160, 160)
+    ren = vtk.vtkRenderer()
+    win.AddRenderer(ren)
+    ren.AddVolume(volume)
+    ren.ResetCamera()
+    win.Render()
+    return win, [src, mapper, volume, ren]
+
+
+# name: (build, voxel size for VTK's fine sampling, PSNR limit or None (report only),
+#        warnings expected from our mapper); REFERENCES: a port's own scene for VTK.
+REFERENCES = {"model-transform": lambda cls, settle: model_transform(cls, settle, True)}
+PORTS = {
+    "model-transform": (model_transform, 1.0, 40.0, ()),
+    "rotate-clip": (rotate_clip, 1.0, 35.0, ()),
+    "crop-subvolume": (crop_regions("subvolume"), 1.0, 38.0, ()),
+    "interpolation-linear": (interpolation("linear"), 1.0, 40.0, ()),
+    "interpolation-nearest": (interpolation("nearest"), 1.0, 30.0, ()),
+    "jittering": (jittering, 1.0, 35.0, ("UseJittering",)),
+    "user-shader": (user_shader, 1.0, None, ("shader replacements", "UseJittering")),
+    "mip": (mip, 1.0, None, ()),
+}
+for _flag in CROP_FLAGS:
+    if _flag != "subvolume":
+        PORTS["crop-" + _flag] = (crop_regions(_flag), 1.0, None, ())
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("port", choices=sorted(PORTS))
+    ap.add_argument("--save", action="store_true", help="write PNGs to PREINTEGRATION_TEMP_DIR")
+    args = ap.parse_args(argv)
+    build, voxel, limit, expected = PORTS[args.port]
+
+    warnings, errors = [], []
+
+    @vtk.calldata_type(vtk.VTK_STRING)
+    def on_warning(_o, _e, text):
+        warnings.append(text)
+
+    @vtk.calldata_type(vtk.VTK_STRING)
+    def on_error(_o, _e, text):
+        errors.append(text)
+
+    def ours_class():
+        m = vtkPreIntegratedVolumeMapper()
+        m.AddObserver("WarningEvent", on_warning)
+        m.AddObserver("ErrorEvent", on_error)
+        return m
+
+    win, keep = build(ours_class, lambda m: None)
+    ours = R.grab_rgb(win)
+    win.Finalize()
+    build_ref = REFERENCES.get(args.port, build)
+    win_ref, keep_ref = build_ref(vtk.vtkGPUVolumeRayCastMapper, vtk_fine(voxel))
+    ref = R.grab_rgb(win_ref)
+    win_ref.Finalize()
+
+    p = R.psnr(ours, ref)
+    print("%s: ours (the script's settings) vs vtkGPUVolumeRayCastMapper d=%g voxel: "
+          "%.2f dB (%s)" % (args.port, FINE * voxel, p,
+                            "limit > %.0f dB" % limit if limit else "reported only"))
+    for w in warnings:
+        print("  warning:", w.strip().splitlines()[-1])
+    if args.save:
+        out = os.environ.get("PREINTEGRATION_TEMP_DIR", ".")
+        os.makedirs(out, exist_ok=True)
+        R.save_png(ours, os.path.join(out, "Port_%s_ours.png" % args.port))
+        R.save_png(ref, os.path.join(out, "Port_%s_vtk.png" % args.port))
+
+    failures = []
+    if errors:
+        failures.append("errors: %s" % errors)
+    if np.count_nonzero(ref.astype(int).sum(-1) != ref[0, 0].astype(int).sum()) < 200:
+        failures.append("VTK's picture is empty: nothing to compare")
+    for text in expected:
+        n = sum(text.lower() in w.lower() for w in warnings)
+        if n != 1:
+            failures.append("expected one warning about %r, got %d" % (text, n))
+    if limit is not None and not p > limit:
+        failures.append("%.2f dB <= %.0f dB" % (p, limit))
+    if failures:
+        sys.exit("FAILED: " + "; ".join(failures))
+    print("ok")
+
+
+if __name__ == "__main__":
+    main()
