@@ -517,12 +517,12 @@ public:
   /// The 2D transfer function array name set (default nullptr).
   vtkGetStringMacro(Transfer2DYAxisArray);
 
-  /// VTK 9.2's volumetric shadows (shading only): kept, no effect; see
+  /// Volumetric shadows of VTK after 9.1 (shading only): kept, no effect; see
   /// VolumetricScatteringBlending. Clamped to [0, 1], default 0.
   vtkSetClampMacro(GlobalIlluminationReach, float, 0.0f, 1.0f);
   /// The global illumination reach set (default 0).
   vtkGetMacro(GlobalIlluminationReach, float);
-  /// VTK 9.2's volumetric scattering (shading only): not supported; above 0 with shading
+  /// Volumetric scattering of VTK after 9.1 (shading only): not supported; above 0 with shading
   /// on, a one-time warning. Clamped to [0, 2], default 0 (none).
   vtkSetClampMacro(VolumetricScatteringBlending, float, 0.0f, 2.0f);
   /// The volumetric scattering blending set (default 0).

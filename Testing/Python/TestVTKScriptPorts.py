@@ -49,9 +49,10 @@ def offscreen_window(w, h):
 def model_transform(cls, settle, on_volume=False):
     """TestGPURayCastModelTransformMatrix.cxx: RTAnalytic data selected as a point field
     array, AutoAdjustSampleDistancesOn, the camera turned by its ModelTransformMatrix.
-    VTK 9.1's ray caster draws that scene wrongly (the C++ test came to VTK with the fix,
-    after 9.1: it clips the volume), so VTK's reference (on_volume) puts the same rotation
-    on the volume instead; the camera is set explicitly in both (not by ResetCamera)."""
+    VTK 9.1's ray caster draws that scene wrongly (it clips the volume: 8.4 dB from the same
+    scene with the rotation on the volume; the C++ test is from a later VTK), so VTK's
+    reference (on_volume) puts the same rotation on the volume instead; the camera is set
+    explicitly in both (not by ResetCamera)."""
     src = vtk.vtkRTAnalyticSource()
     src.SetWholeExtent(-10, 10, -10, 10, -10, 10)
     mapper = cls()
