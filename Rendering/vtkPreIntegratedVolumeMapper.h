@@ -283,24 +283,11 @@ public:
     InvalidRenderMode = 5
   };
   /// The values of MaskType (vtkGPUVolumeRayCastMapper's).
-  enum MaskTypes
-  {
-    BinaryMaskType = 0,
-    LabelMapMaskType = 1
-  };
+  enum MaskTypes { BinaryMaskType = 0, LabelMapMaskType = 1 };
   /// The values of ColorRangeType and the other range types (vtkGPUVolumeRayCastMapper's).
-  enum TFRangeType
-  {
-    SCALAR = 0,
-    NATIVE = 1
-  };
+  enum TFRangeType { SCALAR = 0, NATIVE = 1 };
   /// The values of VectorMode (vtkSmartVolumeMapper's).
-  enum VectorModeType
-  {
-    DISABLED = -1,
-    MAGNITUDE = 0,
-    COMPONENT = 1
-  };
+  enum VectorModeType { DISABLED = -1, MAGNITUDE = 0, COMPONENT = 1 };
 
   /**
    * 1 when this mapper can render with window and property: an OpenGL render window
@@ -597,14 +584,8 @@ protected:
 
   // Whether the level of detail applies (AutoAdjust or InteractiveAdjustSampleDistances),
   // and whether a render with this allocated time is an interactive one.
-  bool AdjustsSampleDistances() const
-  {
-    return this->AutoAdjustSampleDistances || this->InteractiveAdjustSampleDistances;
-  }
-  bool IsInteractiveRender(double allocatedRenderTime) const
-  {
-    return allocatedRenderTime < 1.0 / this->InteractiveUpdateRate;
-  }
+  bool AdjustsSampleDistances() const;
+  bool IsInteractiveRender(double allocatedRenderTime) const;
   // The slice spacing requested before the automatic choice: SampleDistance, or VTK's
   // spacing-adjusted distance with LockSampleDistanceToInputSpacing.
   double GetRequestedSampleDistance(vtkImageData* image);

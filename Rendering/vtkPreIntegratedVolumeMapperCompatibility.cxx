@@ -192,6 +192,18 @@ void vtkPreIntegratedVolumeMapper::SetMaskInput(vtkImageData* mask)
 }
 
 //------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::AdjustsSampleDistances() const
+{
+  return this->AutoAdjustSampleDistances || this->InteractiveAdjustSampleDistances;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::IsInteractiveRender(double allocatedRenderTime) const
+{
+  return allocatedRenderTime < 1.0 / this->InteractiveUpdateRate;
+}
+
+//------------------------------------------------------------------------------
 double vtkPreIntegratedVolumeMapper::GetRequestedSampleDistance(vtkImageData* image)
 {
   if (this->LockSampleDistanceToInputSpacing && image)
