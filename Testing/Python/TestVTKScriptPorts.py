@@ -10,8 +10,8 @@ shader replacements, ...) go to our mapper exactly as a user's script would send
 No call may raise. The same scene is rendered by VTK's vtkGPUVolumeRayCastMapper at fine
 sampling (SampleDistance 0.05 voxel, no jitter, no auto-adjust), and the PSNR between the
 two is printed; it must exceed the port's limit where the port uses only what our mapper
-supports today. Ports that use shading or other blend modes (which land in parallel
-branches) only report their PSNR and check the warnings.
+supports. The port that uses shader replacements (which the mapper does not apply)
+only reports its PSNR and checks the warnings.
 """
 import argparse
 import os
@@ -426,11 +426,15 @@ PORTS = {
     "interpolation-nearest": (interpolation("nearest"), 1.0, 30.0, ()),
     "jittering": (jittering, 1.0, 35.0, ("UseJittering",)),
     "user-shader": (user_shader, 1.0, None, ("shader replacements", "UseJittering")),
-    "mip": (mip, 1.0, None, ()),
+    # Measured 45.9 dB once the blend modes landed.
+    "mip": (mip, 1.0, 40.0, ()),
 }
+# Every cropping flag, measured 39.4-48.8 dB once all region masks landed; the limit is the
+# sub-volume's less 2 dB: VTK 9.1 places its cropping planes up to half a voxel off
+# (docs/mapper.md "Blend modes and cropping"), which these ports do not compensate.
 for _flag in CROP_FLAGS:
     if _flag != "subvolume":
-        PORTS["crop-" + _flag] = (crop_regions(_flag), 1.0, None, ())
+        PORTS["crop-" + _flag] = (crop_regions(_flag), 1.0, 36.0, ())
 
 
 def main(argv=None):
