@@ -15,6 +15,8 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationBricks
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationEmptySpace
+  ${_rendering}/vtkPreIntegrationGradientTexture
+  ${_rendering}/vtkPreIntegrationShading
   ${_rendering}/vtkPreIntegrationSlabPasses
   ${_rendering}/vtkPreIntegrationSlabShaders
   ${_rendering}/vtkPreIntegrationSlicer
@@ -56,7 +58,10 @@ foreach (_shader IN ITEMS
     vtkPreIntegrationPreIntegratedFS vtkPreIntegrationPreIntegratedSlabFS
     vtkPreIntegrationPostClassificationFS vtkPreIntegrationClipPlanesFS
     vtkPreIntegrationEarlyTestsFS vtkPreIntegrationExitPassFS
-    vtkPreIntegrationCompositeFS vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS)
+    vtkPreIntegrationCompositeFS vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS
+    # Shading and gradient opacity (only the shaded variants get them).
+    vtkPreIntegrationShadingFS vtkPreIntegrationPostClassificationShadedFS
+    vtkPreIntegrationPreIntegratedShadedFS)
   vtk_encode_string(
     INPUT         "${_rendering}/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

@@ -95,12 +95,18 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  std::string error;
   vtkPreIntegrationFrame frame;
   if (!in.SetupFrame(this, ren, vol, info, frame))
   {
     return;
   }
   this->EffectiveSampleDistance = frame.Distance;
+  if (!in.Shading.Prepare(this, win, ren, info, frame, in.Volume.GetScalarRange(), error))
+  {
+    vtkErrorMacro("Cannot shade the volume: " << error << ".");
+    return;
+  }
 
   vtkPreIntegrationTable* table = in.Table;
   if (table->GetVolumeProperty() != info.Property)
@@ -108,7 +114,6 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     table->SetVolumeProperty(info.Property);
   }
   bool uploaded = false;
-  std::string error;
   // Pre-integrated sub-slabs: the table is made for their length d / k.
   const double tableDistance = this->ClassificationMode == PreIntegrated
     ? frame.Distance / this->SamplesPerSlab
@@ -172,6 +177,8 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GraphicsMemory (volume, tables, other): "
      << this->Internals->Volume.GetMemorySize() << ", "
      << this->Internals->Tables.GetMemorySize() << ", " << this->GetOtherGraphicsMemorySize()
+     << " bytes\n";
+  os << indent << "GradientTextureMemory: " << this->GetGradientTextureMemorySize()
      << " bytes\n";
   os << indent << "PreIntegrationTable: " << this->Internals->Table.Get() << "\n";
 }

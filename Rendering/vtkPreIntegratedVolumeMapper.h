@@ -232,7 +232,8 @@ public:
    * spacing, 16 N for post-classification), and the rest: the float render target (16
    * bytes per viewport pixel, 8 more with back-sample reuse, 4 more with empty-space
    * skipping), the opaque-depth copy (8 bytes per pixel, with opaque geometry only) and
-   * the vertex buffers.
+   * the vertex buffers. The gradient texture (6 bytes per voxel: three half floats) is
+   * made only when the property shades or has a gradient opacity, and reported apart.
    */
   /// Bytes of the volume texture.
   vtkIdType GetVolumeTextureMemorySize();
@@ -240,6 +241,10 @@ public:
   vtkIdType GetTableTextureMemorySize();
   /// Bytes of the float target, the opaque-depth copy and the vertex buffers.
   vtkIdType GetOtherGraphicsMemorySize();
+  /// Bytes of the gradient texture (shading and gradient opacity; 0 when none is made).
+  vtkIdType GetGradientTextureMemorySize();
+  /// How many times the gradient texture was computed and uploaded (a data change).
+  int GetGradientTextureUploadCount();
   ///@}
 
   ///@{

@@ -85,8 +85,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // Back-sample reuse leaves the slabs cut by the box or opaque geometry to an exit pass
   // (clipping planes cut slabs anywhere: no reuse with them).
   const bool preIntegrated = self->ClassificationMode == PreIntegrated;
+  // Nor when shaded: the back sample's gradient would have to be kept too, more than the
+  // second attachment holds (docs/mapper.md, "Shading and gradient opacity").
   const bool reuse = preIntegrated && self->ReuseBackSamples && frame.ClipPlanes.empty() &&
-    this->SupportsFramebufferFetch();
+    !this->Shading.IsActive() && this->SupportsFramebufferFetch();
   self->LastReusedBackSamples = reuse;
   const vtkPreIntegrationSlabPasses::Geometry geometry =
     this->Slabs.Build(frame, skip, subLo, subHi, reuse);
@@ -187,6 +189,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   {
     this->Depth.GetTexture()->Activate();
   }
+  if (this->Shading.IsActive())
+  {
+    this->Shading.Activate();
+  }
 
   vtkPreIntegrationSlabPasses::Parameters p;
   p.VolumeTexture = volumeTex;
@@ -205,8 +211,13 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.GroupSize = this->EmptySpace.GetGroupSize();
   p.SamplesPerSlab = self->SamplesPerSlab;
   p.Accumulation = &this->Accumulation;
+  p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
   this->Slabs.Draw(self, win, frame, geometry, p);
 
+  if (p.Shading)
+  {
+    this->Shading.Deactivate();
+  }
   if (frame.UseDepth)
   {
     this->Depth.GetTexture()->Deactivate();

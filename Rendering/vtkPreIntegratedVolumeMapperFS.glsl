@@ -31,7 +31,9 @@
 // This is the common part; the mapper inserts the pieces each variant adds at the
 // PreIntegration tags: the pre-integrated classification (classifySlab and its use in
 // main, vtkPreIntegrationPreIntegrated*FS.glsl) or the post-classification one
-// (vtkPreIntegrationPostClassificationFS.glsl), the clipping planes
+// (vtkPreIntegrationPostClassificationFS.glsl), shaded or with a gradient opacity
+// (SHADE, GRADIENT_OPACITY: vtkPreIntegrationShadingFS.glsl and the *ShadedFS.glsl
+// classification pieces), the clipping planes
 // (vtkPreIntegrationClipPlanesFS.glsl) and the exit pass's main
 // (vtkPreIntegrationExitPassFS.glsl). This part knows no transfer-function math.
 
@@ -82,6 +84,7 @@ float eyeDepth(float windowDepth)
 #endif
 }
 
+//VTK::PreIntegration::Shading::Dec
 //VTK::PreIntegration::Classification::Dec
 
 #ifdef EXIT_PASS

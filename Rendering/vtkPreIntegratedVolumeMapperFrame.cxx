@@ -36,32 +36,6 @@ namespace
 constexpr int MaximumClippingPlanes = 6;
 constexpr int MaximumLODLevel = 3;    // interactive spacing up to 2^3 times the full one
 constexpr long MaximumSlices = 16384; // beyond this the spacing is raised (with a warning)
-
-// Whether the property's gradient opacity would change the picture: VTK's own mappers
-// create a default one (constant 1) when they query it, so only a function with some
-// value other than 1 counts.
-bool HasEffectiveGradientOpacity(vtkVolumeProperty* prop)
-{
-  if (!prop->HasGradientOpacity(0) || prop->GetDisableGradientOpacity(0))
-  {
-    return false;
-  }
-  vtkPiecewiseFunction* f = prop->GetStoredGradientOpacity(0);
-  if (!f)
-  {
-    return false;
-  }
-  double node[4];
-  for (int i = 0; i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return true;
-    }
-  }
-  return false;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -136,14 +110,6 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
   if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     this->WarnOnce(self, "Only the composite blend mode is supported; rendering composite.");
-  }
-  if (info.Property->GetShade(0))
-  {
-    this->WarnOnce(self, "Shading is not supported and is ignored.");
-  }
-  if (HasEffectiveGradientOpacity(info.Property))
-  {
-    this->WarnOnce(self, "Gradient opacity is not supported and is ignored.");
   }
   return true;
 }

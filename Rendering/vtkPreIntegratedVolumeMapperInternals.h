@@ -9,6 +9,7 @@
  * objects live in, and what was uploaded. Its member functions are defined by job:
  * - vtkPreIntegratedVolumeMapperFrame.cxx: input validation, volume upload and the
  *   per-frame set-up (matrices, box, cropping, spacing, clipping planes, viewport);
+ *   the shading set-up is vtkPreIntegrationShading's (called from Render);
  * - vtkPreIntegratedVolumeMapperDraw.cxx: one frame's draw (empty space, slicing, GL
  *   state, the passes, the composite);
  * - vtkPreIntegratedVolumeMapperResources.cxx: the GL objects' lifetime (release, drop,
@@ -28,6 +29,7 @@
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationEmptySpace.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlabPasses.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkPreIntegrationTableTextures.h"
@@ -53,6 +55,7 @@ public:
   vtkPreIntegrationAccumulationBuffer Accumulation;
   vtkPreIntegrationEmptySpace EmptySpace; // the bricks and the ray bounds
   vtkPreIntegrationSlabPasses Slabs;      // the slice geometry and its passes
+  vtkPreIntegrationShading Shading;       // gradient texture, gradient opacity, lights
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release
   vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window

@@ -43,6 +43,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Accumulation.ReleaseGraphicsResources(w);
   this->Tables.ReleaseGraphicsResources(w);
   this->Slabs.Release();
+  this->Shading.ReleaseGraphicsResources(w);
   this->EmptySpace.Release();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
@@ -61,6 +62,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->Depth.Drop();
   this->Accumulation.Drop();
   this->Slabs.Drop();
+  this->Shading.Drop();
   this->EmptySpace.Drop();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
@@ -140,7 +142,8 @@ vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
 {
   const vtkIdType buffers =
     static_cast<vtkIdType>(this->Slabs.GetMemorySize() + this->EmptySpace.GetMemorySize());
-  return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers;
+  return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers +
+    this->Shading.GetTableMemorySize();
 }
 
 //------------------------------------------------------------------------------
@@ -153,6 +156,18 @@ vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeTextureMemorySize()
 vtkIdType vtkPreIntegratedVolumeMapper::GetTableTextureMemorySize()
 {
   return this->Internals->Tables.GetMemorySize();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetGradientTextureMemorySize()
+{
+  return this->Internals->Shading.GetGradientMemorySize();
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::GetGradientTextureUploadCount()
+{
+  return this->Internals->Shading.GetGradientUploadCount();
 }
 
 //------------------------------------------------------------------------------

@@ -12,6 +12,7 @@
 #include "vtkPreIntegrationAbandon.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlicer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -158,6 +159,10 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.Reuse = p.Reuse;
   variant.SamplesPerSlab = p.SamplesPerSlab;
   variant.EarlyTests = tested;
+  if (p.Shading)
+  {
+    p.Shading->Configure(variant);
+  }
   const std::string vs = Shaders::Vertex(variant, frame);
   const std::string fs = Shaders::Fragment(variant, frame);
   if (p.Reuse)
@@ -239,6 +244,10 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   if (pass == Shaders::ExitPass)
   {
     program->SetUniformf("boxEpsilon", 1e-5f);
+  }
+  if (p.Shading)
+  {
+    p.Shading->SetUniforms(program);
   }
   if (numClip > 0)
   {

@@ -28,6 +28,7 @@ class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkPreIntegrationAccumulationBuffer;
+class vtkPreIntegrationShading;
 class vtkShaderProgram;
 class vtkTextureObject;
 struct vtkPreIntegrationFrame;
@@ -77,6 +78,7 @@ public:
     int GroupSize = 1;      // slices per stencil group
     int SamplesPerSlab = 1;
     vtkPreIntegrationAccumulationBuffer* Accumulation = nullptr; // begun
+    const vtkPreIntegrationShading* Shading = nullptr; // shaded variants (textures active)
   };
 
   /**

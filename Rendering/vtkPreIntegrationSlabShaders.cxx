@@ -11,9 +11,13 @@
 #include "vtkPreIntegrationFrame.h"
 #include "vtkPreIntegrationPostClassificationFS.h"
 #include "vtkPreIntegrationPreIntegratedFS.h"
+#include "vtkPreIntegrationPostClassificationShadedFS.h"
+#include "vtkPreIntegrationPreIntegratedShadedFS.h"
 #include "vtkPreIntegrationPreIntegratedSlabFS.h"
+#include "vtkPreIntegrationShadingFS.h"
 #include "vtkShaderProgram.h"
 
+#include <algorithm>
 #include <sstream>
 
 //------------------------------------------------------------------------------
@@ -51,6 +55,19 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define OPAQUE_DEPTH\n";
   }
+  if (v.Shade)
+  {
+    defs << "#define SHADE\n#define LIGHT_MODEL " << v.LightModel << "\n"
+         << "#define NUMBER_OF_LIGHTS " << std::max(v.NumberOfLights, 1) << "\n";
+    if (v.TwoSided)
+    {
+      defs << "#define TWO_SIDED\n";
+    }
+  }
+  if (v.GradientOpacity)
+  {
+    defs << "#define GRADIENT_OPACITY\n";
+  }
   defs << "#define NUMBER_OF_CLIP_PLANES " << frame.ClipPlanes.size() / 4 << "\n";
   std::string s = source;
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Defines", defs.str());
@@ -73,13 +90,22 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   const bool earlyTests = v.EarlyTests && v.Pass == SlicePass;
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::EarlyTests::Dec", earlyTests ? vtkPreIntegrationEarlyTestsFS : "");
-  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
-    v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "");
+  const bool shaded = v.Shade || v.GradientOpacity;
+  vtkShaderProgram::Substitute(
+    s, "//VTK::PreIntegration::Shading::Dec", shaded ? vtkPreIntegrationShadingFS : "");
+  std::string classification = v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "";
+  if (shaded && v.PreIntegrated)
+  {
+    classification += vtkPreIntegrationPreIntegratedShadedFS;
+  }
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec", classification);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ExitPass::Impl",
     v.Pass == ExitPass ? vtkPreIntegrationExitPassFS : "");
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ClipPlanes::Impl",
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
-    v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS : vtkPreIntegrationPostClassificationFS);
+    v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS
+                    : (shaded ? vtkPreIntegrationPostClassificationShadedFS
+                              : vtkPreIntegrationPostClassificationFS));
   return s;
 }

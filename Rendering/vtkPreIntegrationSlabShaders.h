@@ -7,7 +7,8 @@
  * (vtkPreIntegratedVolumeMapperFS.glsl) into which the pieces a variant adds are
  * inserted at its PreIntegration tags: the classification (pre-integrated or
  * post-classification), the clipping planes, the empty-space early tests and the exit
- * pass's main. Both get the variant's defines. The composed text differs from one big
+ * pass's main, and when shaded (or with a gradient opacity) the shading piece and the
+ * shaded classification. Both get the variant's defines. The composed text differs from one big
  * file with every piece under #ifdef only in comments and blank lines: the arithmetic
  * reaching the driver is the same.
  *
@@ -38,6 +39,11 @@ public:
     bool Reuse = false;      // back-sample reuse (slice pass: REUSE_BACK_SAMPLES)
     int SamplesPerSlab = 1;  // pre-integrated sub-slabs
     bool EarlyTests = false; // slice pass with the empty-space bounds
+    bool Shade = false;           // SHADE: lit samples
+    bool GradientOpacity = false; // GRADIENT_OPACITY
+    int LightModel = 0;           // 0 no light on, 1 VTK's headlight, 2 eye-space lights
+    int NumberOfLights = 1;
+    bool TwoSided = true;
   };
 
   static std::string Vertex(const Variant& v, const vtkPreIntegrationFrame& frame);

@@ -1,0 +1,315 @@
+// vtkPreIntegrationShading: the shaded passes' inputs besides the slabs: the gradient
+// texture and the gradient opacity table (made only when used), the material and the
+// renderer's lights in eye space, and their uniforms. Knows nothing of the slices, the
+// table textures or the window's lifetime.
+#include "vtkPreIntegrationShading.h"
+
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPreIntegrationFrame.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <cmath>
+
+namespace
+{
+constexpr int GradientOpacityTableSize = 1024; // as VTK's 1D tables (>= 1024 texels)
+
+void Append3(std::vector<float>& v, const double x[3], double scale = 1.0)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    v.push_back(static_cast<float>(x[k] * scale));
+  }
+}
+}
+
+vtkPreIntegrationShading::vtkPreIntegrationShading() = default;
+
+vtkPreIntegrationShading::~vtkPreIntegrationShading() = default;
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationShading::HasEffectiveGradientOpacity(vtkVolumeProperty* prop)
+{
+  if (!prop->HasGradientOpacity(0) || prop->GetDisableGradientOpacity(0))
+  {
+    return false;
+  }
+  vtkPiecewiseFunction* f = prop->GetStoredGradientOpacity(0);
+  if (!f)
+  {
+    return false;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  vtkRenderer* ren, const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+  const double dataRange[2], std::string& error)
+{
+  vtkVolumeProperty* prop = info.Property;
+  this->Shade = prop->GetShade(0) != 0;
+  this->GradientOpacity = HasEffectiveGradientOpacity(prop);
+  if (!this->IsActive())
+  {
+    return true;
+  }
+  double spacing[3];
+  info.Image->GetSpacing(spacing);
+  if (!this->Gradient.Update(win, info.Scalars, info.TextureSize, spacing, dataRange, error))
+  {
+    return false;
+  }
+  if (this->GradientOpacity && !this->UpdateGradientOpacity(win, prop, dataRange, error))
+  {
+    return false;
+  }
+
+  // Gradient (index frame scaled by the spacing) -> eye: a covector, so the inverse
+  // transpose of index -> eye, times the spacing.
+  vtkNew<vtkMatrix4x4> eyeToIndex;
+  vtkMatrix4x4::Invert(frame.IndexToEye, eyeToIndex);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      // (A^-T)(r, c) = (A^-1)(c, r); column-major for GLSL.
+      this->GradientToEye[c * 3 + r] =
+        static_cast<float>(eyeToIndex->GetElement(c, r) * spacing[c]);
+    }
+  }
+  vtkNew<vtkMatrix4x4> eyeToTex;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      eyeToTex->SetElement(r, c, frame.EyeToTexture[c * 4 + r]);
+    }
+  }
+  eyeToTex->Invert();
+  vtkPreIntegrationToColumnMajor(eyeToTex, this->TextureToEye);
+
+  this->Material[0] = static_cast<float>(prop->GetAmbient(0));
+  this->Material[1] = static_cast<float>(prop->GetDiffuse(0));
+  this->Material[2] = static_cast<float>(prop->GetSpecular(0));
+  this->Material[3] = static_cast<float>(prop->GetSpecularPower(0));
+  this->TwoSided = ren->GetTwoSidedLighting() != 0;
+  double worldToEye[16];
+  vtkMatrix4x4::DeepCopy(worldToEye, ren->GetActiveCamera()->GetModelViewTransformMatrix());
+  this->CollectLights(owner, ren, worldToEye);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::CollectLights(
+  vtkObject* owner, vtkRenderer* ren, const double worldToEye[16])
+{
+  for (std::vector<float>* v : { &this->Diffuse, &this->Specular, &this->Direction,
+         &this->Position, &this->Attenuation, &this->Spot, &this->SpotAxis })
+  {
+    v->clear();
+  }
+  std::vector<vtkLight*> on;
+  vtkCollectionSimpleIterator it;
+  vtkLightCollection* lights = ren->GetLights();
+  lights->InitTraversal(it);
+  for (vtkLight* l = lights->GetNextLight(it); l; l = lights->GetNextLight(it))
+  {
+    if (l->GetSwitch())
+    {
+      on.push_back(l);
+    }
+  }
+  if (on.size() > static_cast<size_t>(MaximumLights))
+  {
+    vtkWarningWithObjectMacro(owner, "Only the first " << MaximumLights
+                                                        << " lights that are on are used.");
+    on.resize(MaximumLights);
+  }
+  this->NumberOfLights = static_cast<int>(on.size());
+  // VTK 9.1's headlight path: the renderer's automatic light alone.
+  this->LightModel = on.empty()
+    ? 0
+    : ((on.size() == 1 && on[0]->GetIntensity() == 1.0 && on[0]->LightTypeIsHeadlight() &&
+         !on[0]->GetPositional())
+          ? 1
+          : 2);
+  for (vtkLight* l : on)
+  {
+    const double intensity = l->GetIntensity();
+    Append3(this->Diffuse, l->GetDiffuseColor(), intensity);
+    Append3(this->Specular, l->GetSpecularColor(), intensity);
+    double pos[4] = { 0, 0, 0, 1 }, fp[4] = { 0, 0, 0, 1 }, pe[4], fe[4];
+    l->GetTransformedPosition(pos);
+    l->GetTransformedFocalPoint(fp);
+    vtkMatrix4x4::MultiplyPoint(worldToEye, pos, pe);
+    vtkMatrix4x4::MultiplyPoint(worldToEye, fp, fe);
+    double axis[3] = { fe[0] - pe[0], fe[1] - pe[1], fe[2] - pe[2] }; // light -> focus
+    vtkMath::Normalize(axis);
+    const double toLight[3] = { -axis[0], -axis[1], -axis[2] };
+    Append3(this->Direction, toLight);
+    Append3(this->Position, pe);
+    Append3(this->Attenuation, l->GetAttenuationValues());
+    Append3(this->SpotAxis, axis);
+    const bool spot = l->GetPositional() && l->GetConeAngle() < 90.0;
+    const double spotValues[3] = { l->GetPositional() ? 1.0 : 0.0,
+      spot ? std::cos(vtkMath::RadiansFromDegrees(l->GetConeAngle())) : -2.0,
+      spot ? l->GetExponent() : 0.0 };
+    Append3(this->Spot, spotValues);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationShading::UpdateGradientOpacity(vtkOpenGLRenderWindow* win,
+  vtkVolumeProperty* prop, const double dataRange[2], std::string& error)
+{
+  vtkPiecewiseFunction* f = prop->GetStoredGradientOpacity(0);
+  const double width = dataRange[1] - dataRange[0];
+  const double top = 0.25 * (width > 0.0 ? width : 4.0);
+  const vtkMTimeType mtime = std::max(f->GetMTime(), prop->GetMTime());
+  if (this->GradientOpacityTexture && this->GradientOpacityTexture->GetHandle() &&
+    this->GradientOpacityProperty == prop && this->GradientOpacityMTime == mtime &&
+    this->GradientOpacityRange == top)
+  {
+    return true;
+  }
+  std::vector<float> values(GradientOpacityTableSize);
+  f->GetTable(0.0, top, GradientOpacityTableSize, values.data());
+  if (!this->GradientOpacityTexture)
+  {
+    this->GradientOpacityTexture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  vtkTextureObject* t = this->GradientOpacityTexture;
+  t->SetContext(win);
+  t->ResetFormatAndType();
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(vtkTextureObject::Linear);
+  t->SetMagnificationFilter(vtkTextureObject::Linear);
+  t->SetInternalFormat(GL_R32F);
+  t->SetFormat(GL_RED);
+  t->SetDataType(GL_FLOAT);
+  if (!t->Create2DFromRaw(GradientOpacityTableSize, 1, 1, VTK_FLOAT, values.data()))
+  {
+    error = "could not create the gradient opacity texture";
+    t->ReleaseGraphicsResources(win);
+    return false;
+  }
+  this->GradientOpacityProperty = prop;
+  this->GradientOpacityMTime = mtime;
+  this->GradientOpacityRange = top;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::Configure(vtkPreIntegrationSlabShaders::Variant& v) const
+{
+  v.Shade = this->Shade;
+  v.GradientOpacity = this->GradientOpacity;
+  v.LightModel = this->LightModel;
+  v.NumberOfLights = this->NumberOfLights;
+  v.TwoSided = this->TwoSided;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::Activate()
+{
+  this->Gradient.GetTexture()->Activate();
+  if (this->GradientOpacity)
+  {
+    this->GradientOpacityTexture->Activate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::Deactivate()
+{
+  if (this->GradientOpacity)
+  {
+    this->GradientOpacityTexture->Deactivate();
+  }
+  this->Gradient.GetTexture()->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
+{
+  program->SetUniformi("gradientTex", this->Gradient.GetTexture()->GetTextureUnit());
+  program->SetUniformMatrix3x3("gradientToEye", const_cast<float*>(this->GradientToEye));
+  program->SetUniformMatrix4x4("textureToEye", const_cast<float*>(this->TextureToEye));
+  if (this->GradientOpacity)
+  {
+    const float n = GradientOpacityTableSize;
+    const float scaleBias[2] = { (n - 1.0f) / n, 0.5f / n };
+    program->SetUniformi(
+      "gradientOpacityTex", this->GradientOpacityTexture->GetTextureUnit());
+    program->SetUniform2f("gradientOpacityScaleBias", scaleBias);
+  }
+  if (!this->Shade)
+  {
+    return;
+  }
+  program->SetUniform4f("material", this->Material);
+  const int n = this->NumberOfLights;
+  if (this->LightModel > 0)
+  {
+    program->SetUniform3fv("lightDiffuse", n, this->Diffuse.data());
+    program->SetUniform3fv("lightSpecular", n, this->Specular.data());
+  }
+  if (this->LightModel == 2)
+  {
+    program->SetUniform3fv("lightDirection", n, this->Direction.data());
+    program->SetUniform3fv("lightPosition", n, this->Position.data());
+    program->SetUniform3fv("lightAttenuation", n, this->Attenuation.data());
+    program->SetUniform3fv("lightSpot", n, this->Spot.data());
+    program->SetUniform3fv("lightSpotAxis", n, this->SpotAxis.data());
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegrationShading::GetTableMemorySize() const
+{
+  return this->GradientOpacityTexture && this->GradientOpacityTexture->GetHandle()
+    ? 4 * GradientOpacityTableSize
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Gradient.ReleaseGraphicsResources(window);
+  if (this->GradientOpacityTexture)
+  {
+    this->GradientOpacityTexture->ReleaseGraphicsResources(window);
+  }
+  this->GradientOpacityProperty = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::Drop()
+{
+  this->Gradient.Drop();
+  this->GradientOpacityTexture = nullptr;
+  this->GradientOpacityProperty = nullptr;
+}

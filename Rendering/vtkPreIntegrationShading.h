@@ -1,0 +1,113 @@
+/**
+ * @class   vtkPreIntegrationShading
+ * @brief   What vtkPreIntegratedVolumeMapper's shaded passes need besides the slabs: the
+ *          gradient texture, the gradient opacity table and the lights (private helper).
+ *
+ * Per frame, Prepare reads the property (ShadeOn, component 0's Ambient, Diffuse, Specular,
+ * SpecularPower, a stored gradient opacity that changes something), the renderer's lights
+ * and TwoSidedLighting, and the frame's matrices; it (re)makes the gradient texture
+ * (vtkPreIntegrationGradientTexture, only when shading or gradient opacity is on) and the
+ * gradient opacity texture (G over [0, 0.25 R], R the data range, as VTK 9.1). The light
+ * model follows VTK 9.1: none on (black), the renderer's automatic headlight alone (VTK's
+ * own formulas, model 1), any other set (up to MaximumLights, Blinn-Phong in eye space,
+ * model 2; VTK 9.1's own formulas for such sets have mistakes, not reproduced).
+ * Configure puts the choices in a shader variant, SetUniforms sets the program's uniforms.
+ *
+ * Knows nothing of the slices, the table textures or the window's lifetime.
+ */
+#ifndef vtkPreIntegrationShading_h
+#define vtkPreIntegrationShading_h
+
+#include "vtkPreIntegrationGradientTexture.h"
+#include "vtkPreIntegrationSlabShaders.h"
+#include "vtkSmartPointer.h"
+#include "vtkTimeStamp.h"
+
+#include <string>
+#include <vector>
+
+class vtkObject;
+class vtkOpenGLRenderWindow;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkVolumeProperty;
+class vtkWindow;
+struct vtkPreIntegrationFrame;
+struct vtkPreIntegrationInputInfo;
+
+class vtkPreIntegrationShading
+{
+public:
+  static constexpr int MaximumLights = 8;
+
+  vtkPreIntegrationShading();
+  ~vtkPreIntegrationShading();
+
+  /**
+   * Whether the property's gradient opacity changes the picture. Only a stored function,
+   * enabled, with a value other than 1 counts: vtkVolumeProperty::GetGradientOpacity
+   * creates a default function (constant 1) and must not be used to ask.
+   */
+  static bool HasEffectiveGradientOpacity(vtkVolumeProperty* property);
+
+  /**
+   * Reads the frame's shading set-up and makes the textures it needs; dataRange is the
+   * finite scalar range of the data. False with error on failure. Warnings (too many
+   * lights) go to owner.
+   */
+  bool Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+    const double dataRange[2], std::string& error);
+
+  /** Whether the frame is shaded or has a gradient opacity (after Prepare). */
+  bool IsActive() const { return this->Shade || this->GradientOpacity; }
+  bool GetShade() const { return this->Shade; }
+  bool GetGradientOpacity() const { return this->GradientOpacity; }
+
+  /** The shader variant's shading choices. */
+  void Configure(vtkPreIntegrationSlabShaders::Variant& v) const;
+  /** Activates the textures / deactivates them. */
+  void Activate();
+  void Deactivate();
+  /** The uniforms of the shading piece (the textures active). */
+  void SetUniforms(vtkShaderProgram* program) const;
+
+  /** Bytes of the gradient texture; of the gradient opacity texture. */
+  vtkIdType GetGradientMemorySize() const { return this->Gradient.GetMemorySize(); }
+  vtkIdType GetTableMemorySize() const;
+  /** How many times the gradient was computed and uploaded. */
+  int GetGradientUploadCount() const { return this->Gradient.GetUploadCount(); }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+  void Drop();
+
+private:
+  vtkPreIntegrationShading(const vtkPreIntegrationShading&) = delete;
+  void operator=(const vtkPreIntegrationShading&) = delete;
+
+  // The gradient opacity texture, remade when the function or the range changes.
+  bool UpdateGradientOpacity(vtkOpenGLRenderWindow* win, vtkVolumeProperty* property,
+    const double dataRange[2], std::string& error);
+  // The renderer's lights in eye space (worldToEye: row-major 4x4).
+  void CollectLights(vtkObject* owner, vtkRenderer* ren, const double worldToEye[16]);
+
+  vtkPreIntegrationGradientTexture Gradient;
+  vtkSmartPointer<vtkTextureObject> GradientOpacityTexture;
+  vtkVolumeProperty* GradientOpacityProperty = nullptr;
+  vtkMTimeType GradientOpacityMTime = 0;
+  double GradientOpacityRange = 0.0;
+
+  bool Shade = false;
+  bool GradientOpacity = false;
+  bool TwoSided = true;
+  int LightModel = 0;
+  int NumberOfLights = 0;
+  float Material[4] = { 0, 0, 0, 1 };
+  float GradientToEye[9];
+  float TextureToEye[16];
+  std::vector<float> Diffuse, Specular, Direction, Position, Attenuation, Spot, SpotAxis;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationShading.h

@@ -1,0 +1,135 @@
+// Shading piece of vtkPreIntegratedVolumeMapper's fragment shader (declarations, added
+// only when the property shades (SHADE) or has a gradient opacity (GRADIENT_OPACITY)):
+// the gradient texture, the gradient opacity table, the lights and shadeAt, the
+// lighting terms at one sample. Knows nothing of slabs, tables or how they are composited.
+//
+// The gradient texture holds VTK 9.1's gradient (central differences with its n/(n-1)
+// voxel offset, in scalar units per average voxel edge, per axis of the dataset frame)
+// divided by a quarter of the data range, so |g| is VTK's gradient-opacity coordinate
+// before its clamp to 1. gradientToEye takes it to eye space (a covector).
+//
+// LIGHT_MODEL 0: no light is on (VTK: rgb 0). 1: the renderer's automatic headlight,
+// exactly as VTK 9.1 (L = H = V = the direction from the ray's box entry point to the
+// camera, |.| of the dots with TWO_SIDED). 2: NUMBER_OF_LIGHTS lights, Blinn-Phong in eye
+// space (directional, positional with attenuation, spot cones); TWO_SIDED turns the
+// normal to the viewer. The terms are M = ka + kd diffuse (per channel, times the colour)
+// and S = ks specular: a sample of colour c is lit to M c + S.
+
+uniform sampler3D gradientTex;
+uniform mat3 gradientToEye;
+uniform mat4 textureToEye;
+#ifdef GRADIENT_OPACITY
+uniform sampler2D gradientOpacityTex; // G over [0, 1] (units of a quarter data range), N x 1
+uniform vec2 gradientOpacityScaleBias;
+#endif
+#ifdef SHADE
+uniform vec4 material; // ka, kd, ks, specular power
+#if LIGHT_MODEL > 0
+uniform vec3 lightDiffuse[NUMBER_OF_LIGHTS];  // colour x intensity
+uniform vec3 lightSpecular[NUMBER_OF_LIGHTS];
+#endif
+#if LIGHT_MODEL == 2
+uniform vec3 lightDirection[NUMBER_OF_LIGHTS];   // eye space, towards the light (directional)
+uniform vec3 lightPosition[NUMBER_OF_LIGHTS];    // eye space (positional)
+uniform vec3 lightAttenuation[NUMBER_OF_LIGHTS]; // constant, linear, quadratic
+uniform vec3 lightSpot[NUMBER_OF_LIGHTS];        // positional (0/1), cos(cone), exponent
+uniform vec3 lightSpotAxis[NUMBER_OF_LIGHTS];    // eye space, from the light to its focus
+#endif
+#endif
+
+struct Lit
+{
+  vec3 M;  // ka + kd diffuse, per channel (multiplies the colour)
+  vec3 S;  // ks specular, per channel (added)
+  float G; // gradient opacity factor
+};
+
+vec3 eyePosition(vec3 tc)
+{
+  return (textureToEye * vec4(tc, 1.0)).xyz;
+}
+
+// The headlight's direction for the ray through tcF along dir (texture coordinates): to
+// the camera from the ray's entry into the box (VTK 9.1 lights from there; in
+// perspective that is the ray's direction, in parallel projection it varies per pixel).
+vec3 headlightDirection(vec3 tcF, vec3 dir)
+{
+#ifdef PERSPECTIVE
+  return normalize(-eyePosition(tcF));
+#else
+  vec3 safe = mix(dir, vec3(1e-20), lessThan(abs(dir), vec3(1e-20)));
+  vec3 t0 = (boxLo - tcF) / safe;
+  vec3 t1 = (boxHi - tcF) / safe;
+  vec3 tNear = min(t0, t1);
+  float tIn = min(max(max(tNear.x, tNear.y), tNear.z), 0.0);
+  return normalize(-eyePosition(tcF + tIn * dir));
+#endif
+}
+
+Lit shadeAt(vec3 tc, vec3 headlight)
+{
+  Lit l;
+  vec3 g = texture(gradientTex, tc).xyz;
+#ifdef GRADIENT_OPACITY
+  float gw = min(length(g), 1.0);
+  l.G = texture(gradientOpacityTex, vec2(gw * gradientOpacityScaleBias.x +
+    gradientOpacityScaleBias.y, 0.5)).r;
+#else
+  l.G = 1.0;
+#endif
+#ifdef SHADE
+  vec3 ge = gradientToEye * g;
+  float gl = length(ge);
+  vec3 n = gl > 0.0 ? ge / gl : vec3(0.0);
+  l.M = vec3(material.x);
+  l.S = vec3(0.0);
+#if LIGHT_MODEL == 1
+  float nL = dot(n, headlight);
+#ifdef TWO_SIDED
+  nL = abs(nL);
+#endif
+  float spec = gl > 0.0 ? pow(max(nL, 0.0), material.w) : 0.0;
+  l.M += material.y * max(nL, 0.0) * lightDiffuse[0];
+  l.S = material.z * spec * lightSpecular[0];
+#elif LIGHT_MODEL == 2
+  vec3 p = eyePosition(tc);
+  vec3 V = normalize(-p);
+#ifdef TWO_SIDED
+  n = dot(n, V) < 0.0 ? -n : n;
+#endif
+  vec3 dif = vec3(0.0);
+  vec3 spe = vec3(0.0);
+  for (int i = 0; i < NUMBER_OF_LIGHTS; ++i)
+  {
+    vec3 L = lightDirection[i];
+    float att = 1.0;
+    if (lightSpot[i].x > 0.5)
+    {
+      vec3 toLight = lightPosition[i] - p;
+      float r = length(toLight);
+      L = toLight / max(r, 1e-30);
+      vec3 a = lightAttenuation[i];
+      att = 1.0 / max(a.x + a.y * r + a.z * r * r, 1e-30);
+      float cosA = dot(-L, lightSpotAxis[i]);
+      att *= cosA >= lightSpot[i].y
+        ? (lightSpot[i].z > 0.0 ? pow(max(cosA, 0.0), lightSpot[i].z) : 1.0)
+        : 0.0;
+    }
+    float nL = dot(n, L);
+    if (nL > 0.0)
+    {
+      dif += att * nL * lightDiffuse[i];
+      spe += att * pow(max(dot(n, normalize(L + V)), 0.0), material.w) * lightSpecular[i];
+    }
+  }
+  l.M += material.y * dif;
+  l.S = material.z * spe;
+#else
+  l.M = vec3(0.0); // no light on: VTK draws black
+#endif
+#else
+  l.M = vec3(1.0);
+  l.S = vec3(0.0);
+#endif
+  return l;
+}
