@@ -155,9 +155,14 @@ void vtkPreIntegrationShading::CollectLights(
          !on[0]->GetPositional())
           ? 1
           : 2);
+  this->Ambient[0] = this->Ambient[1] = this->Ambient[2] = 0.0f;
   for (vtkLight* l : on)
   {
     const double intensity = l->GetIntensity();
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Ambient[k] += static_cast<float>(l->GetAmbientColor()[k] * intensity);
+    }
     Append3(this->Diffuse, l->GetDiffuseColor(), intensity);
     Append3(this->Specular, l->GetSpecularColor(), intensity);
     double pos[4] = { 0, 0, 0, 1 }, fp[4] = { 0, 0, 0, 1 }, pe[4], fe[4];
@@ -279,6 +284,7 @@ void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
   }
   if (this->LightModel == 2)
   {
+    program->SetUniform3f("lightAmbient", this->Ambient);
     program->SetUniform3fv("lightDirection", n, this->Direction.data());
     program->SetUniform3fv("lightPosition", n, this->Position.data());
     program->SetUniform3fv("lightAttenuation", n, this->Attenuation.data());

@@ -10,7 +10,8 @@
  * gradient opacity texture (G over [0, 0.25 R], R the data range, as VTK 9.1). The light
  * model follows VTK 9.1: none on (black), the renderer's automatic headlight alone (VTK's
  * own formulas, model 1), any other set (up to MaximumLights, Blinn-Phong in eye space,
- * model 2; VTK 9.1's own formulas for such sets have mistakes, not reproduced).
+ * model 2, as the reference's "corrected" model; VTK 9.1's own formulas for such sets
+ * have mistakes, not reproduced).
  * Configure puts the choices in a shader variant, SetUniforms sets the program's uniforms.
  *
  * Knows nothing of the slices, the table textures or the window's lifetime.
@@ -106,6 +107,7 @@ private:
   float Material[4] = { 0, 0, 0, 1 };
   float GradientToEye[9];
   float TextureToEye[16];
+  float Ambient[3] = { 0, 0, 0 }; // the lights' ambient colours x intensity, summed
   std::vector<float> Diffuse, Specular, Direction, Position, Attenuation, Spot, SpotAxis;
 };
 

@@ -11,9 +11,11 @@
 // LIGHT_MODEL 0: no light is on (VTK: rgb 0). 1: the renderer's automatic headlight,
 // exactly as VTK 9.1 (L = H = V = the direction from the ray's box entry point to the
 // camera, |.| of the dots with TWO_SIDED). 2: NUMBER_OF_LIGHTS lights, Blinn-Phong in eye
-// space (directional, positional with attenuation, spot cones); TWO_SIDED turns the
-// normal to the viewer. The terms are M = ka + kd diffuse (per channel, times the colour)
-// and S = ks specular: a sample of colour c is lit to M c + S.
+// space (directional, positional with attenuation, spot cones; V towards the eye, +z in
+// parallel projection; specular where n.L > 0 and n.H > 0, summed; |.| of the dots with
+// TWO_SIDED; ambient ka times the lights' ambient colours). The terms are M = ambient +
+// kd diffuse (per channel, times the colour) and S = ks specular: a sample of colour c
+// is lit to M c + S (clamped by the caller).
 
 uniform sampler3D gradientTex;
 uniform mat3 gradientToEye;
@@ -29,6 +31,7 @@ uniform vec3 lightDiffuse[NUMBER_OF_LIGHTS];  // colour x intensity
 uniform vec3 lightSpecular[NUMBER_OF_LIGHTS];
 #endif
 #if LIGHT_MODEL == 2
+uniform vec3 lightAmbient;                      // sum of colour x intensity
 uniform vec3 lightDirection[NUMBER_OF_LIGHTS];   // eye space, towards the light (directional)
 uniform vec3 lightPosition[NUMBER_OF_LIGHTS];    // eye space (positional)
 uniform vec3 lightAttenuation[NUMBER_OF_LIGHTS]; // constant, linear, quadratic
@@ -93,9 +96,10 @@ Lit shadeAt(vec3 tc, vec3 headlight)
   l.S = material.z * spec * lightSpecular[0];
 #elif LIGHT_MODEL == 2
   vec3 p = eyePosition(tc);
+#ifdef PERSPECTIVE
   vec3 V = normalize(-p);
-#ifdef TWO_SIDED
-  n = dot(n, V) < 0.0 ? -n : n;
+#else
+  vec3 V = vec3(0.0, 0.0, 1.0);
 #endif
   vec3 dif = vec3(0.0);
   vec3 spe = vec3(0.0);
@@ -116,13 +120,18 @@ Lit shadeAt(vec3 tc, vec3 headlight)
         : 0.0;
     }
     float nL = dot(n, L);
+    float nH = dot(n, normalize(L + V));
+#ifdef TWO_SIDED
+    nL = abs(nL);
+    nH = abs(nH);
+#endif
     if (nL > 0.0)
     {
       dif += att * nL * lightDiffuse[i];
-      spe += att * pow(max(dot(n, normalize(L + V)), 0.0), material.w) * lightSpecular[i];
+      spe += nH > 0.0 ? att * pow(nH, material.w) * lightSpecular[i] : vec3(0.0);
     }
   }
-  l.M += material.y * dif;
+  l.M = material.x * lightAmbient + material.y * dif;
   l.S = material.z * spe;
 #else
   l.M = vec3(0.0); // no light on: VTK draws black

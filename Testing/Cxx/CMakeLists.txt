@@ -41,6 +41,17 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperUploads.cxx
   )
 
+# Shading and gradient opacity (issue 9): regression images of both modes, shaded, with
+# numeric checks; the gradient texture's lifetime, the light sets and gradient opacity.
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  TestPreIntegratedVolumeMapperShaded.cxx
+  TestPreIntegratedVolumeMapperShadedPostClassification.cxx
+  )
+vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
+  NO_VALID
+  TestPreIntegratedVolumeMapperShadingResources.cxx
+  )
+
 # vtkOIIOImageStackReader (built with PREINTEGRATION_USE_OPENIMAGEIO).
 if (PREINTEGRATION_USE_OPENIMAGEIO)
   vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
