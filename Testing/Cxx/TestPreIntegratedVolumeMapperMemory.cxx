@@ -4,7 +4,8 @@
 // rest is the float render target (16 + 8 bytes per pixel with back-sample reuse, + 4
 // with empty-space skipping) and small buffers; everything is 0 after
 // ReleaseGraphicsResources. Also: a default gradient-opacity function (constant 1, made
-// by VTK's mappers when they query the property) is not warned about.
+// by VTK's mappers when they query the property) is not warned about and makes no
+// gradient texture; a real one makes it (6 bytes per voxel), released with the rest.
 #include "PreIntegrationMapperTestUtilities.h"
 
 #include "vtkFixedPointVolumeRayCastMapper.h"
@@ -85,12 +86,18 @@ int TestPreIntegratedVolumeMapperMemory(int, char*[])
     Scene s(m, prop, 60);
     s.Window->Render();
     Check(events.Warnings == 0, "no warning for a constant-1 gradient opacity: " + events.Last);
+    Check(m->GetGradientTextureMemorySize() == 0, "constant-1 gradient opacity: no gradient");
     vtkNew<vtkPiecewiseFunction> g;
     g->AddPoint(0.0, 0.0);
     g->AddPoint(10.0, 1.0);
     prop->SetGradientOpacity(g);
     s.Window->Render();
-    Check(events.Warnings == 1, "a real gradient opacity is warned about");
+    // A real one is rendered (no "not supported" warning any more), with a gradient texture
+    // of three half floats per voxel, freed with the rest.
+    Check(events.Warnings == 0, "a real gradient opacity is rendered, not warned about");
+    Check(m->GetGradientTextureMemorySize() == 6 * 64 * 64 * 64, "gradient texture bytes");
+    m->ReleaseGraphicsResources(s.Window);
+    Check(m->GetGradientTextureMemorySize() == 0, "gradient texture released");
   }
   return Failures() != 0;
 }
