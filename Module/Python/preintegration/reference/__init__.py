@@ -40,7 +40,19 @@ centre, independently of OpenGL:
 * VTK 9.1's vtkColorTransferFunction::GetTable returns black for an entry exactly
   at the first node when the table starts below it: those entries use GetColor;
 * optional opaque geometry: a z-buffer (window depth in [0, 1]) ends each ray at
-  the surface, and a background image supplies the surface's colour.
+  the surface, and a background image supplies the surface's colour;
+* shading (``prop.GetShade(0)``) and gradient opacity (a stored, enabled function of
+  component 0) as VTK 9.1's GPU ray caster computes them per sample, in the limit of
+  a vanishing sample distance: VTK's gradients (n/(n-1)-voxel central differences),
+  G(|grad|) on the extinction, the per-sample clamp of the lit colour, the renderer's
+  lights; ``lighting="corrected"`` (default, correct Blinn-Phong in eye space) or
+  ``"vtk91"`` (VTK 9.1's formulas, mistakes included) for light sets other than the
+  automatic headlight, which is VTK 9.1's in both (gradients.py, shading.py,
+  shaded.py; scenes in shaded_scenes.py). Shaded use::
+
+      scene = R.shaded_scene("lightkit", "sharp")      # ShadeOn, a vtkLightKit
+      ref = R.reference_for(scene)                      # lighting="corrected"
+      ref91 = R.reference_for(scene, lighting="vtk91")  # what VTK 9.1 renders
 
 Conventions: float images are RGB in [0, 1], uint8 images in 0..255; every image
 is H x W x 3 with row 0 at the TOP (as written to PNG), which is what
@@ -70,6 +82,7 @@ its sample distance shrinks. Known VTK deviations, kept out of the reference:
 #   gradients.py VTK 9.1's gradients and the gradient-opacity table
 #   shading.py   the renderer's lights and the lighting models ("corrected", "vtk91")
 #   shaded.py    the integrator's body with shading and gradient opacity
+#   shaded_scenes.py SHADED_SCENES and shaded_scene (lights, gradient opacity, poses)
 #   images.py    frame and depth grabs, to_uint8, PSNR, SSIM, PNG output
 #   volumes.py   synthetic volumes (phantom, wavelet) and transfer functions
 #   harness.py   scenes, mapper factories, renders and quality rows
@@ -88,6 +101,9 @@ from .integrate import DEFAULT_STEP, _image_scalars, render_reference  # noqa: F
 from .scenes import (  # noqa: F401
     STANDARD_SCENES, _phantom_props, _standard_scene, as_scalar_type, rt_sharp_property,
     rt_smooth_property, standard_scene)
+from .shaded_scenes import (  # noqa: F401
+    SHADE_COEFFICIENTS, SHADED_SCENES, add_light_kit, add_positional_lights,
+    phantom_gradient_opacity, shade_property, shaded_scene)
 from .shading import LIGHTING_MODELS, Lighting, light_complexity, renderer_lights  # noqa: F401
 from .transfer import (  # noqa: F401
     DEFAULT_EPSILON, DEFAULT_TF_SAMPLES, TransferTables, _vtk_texture_lookup)
@@ -106,5 +122,6 @@ __all__ = [
     "render_with", "reference_for", "quality_rows", "format_table", "save_png",
     "LIGHTING_MODELS", "Lighting", "light_complexity", "renderer_lights", "vtk_gradient",
     "gradient_offsets", "gradient_magnitude", "effective_gradient_opacity",
-    "GradientOpacityTable",
+    "GradientOpacityTable", "SHADED_SCENES", "SHADE_COEFFICIENTS", "shaded_scene",
+    "shade_property", "phantom_gradient_opacity", "add_light_kit", "add_positional_lights",
 ]
