@@ -118,8 +118,11 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const double tableDistance = this->ClassificationMode == PreIntegrated
     ? frame.Distance / this->SamplesPerSlab
     : frame.Distance;
+  // Shaded pre-integrated slabs weigh their front and back lighting by the front-weighted
+  // table (interpolated pre-integrated lighting).
+  const bool front = this->ClassificationMode == PreIntegrated && in.Shading.GetShade();
   const vtkPreIntegrationTableTextures::Entry* entry = in.Tables.Get(
-    win, table, this->ClassificationMode, tableDistance, uploaded, error);
+    win, table, this->ClassificationMode, tableDistance, uploaded, error, front);
   if (!entry)
   {
     vtkErrorMacro("Cannot classify the volume: " << error << ".");

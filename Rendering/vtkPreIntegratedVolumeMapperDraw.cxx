@@ -189,9 +189,15 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   {
     this->Depth.GetTexture()->Activate();
   }
+  vtkTextureObject* front = nullptr;
   if (this->Shading.IsActive())
   {
     this->Shading.Activate();
+    front = this->Shading.GetShade() ? table.FrontTexture.Get() : nullptr;
+    if (front)
+    {
+      front->Activate();
+    }
   }
 
   vtkPreIntegrationSlabPasses::Parameters p;
@@ -212,8 +218,13 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.SamplesPerSlab = self->SamplesPerSlab;
   p.Accumulation = &this->Accumulation;
   p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
+  p.FrontTexture = front;
   this->Slabs.Draw(self, win, frame, geometry, p);
 
+  if (front)
+  {
+    front->Deactivate();
+  }
   if (p.Shading)
   {
     this->Shading.Deactivate();

@@ -7,12 +7,14 @@
 // Per (sub-)slab, the lighting terms at its front (Mf, Sf) and back (Mb, Sb) are weighted
 // by the front-weighted part of the slab's colour and opacity (Cf, Af):
 //   K = Mf Cf + Mb (C - Cf) + Sf Af + Sb (alpha - Af), clamped to K <= alpha,
-// the lighting taken as linear along the slab. FRONT_FRACTION is Cf / C = Af / alpha (1/2:
-// the front and the back weigh the same, the limit of a thin slab). The gradient opacity
-// scales the slab's optical depth by the mean of G at its two ends.
+// the lighting taken as linear along the slab. With FRONT_TABLE, frontTex holds the
+// front-weighted table as fractions (Cf / C per channel, Af / alpha) at the same (front,
+// back) coordinates, kept as they are for a slab of another length (the approximation);
+// without it (gradient opacity alone) the front and back weigh 1/2 each. The gradient
+// opacity scales the slab's optical depth by the mean of G at its two ends.
 
-#ifndef FRONT_FRACTION
-#define FRONT_FRACTION 0.5
+#ifdef FRONT_TABLE
+uniform sampler2D frontTex;
 #endif
 
 // The slab from tcF (scalar uF) to tcB (uB), len table slabs long, as premultiplied RGBA:
@@ -33,8 +35,13 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
     vec4 t = texture(tableTex, vec2(uPrev, uNext));
     float ta = 1.0 - exp2(-len * 0.5 * (lPrev.G + lNext.G) * t.a);
     vec3 C = t.rgb * ta;
-    vec3 Cf = FRONT_FRACTION * C;
-    float Af = FRONT_FRACTION * ta;
+#ifdef FRONT_TABLE
+    vec4 fraction = texture(frontTex, vec2(uPrev, uNext));
+#else
+    vec4 fraction = vec4(0.5);
+#endif
+    vec3 Cf = fraction.rgb * C;
+    float Af = fraction.a * ta;
     vec3 K = lPrev.M * Cf + lNext.M * (C - Cf) + lPrev.S * Af + lNext.S * (ta - Af);
     acc += (1.0 - acc.a) * vec4(clamp(K, 0.0, ta), ta);
     uPrev = uNext;

@@ -162,6 +162,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   if (p.Shading)
   {
     p.Shading->Configure(variant);
+    variant.FrontTable = p.FrontTexture != nullptr;
   }
   const std::string vs = Shaders::Vertex(variant, frame);
   const std::string fs = Shaders::Fragment(variant, frame);
@@ -248,6 +249,10 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   if (p.Shading)
   {
     p.Shading->SetUniforms(program);
+    if (p.FrontTexture)
+    {
+      program->SetUniformi("frontTex", p.FrontTexture->GetTextureUnit());
+    }
   }
   if (numClip > 0)
   {

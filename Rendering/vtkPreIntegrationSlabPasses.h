@@ -68,6 +68,7 @@ public:
   {
     vtkTextureObject* VolumeTexture = nullptr; // active
     vtkTextureObject* TableTexture = nullptr;  // active
+    vtkTextureObject* FrontTexture = nullptr;  // active, shaded pre-integrated only
     vtkTextureObject* DepthTexture = nullptr;  // active, with frame.UseDepth only
     float ScalarScaleBias[2] = { 1.0f, 0.0f }; // texel value -> table coordinate
     bool PreIntegrated = true;

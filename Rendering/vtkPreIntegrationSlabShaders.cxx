@@ -63,6 +63,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
     {
       defs << "#define TWO_SIDED\n";
     }
+    if (v.FrontTable && v.PreIntegrated)
+    {
+      defs << "#define FRONT_TABLE\n";
+    }
   }
   if (v.GradientOpacity)
   {

@@ -44,6 +44,7 @@ public:
     int LightModel = 0;           // 0 no light on, 1 VTK's headlight, 2 eye-space lights
     int NumberOfLights = 1;
     bool TwoSided = true;
+    bool FrontTable = false; // FRONT_TABLE: the front-weighted fractions (shaded, pre-int.)
   };
 
   static std::string Vertex(const Variant& v, const vtkPreIntegrationFrame& frame);

@@ -15,6 +15,44 @@
 #include <algorithm>
 #include <cmath>
 
+namespace
+{
+// An RGBA32F n x rows texture of data, linear, clamped; nullptr on failure.
+vtkSmartPointer<vtkTextureObject> MakeTexture(
+  vtkOpenGLRenderWindow* window, int n, int rows, const float* data)
+{
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(window);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(vtkTextureObject::Linear);
+  t->SetMagnificationFilter(vtkTextureObject::Linear);
+  t->SetInternalFormat(GL_RGBA32F);
+  t->SetFormat(GL_RGBA);
+  t->SetDataType(GL_FLOAT);
+  if (!t->Create2DFromRaw(n, rows, 4, VTK_FLOAT, const_cast<float*>(data)))
+  {
+    t->ReleaseGraphicsResources(window);
+    return nullptr;
+  }
+  return t;
+}
+
+// The front-weighted table (C_f, A_f) as fractions of (C, alpha): 1/2 where those are 0.
+std::vector<float> FrontFractions(const float* table, const float* front, vtkIdType count)
+{
+  std::vector<float> out(4 * static_cast<size_t>(count));
+  for (vtkIdType i = 0; i < 4 * count; ++i)
+  {
+    const double whole = table[i];
+    out[i] = whole > 1e-12
+      ? static_cast<float>(std::min(std::max(front[i] / whole, 0.0), 1.0))
+      : 0.5f;
+  }
+  return out;
+}
+}
+
 bool vtkPreIntegrationTableTextures::Key::operator==(const Key& o) const
 {
   return this->Property == o.Property && this->PropertyMTime == o.PropertyMTime &&
@@ -29,8 +67,9 @@ vtkPreIntegrationTableTextures::~vtkPreIntegrationTableTextures() = default;
 
 const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get(
   vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* table, int mode, double distance,
-  bool& uploaded, std::string& error)
+  bool& uploaded, std::string& error, bool front)
 {
+  front = front && mode == 0;
   uploaded = false;
   Key key;
   key.Property = table->GetVolumeProperty();
@@ -46,14 +85,21 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
     this->ReleaseGraphicsResources(window);
     this->CurrentKey = key;
   }
-  for (const Entry& e : this->Entries)
+  for (auto it = this->Entries.begin(); it != this->Entries.end(); ++it)
   {
-    if (e.Mode == mode && e.Distance == distance && e.Texture->GetHandle())
+    if (it->Mode == mode && it->Distance == distance && it->Texture->GetHandle())
     {
-      return &e;
+      if (!front || it->FrontTexture)
+      {
+        return &*it;
+      }
+      it->Texture->ReleaseGraphicsResources(window); // remade with its front table
+      this->Entries.erase(it);
+      break;
     }
   }
 
+  table->SetComputeFrontWeighted(front);
   table->SetSampleDistance(distance);
   table->Update();
   vtkImageData* out = table->GetOutput();
@@ -76,15 +122,6 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   e.Size = n;
   e.Range[0] = out->GetOrigin()[0];
   e.Range[1] = out->GetOrigin()[0] + out->GetSpacing()[0] * (n - 1);
-  e.Texture = vtkSmartPointer<vtkTextureObject>::New();
-  e.Texture->SetContext(window);
-  e.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  e.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  e.Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  e.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  e.Texture->SetInternalFormat(GL_RGBA32F);
-  e.Texture->SetFormat(GL_RGBA);
-  e.Texture->SetDataType(GL_FLOAT);
   // Each entry (C, alpha) of the table is stored as (C / alpha, -log2(1 - alpha)): the
   // slab's mean colour and optical depth. A slab l times as long then has opacity
   // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment.
@@ -104,17 +141,40 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
     out[2] = static_cast<float>(v[2] * mean);
     out[3] = static_cast<float>(-std::log2(std::max(1.0 - alpha, 1e-30)));
   }
-  const bool ok = e.Texture->Create2DFromRaw(n, mode == 0 ? n : 1, 4, VTK_FLOAT, encoded.data());
-  if (!ok)
+  e.Texture = MakeTexture(window, n, mode == 0 ? n : 1, encoded.data());
+  if (!e.Texture)
   {
     error = "could not create the table texture";
-    e.Texture->ReleaseGraphicsResources(window);
     return nullptr;
+  }
+  if (front)
+  {
+    vtkFloatArray* f = vtkFloatArray::SafeDownCast(
+      out->GetPointData()->GetArray(vtkPreIntegrationTable::GetFrontWeightedArrayName()));
+    if (!f || f->GetNumberOfComponents() != 4 || f->GetNumberOfTuples() != count)
+    {
+      error = "the front-weighted pre-integration table could not be computed";
+      e.Texture->ReleaseGraphicsResources(window);
+      return nullptr;
+    }
+    const std::vector<float> fractions =
+      FrontFractions(values->GetPointer(0), f->GetPointer(0), count);
+    e.FrontTexture = MakeTexture(window, n, n, fractions.data());
+    if (!e.FrontTexture)
+    {
+      error = "could not create the front-weighted table texture";
+      e.Texture->ReleaseGraphicsResources(window);
+      return nullptr;
+    }
   }
   uploaded = true;
   if (this->Entries.size() >= 8) // a spacing sweep must not pile textures up
   {
     this->Entries.front().Texture->ReleaseGraphicsResources(window);
+    if (this->Entries.front().FrontTexture)
+    {
+      this->Entries.front().FrontTexture->ReleaseGraphicsResources(window);
+    }
     this->Entries.erase(this->Entries.begin());
   }
   this->Entries.push_back(e);
@@ -126,7 +186,8 @@ vtkIdType vtkPreIntegrationTableTextures::GetMemorySize() const
   vtkIdType bytes = 0;
   for (const Entry& e : this->Entries)
   {
-    bytes += 16 * static_cast<vtkIdType>(e.Size) * (e.Mode == 0 ? e.Size : 1);
+    bytes += 16 * static_cast<vtkIdType>(e.Size) * (e.Mode == 0 ? e.Size : 1) *
+      (e.FrontTexture ? 2 : 1);
   }
   return bytes;
 }
@@ -136,6 +197,10 @@ void vtkPreIntegrationTableTextures::ReleaseGraphicsResources(vtkWindow* window)
   for (Entry& e : this->Entries)
   {
     e.Texture->ReleaseGraphicsResources(window);
+    if (e.FrontTexture)
+    {
+      e.FrontTexture->ReleaseGraphicsResources(window);
+    }
   }
   this->Entries.clear();
   this->CurrentKey = Key();

@@ -10,6 +10,10 @@
  * the interactive and the still spacing recomputes nothing, and are dropped when any
  * other input of the table (property and its functions, scalar range, table settings)
  * changes. The table filter is the only place where the transfer-function math lives.
+ * For shaded pre-integrated slabs an entry can also hold the front-weighted table
+ * (vtkPreIntegrationTable::ComputeFrontWeighted) as a second N x N texture of fractions
+ * (C_f / C per channel, A_f / alpha; 1/2 where C or alpha is 0): bounded, and kept as
+ * they are when a slab of another length reuses the entry (the approximation made).
  *
  * Knows no transfer-function math itself and nothing of the slices that read the textures.
  */
@@ -35,6 +39,7 @@ public:
   struct Entry
   {
     vtkSmartPointer<vtkTextureObject> Texture;
+    vtkSmartPointer<vtkTextureObject> FrontTexture; // with front only
     int Mode = 0;
     double Distance = 0.0;      // slab length of the table
     int Size = 0;               // N
@@ -47,10 +52,11 @@ public:
   /**
    * The texture for mode (0 pre-integrated, 1 post-classification) and slab length
    * distance: cached, or computed with table (whose input and property are set by the
-   * caller) and uploaded, in which case uploaded is set. nullptr with error on failure.
+   * caller) and uploaded, in which case uploaded is set. With front (pre-integrated mode
+   * only) the entry has the front-weighted fractions too. nullptr with error on failure.
    */
   const Entry* Get(vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* table, int mode,
-    double distance, bool& uploaded, std::string& error);
+    double distance, bool& uploaded, std::string& error, bool front = false);
 
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets the textures without a GL call (their window is gone). */

@@ -3,7 +3,8 @@
 // gradient opacity that changes nothing is no gradient opacity (bit-identical frame);
 // gradient opacity works with ShadeOff; no light on draws black (as VTK); a light kit,
 // spot lights, two-sided lighting and SamplesPerSlab 2 render without error and do what
-// they say; back-sample reuse is off when shaded.
+// they say; back-sample reuse is off when shaded; shaded pre-integrated slabs get the
+// front-weighted table beside the (C, alpha) one.
 #include "PreIntegrationMapperTestUtilities.h"
 
 #include "vtkLight.h"
@@ -126,6 +127,18 @@ int TestPreIntegratedVolumeMapperShadingResources(int, char*[])
     Check(m->GetGradientTextureMemorySize() == 6 * 64 * 64 * 64, "gradient texture bytes");
     Check(m->GetGradientTextureUploadCount() == 1, "gradient made once");
     Check(!m->GetLastReusedBackSamples(), "no back-sample reuse when shaded");
+    vtkIdType unshadedTable = 0;
+    {
+      auto u = Ours(img, pre);
+      Scene su(u, SmoothProperty(37.0, 277.0), 128);
+      su.Window->Render();
+      unshadedTable = u->GetTableTextureMemorySize();
+    }
+    std::printf("table bytes: shaded %lld, unshaded %lld\n",
+      static_cast<long long>(m->GetTableTextureMemorySize()),
+      static_cast<long long>(unshadedTable));
+    Check(unshadedTable > 0 && m->GetTableTextureMemorySize() == 2 * unshadedTable,
+      "the (C, alpha) table and the front-weighted one");
     s.Renderer->GetActiveCamera()->Azimuth(20.0);
     Grab(s.Window);
     Check(m->GetGradientTextureUploadCount() == 1, "a new view keeps the gradient");
