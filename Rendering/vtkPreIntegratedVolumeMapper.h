@@ -26,8 +26,11 @@
  * vtkVolume's matrix, perspective and parallel cameras, the camera inside the volume,
  * opaque geometry, several volumes in one renderer (drawn in the renderer's order: add
  * overlapping volumes back to front), clipping planes (AddClippingPlane, up to 6) and
- * cropping with VTK_CROP_SUBVOLUME flags. Not supported (warned once and ignored): other
- * cropping flags, blend modes other than composite, shading and gradient opacity.
+ * cropping with VTK_CROP_SUBVOLUME flags, shading (ShadeOn, component 0's material, the
+ * renderer's lights and TwoSidedLighting: VTK 9.1's headlight exactly, other light sets
+ * by Blinn-Phong in eye space) and gradient opacity, in both modes (pre-integrated:
+ * interpolated pre-integrated lighting with the front-weighted table). Not supported
+ * (warned once and ignored): other cropping flags, blend modes other than composite.
  * Refused with an error: no input, no scalars, more than one component, NaN or infinite
  * scalars, dimensions over GL_MAX_3D_TEXTURE_SIZE, OpenGL older than 3.2.
  *
@@ -177,6 +180,7 @@ public:
    * is the front scalar of the slab drawn just before at the same pixel, kept in a
    * second float attachment, so most fragments read the volume texture once instead of
    * twice. Same picture. GetLastReusedBackSamples() tells whether the last render did.
+   * Not used when shaded or with a gradient opacity (the back gradient is fetched).
    */
   /// Turns back-sample reuse on or off.
   vtkSetMacro(ReuseBackSamples, vtkTypeBool);

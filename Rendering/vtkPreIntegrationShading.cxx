@@ -109,6 +109,7 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   }
   eyeToTex->Invert();
   vtkPreIntegrationToColumnMajor(eyeToTex, this->TextureToEye);
+  this->EntryZMax = static_cast<float>(frame.ZCut);
 
   this->Material[0] = static_cast<float>(prop->GetAmbient(0));
   this->Material[1] = static_cast<float>(prop->GetDiffuse(0));
@@ -263,6 +264,7 @@ void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
   program->SetUniformi("gradientTex", this->Gradient.GetTexture()->GetTextureUnit());
   program->SetUniformMatrix3x3("gradientToEye", const_cast<float*>(this->GradientToEye));
   program->SetUniformMatrix4x4("textureToEye", const_cast<float*>(this->TextureToEye));
+  program->SetUniformf("entryZMax", this->EntryZMax); // parallel projection only
   if (this->GradientOpacity)
   {
     const float n = GradientOpacityTableSize;

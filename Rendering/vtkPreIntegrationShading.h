@@ -107,6 +107,7 @@ private:
   float Material[4] = { 0, 0, 0, 1 };
   float GradientToEye[9];
   float TextureToEye[16];
+  float EntryZMax = 0.0f; // the frame's ZCut
   float Ambient[3] = { 0, 0, 0 }; // the lights' ambient colours x intensity, summed
   std::vector<float> Diffuse, Specular, Direction, Position, Attenuation, Spot, SpotAxis;
 };

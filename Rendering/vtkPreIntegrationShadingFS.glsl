@@ -20,6 +20,9 @@
 uniform sampler3D gradientTex;
 uniform mat3 gradientToEye;
 uniform mat4 textureToEye;
+#ifndef PERSPECTIVE
+uniform float entryZMax; // eye z just behind the near plane: rays enter there at the latest
+#endif
 #ifdef GRADIENT_OPACITY
 uniform sampler2D gradientOpacityTex; // G over [0, 1] (units of a quarter data range), N x 1
 uniform vec2 gradientOpacityScaleBias;
@@ -54,7 +57,8 @@ vec3 eyePosition(vec3 tc)
 
 // The headlight's direction for the ray through tcF along dir (texture coordinates): to
 // the camera from the ray's entry into the box (VTK 9.1 lights from there; in
-// perspective that is the ray's direction, in parallel projection it varies per pixel).
+// perspective that is the ray's direction, in parallel projection it varies per pixel;
+// a box cut by the near plane is entered on the near plane).
 vec3 headlightDirection(vec3 tcF, vec3 dir)
 {
 #ifdef PERSPECTIVE
@@ -65,7 +69,9 @@ vec3 headlightDirection(vec3 tcF, vec3 dir)
   vec3 t1 = (boxHi - tcF) / safe;
   vec3 tNear = min(t0, t1);
   float tIn = min(max(max(tNear.x, tNear.y), tNear.z), 0.0);
-  return normalize(-eyePosition(tcF + tIn * dir));
+  vec3 entry = eyePosition(tcF + tIn * dir);
+  entry.z = min(entry.z, entryZMax);
+  return normalize(-entry);
 #endif
 }
 
