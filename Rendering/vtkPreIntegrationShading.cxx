@@ -110,6 +110,9 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   eyeToTex->Invert();
   vtkPreIntegrationToColumnMajor(eyeToTex, this->TextureToEye);
   this->EntryZMax = static_cast<float>(frame.ZCut);
+  vtkNew<vtkMatrix4x4> eyeToDataset;
+  vtkMatrix4x4::Multiply4x4(info.Image->GetIndexToPhysicalMatrix(), eyeToIndex, eyeToDataset);
+  vtkPreIntegrationToColumnMajor(eyeToDataset, this->EyeToDataset);
 
   this->Material[0] = static_cast<float>(prop->GetAmbient(0));
   this->Material[1] = static_cast<float>(prop->GetDiffuse(0));
@@ -178,7 +181,7 @@ void vtkPreIntegrationShading::CollectLights(
     Append3(this->Position, pe);
     Append3(this->Attenuation, l->GetAttenuationValues());
     Append3(this->SpotAxis, axis);
-    const bool spot = l->GetPositional() && l->GetConeAngle() < 90.0;
+    const bool spot = l->GetPositional() && l->GetConeAngle() <= 90.0; // as VTK 9.1
     const double spotValues[3] = { l->GetPositional() ? 1.0 : 0.0,
       spot ? std::cos(vtkMath::RadiansFromDegrees(l->GetConeAngle())) : -2.0,
       spot ? l->GetExponent() : 0.0 };
@@ -265,6 +268,7 @@ void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
   program->SetUniformMatrix3x3("gradientToEye", const_cast<float*>(this->GradientToEye));
   program->SetUniformMatrix4x4("textureToEye", const_cast<float*>(this->TextureToEye));
   program->SetUniformf("entryZMax", this->EntryZMax); // parallel projection only
+  program->SetUniformMatrix4x4("eyeToDataset", const_cast<float*>(this->EyeToDataset));
   if (this->GradientOpacity)
   {
     const float n = GradientOpacityTableSize;

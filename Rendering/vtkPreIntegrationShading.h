@@ -108,6 +108,7 @@ private:
   float GradientToEye[9];
   float TextureToEye[16];
   float EntryZMax = 0.0f; // the frame's ZCut
+  float EyeToDataset[16]; // eye -> the image's physical frame (before the volume matrix)
   float Ambient[3] = { 0, 0, 0 }; // the lights' ambient colours x intensity, summed
   std::vector<float> Diffuse, Specular, Direction, Position, Attenuation, Spot, SpotAxis;
 };

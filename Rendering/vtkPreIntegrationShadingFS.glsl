@@ -10,7 +10,8 @@
 //
 // LIGHT_MODEL 0: no light is on (VTK: rgb 0). 1: the renderer's automatic headlight,
 // exactly as VTK 9.1 (L = H = V = the direction from the ray's box entry point to the
-// camera, |.| of the dots with TWO_SIDED). 2: NUMBER_OF_LIGHTS lights, Blinn-Phong in eye
+// camera in dataset coordinates, dotted with the gradient in the index axes, i.e. not
+// turned by the image's direction matrix; |.| of the dots with TWO_SIDED). 2: NUMBER_OF_LIGHTS lights, Blinn-Phong in eye
 // space (directional, positional with attenuation, spot cones; V towards the eye, +z in
 // parallel projection; specular where n.L > 0 and n.H > 0, summed; |.| of the dots with
 // TWO_SIDED; ambient ka times the lights' ambient colours). The terms are M = ambient +
@@ -20,6 +21,7 @@
 uniform sampler3D gradientTex;
 uniform mat3 gradientToEye;
 uniform mat4 textureToEye;
+uniform mat4 eyeToDataset; // the headlight's frame (VTK 9.1): before the volume's matrix
 #ifndef PERSPECTIVE
 uniform float entryZMax; // eye z just behind the near plane: rays enter there at the latest
 #endif
@@ -55,14 +57,19 @@ vec3 eyePosition(vec3 tc)
   return (textureToEye * vec4(tc, 1.0)).xyz;
 }
 
-// The headlight's direction for the ray through tcF along dir (texture coordinates): to
-// the camera from the ray's entry into the box (VTK 9.1 lights from there; in
-// perspective that is the ray's direction, in parallel projection it varies per pixel;
-// a box cut by the near plane is entered on the near plane).
+// The headlight's direction (dataset coordinates) for the ray through tcF along dir
+// (texture coordinates): to the camera from the ray's entry into the box (VTK 9.1 lights
+// from there; in perspective that is along the ray, in parallel projection it varies per
+// pixel; a box cut by the near plane is entered on the near plane).
+vec3 toDataset(vec3 eye)
+{
+  return (eyeToDataset * vec4(eye, 1.0)).xyz;
+}
+
 vec3 headlightDirection(vec3 tcF, vec3 dir)
 {
 #ifdef PERSPECTIVE
-  return normalize(-eyePosition(tcF));
+  return normalize(toDataset(vec3(0.0)) - toDataset(eyePosition(tcF)));
 #else
   vec3 safe = mix(dir, vec3(1e-20), lessThan(abs(dir), vec3(1e-20)));
   vec3 t0 = (boxLo - tcF) / safe;
@@ -71,7 +78,7 @@ vec3 headlightDirection(vec3 tcF, vec3 dir)
   float tIn = min(max(max(tNear.x, tNear.y), tNear.z), 0.0);
   vec3 entry = eyePosition(tcF + tIn * dir);
   entry.z = min(entry.z, entryZMax);
-  return normalize(-entry);
+  return normalize(toDataset(vec3(0.0)) - toDataset(entry));
 #endif
 }
 
@@ -93,6 +100,7 @@ Lit shadeAt(vec3 tc, vec3 headlight)
   l.M = vec3(material.x);
   l.S = vec3(0.0);
 #if LIGHT_MODEL == 1
+  n = gl > 0.0 ? normalize(g) : vec3(0.0); // index axes, as VTK 9.1's headlight
   float nL = dot(n, headlight);
 #ifdef TWO_SIDED
   nL = abs(nL);

@@ -77,7 +77,7 @@ void NarrowSpot(vtkRenderer* ren)
 
 void WideLight(vtkRenderer* ren)
 {
-  SpotLight(ren, 90.0);
+  SpotLight(ren, 180.0); // no cone (a cone <= 90 degrees is a spot, as in VTK)
 }
 
 void OneSided(vtkRenderer* ren)

@@ -65,7 +65,7 @@ foreach (_scene IN ITEMS rt rotated spacing uint16 parallel inside geometry)
   preint_add_python_test(MapperQuality-${_scene} TestMapperQuality.py ${_scene})
 endforeach ()
 # Shading and gradient opacity (issue 9): shaded quality against the shaded reference.
-foreach (_case IN ITEMS rotated-sharp spacing-sharp parallel-sharp rotated-smooth
+foreach (_case IN ITEMS rotated-sharp spacing-sharp posed-sharp parallel-sharp rotated-smooth
     gradient-opacity shaded-gradient-opacity light-kit)
   preint_add_python_test(MapperShadedQuality-${_case} TestMapperShadedQuality.py ${_case})
 endforeach ()

@@ -3,7 +3,8 @@
 usage: TestMapperShadedQuality.py CASE [CASE ...] [--size 128] [--n 48] [--no-check]
                                   [--save DIR]
 
-CASE is one of CASES (or "all"): a standard scene (preintegration.reference), its
+CASE is one of CASES (or "all"): a standard scene (preintegration.reference) or one of
+its SHADED_SCENES (posed: anisotropic spacing, a direction matrix, a placed vtkVolume), its
 transfer function, and what is switched on: shading (ShadeOn, ka 0.2, kd 0.7, ks 0.3,
 p 20, the renderer's automatic headlight), a gradient opacity (0 -> 1 over the first
 5 % of the data range, in VTK's units of scalar per average voxel), a vtkLightKit
@@ -38,6 +39,7 @@ import vtk
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
+from preintegration.reference import shaded_scenes
 
 SHARP = 40.0          # dB, shaded sharp TF, perspective
 SHARP_PARALLEL = 38.0 # dB, shaded sharp TF, parallel projection
@@ -51,6 +53,8 @@ VTK_AGREEMENT = 1.5   # dB, |post-classification - VTK's ray caster|
 CASES = {
     "rotated-sharp": ("rotated", "sharp", "s", {"pre1k2": SHARP}),
     "spacing-sharp": ("spacing", "sharp", "s", {"pre1k2": SHARP}),
+    # The reference's posed volume (anisotropic, direction matrix, vtkVolume placed).
+    "posed-sharp": ("@posed", "sharp", "s", {"pre1k2": SHARP}),
     "parallel-sharp": ("parallel", "sharp", "s", {"pre1k2": SHARP_PARALLEL}),
     "rotated-smooth": ("rotated", "smooth", "s", {"pre1k2": SMOOTH}),
     "gradient-opacity": ("rotated", "smooth", "g", {"pre1": GRADIENT_OPACITY}),
@@ -84,6 +88,12 @@ def ours(watch, mode, samples_per_slab=1):
 
 
 def scene_for(name, tf, flags, size, n, scalar_type=None, lit=True):
+    if name.startswith("@"):  # one of the reference's SHADED_SCENES, lit as it defines
+        scene = shaded_scenes.shaded_scene(name[1:], tf, size=(size, size), n=n,
+                                           scalar_type=scalar_type)
+        if not lit:
+            scene.property.ShadeOff()
+        return scene
     scene = R.standard_scene(name, tf, size=(size, size), n=n, scalar_type=scalar_type)
     prop = scene.property
     if "s" in flags and lit:
