@@ -16,6 +16,8 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationBricks
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationEmptySpace
+  ${_rendering}/vtkPreIntegrationGradientTexture
+  ${_rendering}/vtkPreIntegrationShading
   ${_rendering}/vtkPreIntegrationSlabPasses
   ${_rendering}/vtkPreIntegrationSlabShaders
   ${_rendering}/vtkPreIntegrationSlicer
@@ -63,7 +65,10 @@ foreach (_shader IN ITEMS
     vtkPreIntegrationCompositeFS vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS
     # Blend modes and cropping regions (vtkPreIntegrationBlendModes, the CROPPING pieces).
     vtkPreIntegrationBlendFS vtkPreIntegrationBlendSlabFS vtkPreIntegrationBlendResolveFS
-    vtkPreIntegrationCroppingFS vtkPreIntegrationCroppingLoopFS vtkPreIntegrationCroppingEndFS)
+    vtkPreIntegrationCroppingFS vtkPreIntegrationCroppingLoopFS vtkPreIntegrationCroppingEndFS
+    # Shading and gradient opacity (only the shaded variants get them).
+    vtkPreIntegrationShadingFS vtkPreIntegrationPostClassificationShadedFS
+    vtkPreIntegrationPreIntegratedShadedFS)
   vtk_encode_string(
     INPUT         "${_rendering}/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

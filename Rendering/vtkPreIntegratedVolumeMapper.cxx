@@ -107,12 +107,18 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->LastUsedRenderMode = GPURenderMode;
   this->WarnAboutCompatibility(ren, vol);
+  std::string error;
   vtkPreIntegrationFrame frame;
   if (!in.SetupFrame(this, ren, vol, info, frame))
   {
     return;
   }
   this->EffectiveSampleDistance = frame.Distance;
+  if (!in.Shading.Prepare(this, win, ren, info, frame, in.Volume.GetScalarRange(), error))
+  {
+    vtkErrorMacro("Cannot shade the volume: " << error << ".");
+    return;
+  }
 
   vtkPreIntegrationTable* table = in.Table;
   if (table->GetVolumeProperty() != info.Property)
@@ -120,13 +126,15 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     table->SetVolumeProperty(info.Property);
   }
   bool uploaded = false;
-  std::string error;
   // Pre-integrated sub-slabs: the table is made for their length d / k.
   const double tableDistance = this->ClassificationMode == PreIntegrated
     ? frame.Distance / this->SamplesPerSlab
     : frame.Distance;
+  // Shaded pre-integrated slabs weigh their front and back lighting by the front-weighted
+  // table (interpolated pre-integrated lighting).
+  const bool front = this->ClassificationMode == PreIntegrated && in.Shading.GetShade();
   const vtkPreIntegrationTableTextures::Entry* entry = in.Tables.Get(
-    win, table, this->ClassificationMode, tableDistance, uploaded, error);
+    win, table, this->ClassificationMode, tableDistance, uploaded, error, front);
   if (!entry)
   {
     vtkErrorMacro("Cannot classify the volume: " << error << ".");
@@ -190,6 +198,8 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GraphicsMemory (volume, tables, other): "
      << this->Internals->Volume.GetMemorySize() << ", "
      << this->Internals->Tables.GetMemorySize() << ", " << this->GetOtherGraphicsMemorySize()
+     << " bytes\n";
+  os << indent << "GradientTextureMemory: " << this->GetGradientTextureMemorySize()
      << " bytes\n";
   os << indent << "PreIntegrationTable: " << this->Internals->Table.Get() << "\n";
   this->PrintCompatibility(os, indent);

@@ -26,10 +26,13 @@
  * vtkVolume's matrix, perspective and parallel cameras, the camera inside the volume,
  * opaque geometry, several volumes in one renderer (drawn in the renderer's order: add
  * overlapping volumes back to front), clipping planes (AddClippingPlane, up to 6),
- * cropping with any cropping region flags, and the blend modes composite, maximum,
- * minimum and average intensity, additive and isosurface (unshaded), by VTK 9.1's rules
- * (docs/mapper.md). Not supported (warned once and ignored): the slice blend mode
- * (rendered composite), shading and gradient opacity.
+ * cropping with any cropping region flags, the blend modes composite, maximum, minimum
+ * and average intensity, additive and isosurface, by VTK 9.1's rules (docs/mapper.md),
+ * shading (ShadeOn, component 0's material, the renderer's lights and TwoSidedLighting:
+ * VTK 9.1's headlight exactly, other light sets by Blinn-Phong in eye space) and gradient
+ * opacity, in both modes (pre-integrated: interpolated pre-integrated lighting with the
+ * front-weighted table). Not supported (warned once and ignored): the slice blend mode
+ * (rendered composite), shading of the isosurface blend mode (drawn unshaded).
  * Refused with an error: no input, no scalars, more than one component, NaN or infinite
  * scalars, dimensions over GL_MAX_3D_TEXTURE_SIZE, OpenGL older than 3.2.
  *
@@ -182,6 +185,7 @@ public:
    * is the front scalar of the slab drawn just before at the same pixel, kept in a
    * second float attachment, so most fragments read the volume texture once instead of
    * twice. Same picture. GetLastReusedBackSamples() tells whether the last render did.
+   * Not used when shaded or with a gradient opacity (the back gradient is fetched).
    */
   /// Turns back-sample reuse on or off.
   vtkSetMacro(ReuseBackSamples, vtkTypeBool);
@@ -237,7 +241,8 @@ public:
    * spacing, 16 N for post-classification), and the rest: the float render target (16
    * bytes per viewport pixel, 8 more with back-sample reuse, 4 more with empty-space
    * skipping), the opaque-depth copy (8 bytes per pixel, with opaque geometry only) and
-   * the vertex buffers.
+   * the vertex buffers. The gradient texture (6 bytes per voxel: three half floats) is
+   * made only when the property shades or has a gradient opacity, and reported apart.
    */
   /// Bytes of the volume texture.
   vtkIdType GetVolumeTextureMemorySize();
@@ -245,6 +250,10 @@ public:
   vtkIdType GetTableTextureMemorySize();
   /// Bytes of the float target, the opaque-depth copy and the vertex buffers.
   vtkIdType GetOtherGraphicsMemorySize();
+  /// Bytes of the gradient texture (shading and gradient opacity; 0 when none is made).
+  vtkIdType GetGradientTextureMemorySize();
+  /// How many times the gradient texture was computed and uploaded (a data change).
+  int GetGradientTextureUploadCount();
   ///@}
 
   ///@{

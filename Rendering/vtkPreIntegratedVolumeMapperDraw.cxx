@@ -92,10 +92,12 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // Back-sample reuse leaves the slabs cut by the box or opaque geometry to an exit pass
   // (clipping planes cut slabs anywhere: no reuse with them).
   const bool preIntegrated = self->ClassificationMode == PreIntegrated;
-  // Nor with the blend modes or cropping masks (the reusing pass composites in its shader).
+  // Nor with the blend modes or cropping masks (the reusing pass composites in its shader),
+  // nor when shaded: the back sample's gradient would have to be kept too, more than the
+  // second attachment holds (docs/mapper.md, "Shading and gradient opacity").
   const bool reuse = preIntegrated && self->ReuseBackSamples && frame.ClipPlanes.empty() &&
     info.BlendMode == vtkPreIntegrationBlendModes::Composite && frame.CroppingMask == 0 &&
-    this->SupportsFramebufferFetch();
+    !this->Shading.IsActive() && this->SupportsFramebufferFetch();
   self->LastReusedBackSamples = reuse;
   const vtkPreIntegrationSlabPasses::Geometry geometry =
     this->Slabs.Build(frame, skip, subLo, subHi, reuse);
@@ -207,6 +209,16 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   {
     this->Depth.GetTexture()->Activate();
   }
+  vtkTextureObject* front = nullptr;
+  if (this->Shading.IsActive())
+  {
+    this->Shading.Activate();
+    front = this->Shading.GetShade() ? table.FrontTexture.Get() : nullptr;
+    if (front)
+    {
+      front->Activate();
+    }
+  }
 
   vtkPreIntegrationSlabPasses::Parameters p;
   p.VolumeTexture = volumeTex;
@@ -229,8 +241,18 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.GroupSize = this->EmptySpace.GetGroupSize();
   p.SamplesPerSlab = self->SamplesPerSlab;
   p.Accumulation = &this->Accumulation;
+  p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
+  p.FrontTexture = front;
   this->Slabs.Draw(self, win, frame, geometry, p);
 
+  if (front)
+  {
+    front->Deactivate();
+  }
+  if (p.Shading)
+  {
+    this->Shading.Deactivate();
+  }
   if (frame.UseDepth)
   {
     this->Depth.GetTexture()->Deactivate();

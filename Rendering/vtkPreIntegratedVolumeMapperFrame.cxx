@@ -39,32 +39,6 @@ namespace
 constexpr int MaximumClippingPlanes = 6;
 constexpr int MaximumLODLevel = 3;    // interactive spacing up to 2^3 times the full one
 constexpr long MaximumSlices = 16384; // beyond this the spacing is raised (with a warning)
-
-// Whether the property's gradient opacity would change the picture: VTK's own mappers
-// create a default one (constant 1) when they query it, so only a function with some
-// value other than 1 counts.
-bool HasEffectiveGradientOpacity(vtkVolumeProperty* prop)
-{
-  if (!prop->HasGradientOpacity(0) || prop->GetDisableGradientOpacity(0))
-  {
-    return false;
-  }
-  vtkPiecewiseFunction* f = prop->GetStoredGradientOpacity(0);
-  if (!f)
-  {
-    return false;
-  }
-  double node[4];
-  for (int i = 0; i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return true;
-    }
-  }
-  return false;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -147,23 +121,13 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
         " is not supported (composite, maximum, minimum, average and additive intensity and "
         "isosurface are); rendering composite.");
   }
-  if (info.Property->GetShade(0))
-  {
-    this->WarnOnce(self, "Shading is not supported and is ignored.");
-  }
-  if (HasEffectiveGradientOpacity(info.Property))
-  {
-    this->WarnOnce(self, "Gradient opacity is not supported and is ignored.");
-  }
   if (info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface)
   {
     if (info.Property->GetIsoSurfaceValues()->GetNumberOfContours() > 32)
     {
       this->WarnOnce(self, "Only the first 32 iso-surface values are rendered.");
     }
-    // (One warning: none where shading is refused as a whole.)
-    if (info.Property->GetShade(0) &&
-      !this->Warned.count("Shading is not supported and is ignored."))
+    if (info.Property->GetShade(0))
     {
       this->WarnOnce(self, "Shading is not supported in the isosurface blend mode yet; the "
                            "isosurfaces are drawn unshaded.");

@@ -44,6 +44,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Blend.ReleaseGraphicsResources(w);
   this->Tables.ReleaseGraphicsResources(w);
   this->Slabs.Release();
+  this->Shading.ReleaseGraphicsResources(w);
   this->EmptySpace.Release();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
@@ -63,6 +64,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->Accumulation.Drop();
   this->Blend.Drop();
   this->Slabs.Drop();
+  this->Shading.Drop();
   this->EmptySpace.Drop();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
@@ -143,7 +145,7 @@ vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
   const vtkIdType buffers =
     static_cast<vtkIdType>(this->Slabs.GetMemorySize() + this->EmptySpace.GetMemorySize());
   return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers +
-    this->Blend.GetMemorySize();
+    this->Blend.GetMemorySize() + this->Shading.GetTableMemorySize();
 }
 
 //------------------------------------------------------------------------------
@@ -156,6 +158,18 @@ vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeTextureMemorySize()
 vtkIdType vtkPreIntegratedVolumeMapper::GetTableTextureMemorySize()
 {
   return this->Internals->Tables.GetMemorySize();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetGradientTextureMemorySize()
+{
+  return this->Internals->Shading.GetGradientMemorySize();
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::GetGradientTextureUploadCount()
+{
+  return this->Internals->Shading.GetGradientUploadCount();
 }
 
 //------------------------------------------------------------------------------

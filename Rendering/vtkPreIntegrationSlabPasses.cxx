@@ -12,6 +12,7 @@
 #include "vtkPreIntegrationAbandon.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlicer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -161,6 +162,13 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
   variant.Cropping = frame.CroppingMask != 0;
+  // The blend modes other than composite are unlit (as VTK's maximum, minimum, average
+  // and additive modes; the isosurface's shading is not done yet).
+  if (p.Shading && p.BlendMode == 0)
+  {
+    p.Shading->Configure(variant);
+    variant.FrontTable = p.FrontTexture != nullptr;
+  }
   const std::string vs = Shaders::Vertex(variant, frame);
   const std::string fs = Shaders::Fragment(variant, frame);
   if (p.Reuse)
@@ -242,6 +250,14 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   if (pass == Shaders::ExitPass)
   {
     program->SetUniformf("boxEpsilon", 1e-5f);
+  }
+  if (p.Shading)
+  {
+    p.Shading->SetUniforms(program);
+    if (p.FrontTexture)
+    {
+      program->SetUniformi("frontTex", p.FrontTexture->GetTextureUnit());
+    }
   }
   if (numClip > 0)
   {

@@ -28,6 +28,7 @@ class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkPreIntegrationAccumulationBuffer;
+class vtkPreIntegrationShading;
 class vtkShaderProgram;
 class vtkTextureObject;
 struct vtkPreIntegrationFrame;
@@ -67,6 +68,7 @@ public:
   {
     vtkTextureObject* VolumeTexture = nullptr; // active
     vtkTextureObject* TableTexture = nullptr;  // active
+    vtkTextureObject* FrontTexture = nullptr;  // active, shaded pre-integrated only
     vtkTextureObject* DepthTexture = nullptr;  // active, with frame.UseDepth only
     float ScalarScaleBias[2] = { 1.0f, 0.0f }; // texel value -> table coordinate
     bool PreIntegrated = true;
@@ -83,6 +85,7 @@ public:
     float AverageRange[2] = { 0.0f, 1.0f };   // normalized scalars
     float AdditiveScale = 1.0f;               // d / ScalarOpacityUnitDistance
     std::vector<float> IsoValues;             // isosurface: normalized, ascending
+    const vtkPreIntegrationShading* Shading = nullptr; // shaded variants (textures active)
   };
 
   /**

@@ -16,9 +16,13 @@
 #include "vtkPreIntegrationFrame.h"
 #include "vtkPreIntegrationPostClassificationFS.h"
 #include "vtkPreIntegrationPreIntegratedFS.h"
+#include "vtkPreIntegrationPostClassificationShadedFS.h"
+#include "vtkPreIntegrationPreIntegratedShadedFS.h"
 #include "vtkPreIntegrationPreIntegratedSlabFS.h"
+#include "vtkPreIntegrationShadingFS.h"
 #include "vtkShaderProgram.h"
 
+#include <algorithm>
 #include <sstream>
 
 //------------------------------------------------------------------------------
@@ -65,6 +69,23 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define CROPPING\n";
   }
+  if (v.Shade)
+  {
+    defs << "#define SHADE\n#define LIGHT_MODEL " << v.LightModel << "\n"
+         << "#define NUMBER_OF_LIGHTS " << std::max(v.NumberOfLights, 1) << "\n";
+    if (v.TwoSided)
+    {
+      defs << "#define TWO_SIDED\n";
+    }
+    if (v.FrontTable && v.PreIntegrated)
+    {
+      defs << "#define FRONT_TABLE\n";
+    }
+  }
+  if (v.GradientOpacity)
+  {
+    defs << "#define GRADIENT_OPACITY\n";
+  }
   defs << "#define NUMBER_OF_CLIP_PLANES " << frame.ClipPlanes.size() / 4 << "\n";
   std::string s = source;
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Defines", defs.str());
@@ -88,8 +109,16 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::EarlyTests::Dec", earlyTests ? vtkPreIntegrationEarlyTestsFS : "");
   const bool blend = v.BlendMode > 0;
+  const bool shaded = !blend && (v.Shade || v.GradientOpacity); // the blend modes are unlit
+  vtkShaderProgram::Substitute(
+    s, "//VTK::PreIntegration::Shading::Dec", shaded ? vtkPreIntegrationShadingFS : "");
+  std::string classification = v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "";
+  if (shaded && v.PreIntegrated)
+  {
+    classification += vtkPreIntegrationPreIntegratedShadedFS;
+  }
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
-    blend ? vtkPreIntegrationBlendFS : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : ""));
+    blend ? std::string(vtkPreIntegrationBlendFS) : classification);
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Cropping::Dec", v.Cropping ? vtkPreIntegrationCroppingFS : "");
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Cropping::Impl",
@@ -103,6 +132,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
     blend ? vtkPreIntegrationBlendSlabFS
           : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS
-                             : vtkPreIntegrationPostClassificationFS));
+                             : (shaded ? vtkPreIntegrationPostClassificationShadedFS
+                                       : vtkPreIntegrationPostClassificationFS)));
   return s;
 }

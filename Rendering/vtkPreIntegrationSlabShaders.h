@@ -7,7 +7,9 @@
  * (vtkPreIntegratedVolumeMapperFS.glsl) into which the pieces a variant adds are
  * inserted at its PreIntegration tags: the classification (pre-integrated or
  * post-classification, or a blend mode's slab), the clipping planes, the cropping
- * regions, the empty-space early tests and the exit pass's main. Both get the variant's defines. The composed text differs from one big
+ * regions, the empty-space early tests and the exit pass's main, and when shaded (or
+ * with a gradient opacity) the shading piece and the shaded classification. Both get the
+ * variant's defines. The composed text differs from one big
  * file with every piece under #ifdef only in comments and blank lines: the arithmetic
  * reaching the driver is the same.
  *
@@ -41,6 +43,12 @@ public:
     int BlendMode = 0;       // vtkPreIntegrationBlendModes::Mode (0: composite)
     int IsoValues = 0;       // isosurface mode: the number of iso-values
     bool Cropping = false;   // a cropping region mask (CROPPING)
+    bool Shade = false;           // SHADE: lit samples
+    bool GradientOpacity = false; // GRADIENT_OPACITY
+    int LightModel = 0;           // 0 no light on, 1 VTK's headlight, 2 eye-space lights
+    int NumberOfLights = 1;
+    bool TwoSided = true;
+    bool FrontTable = false; // FRONT_TABLE: the front-weighted fractions (shaded, pre-int.)
   };
 
   static std::string Vertex(const Variant& v, const vtkPreIntegrationFrame& frame);
