@@ -228,6 +228,38 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
     vao->Release();
     return false;
   }
+  SetPassUniforms(program, frame, zTop, p, pass);
+  if (tested && p.NearBound)
+  {
+    // One draw per group of slices: the stencil test lets group g through where the
+    // near bound's group is <= g.
+    const int groupSize = p.GroupSize;
+    for (size_t i = 0; i < this->Planes.size();)
+    {
+      const int g = this->Planes[i][0] / groupSize;
+      const int start = this->Planes[i][1];
+      int end = start;
+      for (; i < this->Planes.size() && this->Planes[i][0] / groupSize == g; ++i)
+      {
+        end = this->Planes[i][1] + this->Planes[i][2];
+      }
+      state->vtkglStencilFunc(GL_GEQUAL, std::min(g, 254), 0xFF);
+      glDrawArrays(GL_TRIANGLES, start, end - start);
+    }
+  }
+  else
+  {
+    glDrawArrays(GL_TRIANGLES, first, count);
+  }
+  vao->Release();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
+  const vtkPreIntegrationFrame& frame, double zTop, const Parameters& p, int pass)
+{
+  using Shaders = vtkPreIntegrationSlabShaders;
   const float depthToEye[2] = { static_cast<float>(frame.DepthA),
     static_cast<float>(frame.DepthB) };
   const float viewportOrigin[2] = { 0.0f, 0.0f }; // the float target is the viewport
@@ -251,7 +283,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   {
     program->SetUniformf("boxEpsilon", 1e-5f);
   }
-  if (p.Shading)
+  if (p.Shading && p.BlendMode == 0) // the blend modes are unlit (see DrawPass)
   {
     p.Shading->SetUniforms(program);
     if (p.FrontTexture)
@@ -281,28 +313,4 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
     program->SetUniform3f("cropHi", frame.CropHi);
     program->SetUniformi("croppingMask", frame.CroppingMask);
   }
-  if (tested && p.NearBound)
-  {
-    // One draw per group of slices: the stencil test lets group g through where the
-    // near bound's group is <= g.
-    const int groupSize = p.GroupSize;
-    for (size_t i = 0; i < this->Planes.size();)
-    {
-      const int g = this->Planes[i][0] / groupSize;
-      const int start = this->Planes[i][1];
-      int end = start;
-      for (; i < this->Planes.size() && this->Planes[i][0] / groupSize == g; ++i)
-      {
-        end = this->Planes[i][1] + this->Planes[i][2];
-      }
-      state->vtkglStencilFunc(GL_GEQUAL, std::min(g, 254), 0xFF);
-      glDrawArrays(GL_TRIANGLES, start, end - start);
-    }
-  }
-  else
-  {
-    glDrawArrays(GL_TRIANGLES, first, count);
-  }
-  vao->Release();
-  return true;
 }

@@ -112,6 +112,9 @@ private:
   // One pass over the vertices [first, first + count); false after an error.
   bool DrawPass(vtkObject* owner, vtkOpenGLRenderWindow* win, const vtkPreIntegrationFrame& frame,
     double zTop, const Parameters& p, int pass, int first, int count);
+  // The uniforms of one pass's program: the frame's, the mode's, shading's, the blend mode's.
+  static void SetPassUniforms(vtkShaderProgram* program, const vtkPreIntegrationFrame& frame,
+    double zTop, const Parameters& p, int pass);
 
   std::vector<std::array<double, 24>> SubBox; // the part of the box sliced, eye space
   std::vector<std::array<int, 3>> Planes;     // per slice: m, first vertex, vertex count
