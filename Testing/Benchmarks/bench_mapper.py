@@ -6,10 +6,14 @@ transfer function (sharp, smooth), in one window at 512 x 512, interleaved (timi
   ours post-classification and pre-integrated at one slice per voxel (d = 1),
   vtkGPUVolumeRayCastMapper at sample distance 1 voxel,
   vtkFixedPointVolumeRayCastMapper at sample distance 1 voxel,
-  ours post and pre at the paper's slice count (d = mean box depth / slices).
+  ours post and pre at the paper's slice count (d = mean box depth / slices);
+  with the sharp TF also shaded (ShadeOn, ka 0.2 kd 0.7 ks 0.3 p 20, the renderer's
+  automatic headlight, no gradient opacity): ours post and pre and
+  vtkGPUVolumeRayCastMapper at d = 1, in the same interleaved run as the unshaded ones.
 
 Median ms/frame over rounds x frames views of a camera turning 5 degrees per frame.
-Also: the graphics memory our mapper holds (GetVolumeTextureMemorySize & co.).
+Also: the graphics memory our mapper holds (GetVolumeTextureMemorySize & co., and
+GetGradientTextureMemorySize when shaded).
 """
 import statistics
 
@@ -20,10 +24,17 @@ TITLE = "Mapper frame times (the paper's Table 1)"
 #: issue 4's targets
 MAX_PRE_OVER_GPU = 1.0
 MAX_PRE_OVERHEAD = 0.15
+#: issue 9's targets (shaded sharp TF, d = 1): ours shaded / VTK's shaded GPU ray caster,
+#: and shading's cost over ours unshaded
+MAX_SHADED_OVER_GPU = 0.7
+MAX_SHADING_COST = 0.40
+SHADED = ("post d=1 shaded", "pre d=1 shaded", "gpu d=1 shaded")
 
 
-def _specs(paper_d):
-    return [
+def _specs(paper_d, tf):
+    shaded = [timing.MapperSpec(label.split()[0], 1.0, label, prop_hook=timing.shade)
+              for label in SHADED] if tf == "sharp" else []
+    return shaded + [
         timing.MapperSpec("post", 1.0, "post d=1"),
         timing.MapperSpec("pre", 1.0, "pre d=1"),
         timing.MapperSpec("pre", 1.0, "pre d=1 noskip", SkipEmptySpace=0),
@@ -48,13 +59,14 @@ def run(args):
         paper_d = depth / v.paper_slices
         for tf in ("sharp", "smooth"):
             print("%s (%s), %s TF, %d x %d:" % (v.key, v.source, tf, size, size), flush=True)
-            res = timing.interleaved(v.image, v.props[tf], _specs(paper_d), views, size,
+            res = timing.interleaved(v.image, v.props[tf], _specs(paper_d, tf), views, size,
                                      args.rounds, progress=lambda s: print(s, flush=True))
             rows.append((v, tf, paper_d, res))
             if tf == "sharp":
                 m = res["pre d=1"]
-                memory.append((v,) + tuple(m["memory"]) +
-                              (m["mapper"].GetPreIntegrationTable().GetEffectiveTableSize(),))
+                memory.append((v,) + tuple(m["memory"][:3]) +
+                              (m["mapper"].GetPreIntegrationTable().GetEffectiveTableSize(),
+                               res["pre d=1 shaded"]["memory"]))
     return _report(args, size, rows, memory)
 
 
@@ -122,7 +134,7 @@ def _report(args, size, rows, memory):
         "total | volume as RGBA8 (not made) |",
         "| --- | ---: | ---: | ---: | ---: | ---: |",
     ]
-    for v, vol, table, other, n in memory:
+    for v, vol, table, other, n, _ in memory:
         nx, ny, nz = v.dims
         out.append("| %s (%s) | %.1f MB | %.2f MB (%d) | %.1f MB | %.1f MB | %.1f MB |" % (
             v.key, v.image.GetScalarTypeAsString(), _mb(vol), _mb(table), n, _mb(other),
@@ -135,6 +147,7 @@ def _report(args, size, rows, memory):
         "No RGBA copy of the volume exists: classification is a table lookup per fragment.",
         "",
     ]
+    out += _shaded_report(rows, memory, misses)
     if args.quick:
         out.append("(--quick: a smoke test of tiny scenes; its times are not measurements "
                    "and the targets are not judged.)")
@@ -142,6 +155,53 @@ def _report(args, size, rows, memory):
         out.append("Targets missed: " + "; ".join(misses) + ".")
     else:
         out.append("Targets (pre ≤ %.1f× the GPU ray caster at d = 1, pre-integration "
-                   "overhead ≤ %d %%): met on every scene." % (MAX_PRE_OVER_GPU,
-                                                             100 * MAX_PRE_OVERHEAD))
+                   "overhead ≤ %d %%; shaded: ours ≤ %.1f× VTK's shaded GPU ray caster, "
+                   "shading's cost ≤ +%d %%): met on every scene."
+                   % (MAX_PRE_OVER_GPU, 100 * MAX_PRE_OVERHEAD, MAX_SHADED_OVER_GPU,
+                      100 * MAX_SHADING_COST))
     return "\n".join(out)
+
+
+def _shaded_report(rows, memory, misses):
+    """The shaded sharp-TF table (issue 9), its memory, and its target misses."""
+    out = [
+        "### Shaded, sharp TF, one sample per voxel (d = 1)",
+        "",
+        "ShadeOn on every mapper's own copy of the property (ka 0.2, kd 0.7, ks 0.3, "
+        "specular power 20, `preintegration.reference.shade_property`), the renderer's "
+        "automatic headlight, no gradient opacity; in the same interleaved run as the "
+        "unshaded columns above. Shading's cost: ours shaded / ours unshaded − 1, same "
+        "mode.",
+        "",
+        "| scene | ours post shaded | ours pre shaded | VTK GPU ray caster shaded | "
+        "pre shaded / GPU shaded | post shaded / GPU shaded | shading's cost, pre | "
+        "shading's cost, post | gradient texture | ours pre shaded, total memory |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    mem = {m[0].key: m for m in memory}
+    for v, tf, _, r in rows:
+        if tf != "sharp":
+            continue
+        post, pre, gpu = (r[k]["ms"] for k in SHADED)
+        cost_pre = r["pre d=1 shaded"]["ms"] / r["pre d=1"]["ms"] - 1
+        cost_post = r["post d=1 shaded"]["ms"] / r["post d=1"]["ms"] - 1
+        shaded_mem = mem[v.key][5]
+        out.append("| %s | %.1f | %.1f | %.1f | %.2f× | %.2f× | %+.0f %% | %+.0f %% | "
+                   "%.1f MB | %.1f MB |" % (
+                       v.key, post, pre, gpu, pre / gpu, post / gpu, 100 * cost_pre,
+                       100 * cost_post, _mb(shaded_mem[3]), _mb(sum(shaded_mem))))
+        for mode, ratio, cost in (("pre", pre / gpu, cost_pre), ("post", post / gpu, cost_post)):
+            if ratio > MAX_SHADED_OVER_GPU:
+                misses.append("%s shaded %s: %s / GPU shaded = %.2f× (target ≤ %.1f×)"
+                              % (v.key, mode, mode, ratio, MAX_SHADED_OVER_GPU))
+            if cost > MAX_SHADING_COST:
+                misses.append("%s shaded %s: shading's cost %+.0f %% (target ≤ +%d %%)"
+                              % (v.key, mode, 100 * cost, 100 * MAX_SHADING_COST))
+    out += [
+        "",
+        "The gradient texture (three half floats per voxel, VTK 9.1's gradient, made only "
+        "when shading or gradient opacity is on) is `GetGradientTextureMemorySize()`; the "
+        "total adds the volume, table and other graphics memory of the shaded mapper.",
+        "",
+    ]
+    return out

@@ -14,6 +14,12 @@ Time: median ms/frame over a turning camera (timing.py, interleaved); quality: P
 first view's 8-bit RGB against the float64 reference (preintegration.reference, step 1/16
 voxel; cached in the build's bench/cache). The time each series needs to reach 35, 40
 and 45 dB is interpolated (log time, linear dB) between the two sweep points around it.
+
+Shaded (issue 9): the first scene again, every series with ShadeOn on its own copy of the
+property (timing.shade: ka 0.2 kd 0.7 ks 0.3 p 20, the automatic headlight, no gradient
+opacity), against the shaded float64 reference (render_reference with the shaded
+property, lighting="corrected", which is VTK 9.1's model for the headlight); the target
+is the time to 40 dB, ours against VTK's ray caster.
 """
 import hashlib
 import math
@@ -58,18 +64,25 @@ class Series:
         return None, max(p for _, _, p in pts)
 
 
-def make_series(image, rates):
+def make_series(image, rates, shaded=False):
+    """The five series; shaded: each mapper's property copy also gets timing.shade."""
     floats = R.as_scalar_type(image, "float32")
     rng = image.GetScalarRange()
+    shade = timing.shade if shaded else (lambda p: p)
+
+    def best(p):
+        return shade(R.refine_vtk_tables(p, rng))
+
     return [
-        Series("pre", "ours pre-integrated", "pre", rates["ours"], True),
+        Series("pre", "ours pre-integrated", "pre", rates["ours"], True, prop_hook=shade),
         Series("pre2", "ours pre-integrated, 2 samples/slab", "pre", rates["pre2"], True,
-               SamplesPerSlab=2),
-        Series("post", "ours post-classification", "post", rates["ours"], True),
-        Series("gpu", "VTK GPU ray caster (as shipped)", "gpu", rates["gpu"], False),
+               prop_hook=shade, SamplesPerSlab=2),
+        Series("post", "ours post-classification", "post", rates["ours"], True,
+               prop_hook=shade),
+        Series("gpu", "VTK GPU ray caster (as shipped)", "gpu", rates["gpu"], False,
+               prop_hook=shade),
         Series("gpubest", "VTK GPU ray caster (float data, refined tables)", "gpu",
-               rates["gpu"], False, image=floats,
-               prop_hook=lambda p: R.refine_vtk_tables(p, rng)),
+               rates["gpu"], False, image=floats, prop_hook=best),
     ]
 
 
@@ -84,15 +97,18 @@ def _nodes(func, width):
 
 def _reference(args, v, bench, view, size, volume):
     """The float64 reference of the first view, cached by scene, view and size."""
+    prop = volume.GetProperty()
+    shading = ((prop.GetAmbient(0), prop.GetDiffuse(0), prop.GetSpecular(0),
+                prop.GetSpecularPower(0)) if prop.GetShade(0) else None)
     key = repr((v.key, v.source, v.dims, v.image.GetScalarRange(), view, size, R.DEFAULT_STEP,
-                _nodes(volume.GetProperty().GetScalarOpacity(0), 4),
-                _nodes(volume.GetProperty().GetRGBTransferFunction(0), 6)))
+                _nodes(prop.GetScalarOpacity(0), 4), _nodes(prop.GetRGBTransferFunction(0), 6))
+               + ((("shaded", shading, "corrected"),) if shading else ()))
     path = pathlib.Path(args.cache_dir) / ("reference-%s.npy"
                                            % hashlib.sha1(key.encode()).hexdigest()[:16])
     if path.exists():
         return np.load(path), "cached"
     ref = R.render_reference(bench.renderer, volume, v.image, size=(size, size),
-                             progress=not args.quick)
+                             progress=not args.quick, lighting="corrected")
     np.save(path, ref)
     return ref, "computed"
 
@@ -101,32 +117,41 @@ def run(args):
     size = 64 if args.quick else 256
     rates = QUICK_RATES if args.quick else FULL_RATES
     volumes = scenes.load_all(quick=args.quick)[:1] if args.quick else scenes.load_all()
-    results = []
-    for v in volumes:
-        print("%s (%s), sharp TF, %d x %d:" % (v.key, v.source, size, size), flush=True)
-        prop = v.props["sharp"]
-        views = scenes.camera_path(v.image, args.frames)
-        bench = timing.Bench(v.image, prop, size)
-        series = make_series(v.image, rates)
-        specs = [s for ser in series for s in ser.specs]
-        first = bench.show(specs[0])
-        scenes.set_view(bench.renderer, views[0])
-        ref, how = _reference(args, v, bench, views[0], size, first)
-        print("  reference %s" % how, flush=True)
-        res = timing.interleaved(v.image, prop, specs, views, size, args.rounds,
-                                 progress=lambda s: print(s, flush=True), bench=bench)
-        for ser in series:
-            for rate, spec in zip(ser.rates, ser.specs):
-                bench.show(spec)
-                scenes.set_view(bench.renderer, views[0])
-                bench.frame()
-                p = R.psnr(R.grab_rgb(bench.window), ref)
-                ser.points.append((rate, res[spec.label]["ms"], p))
-                print("  %-52s x%-5g %8.1f ms/frame %6.2f dB"
-                      % (ser.label, rate, res[spec.label]["ms"], p), flush=True)
-        results.append((v, series))
+    results = [(v, False, _sweep(args, v, size, rates, False)) for v in volumes]
+    results.append((volumes[0], True, _sweep(args, volumes[0], size, rates, True)))
     plot = _plot(args, size, results)
     return _report(args, size, results, plot)
+
+
+def _tf_label(shaded):
+    return "sharp TF, shaded" if shaded else "sharp TF"
+
+
+def _sweep(args, v, size, rates, shaded):
+    """Every series of one scene, timed (interleaved) and scored against the reference."""
+    print("%s (%s), %s, %d x %d:" % (v.key, v.source, _tf_label(shaded), size, size),
+          flush=True)
+    prop = v.props["sharp"]
+    views = scenes.camera_path(v.image, args.frames)
+    bench = timing.Bench(v.image, prop, size)
+    series = make_series(v.image, rates, shaded)
+    specs = [s for ser in series for s in ser.specs]
+    first = bench.show(specs[0])
+    scenes.set_view(bench.renderer, views[0])
+    ref, how = _reference(args, v, bench, views[0], size, first)
+    print("  reference %s" % how, flush=True)
+    res = timing.interleaved(v.image, prop, specs, views, size, args.rounds,
+                             progress=lambda s: print(s, flush=True), bench=bench)
+    for ser in series:
+        for rate, spec in zip(ser.rates, ser.specs):
+            bench.show(spec)
+            scenes.set_view(bench.renderer, views[0])
+            bench.frame()
+            p = R.psnr(R.grab_rgb(bench.window), ref)
+            ser.points.append((rate, res[spec.label]["ms"], p))
+            print("  %-52s x%-5g %8.1f ms/frame %6.2f dB"
+                  % (ser.label, rate, res[spec.label]["ms"], p), flush=True)
+    return series
 
 
 def _plot(args, size, results):
@@ -138,7 +163,7 @@ def _plot(args, size, results):
     styles = dict(pre=("C0", "o", "-"), pre2=("C2", "D", "-"), post=("C1", "s", "-"),
                   gpu=("C3", "^", "--"), gpubest=("C4", "v", ":"))
     fig, axes = plt.subplots(1, len(results), figsize=(5.2 * len(results), 5.2), squeeze=False)
-    for ax, (v, series) in zip(axes[0], results):
+    for ax, (v, shaded, series) in zip(axes[0], results):
         for ser in series:
             c, m, ls = styles[ser.key]
             ms = [p[1] for p in ser.points]
@@ -154,7 +179,8 @@ def _plot(args, size, results):
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xlabel("ms per frame (%d x %d, llvmpipe)" % (size, size))
         ax.set_ylabel("PSNR vs float64 reference (dB)")
-        ax.set_title("%s %s, sharp TF" % (v.key, v.source.split(" (")[0]), fontsize=10)
+        ax.set_title("%s %s, %s" % (v.key, v.source.split(" (")[0], _tf_label(shaded)),
+                     fontsize=10)
         ax.grid(True, which="both", alpha=0.25)
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=min(3, len(labels)), fontsize=8)
@@ -176,7 +202,7 @@ def _fmt_time(t):
 
 
 def _report(args, size, results, plot):
-    all_rates = sorted({r for _, series in results for ser in series for r in ser.rates})
+    all_rates = sorted({r for _, _, series in results for ser in series for r in ser.rates})
     # Relative to the report (RESULTS.md here, RESULTS-quick.md beside the plot).
     report_dir = args.out_dir if args.quick else pathlib.Path(__file__).resolve().parent
     plot_ref = os.path.relpath(plot, report_dir)
@@ -186,7 +212,8 @@ def _report(args, size, results, plot):
         "%s." % args.machine,
         "",
         "`Testing/Benchmarks/run.py --only quality%s`: %d x %d window, sharp transfer "
-        "function; each cell is PSNR dB / ms per frame (median of %d frames x %d rounds, "
+        "function (the first scene also shaded: ShadeOn, ka 0.2 kd 0.7 ks 0.3 p 20, the "
+        "automatic headlight, against the shaded reference); each cell is PSNR dB / ms per frame (median of %d frames x %d rounds, "
         "interleaved, turning camera) at that many slices or samples per voxel. PSNR: the "
         "first view's 8-bit RGB against the float64 reference (step 1/16 voxel). Times "
         "to reach a level are interpolated in log time between the sweep points around it."
@@ -196,8 +223,8 @@ def _report(args, size, results, plot):
         "",
     ]
     verdicts = []
-    for v, series in results:
-        out += ["### %s (%s)" % (v.key, v.source), "",
+    for v, shaded, series in results:
+        out += ["### %s (%s)%s" % (v.key, v.source, ", shaded" if shaded else ""), "",
                 "| series | " + " | ".join("×%g" % r for r in all_rates) + " |",
                 "| --- |" + " ---: |" * len(all_rates)]
         for ser in series:
@@ -223,7 +250,8 @@ def _report(args, size, results, plot):
                     text = "%.1f×" % (vt / min(best))
                 line.append("%s, %g dB: %s" % (vser.label, level, text))
                 if level == 40.0:
-                    verdicts.append((v.key, vser.label, vt, min(best) if best else None))
+                    verdicts.append(("%s, %s" % (v.key, _tf_label(shaded)), vser.label, vt,
+                                     min(best) if best else None))
         out += ["", "Speed-up of ours (the faster pre-integrated series) at equal quality: "
                 + "; ".join(line) + ".", ""]
     if args.quick:

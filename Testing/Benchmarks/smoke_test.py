@@ -3,7 +3,9 @@
 
 Runs every benchmark on tiny synthetic scenes (build/bench/RESULTS-quick.md and
 build/bench/bench-quality.png, never RESULTS.md) and checks that the report is whole:
-each section present, the mapper table has its six scene rows, the plot is a fresh PNG,
+each section present, the mapper table has its six scene rows and its shaded table
+three (ours shaded pre and post, VTK's shaded GPU ray caster, the gradient texture's
+memory), the quality sweep has its shaded scene, the plot is a fresh PNG,
 and the quality sweep says what the product is for (pre-integrated well above
 post-classification at one slice per voxel). Times are not judged: tiny scenes measure
 overheads, not rendering.
@@ -40,6 +42,18 @@ def main():
     rows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| (?:sharp|smooth) \|", report, re.M)
     if len(rows) != 6:
         fail("mapper table: %d scene rows, expected 6" % len(rows))
+    shaded = report.split("### Shaded, sharp TF", 1)
+    if len(shaded) != 2:
+        fail("mapper: shaded table missing")
+    srows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \| "
+                       r"[0-9.]+× \| [0-9.]+× \| [-+0-9]+ % \| [-+0-9]+ % \| ([0-9.]+) MB \|",
+                       shaded[1], re.M)
+    if len(srows) != 3:
+        fail("mapper: %d shaded scene rows, expected 3" % len(srows))
+    if not all(float(mb) > 0 for mb in srows):
+        fail("mapper: a shaded row without a gradient texture (%s MB)" % ", ".join(srows))
+    if not re.search(r"^### 32\^3 .*, shaded$", report, re.M):
+        fail("quality: shaded scene missing")
     plot = build / "bench" / "bench-quality.png"
     if not plot.exists() or plot.stat().st_mtime < t0 or plot.read_bytes()[:8] != b"\x89PNG\r\n\x1a\n":
         fail("no fresh PNG plot at %s" % plot)

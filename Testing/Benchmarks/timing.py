@@ -40,6 +40,15 @@ def clone_property(prop):
     return out
 
 
+def shade(prop):
+    """A prop_hook: ShadeOn with the shaded quality scenes' material (ka 0.2, kd 0.7, ks
+    0.3, power 20: preintegration.reference.shade_property), applied to each mapper's own
+    copy so that every mapper is lit alike; no gradient opacity (never GetGradientOpacity,
+    which would create one)."""
+    from preintegration import reference
+    return reference.shade_property(prop)
+
+
 class MapperSpec:
     """kind: 'post' | 'pre' (ours), 'gpu' (vtkGPUVolumeRayCastMapper), 'fixed'
     (vtkFixedPointVolumeRayCastMapper); d: sample distance / slice spacing (world units);
@@ -155,7 +164,7 @@ def interleaved(image, prop, specs, views, size, rounds=2, progress=None, bench=
 
     Returns {label: dict(ms=median wall ms, cpu=median CPU ms, min=min wall ms,
     frames=count, slices=median slices (ours), skipped=brick fraction skipped (ours),
-    memory=(volume, tables, other) graphics bytes while it was shown (ours),
+    memory=(volume, tables, other, gradient) graphics bytes while it was shown (ours),
     mapper=the mapper)}. Every switch of mapper releases the previous one's graphics
     resources (vtkRenderer does so when a volume is removed), so each run of a mapper
     starts with its untimed warm-up frame. bench: an existing Bench of (image, prop,
@@ -171,7 +180,8 @@ def interleaved(image, prop, specs, views, size, rounds=2, progress=None, bench=
                 m = bench.volumes[s.label].GetMapper()
                 memory[s.label] = (m.GetVolumeTextureMemorySize(),
                                    m.GetTableTextureMemorySize(),
-                                   m.GetOtherGraphicsMemorySize())
+                                   m.GetOtherGraphicsMemorySize(),
+                                   m.GetGradientTextureMemorySize())
             acc[s.label][0].extend(wall)
             acc[s.label][1].extend(cpu)
             acc[s.label][2].extend(slices)
