@@ -1,12 +1,17 @@
 #!/usr/bin/env python3
-"""Demo: post-classification | pre-integrated | reference, on a CT-like phantom.
+"""Demo: post-classification | pre-integrated | reference, unshaded and shaded.
 
 Renders a CT-like phantom generated in code (no download) with a sharp transfer
 function (narrow opacity spikes on skin, organs and bone) by vtkPreIntegratedVolumeMapper
 at one slice per voxel, once per classification mode, computes the float64 CPU
 reference of the same view, and writes one PNG with the three side by side, labelled.
-Prints ms/frame (median of several frames after warm-up) and the PSNR of each mode
-against the reference.
+A second row does the same with the volume lit (ShadeOn, the reference's typical
+coefficients R.SHADE_COEFFICIENTS, the renderer's automatic headlight) against the
+shaded reference. Prints ms/frame (median of several frames after warm-up) and the PSNR
+of each mode against its row's reference.
+
+Owns the demo picture (docs/images/demo.png) and the --table picture: the scene,
+the timing, the labels and the layout; the mapper and the reference are used as given.
 
     make demo                                  # build/demo.png
     PYTHONPATH=build/python /usr/bin/python3 Examples/Python/demo.py --output demo.png
@@ -33,6 +38,9 @@ from preintegration import vtkPreIntegratedVolumeMapper, vtkPreIntegrationTable
 
 MODES = (("post-classification", vtkPreIntegratedVolumeMapper.PostClassification),
          ("pre-integrated", vtkPreIntegratedVolumeMapper.PreIntegrated))
+SHADED = " shaded"       # appended to the names of the second (lit) row's panels
+PANELS = ("post-classification", "pre-integrated", "reference",
+          "post-classification" + SHADED, "pre-integrated" + SHADED, "reference" + SHADED)
 GAP = 2                 # pixels between panels
 STRIP_COLOUR = (32, 32, 32)
 
@@ -110,40 +118,69 @@ def compose(panels, labels, font_size):
     return out, positions
 
 
+def render_row(scene, frames, warmup, result, suffix="", log=print):
+    """One row: both modes timed with our mapper, then the float64 reference, under the
+    scene's current volume property. Fills result (keys: mode name + suffix) and returns
+    the row's three label texts (lists of lines)."""
+    for name, mode in MODES:
+        key = name + suffix
+        img, ms, mapper = time_mode(scene, mode, frames, warmup)
+        result["images"][key] = img
+        result["ms"][key] = ms
+        result["slices"][key] = mapper.GetLastNumberOfSlices()
+        log("%-28s %7.1f ms/frame (median of %d after %d warm-up), %d slices at d = %g" % (
+            key + ":", ms, frames, warmup, mapper.GetLastNumberOfSlices(),
+            mapper.GetEffectiveSampleDistance()))
+    log("computing the float64 reference%s (CPU, steps of 1/16 voxel) ..." % suffix)
+    t = time.perf_counter()
+    ref = R.render_reference(scene.renderer, scene.volume, scene.image, size=scene.size,
+                             progress=True)
+    result["reference_s" + suffix.replace(" ", "_")] = time.perf_counter() - t
+    result["images"]["reference" + suffix] = R.to_uint8(ref)
+    for name, _ in MODES:
+        key = name + suffix
+        result["psnr"][key] = R.psnr(result["images"][key], ref)
+        log("%-28s PSNR %.2f dB against the reference%s" % (key + ":", result["psnr"][key],
+                                                              suffix))
+    labels = [[name + suffix, "1 slice/voxel: %.1f dB, %.0f ms" % (
+        result["psnr"][name + suffix], result["ms"][name + suffix])] for name, _ in MODES]
+    labels.append(["reference" + suffix, "float64 CPU: %.0f s" % (
+        result["reference_s" + suffix.replace(" ", "_")])])
+    return labels
+
+
 def run(output="demo.png", size=256, n=128, frames=7, warmup=2, log=print):
-    """Render the demo and write the PNG. Returns a dict with the numbers and frames:
-    output, size (panel w, h), positions (each panel's top-left in the PNG), labels,
-    psnr / ms (per mode), slices, reference_s, images (per panel, uint8)."""
+    """Render the demo and write the PNG: row 1 unshaded, row 2 the same view lit
+    (ShadeOn, R.SHADE_COEFFICIENTS, the renderer's automatic headlight). Returns a dict
+    with the numbers and frames: output, size (panel w, h), positions (each panel's
+    top-left in the PNG, in PANELS order), labels (same order), psnr / ms / slices (per
+    mode, shaded ones with SHADED appended), reference_s, reference_s_shaded, images (per
+    panel, uint8)."""
     scene = phantom_scene(n, size)
     log("phantom %dx%dx%d (8-bit), sharp transfer function, %dx%d per panel" % (
         n, n, n, size, size))
     result = {"output": os.path.abspath(output), "size": (size, size), "psnr": {}, "ms": {},
               "slices": {}, "images": {}}
-    for name, mode in MODES:
-        img, ms, mapper = time_mode(scene, mode, frames, warmup)
-        result["images"][name] = img
-        result["ms"][name] = ms
-        result["slices"][name] = mapper.GetLastNumberOfSlices()
-        log("%-20s %7.1f ms/frame (median of %d after %d warm-up), %d slices at d = %g" % (
-            name + ":", ms, frames, warmup, mapper.GetLastNumberOfSlices(),
-            mapper.GetEffectiveSampleDistance()))
-    log("computing the float64 reference (CPU, steps of 1/16 voxel) ...")
-    t = time.perf_counter()
-    ref = R.render_reference(scene.renderer, scene.volume, scene.image, size=scene.size,
-                             progress=True)
-    result["reference_s"] = time.perf_counter() - t
-    result["images"]["reference"] = R.to_uint8(ref)
-    for name, _ in MODES:
-        result["psnr"][name] = R.psnr(result["images"][name], ref)
-        log("%-20s PSNR %.2f dB against the reference" % (name + ":", result["psnr"][name]))
     font = max(9, int(round(size / 19.0)))
-    labels = [[name, "1 slice/voxel: %.1f dB, %.0f ms" % (result["psnr"][name],
-                                                        result["ms"][name])]
-              for name, _ in MODES]
-    labels.append(["reference", "float64 CPU: %.0f s" % result["reference_s"]])
-    picture, positions = compose([result["images"][k] for k in
-                                  ("post-classification", "pre-integrated", "reference")],
-                                 labels, font)
+    labels = render_row(scene, frames, warmup, result, log=log)
+    lit = vtk.vtkVolumeProperty()
+    lit.DeepCopy(scene.volume.GetProperty())
+    R.shade_property(lit)
+    scene.volume.SetProperty(lit)
+    log("shaded: ka %g kd %g ks %g p %g, the renderer's automatic headlight" %
+        R.SHADE_COEFFICIENTS)
+    labels += render_row(scene, frames, warmup, result, SHADED, log=log)
+    rows = []
+    for r in range(2):
+        keys = PANELS[3 * r:3 * r + 3]
+        rows.append(compose([result["images"][k] for k in keys], labels[3 * r:3 * r + 3],
+                            font))
+    top, (row2, pos2) = rows[0][0], rows[1]
+    picture = np.empty((top.shape[0] + GAP + row2.shape[0], top.shape[1], 3), np.uint8)
+    picture[:] = 96
+    picture[:top.shape[0]] = top
+    picture[top.shape[0] + GAP:] = row2
+    positions = rows[0][1] + [(x, y + top.shape[0] + GAP) for x, y in pos2]
     R.save_png(picture, output)
     result.update(positions=positions, labels=labels)
     log("wrote %s (%dx%d)" % (result["output"], picture.shape[1], picture.shape[0]))

@@ -1,9 +1,11 @@
 """The demo (Examples/Python/demo.py, `make demo`) at a small size.
 
-Runs demo.run() and checks: the PNG exists and is three panels side by side (each
-panel's pixels in the PNG are exactly the frame that was measured, under a label
-strip), the labels name the modes, the printed lines give ms/frame and PSNR, the numbers
-are sane and pre-integrated beats post-classification against the reference. Then
+Runs demo.run() and checks: the PNG exists and is two aligned rows (unshaded, then
+shaded) of three panels side by side (each panel's pixels in the PNG are exactly the
+frame that was measured, under a label strip), the six labels name the panels, the
+printed lines give ms/frame and PSNR for both modes in both rows, the numbers are sane,
+pre-integrated beats post-classification against its row's reference in both rows, and
+the shaded frames differ from the unshaded ones (the lighting is visible). Then
 the --table option (the pre-integration table picture) through demo.main().
 """
 import os
@@ -47,30 +49,47 @@ def main():
 
     check(os.path.exists(out), "no PNG written")
     pic = read_png(out)
-    panels = ("post-classification", "pre-integrated", "reference")
+    panels = demo.PANELS
     w, h = res["size"]
     check(pic.shape[2] == 3, "RGB PNG")
     check(pic.shape[1] == 3 * w + 2 * demo.GAP, "width is three panels: %r" % (pic.shape,))
-    check(len(res["positions"]) == 3, "three panel positions")
-    for name, (x, y) in zip(panels, res["positions"]):
-        check(pic.shape[0] == y + h, "height is the label strip + one panel")
+    check(len(res["positions"]) == 6, "six panel positions")
+    row1_y, row2_y = res["positions"][0][1], res["positions"][3][1]
+    check(pic.shape[0] == row2_y + h, "height is two rows of label strip + panel")
+    check(row2_y > row1_y + h, "the shaded row is below the unshaded one")
+    for i, (name, (x, y)) in enumerate(zip(panels, res["positions"])):
+        check(x == (i % 3) * (w + demo.GAP), "the %s panel is in column %d" % (name, i % 3))
+        check(y == (row1_y if i < 3 else row2_y), "the rows are aligned (%s)" % name)
         check(np.array_equal(pic[y:y + h, x:x + w], res["images"][name]),
               "the %s panel is the measured frame" % name)
-        check(pic[:y, x:x + w].max() > 200, "the %s panel has a label" % name)
+        top = 0 if i < 3 else row1_y + h
+        check(pic[top:y, x:x + w].max() > 200, "the %s panel has a label" % name)
         check(res["images"][name].max() > 50, "the %s frame shows the volume" % name)
-    check(not np.array_equal(res["images"]["post-classification"], res["images"]["pre-integrated"]),
-          "the two modes differ")
+    for suffix in ("", demo.SHADED):
+        check(not np.array_equal(res["images"]["post-classification" + suffix],
+                                 res["images"]["pre-integrated" + suffix]),
+              "the two modes differ%s" % suffix)
+    for name in panels[:3]:
+        diff = np.abs(res["images"][name].astype(int)
+                      - res["images"][name + demo.SHADED].astype(int)).mean()
+        check(diff > 2.0, "lighting visible: %s shaded differs from unshaded by %.2f/255 "
+              "on average" % (name, diff))
     check([lab[0] for lab in res["labels"]] == list(panels), "labels: %r" % res["labels"])
     text = "\n".join(lines)
-    check(text.count("ms/frame") == 2 and text.count("PSNR") == 2,
-          "ms/frame and PSNR printed for both modes")
-    for name in panels[:2]:
+    check(text.count("ms/frame") == 4 and text.count("PSNR") == 4,
+          "ms/frame and PSNR printed for both modes in both rows")
+    for name in panels[:2] + panels[3:5]:
         check(0 < res["ms"][name] < 60000, "%s ms/frame %r" % (name, res["ms"][name]))
         check(10 < res["psnr"][name] < 100, "%s PSNR %r" % (name, res["psnr"][name]))
         check(res["slices"][name] >= N - 1, "one slice per voxel (%d slices)" % res["slices"][name])
-    pre, post = res["psnr"]["pre-integrated"], res["psnr"]["post-classification"]
-    check(pre > post, "pre-integrated %.2f dB > post-classification %.2f dB" % (pre, post))
-    print("PSNR pre-integrated %.2f dB, post-classification %.2f dB; %s" % (pre, post, out))
+    for suffix in ("", demo.SHADED):
+        pre = res["psnr"]["pre-integrated" + suffix]
+        post = res["psnr"]["post-classification" + suffix]
+        check(pre > post, "pre-integrated%s %.2f dB > post-classification%s %.2f dB" % (
+            suffix, pre, suffix, post))
+        print("PSNR%s: pre-integrated %.2f dB, post-classification %.2f dB" % (
+            suffix, pre, post))
+    print(out)
 
     table = os.path.join(temp, "TestDemoTable.png")
     if os.path.exists(table):
