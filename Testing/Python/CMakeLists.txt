@@ -79,7 +79,8 @@ endforeach ()
 foreach (_scene IN ITEMS rotated spacing)
   preint_add_python_test(BlendModesVsGPURayCast-${_scene} TestBlendModesVsGPURayCast.py ${_scene})
 endforeach ()
-# The demo (make demo) at a small size: three labelled panels, pre beats post.
+# The demo (make demo) at a small size: six labelled panels (unshaded and shaded rows),
+# pre beats post in both.
 preint_add_python_test(Demo TestDemo.py)
 
 # The shaded reference (issue 9): VTK 9.1's shading and gradient opacity, validated
