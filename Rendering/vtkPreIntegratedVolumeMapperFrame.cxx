@@ -127,11 +127,6 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     {
       this->WarnOnce(self, "Only the first 32 iso-surface values are rendered.");
     }
-    if (info.Property->GetShade(0))
-    {
-      this->WarnOnce(self, "Shading is not supported in the isosurface blend mode yet; the "
-                           "isosurfaces are drawn unshaded.");
-    }
   }
   return true;
 }

@@ -32,8 +32,9 @@ float meanOpacityScalar(float s0, float s1)
   return (g1 - g0) / (s1 - s0);
 }
 
-// The slab from scalar sF to sB (linear between them), len slabs of d long.
-vec4 blendSlab(float sF, float sB, float len)
+// The slab from scalar sF at tc0 to sB at tc1 (texture coordinates; linear between them),
+// len slabs of d long. headlight: the shaded isosurface's (headlightDirection), else unused.
+vec4 blendSlab(float sF, float sB, float len, vec3 tc0, vec3 tc1, vec3 headlight)
 {
   if (!(len > 0.0))
   {
@@ -67,8 +68,11 @@ vec4 blendSlab(float sF, float sB, float len)
   return vec4(len * additiveScale * meanOpacityScalar(sF, sB), 1.0, 0.0, 0.0);
 #else
   // Each iso-value the slab's scalar crosses (sF and sB on either side) is a hit, with the
-  // colour and the uncorrected opacity of the iso-value (unshaded), composited front to
-  // back in the order the ray meets them (ascending values when the scalar rises).
+  // colour and the uncorrected opacity of the iso-value, composited front to back in the
+  // order the ray meets them (ascending values when the scalar rises). With SHADE the
+  // colour is lit as VTK 9.1's isosurface mode (its composite lighting, clamped to [0, 1])
+  // with the gradient at the hit, exact on the linear slab: tc0 + (v - sF) / (sB - sF) of
+  // the way to tc1.
   vec4 acc = vec4(0.0);
 #if NUMBER_OF_ISO_VALUES > 0
   for (int i = 0; i < NUMBER_OF_ISO_VALUES; ++i)
@@ -77,6 +81,10 @@ vec4 blendSlab(float sF, float sB, float len)
     if ((sF < v) != (sB < v))
     {
       vec4 c = texture(blendTex, vec2(blendCoord(v), 0.25));
+#ifdef SHADE
+      Lit l = shadeAt(mix(tc0, tc1, (v - sF) / (sB - sF)), headlight);
+      c.rgb = clamp(l.M * c.rgb + l.S, 0.0, 1.0);
+#endif
       acc += (1.0 - acc.a) * vec4(c.rgb * c.a, c.a);
     }
   }

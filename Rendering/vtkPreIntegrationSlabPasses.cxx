@@ -145,6 +145,13 @@ void vtkPreIntegrationSlabPasses::Draw(vtkObject* owner, vtkOpenGLRenderWindow* 
 }
 
 //------------------------------------------------------------------------------
+bool vtkPreIntegrationSlabPasses::IsLit(const Parameters& p)
+{
+  return p.Shading &&
+    (p.BlendMode == 0 || (p.BlendMode == 5 && p.Shading->GetShade())); // 5: isosurface
+}
+
+//------------------------------------------------------------------------------
 bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWindow* win,
   const vtkPreIntegrationFrame& frame, double zTop, const Parameters& p, int pass, int first,
   int count)
@@ -162,12 +169,14 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
   variant.Cropping = frame.CroppingMask != 0;
-  // The blend modes other than composite are unlit (as VTK's maximum, minimum, average
-  // and additive modes; the isosurface's shading is not done yet).
-  if (p.Shading && p.BlendMode == 0)
+  // The blend modes other than composite and isosurface are unlit (as VTK's maximum,
+  // minimum, average and additive modes); the isosurface is lit where the property shades,
+  // without gradient opacity and front table (see IsLit).
+  if (IsLit(p))
   {
     p.Shading->Configure(variant);
-    variant.FrontTable = p.FrontTexture != nullptr;
+    variant.FrontTable = p.BlendMode == 0 && p.FrontTexture != nullptr;
+    variant.GradientOpacity = variant.GradientOpacity && p.BlendMode == 0;
   }
   const std::string vs = Shaders::Vertex(variant, frame);
   const std::string fs = Shaders::Fragment(variant, frame);
@@ -283,10 +292,10 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   {
     program->SetUniformf("boxEpsilon", 1e-5f);
   }
-  if (p.Shading && p.BlendMode == 0) // the blend modes are unlit (see DrawPass)
+  if (IsLit(p)) // the blend modes but the shaded isosurface are unlit (see DrawPass)
   {
     p.Shading->SetUniforms(program);
-    if (p.FrontTexture)
+    if (p.FrontTexture && p.BlendMode == 0)
     {
       program->SetUniformi("frontTex", p.FrontTexture->GetTextureUnit());
     }

@@ -112,6 +112,9 @@ private:
   // One pass over the vertices [first, first + count); false after an error.
   bool DrawPass(vtkObject* owner, vtkOpenGLRenderWindow* win, const vtkPreIntegrationFrame& frame,
     double zTop, const Parameters& p, int pass, int first, int count);
+  // Whether the passes get shading's code and uniforms: composite with shading or gradient
+  // opacity, the isosurface with ShadeOn (lit, as VTK 9.1's); the other blend modes are unlit.
+  static bool IsLit(const Parameters& p);
   // The uniforms of one pass's program: the frame's, the mode's, shading's, the blend mode's.
   static void SetPassUniforms(vtkShaderProgram* program, const vtkPreIntegrationFrame& frame,
     double zTop, const Parameters& p, int pass);

@@ -56,13 +56,15 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   )
 
 # Shading and gradient opacity (issue 9): regression images of both modes, shaded, with
-# numeric checks; the gradient texture's lifetime, the light sets and gradient opacity.
+# numeric checks; the gradient texture's lifetime, the light sets and gradient opacity;
+# the shaded isosurface (numeric: an analytic sphere and VTK's ray caster).
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperShaded.cxx
   TestPreIntegratedVolumeMapperShadedPostClassification.cxx
   )
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
+  TestPreIntegratedVolumeMapperIsoSurfaceShaded.cxx
   TestPreIntegratedVolumeMapperShadingResources.cxx
   )
 
