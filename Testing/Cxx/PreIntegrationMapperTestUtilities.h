@@ -52,6 +52,29 @@ inline bool Check(bool ok, const std::string& what)
   return ok;
 }
 
+// The distance to the centre of a 65^3 float grid centred at the origin (spacing 1): the
+// isosurface tests' sphere, whose iso-value r is a sphere of radius r.
+inline vtkSmartPointer<vtkImageData> SphereDistance()
+{
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetExtent(0, 64, 0, 64, 0, 64);
+  img->SetOrigin(-32.0, -32.0, -32.0);
+  img->AllocateScalars(VTK_FLOAT, 1);
+  auto* p = static_cast<float*>(img->GetScalarPointer());
+  for (int k = 0; k <= 64; ++k)
+  {
+    for (int j = 0; j <= 64; ++j)
+    {
+      for (int i = 0; i <= 64; ++i)
+      {
+        *p++ = static_cast<float>(std::sqrt(double((i - 32) * (i - 32) + (j - 32) * (j - 32) +
+          (k - 32) * (k - 32))));
+      }
+    }
+  }
+  return img;
+}
+
 // vtkRTAnalyticSource on [-n/2, n/2 - 1]^3 (values ~37..277), as float, or shifted and
 // scaled into unsigned char (0..255) / other types by vtkImageShiftScale.
 inline vtkSmartPointer<vtkImageData> Wavelet(int type = VTK_FLOAT, int n = 64)

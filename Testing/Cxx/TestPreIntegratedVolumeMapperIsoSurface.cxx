@@ -28,27 +28,6 @@ const int Size = 200;
 const double ParallelScale = 36.0; // world units from the centre to the window's top
 const double Radius = 20.0;
 
-vtkSmartPointer<vtkImageData> SphereDistance()
-{
-  auto img = vtkSmartPointer<vtkImageData>::New();
-  img->SetExtent(0, 64, 0, 64, 0, 64);
-  img->SetOrigin(-32.0, -32.0, -32.0);
-  img->AllocateScalars(VTK_FLOAT, 1);
-  auto* p = static_cast<float*>(img->GetScalarPointer());
-  for (int k = 0; k <= 64; ++k)
-  {
-    for (int j = 0; j <= 64; ++j)
-    {
-      for (int i = 0; i <= 64; ++i)
-      {
-        *p++ = static_cast<float>(std::sqrt(double((i - 32) * (i - 32) + (j - 32) * (j - 32) +
-          (k - 32) * (k - 32))));
-      }
-    }
-  }
-  return img;
-}
-
 // Parallel view down -z, the plane z = h (red, opaque) when h is given.
 // With scene, the scene is kept there (the caller deletes it).
 std::vector<unsigned char> Render(

@@ -28,27 +28,6 @@ const double Radius = 20.0;
 const double Colour[3] = { 0.8, 0.6, 0.4 };
 const double Ka = 0.2, Kd = 0.6, Ks = 0.3, Power = 20.0;
 
-vtkSmartPointer<vtkImageData> SphereDistance()
-{
-  auto img = vtkSmartPointer<vtkImageData>::New();
-  img->SetExtent(0, 64, 0, 64, 0, 64);
-  img->SetOrigin(-32.0, -32.0, -32.0);
-  img->AllocateScalars(VTK_FLOAT, 1);
-  auto* p = static_cast<float*>(img->GetScalarPointer());
-  for (int k = 0; k <= 64; ++k)
-  {
-    for (int j = 0; j <= 64; ++j)
-    {
-      for (int i = 0; i <= 64; ++i)
-      {
-        *p++ = static_cast<float>(std::sqrt(double((i - 32) * (i - 32) + (j - 32) * (j - 32) +
-          (k - 32) * (k - 32))));
-      }
-    }
-  }
-  return img;
-}
-
 vtkSmartPointer<vtkVolumeProperty> LitProperty()
 {
   auto prop = vtkSmartPointer<vtkVolumeProperty>::New();
