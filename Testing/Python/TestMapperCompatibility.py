@@ -17,6 +17,7 @@ import vtk
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper as Mapper
+from TestPreIntegratedVolumeMapper import smooth_property  # the same small scene's TF
 
 # Public methods of VTK's two mappers that ours does not provide, and why.
 NOT_PROVIDED = {
@@ -66,21 +67,6 @@ class Events:
 
     def count(self, text):
         return sum(text in w for w in self.warnings)
-
-
-def smooth_property():
-    opacity = vtk.vtkPiecewiseFunction()
-    opacity.AddPoint(0, 0.0)
-    opacity.AddPoint(255, 0.3)
-    color = vtk.vtkColorTransferFunction()
-    color.AddRGBPoint(0, 0.1, 0.3, 1.0)
-    color.AddRGBPoint(128, 1.0, 0.6, 0.2)
-    color.AddRGBPoint(255, 1.0, 1.0, 1.0)
-    prop = vtk.vtkVolumeProperty()
-    prop.SetScalarOpacity(opacity)
-    prop.SetColor(color)
-    prop.SetInterpolationTypeToLinear()
-    return prop
 
 
 class Scene:
