@@ -40,6 +40,7 @@ import vtk
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
 from preintegration.reference import shaded_scenes
+from TestMapperQuality import Watch  # error/warning events of the mappers
 
 SHARP = 40.0          # dB, shaded sharp TF, perspective
 SHARP_PARALLEL = 38.0 # dB, shaded sharp TF, parallel projection
@@ -63,21 +64,9 @@ CASES = {
 }
 
 
-class Watch:
-    """Collects ErrorEvent/WarningEvent of the mappers it is given."""
-
-    def __init__(self):
-        self.messages = []
-
-    def __call__(self, obj, event, *args):
-        self.messages.append("%s: %s" % (event, obj.GetClassName()))
-
-
 def ours(watch, mode, samples_per_slab=1):
     def make():
-        m = vtkPreIntegratedVolumeMapper()
-        m.AddObserver("ErrorEvent", watch)
-        m.AddObserver("WarningEvent", watch)
+        m = watch.watch(vtkPreIntegratedVolumeMapper())
         m.SetClassificationMode(mode)
         m.SetSamplesPerSlab(samples_per_slab)
         m.AutoAdjustSampleDistancesOff()
