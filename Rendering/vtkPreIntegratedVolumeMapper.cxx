@@ -131,8 +131,9 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     ? frame.Distance / this->SamplesPerSlab
     : frame.Distance;
   // Shaded pre-integrated slabs weigh their front and back lighting by the front-weighted
-  // table (interpolated pre-integrated lighting).
-  const bool front = this->ClassificationMode == PreIntegrated && in.Shading.GetShade();
+  // table (interpolated pre-integrated lighting); the isosurface's hits need none.
+  const bool front = this->ClassificationMode == PreIntegrated && in.Shading.GetShade() &&
+    info.BlendMode == vtkPreIntegrationBlendModes::Composite;
   const vtkPreIntegrationTableTextures::Entry* entry = in.Tables.Get(
     win, table, this->ClassificationMode, tableDistance, uploaded, error, front);
   if (!entry)

@@ -13,6 +13,7 @@
 #include "vtkObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPreIntegrationBlendModes.h"
 #include "vtkPreIntegrationFrame.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -69,8 +70,13 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   const double dataRange[2], std::string& error)
 {
   vtkVolumeProperty* prop = info.Property;
-  this->Shade = prop->GetShade(0) != 0;
-  this->GradientOpacity = HasEffectiveGradientOpacity(prop);
+  // Which blend modes are lit is decided here, once: the composite mode is shaded and
+  // weighted by the gradient opacity, the isosurface's hits are shaded (no gradient
+  // opacity), the other modes are unlit, as VTK's maximum, minimum, average and additive.
+  const bool composite = info.BlendMode == vtkPreIntegrationBlendModes::Composite;
+  const bool lit = composite || info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface;
+  this->Shade = lit && prop->GetShade(0) != 0;
+  this->GradientOpacity = composite && HasEffectiveGradientOpacity(prop);
   if (!this->IsActive())
   {
     return true;

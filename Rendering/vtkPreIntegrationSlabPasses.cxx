@@ -147,8 +147,8 @@ void vtkPreIntegrationSlabPasses::Draw(vtkObject* owner, vtkOpenGLRenderWindow* 
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationSlabPasses::IsLit(const Parameters& p)
 {
-  return p.Shading &&
-    (p.BlendMode == 0 || (p.BlendMode == 5 && p.Shading->GetShade())); // 5: isosurface
+  // vtkPreIntegrationShading::Prepare is active only in the modes that are lit.
+  return p.Shading != nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -176,7 +176,6 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   {
     p.Shading->Configure(variant);
     variant.FrontTable = p.BlendMode == 0 && p.FrontTexture != nullptr;
-    variant.GradientOpacity = variant.GradientOpacity && p.BlendMode == 0;
   }
   const std::string vs = Shaders::Vertex(variant, frame);
   const std::string fs = Shaders::Fragment(variant, frame);
