@@ -11,16 +11,18 @@ p 20, the renderer's automatic headlight), a gradient opacity (0 -> 1 over the f
 (the reference's "corrected" model, Blinn-Phong in eye space). Every frame's 8-bit RGB
 is compared by PSNR with the shaded reference of the same scene (issue 9's targets):
 
-  * shaded sharp TF, pre-integrated, 1 slice per voxel, 2 samples per slab:
-    >= 40 dB (perspective), >= 38 dB (parallel); 2 samples per slab as in
-    TestMapperQuality.py (the default single sample is the method's own limit,
-    checked there unshaded; here checked relative to the same scene unshaded);
+  * shaded sharp TF, pre-integrated, 1 slice per voxel: >= 40 dB (perspective),
+    >= 38 dB (parallel), at the default single sample per slab and with 2 samples
+    per slab; smooth TF >= 55 dB likewise. Where the CPU emulation of shaded slicing
+    (slicing_emulation_shaded.py: the same planes, each slab exact for a linear scalar
+    and lit linearly between its ends, in float64) itself stays below a target, the
+    target is the method's limit instead, as TestMapperQuality.py does unshaded: ours
+    within 0.5 dB of the emulation, reported as NOT REACHABLE;
+  * ours renders its algorithm: its frame against that emulation >= 45 dB (1 slice
+    per voxel, default settings);
   * the shaded error within 1.5 dB of the same scene unshaded (pre-integrated, 1 slice
     per voxel, default settings): shading costs (almost) no accuracy;
-  * shaded smooth TF >= 55 dB with 2 samples per slab (the default single sample gives
-    54.7 dB on rotated-smooth, VTK's ray caster at the same sampling 54.8: the lighting
-    varies inside a one-voxel slab; printed); gradient-opacity scenes >= 50 dB; the
-    light kit >= 38 dB;
+  * gradient-opacity scenes >= 50 dB; the light kit >= 38 dB;
   * the unshaded-gap check applies to the sharp TFs: on the smooth ones the unshaded
     error is at the 8-bit ceiling (65 dB) while the shaded scenes are at 55-58 dB, a
     gap that says nothing about shading's cost (printed);
@@ -29,8 +31,9 @@ is compared by PSNR with the shaded reference of the same scene (issue 9's targe
     not for the light kit, where VTK 9.1 draws its own (mistaken) model, not the
     reference's corrected one (printed).
 
-Every table is printed before any check fails. Columns: psnr against the reference, ms
-of one render (setup included).
+Also printed: the emulation with the front and back lighting weighted 1/2 each (the
+mapper without its front-weighted table). Every table is printed before any check fails.
+Columns: psnr against the reference, ms of one render (setup included).
 """
 import argparse
 import sys
@@ -40,7 +43,8 @@ import vtk
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
 from preintegration.reference import shaded_scenes
-from TestMapperQuality import Watch  # error/warning events of the mappers
+from TestMapperQuality import IDEAL, METHOD_LIMIT, Watch  # Watch: the mappers' events
+import slicing_emulation_shaded
 
 SHARP = 40.0          # dB, shaded sharp TF, perspective
 SHARP_PARALLEL = 38.0 # dB, shaded sharp TF, parallel projection
@@ -52,12 +56,13 @@ VTK_AGREEMENT = 1.5   # dB, |post-classification - VTK's ray caster|
 
 #: name -> (standard scene, tf, flags: s shade, g gradient opacity, k light kit, targets)
 CASES = {
-    "rotated-sharp": ("rotated", "sharp", "s", {"pre1k2": SHARP}),
-    "spacing-sharp": ("spacing", "sharp", "s", {"pre1k2": SHARP}),
+    "rotated-sharp": ("rotated", "sharp", "s", {"pre1": SHARP, "pre1k2": SHARP}),
+    "spacing-sharp": ("spacing", "sharp", "s", {"pre1": SHARP, "pre1k2": SHARP}),
     # The reference's posed volume (anisotropic, direction matrix, vtkVolume placed).
-    "posed-sharp": ("@posed", "sharp", "s", {"pre1k2": SHARP}),
-    "parallel-sharp": ("parallel", "sharp", "s", {"pre1k2": SHARP_PARALLEL}),
-    "rotated-smooth": ("rotated", "smooth", "s", {"pre1k2": SMOOTH}),
+    "posed-sharp": ("@posed", "sharp", "s", {"pre1": SHARP, "pre1k2": SHARP}),
+    "parallel-sharp": ("parallel", "sharp", "s", {"pre1": SHARP_PARALLEL,
+                                                  "pre1k2": SHARP_PARALLEL}),
+    "rotated-smooth": ("rotated", "smooth", "s", {"pre1": SMOOTH, "pre1k2": SMOOTH}),
     "gradient-opacity": ("rotated", "smooth", "g", {"pre1": GRADIENT_OPACITY}),
     "shaded-gradient-opacity": ("spacing", "smooth", "sg", {"pre1": GRADIENT_OPACITY}),
     "light-kit": ("rotated", "smooth", "sk", {"pre1": LIGHT_KIT}),
@@ -127,6 +132,17 @@ def measure(case, size, n):
                                  R.gpu_raycast_factory(d))], R.reference_for(fair))[0]
     row["key"] = "vtk"
     rows.append(row)
+    # What shaded slicing itself gives at these planes (the method's limit).
+    by = {r["key"]: r for r in rows}
+    for weights in ("linear", "half"):
+        img = R.to_uint8(slicing_emulation_shaded.emulate_shaded(scene, d, weights))
+        rows.append({"key": "ideal_" + weights, "psnr": R.psnr(img, ref),
+                     "ssim": R.ssim(img, ref), "ms": float("nan"), "image": img,
+                     "label": "CPU emulation of shaded slicing at d=%g, lighting %s"
+                     % (d, "linear along the slab" if weights == "linear"
+                        else "front and back 1/2 each")})
+        if weights == "linear":
+            by["pre1"]["vs_ideal"] = R.psnr(by["pre1"]["image"], img)
     # The same scene unshaded (the lights of a kit change nothing there).
     flat = scene_for(name, tf, flags, size, n, lit=False)
     fac = ours(watch, pre)
@@ -143,9 +159,17 @@ def check(case, rows, meta):
     def target(what, value, ok):
         out.append(("%s: %s" % (case, what), value, bool(ok)))
 
+    ideal = by["ideal_linear"]["psnr"]
     for key, threshold in meta["targets"].items():
-        target("%s >= %g dB" % (by[key]["label"], threshold), by[key]["psnr"],
-               by[key]["psnr"] >= threshold)
+        value = by[key]["psnr"]
+        if key == "pre1" and ideal < threshold:
+            target("%s >= %g dB NOT REACHABLE: shaded slicing gives %.2f dB; ours within "
+                   "%g dB of it" % (by[key]["label"], threshold, ideal, METHOD_LIMIT), value,
+                   value >= ideal - METHOD_LIMIT)
+        else:
+            target("%s >= %g dB" % (by[key]["label"], threshold), value, value >= threshold)
+    target("ours renders its algorithm (1 slice/voxel vs the shaded slicing emulation >= "
+           "%g dB)" % IDEAL, by["pre1"]["vs_ideal"], by["pre1"]["vs_ideal"] >= IDEAL)
     name, tf, flags = CASES[case][:3]
     gap = by["pre1"]["psnr"] - by["unshaded_pre1"]["psnr"]
     diff = by["post1"]["psnr"] - by["vtk"]["psnr"]

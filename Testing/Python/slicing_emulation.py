@@ -25,6 +25,93 @@ from preintegration import reference as R
 MODES = ("pre-integrated", "post-classification")
 
 
+class Slicing:
+    """The planes of a slicing renderer at spacing d and the rays that meet the box.
+
+    Attributes used by the emulations: renderer, image, data (z, y, x), tables, o and
+    dw (world ray origins and directions, one per pixel), o_idx / d_idx (the same in
+    index units), bmin, t0 / t1 (box entry / exit per pixel ray), hit (the pixels whose
+    ray meets the box), size (width, height).
+    """
+
+    def __init__(self, scene, sample_distance, phase=0.5):
+        d = float(sample_distance)
+        if not d > 0:
+            raise ValueError("sample_distance must be > 0")
+        self.d = d
+        ren, vol, image = scene.renderer, scene.volume, scene.image
+        self.renderer, self.volume, self.image = ren, vol, image
+        self.size = scene.size
+        width, height = scene.size
+        data, ext = R._image_scalars(image)
+        self.data = data
+        self.tables = R.TransferTables(vol.GetProperty(), (data.min(), data.max()))
+        origins, dirs, lengths, _ = R.camera_rays(ren, width, height)
+        dop = np.array(ren.GetActiveCamera().GetDirectionOfProjection())
+        w2i = np.linalg.inv(R.index_to_world_matrix(image, vol))
+        o = origins.reshape(-1, 3)
+        dw = dirs.reshape(-1, 3)
+        o_idx = o @ w2i[:3, :3].T + w2i[:3, 3]
+        d_idx = dw @ w2i[:3, :3].T
+        bmin = np.array([ext[0], ext[2], ext[4]], float)
+        bmax = np.array([ext[1], ext[3], ext[5]], float)
+        t0 = np.zeros(len(o))
+        t1 = lengths.reshape(-1).copy()
+        with np.errstate(divide="ignore", invalid="ignore"):
+            for a in range(3):
+                ta = (bmin[a] - o_idx[:, a]) / d_idx[:, a]
+                tb = (bmax[a] - o_idx[:, a]) / d_idx[:, a]
+                t0 = np.maximum(t0, np.minimum(ta, tb))
+                t1 = np.minimum(t1, np.maximum(ta, tb))
+        _, corners = R._world_bounds(image, vol)
+        self.z0 = float((corners @ dop).min()) + phase * d  # the first plane
+        self.hit = np.nonzero(t1 > t0)[0]
+        self.cos = dw[self.hit] @ dop
+        self.zo = o[self.hit] @ dop
+        self.k_first = np.ceil((self.zo + t0[self.hit] * self.cos - self.z0) / d)
+        k_last = np.floor((self.zo + t1[self.hit] * self.cos - self.z0) / d)
+        self.planes = np.maximum(0, k_last - self.k_first + 1).astype(np.int64)
+        self.o, self.dw, self.o_idx, self.d_idx = o, dw, o_idx, d_idx
+        self.bmin, self.t0, self.t1 = bmin, t0, t1
+
+    def chunks(self, chunk_rays=2000):
+        """Per chunk of rays: (rays, p, s, t, keep, first, npts).
+
+        rays: the pixels; p: (m, 3) the points (entry, the planes, exit) in index units
+        relative to bmin (x, y, z); s: their trilinear scalars; t: their ray parameters;
+        keep: the segments [j, j + 1] between consecutive points of one ray; first,
+        npts: each ray's first point and count.
+        """
+        d, hit, t0, t1 = self.d, self.hit, self.t0, self.t1
+        for c0 in range(0, len(hit), chunk_rays):
+            sl = slice(c0, c0 + chunk_rays)
+            rays = hit[sl]
+            npts = self.planes[sl] + 2  # entry, the planes, exit
+            first = np.concatenate([[0], np.cumsum(npts)[:-1]])
+            j = np.arange(int(npts.sum())) - np.repeat(first, npts)
+            ta, tb = np.repeat(t0[rays], npts), np.repeat(t1[rays], npts)
+            tp = (self.z0 + (np.repeat(self.k_first[sl], npts) + j - 1) * d
+                  - np.repeat(self.zo[sl], npts)) / np.repeat(self.cos[sl], npts)
+            t = np.clip(np.where(j == 0, ta, np.where(j == np.repeat(npts, npts) - 1, tb, tp)),
+                        ta, tb)
+            p = np.repeat(self.o_idx[rays], npts, axis=0) \
+                + t[:, None] * np.repeat(self.d_idx[rays], npts, axis=0)
+            p -= self.bmin
+            s = ndimage.map_coordinates(self.data, [p[:, 2], p[:, 1], p[:, 0]], order=1,
+                                        mode="nearest", prefilter=False)
+            # Segments between consecutive points of a ray (the pair across two rays dropped).
+            keep = np.ones(len(s) - 1, dtype=bool)
+            keep[(first + npts - 1)[:-1]] = False
+            yield rays, p, s, t, keep, first, npts
+
+    def finish(self, rgb, depth):
+        """The (H, W, 3) image over the renderer's background."""
+        width, height = self.size
+        alpha = -np.expm1(-depth)
+        bg = np.array(self.renderer.GetBackground())
+        return np.clip(rgb + (1.0 - alpha)[:, None] * bg, 0.0, 1.0).reshape(height, width, 3)
+
+
 def emulate(scene, sample_distance, mode="pre-integrated", sub=16, phase=0.5,
             chunk_rays=2000):
     """The (H, W, 3) float RGB image a slicing renderer should give for the scene.
@@ -34,58 +121,11 @@ def emulate(scene, sample_distance, mode="pre-integrated", sub=16, phase=0.5,
     """
     if mode not in MODES:
         raise ValueError("mode must be one of %s" % (MODES,))
-    d = float(sample_distance)
-    if not d > 0:
-        raise ValueError("sample_distance must be > 0")
-    ren, vol, image = scene.renderer, scene.volume, scene.image
-    width, height = scene.size
-    data, ext = R._image_scalars(image)
-    tables = R.TransferTables(vol.GetProperty(), (data.min(), data.max()))
-    origins, dirs, lengths, _ = R.camera_rays(ren, width, height)
-    dop = np.array(ren.GetActiveCamera().GetDirectionOfProjection())
-    w2i = np.linalg.inv(R.index_to_world_matrix(image, vol))
-    o = origins.reshape(-1, 3)
-    dw = dirs.reshape(-1, 3)
-    o_idx = o @ w2i[:3, :3].T + w2i[:3, 3]
-    d_idx = dw @ w2i[:3, :3].T
-    bmin = np.array([ext[0], ext[2], ext[4]], float)
-    bmax = np.array([ext[1], ext[3], ext[5]], float)
-    t0 = np.zeros(len(o))
-    t1 = lengths.reshape(-1).copy()
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for a in range(3):
-            ta = (bmin[a] - o_idx[:, a]) / d_idx[:, a]
-            tb = (bmax[a] - o_idx[:, a]) / d_idx[:, a]
-            t0 = np.maximum(t0, np.minimum(ta, tb))
-            t1 = np.minimum(t1, np.maximum(ta, tb))
-    _, corners = R._world_bounds(image, vol)
-    z0 = float((corners @ dop).min()) + phase * d  # the first plane
-    hit = np.nonzero(t1 > t0)[0]
-    cos = dw[hit] @ dop
-    zo = o[hit] @ dop
-    k_first = np.ceil((zo + t0[hit] * cos - z0) / d)
-    k_last = np.floor((zo + t1[hit] * cos - z0) / d)
-    planes = np.maximum(0, k_last - k_first + 1).astype(np.int64)
-
-    rgb = np.zeros((len(o), 3))
-    depth = np.zeros(len(o))
-    for c0 in range(0, len(hit), chunk_rays):
-        sl = slice(c0, c0 + chunk_rays)
-        rays = hit[sl]
-        npts = planes[sl] + 2  # entry, the planes, exit
-        first = np.concatenate([[0], np.cumsum(npts)[:-1]])
-        j = np.arange(int(npts.sum())) - np.repeat(first, npts)
-        ta, tb = np.repeat(t0[rays], npts), np.repeat(t1[rays], npts)
-        tp = (z0 + (np.repeat(k_first[sl], npts) + j - 1) * d - np.repeat(zo[sl], npts)) \
-            / np.repeat(cos[sl], npts)
-        t = np.clip(np.where(j == 0, ta, np.where(j == np.repeat(npts, npts) - 1, tb, tp)), ta, tb)
-        p = np.repeat(o_idx[rays], npts, axis=0) + t[:, None] * np.repeat(d_idx[rays], npts, axis=0)
-        p -= bmin
-        s = ndimage.map_coordinates(data, [p[:, 2], p[:, 1], p[:, 0]], order=1,
-                                    mode="nearest", prefilter=False)
-        # Segments between consecutive points of a ray (the pair across two rays dropped).
-        keep = np.ones(len(s) - 1, dtype=bool)
-        keep[(first + npts - 1)[:-1]] = False
+    sg = Slicing(scene, sample_distance, phase)
+    tables = sg.tables
+    rgb = np.zeros((len(sg.o), 3))
+    depth = np.zeros(len(sg.o))
+    for rays, p, s, t, keep, first, npts in sg.chunks(chunk_rays):
         seg_f, seg_b, seg_h = s[:-1][keep], s[1:][keep], np.diff(t)[keep]
         seg_ray = np.repeat(np.arange(len(rays)), npts - 1)
         if mode == "pre-integrated":
@@ -118,6 +158,4 @@ def emulate(scene, sample_distance, mode="pre-integrated", sub=16, phase=0.5,
         for c in range(3):
             rgb[rays, c] = np.bincount(piece_ray, w * colour[:, c], minlength=len(rays))
         depth[rays] = np.bincount(piece_ray, od, minlength=len(rays))
-    alpha = -np.expm1(-depth)
-    bg = np.array(ren.GetBackground())
-    return np.clip(rgb + (1.0 - alpha)[:, None] * bg, 0.0, 1.0).reshape(height, width, 3)
+    return sg.finish(rgb, depth)
