@@ -130,9 +130,10 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const double tableDistance = this->ClassificationMode == PreIntegrated
     ? frame.Distance / this->SamplesPerSlab
     : frame.Distance;
-  // Shaded pre-integrated slabs weigh their front and back lighting by the front-weighted
-  // table (interpolated pre-integrated lighting); the isosurface's hits need none.
+  // Shaded pre-integrated slabs with FrontWeightedLighting weigh their front and back
+  // lighting by the front-weighted table; the isosurface's hits need none.
   const bool front = this->ClassificationMode == PreIntegrated && in.Shading.GetShade() &&
+    this->SlabLighting == FrontWeightedLighting &&
     info.BlendMode == vtkPreIntegrationBlendModes::Composite;
   const vtkPreIntegrationTableTextures::Entry* entry = in.Tables.Get(
     win, table, this->ClassificationMode, tableDistance, uploaded, error, front);
@@ -191,6 +192,8 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "ReuseBackSamples: " << this->ReuseBackSamples << "\n";
   os << indent << "SamplesPerSlab: " << this->SamplesPerSlab << "\n";
+  os << indent << "SlabLighting: "
+     << (this->SlabLighting == FrontWeightedLighting ? "FrontWeighted" : "Averaged") << "\n";
   os << indent << "LastSkippedBrickFraction: " << this->LastSkippedBrickFraction << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";

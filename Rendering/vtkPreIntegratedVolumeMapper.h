@@ -214,6 +214,32 @@ public:
   vtkGetMacro(SamplesPerSlab, int);
   ///@}
 
+  /// How a shaded pre-integrated (sub-)slab weighs the lighting at its two ends.
+  enum SlabLightingType
+  {
+    AveragedLighting = 0,     ///< front and back 1/2 each (default)
+    FrontWeightedLighting = 1 ///< interpolated pre-integrated lighting, front-weighted table
+  };
+
+  ///@{
+  /**
+   * Shaded pre-integrated mode: the lighting at a slab's front and back (VTK's model at
+   * each end) weighs its pre-integrated colour either 1/2 each (AveragedLighting, the
+   * default) or by the front-weighted table of Lum, Wilson & Ma 2004
+   * (FrontWeightedLighting: the lighting taken as linear along the slab, a second table
+   * computed beside the first and one more 2D fetch per sub-slab). Measured on the
+   * shaded quality scenes, in the mapper and in a float64 emulation of both: at one slice
+   * per voxel the averaged weights are 0.05-0.5 dB *better* on sharp transfer functions
+   * and equal on smooth ones, at half a voxel and finer the two agree within 0.1 dB; the
+   * averaged weights cost less (docs/quality.md). Ignored unshaded, post-classified and
+   * in the blend modes other than composite.
+   */
+  vtkSetClampMacro(SlabLighting, int, AveragedLighting, FrontWeightedLighting);
+  vtkGetMacro(SlabLighting, int);
+  void SetSlabLightingToAveraged() { this->SetSlabLighting(AveragedLighting); }
+  void SetSlabLightingToFrontWeighted() { this->SetSlabLighting(FrontWeightedLighting); }
+  ///@}
+
   /**
    * The internal table filter (its input is a two-value image carrying the data's type
    * and scalar range). Its settings (Method, TableSize, ...) are honoured; its output is
@@ -553,6 +579,7 @@ protected:
   vtkTypeBool SkipEmptySpace = 1;
   vtkTypeBool ReuseBackSamples = 1;
   int SamplesPerSlab = 1;
+  int SlabLighting = AveragedLighting;
   bool LastReusedBackSamples = false;
   double LastSkippedBrickFraction = 0.0;
   int VolumeUploadCount = 0;

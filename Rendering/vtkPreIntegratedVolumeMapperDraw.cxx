@@ -213,7 +213,11 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   if (this->Shading.IsActive())
   {
     this->Shading.Activate();
-    front = this->Shading.GetShade() ? table.FrontTexture.Get() : nullptr;
+    // A cached entry keeps its front table when the lighting weights change.
+    front = this->Shading.GetShade() &&
+        self->GetSlabLighting() == vtkPreIntegratedVolumeMapper::FrontWeightedLighting
+      ? table.FrontTexture.Get()
+      : nullptr;
     if (front)
     {
       front->Activate();

@@ -4,7 +4,8 @@
 // gradient opacity works with ShadeOff; no light on draws black (as VTK); a light kit,
 // spot lights, two-sided lighting and SamplesPerSlab 2 render without error and do what
 // they say; back-sample reuse is off when shaded; shaded pre-integrated slabs get the
-// front-weighted table beside the (C, alpha) one.
+// front-weighted table beside the (C, alpha) one only with SetSlabLightingToFrontWeighted
+// (the default averaged lighting needs none).
 #include "PreIntegrationMapperTestUtilities.h"
 
 #include "vtkLight.h"
@@ -137,8 +138,22 @@ int TestPreIntegratedVolumeMapperShadingResources(int, char*[])
     std::printf("table bytes: shaded %lld, unshaded %lld\n",
       static_cast<long long>(m->GetTableTextureMemorySize()),
       static_cast<long long>(unshadedTable));
-    Check(unshadedTable > 0 && m->GetTableTextureMemorySize() == 2 * unshadedTable,
-      "the (C, alpha) table and the front-weighted one");
+    Check(unshadedTable > 0 && m->GetTableTextureMemorySize() == unshadedTable,
+      "averaged slab lighting: the (C, alpha) table only");
+    m->SetSlabLightingToFrontWeighted();
+    const std::vector<unsigned char> fw = Grab(s.Window);
+    std::printf("front-weighted: table bytes %lld, vs averaged %.2f dB\n",
+      static_cast<long long>(m->GetTableTextureMemorySize()), PSNR(fw, a));
+    Check(m->GetTableTextureMemorySize() == 2 * unshadedTable,
+      "front-weighted slab lighting: the (C, alpha) table and the front-weighted one");
+    Check(fw != a && PSNR(fw, a) > 40.0, "front-weighted lighting: a slightly different picture");
+    m->SetSlabLightingToAveraged();
+    // The cached table entry keeps its front table (held, and reported, until the entry
+    // is replaced), so switching back and forth recomputes nothing.
+    const int uploads = m->GetTableUploadCount();
+    Check(Grab(s.Window) == a, "back to averaged: the same picture");
+    Check(m->GetTableUploadCount() == uploads && m->GetTableTextureMemorySize() == 2 * unshadedTable,
+      "back to averaged: no table recomputed, the cached front table still reported");
     s.Renderer->GetActiveCamera()->Azimuth(20.0);
     Grab(s.Window);
     Check(m->GetGradientTextureUploadCount() == 1, "a new view keeps the gradient");

@@ -15,11 +15,13 @@ is compared by PSNR with the shaded reference of the same scene (issue 9's targe
     >= 38 dB (parallel), at the default single sample per slab and with 2 samples
     per slab; smooth TF >= 55 dB likewise. Where the CPU emulation of shaded slicing
     (slicing_emulation_shaded.py: the same planes, each slab exact for a linear scalar
-    and lit linearly between its ends, in float64) itself stays below a target, the
+    and lit 1/2 each by its ends (the default) or linearly between them, in float64) itself stays below a target, the
     target is the method's limit instead, as TestMapperQuality.py does unshaded: ours
     within 0.5 dB of the emulation, reported as NOT REACHABLE;
   * ours renders its algorithm: its frame against that emulation >= 45 dB (1 slice
-    per voxel, default settings);
+    per voxel), with the default averaged slab lighting (the emulation's "half") and
+    with SetSlabLightingToFrontWeighted (its "linear"); the default no worse than the
+    front-weighted lighting (within 0.1 dB), which is why it is the default;
   * the shaded error within 1.5 dB of the same scene unshaded (pre-integrated, 1 slice
     per voxel, default settings): shading costs (almost) no accuracy;
   * gradient-opacity scenes >= 50 dB; the light kit >= 38 dB;
@@ -31,8 +33,7 @@ is compared by PSNR with the shaded reference of the same scene (issue 9's targe
     not for the light kit, where VTK 9.1 draws its own (mistaken) model, not the
     reference's corrected one (printed).
 
-Also printed: the emulation with the front and back lighting weighted 1/2 each (the
-mapper without its front-weighted table). Every table is printed before any check fails.
+Every table is printed before any check fails.
 Columns: psnr against the reference, ms of one render (setup included).
 """
 import argparse
@@ -53,6 +54,7 @@ GRADIENT_OPACITY = 50.0
 LIGHT_KIT = 38.0
 UNSHADED_GAP = 1.5    # dB, |shaded - unshaded| error of the same scene
 VTK_AGREEMENT = 1.5   # dB, |post-classification - VTK's ray caster|
+WEIGHTS_TOLERANCE = 0.1  # dB, averaged vs front-weighted slab lighting
 
 #: name -> (standard scene, tf, flags: s shade, g gradient opacity, k light kit, targets)
 CASES = {
@@ -69,11 +71,13 @@ CASES = {
 }
 
 
-def ours(watch, mode, samples_per_slab=1):
+def ours(watch, mode, samples_per_slab=1, front_weighted=False):
     def make():
         m = watch.watch(vtkPreIntegratedVolumeMapper())
         m.SetClassificationMode(mode)
         m.SetSamplesPerSlab(samples_per_slab)
+        if front_weighted:
+            m.SetSlabLightingToFrontWeighted()
         m.AutoAdjustSampleDistancesOff()
         m.CheckGLErrorsOn()
         make.mapper = m
@@ -119,6 +123,8 @@ def measure(case, size, n):
     factories = [("pre1", "ours pre-integrated, 1 slice/voxel", ours(watch, pre)),
                  ("pre1k2", "ours pre-integrated, 1 slice/voxel, 2 samples/slab",
                   ours(watch, pre, 2)),
+                 ("pre1fw", "ours pre-integrated, 1 slice/voxel, front-weighted lighting",
+                  ours(watch, pre, 1, True)),
                  ("post1", "ours post-classification, 1 slice/voxel", ours(watch, post))]
     rows = []
     for key, label, fac in factories:
@@ -141,8 +147,8 @@ def measure(case, size, n):
                      "label": "CPU emulation of shaded slicing at d=%g, lighting %s"
                      % (d, "linear along the slab" if weights == "linear"
                         else "front and back 1/2 each")})
-        if weights == "linear":
-            by["pre1"]["vs_ideal"] = R.psnr(by["pre1"]["image"], img)
+        key = "pre1fw" if weights == "linear" else "pre1"  # the default: 1/2 each
+        by[key]["vs_ideal"] = R.psnr(by[key]["image"], img)
     # The same scene unshaded (the lights of a kit change nothing there).
     flat = scene_for(name, tf, flags, size, n, lit=False)
     fac = ours(watch, pre)
@@ -159,7 +165,7 @@ def check(case, rows, meta):
     def target(what, value, ok):
         out.append(("%s: %s" % (case, what), value, bool(ok)))
 
-    ideal = by["ideal_linear"]["psnr"]
+    ideal = by["ideal_half"]["psnr"]  # the default lighting weights
     for key, threshold in meta["targets"].items():
         value = by[key]["psnr"]
         if key == "pre1" and ideal < threshold:
@@ -168,8 +174,14 @@ def check(case, rows, meta):
                    value >= ideal - METHOD_LIMIT)
         else:
             target("%s >= %g dB" % (by[key]["label"], threshold), value, value >= threshold)
-    target("ours renders its algorithm (1 slice/voxel vs the shaded slicing emulation >= "
-           "%g dB)" % IDEAL, by["pre1"]["vs_ideal"], by["pre1"]["vs_ideal"] >= IDEAL)
+    for key in ("pre1", "pre1fw"):
+        target("%s renders its algorithm (vs the shaded slicing emulation >= %g dB)"
+               % (by[key]["label"], IDEAL), by[key]["vs_ideal"], by[key]["vs_ideal"] >= IDEAL)
+    # The default weights are the better ones at one slice per voxel (the reason they are
+    # the default; measured in both the mapper and the emulation).
+    better = by["pre1"]["psnr"] - by["pre1fw"]["psnr"]
+    target("averaged lighting (default) no worse than front-weighted (within %g dB)"
+           % WEIGHTS_TOLERANCE, better, better >= -WEIGHTS_TOLERANCE)
     name, tf, flags = CASES[case][:3]
     gap = by["pre1"]["psnr"] - by["unshaded_pre1"]["psnr"]
     diff = by["post1"]["psnr"] - by["vtk"]["psnr"]
