@@ -119,6 +119,15 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   vtkNew<vtkMatrix4x4> eyeToDataset;
   vtkMatrix4x4::Multiply4x4(info.Image->GetIndexToPhysicalMatrix(), eyeToIndex, eyeToDataset);
   vtkPreIntegrationToColumnMajor(eyeToDataset, this->EyeToDataset);
+  // The headlight per fragment (perspective): texture -> dataset in one product, and the
+  // camera's dataset position, rather than two matrix products and a third for the eye.
+  vtkNew<vtkMatrix4x4> textureToDataset;
+  vtkMatrix4x4::Multiply4x4(eyeToDataset, eyeToTex, textureToDataset);
+  vtkPreIntegrationToColumnMajor(textureToDataset, this->TextureToDataset);
+  for (int r = 0; r < 3; ++r)
+  {
+    this->CameraDataset[r] = static_cast<float>(eyeToDataset->GetElement(r, 3));
+  }
 
   this->Material[0] = static_cast<float>(prop->GetAmbient(0));
   this->Material[1] = static_cast<float>(prop->GetDiffuse(0));
@@ -275,6 +284,9 @@ void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
   program->SetUniformMatrix4x4("textureToEye", const_cast<float*>(this->TextureToEye));
   program->SetUniformf("entryZMax", this->EntryZMax); // parallel projection only
   program->SetUniformMatrix4x4("eyeToDataset", const_cast<float*>(this->EyeToDataset));
+  program->SetUniformMatrix4x4(
+    "textureToDataset", const_cast<float*>(this->TextureToDataset));
+  program->SetUniform3f("cameraDataset", this->CameraDataset);
   if (this->GradientOpacity)
   {
     const float n = GradientOpacityTableSize;

@@ -109,6 +109,8 @@ private:
   float TextureToEye[16];
   float EntryZMax = 0.0f; // the frame's ZCut
   float EyeToDataset[16]; // eye -> the image's physical frame (before the volume matrix)
+  float TextureToDataset[16]; // texture -> the same frame
+  float CameraDataset[3];      // the camera in that frame
   float Ambient[3] = { 0, 0, 0 }; // the lights' ambient colours x intensity, summed
   std::vector<float> Diffuse, Specular, Direction, Position, Attenuation, Spot, SpotAxis;
 };

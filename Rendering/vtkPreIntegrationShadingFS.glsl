@@ -22,6 +22,8 @@ uniform sampler3D gradientTex;
 uniform mat3 gradientToEye;
 uniform mat4 textureToEye;
 uniform mat4 eyeToDataset; // the headlight's frame (VTK 9.1): before the volume's matrix
+uniform mat4 textureToDataset;
+uniform vec3 cameraDataset; // the camera in that frame
 #ifndef PERSPECTIVE
 uniform float entryZMax; // eye z just behind the near plane: rays enter there at the latest
 #endif
@@ -69,7 +71,7 @@ vec3 toDataset(vec3 eye)
 vec3 headlightDirection(vec3 tcF, vec3 dir)
 {
 #ifdef PERSPECTIVE
-  return normalize(toDataset(vec3(0.0)) - toDataset(eyePosition(tcF)));
+  return normalize(cameraDataset - (textureToDataset * vec4(tcF, 1.0)).xyz);
 #else
   vec3 safe = mix(dir, vec3(1e-20), lessThan(abs(dir), vec3(1e-20)));
   vec3 t0 = (boxLo - tcF) / safe;
@@ -78,7 +80,7 @@ vec3 headlightDirection(vec3 tcF, vec3 dir)
   float tIn = min(max(max(tNear.x, tNear.y), tNear.z), 0.0);
   vec3 entry = eyePosition(tcF + tIn * dir);
   entry.z = min(entry.z, entryZMax);
-  return normalize(toDataset(vec3(0.0)) - toDataset(entry));
+  return normalize(cameraDataset - toDataset(entry));
 #endif
 }
 
@@ -94,13 +96,11 @@ Lit shadeAt(vec3 tc, vec3 headlight)
   l.G = 1.0;
 #endif
 #ifdef SHADE
-  vec3 ge = gradientToEye * g;
-  float gl = length(ge);
-  vec3 n = gl > 0.0 ? ge / gl : vec3(0.0);
   l.M = vec3(material.x);
   l.S = vec3(0.0);
 #if LIGHT_MODEL == 1
-  n = gl > 0.0 ? normalize(g) : vec3(0.0); // index axes, as VTK 9.1's headlight
+  float gl = length(g);
+  vec3 n = gl > 0.0 ? g / gl : vec3(0.0); // index axes, as VTK 9.1's headlight
   float nL = dot(n, headlight);
 #ifdef TWO_SIDED
   nL = abs(nL);
@@ -109,6 +109,9 @@ Lit shadeAt(vec3 tc, vec3 headlight)
   l.M += material.y * max(nL, 0.0) * lightDiffuse[0];
   l.S = material.z * spec * lightSpecular[0];
 #elif LIGHT_MODEL == 2
+  vec3 ge = gradientToEye * g;
+  float gl = length(ge);
+  vec3 n = gl > 0.0 ? ge / gl : vec3(0.0);
   vec3 p = eyePosition(tc);
 #ifdef PERSPECTIVE
   vec3 V = normalize(-p);
