@@ -6,6 +6,7 @@
 // "Compatibility with VTK's mappers", says what each does. Knows nothing of the passes,
 // the textures or the transfer-function math.
 #include "vtkPreIntegratedVolumeMapperInternals.h"
+#include "vtkPreIntegrationShading.h"
 
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
@@ -264,6 +265,15 @@ void vtkPreIntegratedVolumeMapper::WarnAboutCompatibility(
   {
     in.WarnOnce(this, "VectorMode MAGNITUDE is not applied: one-component scalars are "
                       "rendered as they are (vtkSmartVolumeMapper would render |s|).");
+  }
+  if (prop &&
+    (this->BlendMode == MAXIMUM_INTENSITY_BLEND || this->BlendMode == MINIMUM_INTENSITY_BLEND) &&
+    vtkPreIntegrationShading::HasEffectiveGradientOpacity(prop))
+  {
+    in.WarnOnce(this, "The gradient opacity is not applied in maximum and minimum intensity "
+                      "modes: VTK 9.1 multiplies the ray's colour by the gradient opacity at "
+                      "the ray's last sample (its exit from the volume), unrelated to the "
+                      "extreme value shown.");
   }
   if (this->VolumetricScatteringBlending > 0.0f && prop && prop->GetShade(0))
   {

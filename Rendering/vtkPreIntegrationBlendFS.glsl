@@ -72,7 +72,7 @@ vec4 blendSlab(float sF, float sB, float len, vec3 tc0, vec3 tc1, vec3 headlight
   // order the ray meets them (ascending values when the scalar rises). With SHADE the
   // colour is lit as VTK 9.1's isosurface mode (its composite lighting, clamped to [0, 1])
   // with the gradient at the hit, exact on the linear slab: tc0 + (v - sF) / (sB - sF) of
-  // the way to tc1.
+  // the way to tc1. With GRADIENT_OPACITY the hit's opacity is times G at the hit.
   vec4 acc = vec4(0.0);
 #if NUMBER_OF_ISO_VALUES > 0
   for (int i = 0; i < NUMBER_OF_ISO_VALUES; ++i)
@@ -81,9 +81,14 @@ vec4 blendSlab(float sF, float sB, float len, vec3 tc0, vec3 tc1, vec3 headlight
     if ((sF < v) != (sB < v))
     {
       vec4 c = texture(blendTex, vec2(blendCoord(v), 0.25));
-#ifdef SHADE
+#if defined(SHADE) || defined(GRADIENT_OPACITY)
       Lit l = shadeAt(mix(tc0, tc1, (v - sF) / (sB - sF)), headlight);
+#endif
+#ifdef SHADE
       c.rgb = clamp(l.M * c.rgb + l.S, 0.0, 1.0);
+#endif
+#ifdef GRADIENT_OPACITY
+      c.a *= l.G; // VTK 9.1: the hit's opacity times G(|gradient|) there
 #endif
       acc += (1.0 - acc.a) * vec4(c.rgb * c.a, c.a);
     }

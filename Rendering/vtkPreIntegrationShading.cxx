@@ -70,13 +70,15 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   const double dataRange[2], std::string& error)
 {
   vtkVolumeProperty* prop = info.Property;
-  // Which blend modes are lit is decided here, once: the composite mode is shaded and
-  // weighted by the gradient opacity, the isosurface's hits are shaded (no gradient
-  // opacity), the other modes are unlit, as VTK's maximum, minimum, average and additive.
-  const bool composite = info.BlendMode == vtkPreIntegrationBlendModes::Composite;
-  const bool lit = composite || info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface;
+  // Which blend modes are lit is decided here, once: the composite mode and the
+  // isosurface's hits are shaded and weighted by the gradient opacity (as VTK 9.1's); the
+  // other modes are unlit and without gradient opacity (VTK's average and additive ignore
+  // it; its maximum and minimum take it at the ray's exit: warned, see
+  // WarnAboutCompatibility).
+  const bool lit = info.BlendMode == vtkPreIntegrationBlendModes::Composite ||
+    info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface;
   this->Shade = lit && prop->GetShade(0) != 0;
-  this->GradientOpacity = composite && HasEffectiveGradientOpacity(prop);
+  this->GradientOpacity = lit && HasEffectiveGradientOpacity(prop);
   if (!this->IsActive())
   {
     return true;

@@ -170,8 +170,8 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
   variant.Cropping = frame.CroppingMask != 0;
   // The blend modes other than composite and isosurface are unlit (as VTK's maximum,
-  // minimum, average and additive modes); the isosurface is lit where the property shades,
-  // without gradient opacity and front table (see IsLit).
+  // minimum, average and additive modes); the isosurface is lit where the property shades
+  // and has a gradient opacity, without front table (see IsLit).
   if (IsLit(p))
   {
     p.Shading->Configure(variant);

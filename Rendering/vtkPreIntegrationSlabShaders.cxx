@@ -109,8 +109,8 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::EarlyTests::Dec", earlyTests ? vtkPreIntegrationEarlyTestsFS : "");
   const bool blend = v.BlendMode > 0;
-  // The blend modes are unlit but the shaded isosurface (only it gets a SHADE variant).
-  const bool shaded = blend ? v.Shade : (v.Shade || v.GradientOpacity);
+  // Of the blend modes only the isosurface is lit (vtkPreIntegrationShading::Prepare).
+  const bool shaded = v.Shade || v.GradientOpacity;
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Shading::Dec", shaded ? vtkPreIntegrationShadingFS : "");
   std::string classification = v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "";

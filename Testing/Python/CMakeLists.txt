@@ -109,3 +109,11 @@ foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation
                         crop-67117057)
   preint_add_python_test(CompatVTKScriptPort-${_port} TestVTKScriptPorts.py ${_port})
 endforeach ()
+
+# Isosurface mode with gradient opacity (VTK 9.1 multiplies each hit's opacity by it) and
+# with scene lights, against VTK's ray caster; maximum intensity with a gradient opacity
+# warns once (docs/mapper.md "Blend modes and cropping").
+foreach (_case IN ITEMS go-constant-shaded go-constant-unshaded go-ramp-shaded scene-lights
+                        mip-warning)
+  preint_add_python_test(IsoSurfaceLighting-${_case} TestIsoSurfaceLighting.py ${_case})
+endforeach ()
