@@ -190,6 +190,7 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PromoteEightBitScalars: " << this->PromoteEightBitScalars << "\n";
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "ReuseBackSamples: " << this->ReuseBackSamples << "\n";
+  os << indent << "WorldSliceLattice: " << this->WorldSliceLattice << "\n";
   os << indent << "SamplesPerSlab: " << this->SamplesPerSlab << "\n";
   os << indent << "LastSkippedBrickFraction: " << this->LastSkippedBrickFraction << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";

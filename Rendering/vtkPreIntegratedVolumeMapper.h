@@ -200,6 +200,22 @@ public:
 
   ///@{
   /**
+   * Where the slice planes are anchored (default off). Off: half a slab behind the box's
+   * nearest corner, z = zTop - (m + 1/2) d. On: on the world origin along the view
+   * direction, z = z0 - (k + 1/2) d for integers k, z0 the eye z of the world origin, so
+   * that pieces of one volume rendered apart (ParaView's MPI ranks) are cut by the same
+   * planes and a slab cut by a piece boundary is the same slab split in two.
+   */
+  /// Turns the world-anchored slice lattice on or off.
+  vtkSetMacro(WorldSliceLattice, vtkTypeBool);
+  /// Whether the slice lattice is anchored on the world origin (default off).
+  vtkGetMacro(WorldSliceLattice, vtkTypeBool);
+  /// WorldSliceLatticeOn() / WorldSliceLatticeOff().
+  vtkBooleanMacro(WorldSliceLattice, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Pre-integrated mode: the number of pre-integrated sub-slabs per slab (default 1).
    * With k > 1 each fragment also reads the scalar at k - 1 points inside its slab and
    * composites k lookups of a table made for d / k, so the scalar is taken as linear
@@ -552,6 +568,7 @@ protected:
   vtkTypeBool PromoteEightBitScalars = 1;
   vtkTypeBool SkipEmptySpace = 1;
   vtkTypeBool ReuseBackSamples = 1;
+  vtkTypeBool WorldSliceLattice = 0;
   int SamplesPerSlab = 1;
   bool LastReusedBackSamples = false;
   double LastSkippedBrickFraction = 0.0;

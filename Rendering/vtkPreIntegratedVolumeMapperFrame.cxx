@@ -195,6 +195,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
 {
   vtkNew<vtkMatrix4x4> indexToWorld, eyeToClip, indexToTex;
   this->SetupMatrices(ren, vol, info, frame, indexToWorld, eyeToClip);
+  frame.WorldLattice = self->GetWorldSliceLattice() != 0;
   if (!this->SetupBox(self, info, frame, indexToTex))
   {
     return false; // cropped away
@@ -253,6 +254,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupMatrices(vtkRenderer* ren,
   vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
   frame.IndexToEye->DeepCopy(indexToEye);
   frame.Perspective = !cam->GetParallelProjection();
+  frame.WorldOriginZ = worldToEye->GetElement(2, 3);
 }
 
 //------------------------------------------------------------------------------

@@ -42,6 +42,8 @@ struct vtkPreIntegrationFrame
   double DepthB = 0.0;
   double Distance = 1.0; // slice spacing (eye = world units)
   int Level = 0;         // Distance = 2^Level times the full-quality spacing
+  bool WorldLattice = false; // slices anchored on the world origin (else the nearest corner)
+  double WorldOriginZ = 0.0; // eye z of the world origin
   float Projection[16];
   float EyeToTexture[16];
   float BoxLo[3];

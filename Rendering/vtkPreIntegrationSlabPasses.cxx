@@ -19,6 +19,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <string>
 
@@ -78,6 +79,13 @@ vtkPreIntegrationSlabPasses::Geometry vtkPreIntegrationSlabPasses::Build(
   this->Planes.clear();
   double zMin = 0.0, zTop = 0.0;
   vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zTop);
+  if (frame.WorldLattice)
+  {
+    // The first lattice point zO + j d at or in front of the nearest corner: the planes
+    // zTop - (m + 1/2) d are then the world's, whatever part of the volume this box is.
+    const double zO = frame.WorldOriginZ;
+    zTop = zO + std::ceil((zTop - zO) / frame.Distance) * frame.Distance;
+  }
   int slices = 0;
   if (skip)
   {
@@ -94,6 +102,14 @@ vtkPreIntegrationSlabPasses::Geometry vtkPreIntegrationSlabPasses::Build(
         this->SubBox[0][3 * c + k] = e[k] / e[3];
       }
     }
+    slices = vtkPreIntegrationSlicer::BuildBrickSlices(
+      this->SubBox, zTop, frame.Distance, frame.ZCut, this->Vertices, &this->Planes);
+  }
+  else if (frame.WorldLattice)
+  {
+    // The whole box as the one brick, sliced on the anchor above.
+    this->SubBox.resize(1);
+    std::copy(&frame.Corners[0][0], &frame.Corners[0][0] + 24, this->SubBox[0].begin());
     slices = vtkPreIntegrationSlicer::BuildBrickSlices(
       this->SubBox, zTop, frame.Distance, frame.ZCut, this->Vertices, &this->Planes);
   }
