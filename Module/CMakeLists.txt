@@ -77,7 +77,13 @@ foreach (_shader IN ITEMS
   list(APPEND private_headers "${_shader_header}")
 endforeach ()
 
-vtk_module_add_module(PreIntegration::PreIntegration
+# The ParaView plugin (ParaView/) links the module statically into its one .so, so that it
+# is not a second libvtkPreIntegration.so (VTK 9.2) beside the VTK 9.1 build's.
+set(_preint_static)
+if (PREINTEGRATION_FORCE_STATIC)
+  set(_preint_static FORCE_STATIC)
+endif ()
+vtk_module_add_module(PreIntegration::PreIntegration ${_preint_static}
   CLASSES         ${classes}
   SOURCES         ${sources}
   PRIVATE_CLASSES ${private_classes}
