@@ -1,0 +1,194 @@
+// vtkPVPreIntegratedVolumeRepresentation: the mapper swap, the settings forwarded to it,
+// the global scalar range (an all-reduce over the ranks) and the table log.
+#include "vtkPVPreIntegratedVolumeRepresentation.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPreIntegratedVolumeMapper.h"
+#include "vtkPreIntegrationTable.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <string>
+
+vtkStandardNewMacro(vtkPVPreIntegratedVolumeRepresentation);
+
+//------------------------------------------------------------------------------
+vtkPVPreIntegratedVolumeRepresentation::vtkPVPreIntegratedVolumeRepresentation()
+{
+  vtkNew<vtkPreIntegratedVolumeMapper> mapper;
+  // The same planes in every rank (and as in a serial render); see the class comment.
+  mapper->WorldSliceLatticeOn();
+  this->VolumeMapper = mapper;
+  if (std::getenv("PREINTEGRATION_PV_TABLE_LOG"))
+  {
+    vtkNew<vtkCallbackCommand> log;
+    log->SetClientData(this);
+    log->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      static_cast<vtkPVPreIntegratedVolumeRepresentation*>(self)->LogTable();
+    });
+    mapper->GetPreIntegrationTable()->AddObserver(vtkCommand::EndEvent, log);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPVPreIntegratedVolumeRepresentation::~vtkPVPreIntegratedVolumeRepresentation() = default;
+
+//------------------------------------------------------------------------------
+vtkPreIntegratedVolumeMapper* vtkPVPreIntegratedVolumeRepresentation::GetPreIntegratedMapper()
+{
+  return vtkPreIntegratedVolumeMapper::SafeDownCast(this->VolumeMapper);
+}
+
+//------------------------------------------------------------------------------
+void vtkPVPreIntegratedVolumeRepresentation::SetPreIntegrationClassificationMode(int mode)
+{
+  this->GetPreIntegratedMapper()->SetClassificationMode(mode);
+  this->Modified();
+}
+
+void vtkPVPreIntegratedVolumeRepresentation::SetPreIntegrationSampleDistance(double distance)
+{
+  this->GetPreIntegratedMapper()->SetSampleDistance(distance);
+  this->Modified();
+}
+
+void vtkPVPreIntegratedVolumeRepresentation::SetPreIntegrationSamplesPerSlab(int samples)
+{
+  this->GetPreIntegratedMapper()->SetSamplesPerSlab(samples);
+  this->Modified();
+}
+
+void vtkPVPreIntegratedVolumeRepresentation::SetPreIntegrationSkipEmptySpace(int skip)
+{
+  this->GetPreIntegratedMapper()->SetSkipEmptySpace(skip);
+  this->Modified();
+}
+
+void vtkPVPreIntegratedVolumeRepresentation::SetPreIntegrationInteractiveLOD(int lod)
+{
+  this->GetPreIntegratedMapper()->SetAutoAdjustSampleDistances(lod);
+  this->Modified();
+}
+
+int vtkPVPreIntegratedVolumeRepresentation::GetPreIntegrationLastNumberOfSlices()
+{
+  return this->GetPreIntegratedMapper()->GetLastNumberOfSlices();
+}
+
+double vtkPVPreIntegratedVolumeRepresentation::GetPreIntegrationEffectiveSampleDistance()
+{
+  return this->GetPreIntegratedMapper()->GetEffectiveSampleDistance();
+}
+
+//------------------------------------------------------------------------------
+int vtkPVPreIntegratedVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  // This piece's range of the coloured array (component 0, what the mapper draws), then
+  // the whole dataset's: every rank runs RequestData for the same update, so the
+  // reduction is collective. A rank without data contributes nothing.
+  double local[2] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest() };
+  vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
+  vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
+  if (image)
+  {
+    image->GetExtent(this->LocalExtent);
+  }
+  if (scalars && scalars->GetNumberOfTuples() > 0)
+  {
+    scalars->GetFiniteRange(local, 0);
+  }
+  double lo = local[0], hi = local[1];
+  if (vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController())
+  {
+    if (c->GetNumberOfProcesses() > 1)
+    {
+      c->AllReduce(&local[0], &lo, 1, vtkCommunicator::MIN_OP);
+      c->AllReduce(&local[1], &hi, 1, vtkCommunicator::MAX_OP);
+    }
+  }
+  this->GlobalScalarRange[0] = lo;
+  this->GlobalScalarRange[1] = hi;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPVPreIntegratedVolumeRepresentation::UpdateMapperParameters()
+{
+  this->Superclass::UpdateMapperParameters();
+  vtkPreIntegrationTable* table = this->GetPreIntegratedMapper()->GetPreIntegrationTable();
+  const double lo = this->GlobalScalarRange[0], hi = this->GlobalScalarRange[1];
+  if (hi >= lo)
+  {
+    // A constant dataset gets the table's own margin around its value, as in the mapper.
+    const double w = hi > lo ? 0.0 : std::max(0.5, 1e-3 * std::abs(lo));
+    table->UseInputScalarRangeOff();
+    table->SetScalarRange(lo - w, hi + w);
+  }
+  else
+  {
+    table->UseInputScalarRangeOn(); // no data anywhere: nothing is drawn
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPVPreIntegratedVolumeRepresentation::LogTable()
+{
+  const char* dir = std::getenv("PREINTEGRATION_PV_TABLE_LOG");
+  vtkPreIntegrationTable* table = this->GetPreIntegratedMapper()->GetPreIntegrationTable();
+  vtkImageData* out = table->GetOutput();
+  vtkFloatArray* values =
+    vtkFloatArray::SafeDownCast(out ? out->GetPointData()->GetScalars() : nullptr);
+  if (!dir || !values)
+  {
+    return;
+  }
+  // FNV-1a over the bytes of the values: equal tables, equal hashes.
+  std::uint64_t hash = 1469598103934665603ull;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values->GetPointer(0));
+  const vtkIdType n = values->GetNumberOfValues() * static_cast<vtkIdType>(sizeof(float));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    hash = (hash ^ bytes[i]) * 1099511628211ull;
+  }
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  const int rank = c ? c->GetLocalProcessId() : 0;
+  std::ofstream log(std::string(dir) + "/table-rank" + std::to_string(rank) + ".txt", std::ios::app);
+  double range[2];
+  table->GetScalarRange(range);
+  log << std::setprecision(17) << "range " << range[0] << " " << range[1] << " size "
+      << out->GetDimensions()[0] << " distance " << table->GetSampleDistance() << " hash "
+      << std::hex << hash << std::dec << " extent";
+  for (int k = 0; k < 6; ++k)
+  {
+    log << " " << this->LocalExtent[k];
+  }
+  log << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkPVPreIntegratedVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GlobalScalarRange: " << this->GlobalScalarRange[0] << ", "
+     << this->GlobalScalarRange[1] << "\n";
+}

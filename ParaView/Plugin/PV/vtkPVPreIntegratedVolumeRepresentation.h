@@ -1,0 +1,75 @@
+// ParaView representation "Pre-integrated Volume": ParaView's image volume representation
+// drawing with vtkPreIntegratedVolumeMapper. Owns the mapper's settings and the global
+// (all-ranks) scalar range its table is built over; knows nothing of the mapper's passes.
+/**
+ * @class   vtkPVPreIntegratedVolumeRepresentation
+ * @brief   vtkImageVolumeRepresentation with vtkPreIntegratedVolumeMapper.
+ *
+ * Everything but the mapper is ParaView's "Volume" representation: data delivery, the
+ * outline LOD, ordered compositing of the ranks' images (IceT, back to front by piece
+ * bounds), the colour map, opacity function, unit distance, shading and blend mode.
+ *
+ * In parallel each rank draws its own piece. So that the pieces meet without seams:
+ * - the table is built over the scalar range of the whole dataset (a reduction over the
+ *   ranks in RequestData), not over the local piece's;
+ * - the mapper's slices lie on the world-anchored lattice (WorldSliceLattice), so every
+ *   rank cuts its piece with the planes a serial render would use.
+ *
+ * Diagnostic: with the environment variable PREINTEGRATION_PV_TABLE_LOG set to a
+ * directory, every rank appends a line per table it computes (range, size, slab length,
+ * a hash of the values, its piece's extent) to table-rank<r>.txt there.
+ */
+#ifndef vtkPVPreIntegratedVolumeRepresentation_h
+#define vtkPVPreIntegratedVolumeRepresentation_h
+
+#include "vtkImageVolumeRepresentation.h"
+#include "vtkPVPreIntegrationModule.h" // For export macro
+
+class vtkPreIntegratedVolumeMapper;
+
+class VTKPVPREINTEGRATION_EXPORT vtkPVPreIntegratedVolumeRepresentation
+  : public vtkImageVolumeRepresentation
+{
+public:
+  static vtkPVPreIntegratedVolumeRepresentation* New();
+  vtkTypeMacro(vtkPVPreIntegratedVolumeRepresentation, vtkImageVolumeRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Forwarded to vtkPreIntegratedVolumeMapper (see its header).
+  void SetPreIntegrationClassificationMode(int mode);
+  void SetPreIntegrationSampleDistance(double distance);
+  void SetPreIntegrationSamplesPerSlab(int samples);
+  void SetPreIntegrationSkipEmptySpace(int skip);
+  void SetPreIntegrationInteractiveLOD(int lod);
+  ///@}
+
+  ///@{
+  /// Read back after a render (this process's mapper; information-only properties).
+  int GetPreIntegrationLastNumberOfSlices();
+  double GetPreIntegrationEffectiveSampleDistance();
+  ///@}
+
+  /// The range the table is built over: the dataset's, over all ranks.
+  vtkGetVector2Macro(GlobalScalarRange, double);
+
+protected:
+  vtkPVPreIntegratedVolumeRepresentation();
+  ~vtkPVPreIntegratedVolumeRepresentation() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void UpdateMapperParameters() override;
+
+  vtkPreIntegratedVolumeMapper* GetPreIntegratedMapper();
+  // Appends the table just computed to PREINTEGRATION_PV_TABLE_LOG (see above).
+  void LogTable();
+
+  double GlobalScalarRange[2] = { 0.0, -1.0 };
+  int LocalExtent[6] = { 0, -1, 0, -1, 0, -1 };
+
+private:
+  vtkPVPreIntegratedVolumeRepresentation(const vtkPVPreIntegratedVolumeRepresentation&) = delete;
+  void operator=(const vtkPVPreIntegratedVolumeRepresentation&) = delete;
+};
+
+#endif
