@@ -3,7 +3,8 @@
 #   make test     install dependencies, build, run every test under Xvfb
 #   make bench    run the benchmarks (not part of the tests)
 #   make docs     HTML API documentation (Doxygen) in build/docs/html (not part of the tests)
-#   make install PREFIX=/some/prefix
+#   make paraview-plugin  the ParaView 5.11 plugin in build/paraview (installs ParaView)
+#   make install PREFIX=/some/prefix  (the plugin too, when it is built)
 BUILD   ?= build
 PREFIX  ?= /usr/local
 PYTHON  ?= /usr/bin/python3
@@ -12,10 +13,13 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 # its next window during that reset gets "bad X server connection" (and aborts).
 XVFB    ?= xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 CMAKE_ARGS ?=
+# The ParaView plugin's build tree (ParaView/pv-run and the ParaView tests find it here).
+PVBUILD ?= $(BUILD)/paraview
+export PREINTEGRATION_PV_BUILD := $(abspath $(PVBUILD))
 
 export PYTHONPATH := $(CURDIR)/$(BUILD)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all deps configure build test demo bench docs install clean
+.PHONY: all deps configure build test demo bench docs install clean paraview-plugin
 
 all: build
 
@@ -33,7 +37,23 @@ build: configure
 
 test: deps
 	@$(MAKE) --no-print-directory build
+	@$(MAKE) --no-print-directory paraview-plugin PV_SETUP_ARGS=--soft
 	cd $(BUILD) && $(XVFB) ctest --output-on-failure -j $(JOBS)
+
+# ParaView (Debian's paraview, paraview-dev; python3-paraview unpacked, not installed:
+# it conflicts with python3-vtk9) and the plugin, built through ParaView/pv-run.
+# PV_SETUP_ARGS=--soft (make test): where ParaView cannot be set up, say why in
+# $(PVBUILD)/SKIPPED (the ParaView tests then skip) instead of failing.
+paraview-plugin:
+	ParaView/pv-setup $(PV_SETUP_ARGS) $(PVBUILD)
+	@if [ -f $(PVBUILD)/SKIPPED ]; then \
+	  echo "paraview-plugin: not built: $$(cat $(PVBUILD)/SKIPPED)"; \
+	else \
+	  [ -f $(PVBUILD)/build.ninja ] || ParaView/pv-run cmake -S ParaView -B $(PVBUILD) -G Ninja \
+	    -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=$(PYTHON); \
+	  ParaView/pv-run cmake --build $(PVBUILD) -j $(JOBS) && \
+	  echo "paraview-plugin: $(PVBUILD)/lib/paraview-5.11/plugins/PreIntegrationPV/PreIntegrationPV.so"; \
+	fi
 
 demo: deps
 	@$(MAKE) --no-print-directory build
@@ -61,6 +81,10 @@ docs:
 
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
+	@if [ -f $(PVBUILD)/build.ninja ]; then \
+	  cmake --install $(PVBUILD) --prefix $(PREFIX) && \
+	  echo "install: the ParaView plugin loads with PV_PLUGIN_PATH=$(PREFIX)/lib/paraview-5.11/plugins/PreIntegrationPV"; \
+	fi
 
 clean:
 	rm -rf $(BUILD)
