@@ -2,6 +2,8 @@
 add_subdirectory(Cxx)
 if (PREINTEGRATION_WRAP_PYTHON)
   add_subdirectory(Python)
+  # The ParaView plugin's tests (ParaView/Testing; skipped where ParaView is not set up).
+  add_subdirectory("${CMAKE_SOURCE_DIR}/ParaView/Testing" "${CMAKE_CURRENT_BINARY_DIR}/ParaView")
 endif ()
 add_subdirectory(Install)
 
