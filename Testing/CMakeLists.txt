@@ -21,7 +21,8 @@ add_test(NAME PreIntegration-DocsLinks
 set_tests_properties(PreIntegration-DocsLinks PROPERTIES LABELS "PreIntegration;Docs")
 
 # The contributor's size rules (docs/contributing.md): no file over 800 lines, no function
-# over 150, a header comment in each file of Filters/, Rendering/, Module/, Examples/.
+# over 150, a header comment in each file of Filters/, Rendering/, Module/, Examples/,
+# ParaView/.
 add_test(NAME PreIntegration-SourceLimits
   COMMAND "${_preint_python}" "${CMAKE_SOURCE_DIR}/scripts/check-source-limits.py"
     "${CMAKE_SOURCE_DIR}")

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Checks the size rules of the contributor's guide (docs/contributing.md):
 no source file over MAX_FILE lines and no function over MAX_FUNCTION lines in the
-module's code (Filters/, Rendering/, Module/, Examples/), and a header comment at the
-top of every such file saying what it owns.
+module's code (Filters/, Rendering/, Module/, Examples/, ParaView/), and a header
+comment at the top of every such file saying what it owns.
 
 usage: check-source-limits.py [ROOT] [--max-file 800] [--max-function 150]
 
@@ -18,7 +18,7 @@ import os
 import re
 import sys
 
-DIRS = ("Filters", "Rendering", "Module", "Examples")
+DIRS = ("Filters", "Rendering", "Module", "Examples", "ParaView")
 C_LIKE = (".h", ".cxx", ".cpp", ".cc", ".c", ".glsl", ".in.h")
 PYTHON = (".py",)
 CONTROL = {"if", "for", "while", "switch", "catch", "return", "sizeof", "decltype", "alignof"}
