@@ -9,9 +9,8 @@ image for each camera; every rank logged the same table (range, size, slab lengt
 values hash) as the serial render; the ranks really drew different pieces.
 
 The transfer function is the phantom's sharp one (narrow opacity spikes, which show any
-seam). The views have FXAA off (pv_render.py): ParaView 5.11 applies it (UseFXAA, on by
-default) to the composited parallel image but not to a serial one, which alone costs
-~30 dB on sharp edges (docs/paraview.md).
+seam). The views have FXAA off (pv_render.py): with ParaView's default (UseFXAA on) the
+np 2 image differs from serial by 33.8 dB instead of 57.7 dB (docs/paraview.md).
 """
 import os
 import sys
