@@ -1,10 +1,11 @@
 """The "Image stack (OpenImageIO)" reader proxy opens a stack written here.
 
 A 16-bit TIFF stack (24 slices of 40 x 32, written with OpenImageIO's Python bindings)
-is opened in pvbatch twice: as a directory and as a printf pattern with a range and an
-explicit spacing. Checks: ParaView's proxy is the plugin's, the extent, spacing and
+is opened in pvbatch as a directory and as a printf pattern with a range and an explicit
+spacing; a 32-bit float stack (6 slices, negative values too) through an explicit file
+list whose order is not the names' order. Checks: ParaView's proxy is the plugin's, the extent, spacing and
 range ParaView reports, and the values (fetched, written as .vti) equal the volume
-written, voxel for voxel, as 16-bit integers.
+written, voxel for voxel, in its type.
 """
 import json
 import os
@@ -33,7 +34,22 @@ for k in range(nz):
     o.write_image(np.ascontiguousarray(volume[k, ::-1, :, None]))
     o.close()
 
+# A float stack, read through an explicit file list (not in name order: the list's order).
+fstack = os.path.join(out, "float")
+os.makedirs(fstack)
+fvolume = (volume[:6].astype(np.float32) / 65535.0 - 0.25) * 3.0  # negative values too
+names = []
+for k in range(fvolume.shape[0]):
+    path = os.path.join(fstack, "f%d.tif" % (5 - k))  # names run against the order
+    spec = oiio.ImageSpec(nx, ny, 1, "float")
+    o = oiio.ImageOutput.create(path)
+    T.check(o is not None and o.open(path, spec), "OpenImageIO opens " + path)
+    o.write_image(np.ascontiguousarray(fvolume[k, ::-1, :, None]))
+    o.close()
+    names.append(path)
+
 cases = {
+    "list-float": dict(FileNames=names),
     "directory": dict(FileName=stack),
     "pattern": dict(FilePattern=os.path.join(stack, "slice_%03d.tif"), FileRange=[0, nz - 1],
                     DataSpacing=[0.5, 0.25, 2.0], UseFileSpacing=0),
@@ -49,9 +65,12 @@ for name, props in cases.items():
     with open(os.path.join(out, name + ".json")) as f:
         rec = json.load(f)
     print("%s: %s" % (name, rec))
+    expected = fvolume if name == "list-float" else volume
+    vtk_type = vtk.VTK_FLOAT if name == "list-float" else vtk.VTK_UNSIGNED_SHORT
     T.check(rec["xml_name"] == "OIIOImageStackReader", "%s: the plugin's reader proxy" % name)
-    T.check(rec["extent"] == [0, nx - 1, 0, ny - 1, 0, nz - 1], "%s: extent %s" % (name, rec["extent"]))
-    T.check(rec["range"] == [float(volume.min()), float(volume.max())],
+    T.check(rec["extent"] == [0, nx - 1, 0, ny - 1, 0, expected.shape[0] - 1],
+            "%s: extent %s" % (name, rec["extent"]))
+    T.check(rec["range"] == [float(expected.min()), float(expected.max())],
             "%s: ParaView reports the range %s" % (name, rec["range"]))
     r = vtk.vtkXMLImageDataReader()
     r.SetFileName(os.path.join(out, name + ".vti"))
@@ -60,7 +79,7 @@ for name, props in cases.items():
     spacing = props.get("DataSpacing", [1.0, 1.0, 1.0])
     T.check(list(image.GetSpacing()) == spacing, "%s: spacing %s" % (name, image.GetSpacing()))
     scalars = image.GetPointData().GetScalars()
-    T.check(scalars is not None and scalars.GetDataType() == vtk.VTK_UNSIGNED_SHORT,
-            "%s: 16-bit values" % name)
-    got = numpy_support.vtk_to_numpy(scalars).reshape(nz, ny, nx)
-    T.check(np.array_equal(got, volume), "%s: every voxel as written" % name)
+    T.check(scalars is not None and scalars.GetDataType() == vtk_type,
+            "%s: %s values" % (name, vtk.vtkImageScalarTypeNameMacro(vtk_type)))
+    got = numpy_support.vtk_to_numpy(scalars).reshape(expected.shape)
+    T.check(np.array_equal(got, expected), "%s: every voxel as written" % name)
