@@ -191,6 +191,7 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PromoteEightBitScalars: " << this->PromoteEightBitScalars << "\n";
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "ReuseBackSamples: " << this->ReuseBackSamples << "\n";
+  os << indent << "WorldSliceLattice: " << this->WorldSliceLattice << "\n";
   os << indent << "SamplesPerSlab: " << this->SamplesPerSlab << "\n";
   os << indent << "SlabLighting: "
      << (this->SlabLighting == FrontWeightedLighting ? "FrontWeighted" : "Averaged") << "\n";
