@@ -63,6 +63,8 @@ foreach (_shader IN ITEMS
     vtkPreIntegrationPostClassificationFS vtkPreIntegrationClipPlanesFS
     vtkPreIntegrationEarlyTestsFS vtkPreIntegrationExitPassFS
     vtkPreIntegrationCompositeFS vtkPreIntegrationBoundsVS vtkPreIntegrationBoundsFS
+    # Early ray termination's mask of opaque pixels (vtkPreIntegrationAccumulationBuffer).
+    vtkPreIntegrationTerminationFS
     # Blend modes and cropping regions (vtkPreIntegrationBlendModes, the CROPPING pieces).
     vtkPreIntegrationBlendFS vtkPreIntegrationBlendSlabFS vtkPreIntegrationBlendResolveFS
     vtkPreIntegrationCroppingFS vtkPreIntegrationCroppingLoopFS vtkPreIntegrationCroppingEndFS

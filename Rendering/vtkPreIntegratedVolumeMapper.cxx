@@ -195,6 +195,13 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SamplesPerSlab: " << this->SamplesPerSlab << "\n";
   os << indent << "SlabLighting: "
      << (this->SlabLighting == FrontWeightedLighting ? "FrontWeighted" : "Averaged") << "\n";
+  os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
+  os << indent << "EarlyRayTerminationInterval: " << this->EarlyRayTerminationInterval << "\n";
+  os << indent << "EarlyRayTerminationThreshold: " << this->EarlyRayTerminationThreshold
+     << "\n";
+  os << indent << "LastEarlyRayTermination: " << this->LastEarlyRayTermination << "\n";
+  os << indent << "LastNumberOfTerminationPasses: " << this->LastNumberOfTerminationPasses
+     << "\n";
   os << indent << "LastSkippedBrickFraction: " << this->LastSkippedBrickFraction << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";

@@ -216,6 +216,40 @@ public:
 
   ///@{
   /**
+   * Early ray termination (default on; composite and isosurface blend modes, where the
+   * context has early fragment tests and a texture barrier, as Mesa's llvmpipe has): the
+   * slabs are composited front to back and, every EarlyRayTerminationInterval slices
+   * (default 8), a pass over the viewport marks the pixels whose accumulated opacity has
+   * reached EarlyRayTerminationThreshold (default 1 - 1/1024; VTK's ray casters stop at
+   * 1 - 1/255, which costs up to 0.2 dB on the quality tests) in a stencil that the
+   * following slices test before their shader runs: an opaque pixel costs nothing more.
+   * What is left out changes a pixel by less than 1 - threshold of its colour. Not in the
+   * maximum, minimum, average and additive modes (no ray of theirs is ever done).
+   * GetLastEarlyRayTermination() tells whether the last render terminated rays,
+   * GetLastNumberOfTerminationPasses() how many masks it made.
+   */
+  /// Turns early ray termination on or off.
+  vtkSetMacro(EarlyRayTermination, vtkTypeBool);
+  /// Whether early ray termination is on (default on).
+  vtkGetMacro(EarlyRayTermination, vtkTypeBool);
+  /// EarlyRayTerminationOn() / EarlyRayTerminationOff().
+  vtkBooleanMacro(EarlyRayTermination, vtkTypeBool);
+  /// Sets the slices drawn between two masks of opaque pixels (clamped to [1, 1024]).
+  vtkSetClampMacro(EarlyRayTerminationInterval, int, 1, 1024);
+  /// The slices drawn between two masks of opaque pixels (default 8).
+  vtkGetMacro(EarlyRayTerminationInterval, int);
+  /// Sets the accumulated opacity at which a pixel is done (clamped to [0.5, 1]).
+  vtkSetClampMacro(EarlyRayTerminationThreshold, double, 0.5, 1.0);
+  /// The accumulated opacity at which a pixel is done (default 1 - 1/1024).
+  vtkGetMacro(EarlyRayTerminationThreshold, double);
+  /// Whether the last render terminated rays.
+  bool GetLastEarlyRayTermination() { return this->LastEarlyRayTermination; }
+  /// How many masks of opaque pixels the last render made.
+  int GetLastNumberOfTerminationPasses() { return this->LastNumberOfTerminationPasses; }
+  ///@}
+
+  ///@{
+  /**
    * Pre-integrated mode: the number of pre-integrated sub-slabs per slab (default 1).
    * With k > 1 each fragment also reads the scalar at k - 1 points inside its slab and
    * composites k lookups of a table made for d / k, so the scalar is taken as linear
@@ -597,6 +631,11 @@ protected:
   vtkTypeBool WorldSliceLattice = 0;
   int SamplesPerSlab = 1;
   int SlabLighting = AveragedLighting;
+  vtkTypeBool EarlyRayTermination = 1;
+  int EarlyRayTerminationInterval = 8;
+  double EarlyRayTerminationThreshold = 1.0 - 1.0 / 1024.0;
+  bool LastEarlyRayTermination = false;
+  int LastNumberOfTerminationPasses = 0;
   bool LastReusedBackSamples = false;
   double LastSkippedBrickFraction = 0.0;
   int VolumeUploadCount = 0;

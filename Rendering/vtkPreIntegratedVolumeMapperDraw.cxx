@@ -65,6 +65,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // the slices between the nearest and the farthest visible brick on the pixel's ray are
   // shaded (a depth/stencil test, early, rejects the others before the shader runs).
   self->LastSkippedBrickFraction = 0.0;
+  self->LastEarlyRayTermination = false;
+  self->LastNumberOfTerminationPasses = 0;
   bool skip = false;
   double subLo[3], subHi[3];
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
@@ -125,6 +127,11 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     }
   }
 
+  // Early ray termination: where slabs are composited ("over"; not the modes that take a
+  // maximum, minimum or sum, whose rays are never done).
+  const bool terminate = self->EarlyRayTermination &&
+    vtkPreIntegrationBlendModes::IsComposited(info.BlendMode) && this->SupportsTermination();
+
   std::string error;
   if (frame.UseDepth &&
     !this->Depth.Capture(
@@ -139,7 +146,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     return;
   }
 
-  this->DrawSlabs(self, win, info, frame, table, geometry, skip, reuse, nearBound, farBound);
+  this->DrawSlabs(
+    self, win, info, frame, table, geometry, skip, reuse, nearBound, farBound, terminate);
 }
 
 //------------------------------------------------------------------------------
@@ -147,12 +155,13 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info,
   const vtkPreIntegrationFrame& frame, const vtkPreIntegrationTableTextures::Entry& table,
   const vtkPreIntegrationSlabPasses::Geometry& geometry, bool skip, bool reuse, bool nearBound,
-  bool farBound)
+  bool farBound, bool terminate)
 {
   std::string error;
-  // Premultiplied back-to-front blending into the float target, without depth test: the
-  // shader ends each slab at the opaque depth (a slab behind it gets length 0). Every
-  // state change is restored when the savers go out of scope.
+  // Premultiplied front-to-back blending ("under": dst += (1 - dst.a) src) into the float
+  // target, without depth test: the shader ends each slab at the opaque depth (a slab
+  // behind it gets length 0). Every state change is restored when the savers go out of
+  // scope.
   vtkOpenGLState* state = win->GetState();
   vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
@@ -166,9 +175,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
   vtkOpenGLState::ScopedglScissor scissorSaver(state);
   vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
-  StencilSaver stencilSaver(state, skip);
+  StencilSaver stencilSaver(state, skip || terminate);
   state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglBlendFuncSeparate(
+    GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_STENCIL_TEST);
   state->vtkglDepthMask(GL_FALSE);
@@ -180,7 +190,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
   }
-  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse, skip, error))
+  // The stencil: 255 (no visible brick) where the near bound draws no group, 0 (not
+  // terminated) without it.
+  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse,
+        skip || terminate, error, nearBound ? 255 : 0))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
@@ -243,11 +256,17 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.NearBound = nearBound;
   p.FarBound = farBound;
   p.GroupSize = this->EmptySpace.GetGroupSize();
+  p.Terminate = terminate;
+  p.TerminationInterval = self->EarlyRayTerminationInterval;
+  p.TerminationThreshold = static_cast<float>(self->EarlyRayTerminationThreshold);
+  p.TerminationFetch = terminate && this->SupportsFramebufferFetch();
   p.SamplesPerSlab = self->SamplesPerSlab;
   p.Accumulation = &this->Accumulation;
   p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
   p.FrontTexture = front;
   this->Slabs.Draw(self, win, frame, geometry, p);
+  self->LastEarlyRayTermination = terminate;
+  self->LastNumberOfTerminationPasses = this->Slabs.GetLastTerminationPasses();
 
   if (front)
   {
@@ -269,7 +288,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   volumeTex->Deactivate();
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_STENCIL_TEST);
-  state->vtkglEnable(GL_BLEND); // the composite blends (the reusing pass did not)
+  state->vtkglEnable(GL_BLEND); // the composite blends "over" (the reusing pass did not)
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   const bool ended = vtkPreIntegrationBlendModes::IsComposited(blendMode)
     ? this->Accumulation.End(
         win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error)

@@ -1,6 +1,6 @@
 //VTK::System::Dec
 //VTK::PreIntegration::Defines
-#ifdef REUSE_BACK_SAMPLES
+#if defined(REUSE_BACK_SAMPLES) || defined(REUSE_ENTRY)
 #extension GL_EXT_shader_framebuffer_fetch : require
 #extension GL_ARB_explicit_attrib_location : require
 #endif
@@ -11,22 +11,24 @@
 // the ray leaves the box, meets opaque geometry or a clipping plane, then classified by
 // the pre-integration table (PREINTEGRATED) or by the opacity-corrected 1D transfer
 // function at the front sample (post-classification). Output is premultiplied RGBA for
-// glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA), slices drawn back to front.
+// glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE), slices drawn front to back (the "under"
+// operator, which early ray termination needs: see vtkPreIntegrationTerminationFS).
 //
 // Defines: SLICE_PASS (else the entry pass: the slab from the box's entry point to the
 // first slice plane behind it), PERSPECTIVE, PREINTEGRATED, OPAQUE_DEPTH (the renderer
 // has other props: end slabs at the depth buffer), NUMBER_OF_CLIP_PLANES,
 // REUSE_BACK_SAMPLES (slice pass, pre-integrated, GL_EXT_shader_framebuffer_fetch, no
-// clipping planes): the back sample of slice m at a pixel is the front sample of slice
-// m + 1 (drawn just before, farther) at the same pixel, kept with its slice index in a
-// second colour attachment, so the volume texture is read once per fragment. A slab cut
-// by the box or opaque geometry is left to the exit pass (EXIT_PASS, drawn first over
-// the box's far faces: the slab from the last plane in front of the ray's exit, or of
-// the opaque surface, to that point). Blending is done here, on the fetched colour.
+// clipping planes): the front sample of slice m at a pixel is the back sample of slice
+// m - 1 (drawn just before, nearer; for the first slice the entry pass's, REUSE_ENTRY)
+// at the same pixel, kept with its slice index in a second colour attachment, so the
+// volume texture is read once per fragment. A slab cut by the box or opaque geometry is
+// left to the exit pass (EXIT_PASS, drawn last over the box's far faces: the slab from
+// the last plane in front of the ray's exit, or of the opaque surface, to that point).
+// Blending is done here, on the fetched colour.
 // (Without a branch: llvmpipe runs both sides of a branch for every fragment.)
 // Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
-// EARLY_TESTS (slices with empty-space bounds): the empty-space piece
-// (vtkPreIntegrationEarlyTestsFS.glsl) is inserted with the extensions.
+// EARLY_TESTS (slices with empty-space bounds or early ray termination's stencil): the
+// early-tests piece (vtkPreIntegrationEarlyTestsFS.glsl) is inserted with the extensions.
 //
 // This is the common part; the mapper inserts the pieces each variant adds at the
 // PreIntegration tags: the pre-integrated classification (classifySlab and its use in
@@ -68,8 +70,10 @@ in vec3 tcBack;
 #endif
 #ifdef REUSE_BACK_SAMPLES
 flat in float sliceIndex;
-layout(location = 0) inout vec4 accumulated;    // premultiplied RGBA so far
-layout(location = 1) inout vec4 previousFront; // (table coordinate, slice index, -, -)
+#endif
+#if defined(REUSE_BACK_SAMPLES) || defined(REUSE_ENTRY)
+layout(location = 0) inout vec4 accumulated;  // premultiplied RGBA so far
+layout(location = 1) inout vec4 previousBack; // (table coordinate, slice index, -, -)
 #endif
 #if defined(PERSPECTIVE) || !defined(SLICE_PASS)
 in vec3 posEye;
@@ -109,8 +113,8 @@ void main()
 #endif
 #else
   float zF = posEye.z;
-  float zP =
-    sliceTop - sampleDistance * (ceil((sliceTop - zF) / sampleDistance - 0.5) + 0.5);
+  float mP = ceil((sliceTop - zF) / sampleDistance - 0.5); // the first slice behind
+  float zP = sliceTop - sampleDistance * (mP + 0.5);
 #ifdef PERSPECTIVE
   vec3 posBack = posEye * (zP / zF);
 #else
@@ -146,12 +150,17 @@ void main()
   // Slab length in units of the table's slab length.
   float len = f * rayLength / sampleDistance;
 
+#ifdef REUSE_BACK_SAMPLES
+  // The back scalar (the front one was kept by the slab in front).
+  float uR = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+#else
   float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
+#endif
 //VTK::PreIntegration::Cropping::Impl
 //VTK::PreIntegration::Classification::Impl
 //VTK::PreIntegration::Cropping::End
-#ifdef REUSE_BACK_SAMPLES
-  accumulated = src + (1.0 - src.a) * accumulated;
+#if defined(REUSE_BACK_SAMPLES) || defined(REUSE_ENTRY)
+  accumulated += (1.0 - accumulated.a) * src;
 #else
   gl_FragData[0] = src;
 #endif

@@ -98,11 +98,15 @@ public:
 
   // Whether the context offers what the back-sample reuse needs, and what the
   // empty-space bounds need (asked once per window).
+  // And what early ray termination needs (early fragment tests; framebuffer fetch or a
+  // texture barrier).
   int FramebufferFetch = -1;
   int StencilExport = -1;
+  int Termination = -1;
   void QueryExtensions();
   bool SupportsFramebufferFetch();
   bool SupportsBounds();
+  bool SupportsTermination();
 
   // --- Frame set-up (vtkPreIntegratedVolumeMapperFrame.cxx) ---
 
@@ -128,7 +132,7 @@ private:
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
     const vtkPreIntegrationTableTextures::Entry& table,
     const vtkPreIntegrationSlabPasses::Geometry& geometry, bool skip, bool reuse,
-    bool nearBound, bool farBound);
+    bool nearBound, bool farBound, bool terminate);
 
   // The blend modes' scalar range (VTK's normalized scalar) and the passes' parameters.
   double BlendScalarRange[2] = { 0.0, 1.0 };

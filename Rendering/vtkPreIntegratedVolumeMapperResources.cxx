@@ -48,6 +48,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->EmptySpace.Release();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
+  this->Termination = -1;
   this->UploadedArray = nullptr;
   this->HasGLObjects = false;
 }
@@ -68,6 +69,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->EmptySpace.Drop();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
+  this->Termination = -1;
   this->UploadedArray = nullptr;
   this->HasGLObjects = false;
 }
@@ -117,6 +119,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::QueryExtensions()
   }
   this->FramebufferFetch = fetch && location ? 1 : 0;
   this->StencilExport = stencil && early ? 1 : 0;
+  // The masks read the target by framebuffer fetch, or else as a texture after a barrier
+  // (glTextureBarrier: OpenGL 4.5 or GL_ARB_texture_barrier; glTextureBarrierNV).
+  this->Termination =
+    early && (this->FramebufferFetch == 1 || glTextureBarrier || glTextureBarrierNV) ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -137,6 +143,16 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SupportsBounds()
     this->QueryExtensions();
   }
   return this->StencilExport == 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::SupportsTermination()
+{
+  if (this->Termination < 0)
+  {
+    this->QueryExtensions();
+  }
+  return this->Termination == 1;
 }
 
 //------------------------------------------------------------------------------

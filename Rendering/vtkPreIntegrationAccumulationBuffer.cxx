@@ -1,6 +1,7 @@
 // vtkPreIntegrationAccumulationBuffer: the float render target the slabs are blended
-// into (and its reuse / depth-stencil attachments) and its composite over the
-// framebuffer. Knows nothing of slices, slabs or transfer functions.
+// into (and its reuse / depth-stencil attachments), the stencil mask of its opaque pixels
+// and its composite over the framebuffer. Knows nothing of slices, slabs or transfer
+// functions.
 #include "vtkPreIntegrationAccumulationBuffer.h"
 
 #include "vtkOpenGLFramebufferObject.h"
@@ -10,16 +11,20 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkPreIntegrationCompositeFS.h"
+#include "vtkPreIntegrationTerminationFS.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
 
 vtkPreIntegrationAccumulationBuffer::vtkPreIntegrationAccumulationBuffer() = default;
 
 vtkPreIntegrationAccumulationBuffer::~vtkPreIntegrationAccumulationBuffer() = default;
 
 bool vtkPreIntegrationAccumulationBuffer::Begin(vtkOpenGLRenderWindow* window, int w, int h,
-  bool previous, bool depthStencil, std::string& error)
+  bool previous, bool depthStencil, std::string& error, int clearStencil)
 {
   vtkOpenGLState* state = window->GetState();
   if (!this->Framebuffer || w != this->Size[0] || h != this->Size[1] ||
@@ -118,8 +123,84 @@ bool vtkPreIntegrationAccumulationBuffer::Begin(vtkOpenGLRenderWindow* window, i
   {
     state->vtkglDepthMask(GL_TRUE);
     state->vtkglStencilMask(0xFF);
-    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 255);
+    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, clearStencil);
   }
+  return true;
+}
+
+bool vtkPreIntegrationAccumulationBuffer::MarkOpaque(vtkOpenGLRenderWindow* window,
+  float threshold, bool fetch, const double rect[4], std::string& error)
+{
+  if (!this->MaskQuad || this->MaskFetch != fetch)
+  {
+    std::string fs = vtkPreIntegrationTerminationFS;
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::PreIntegration::Defines", fetch ? "#define FETCH\n" : "");
+    if (this->MaskQuad)
+    {
+      this->MaskQuad->ReleaseGraphicsResources(window);
+    }
+    this->MaskQuad.reset(new vtkOpenGLQuadHelper(window, nullptr, fs.c_str(), ""));
+    this->MaskFetch = fetch;
+  }
+  if (!this->MaskQuad->Program)
+  {
+    error = "could not compile the early ray termination shader";
+    return false;
+  }
+  vtkOpenGLState* state = window->GetState();
+  // The stencil is written by the depth test's failure (depth test NEVER, "depth fail"
+  // op REPLACE): the depth attachment is left alone and the mask's fragments are not
+  // counted as samples passed, so an occlusion query around a frame counts the slabs'
+  // fragments only (TestPreIntegratedVolumeMapperTermination).
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthFunc(GL_NEVER);
+  state->vtkglEnable(GL_STENCIL_TEST);
+  state->vtkglStencilFunc(GL_ALWAYS, 255, 0xFF);
+  state->vtkglStencilOp(GL_KEEP, GL_REPLACE, GL_KEEP);
+  state->vtkglStencilMask(0xFF);
+  // Only where slices are drawn (a pixel of margin for the rasterization's rounding).
+  int box[4];
+  for (int k = 0; k < 2; ++k)
+  {
+    const double n = this->Size[k];
+    box[k] = std::max(0, static_cast<int>(std::floor(0.5 * (rect[k] + 1.0) * n)) - 1);
+    box[k + 2] = std::min(this->Size[k],
+      static_cast<int>(std::ceil(0.5 * (rect[k + 2] + 1.0) * n)) + 1);
+  }
+  if (box[2] <= box[0] || box[3] <= box[1])
+  {
+    return true; // no slice on screen
+  }
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglScissor(box[0], box[1], box[2] - box[0], box[3] - box[1]);
+  window->GetShaderCache()->ReadyShaderProgram(this->MaskQuad->Program);
+  this->MaskQuad->Program->SetUniformf("threshold", threshold);
+  if (fetch)
+  {
+    this->MaskQuad->Render(); // reads the target in place
+  }
+  else
+  {
+    // The colour texture is the target being drawn to: what the slices wrote before must
+    // be visible to this draw's reads (llvmpipe: this waits for its queued triangles).
+    if (glTextureBarrier)
+    {
+      glTextureBarrier();
+    }
+    else
+    {
+      glTextureBarrierNV();
+    }
+    this->Color->Activate();
+    this->MaskQuad->Program->SetUniformi("accumulation", this->Color->GetTextureUnit());
+    this->MaskQuad->Render();
+    this->Color->Deactivate();
+  }
+  state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state->vtkglStencilMask(0);
   return true;
 }
 
@@ -180,6 +261,7 @@ void vtkPreIntegrationAccumulationBuffer::Drop()
 {
   // The quad's vertex array would be deleted in the current context: kept, like the rest.
   this->Quad.release(); // NOLINT(bugprone-unused-return-value): a deliberate leak
+  this->MaskQuad.release(); // NOLINT(bugprone-unused-return-value): likewise
   vtkPreIntegrationAbandon(this->Framebuffer);
   this->Framebuffer = nullptr;
   this->Color = nullptr;
@@ -194,6 +276,11 @@ void vtkPreIntegrationAccumulationBuffer::ReleaseGraphicsResources(vtkWindow* wi
   {
     this->Quad->ReleaseGraphicsResources(window);
     this->Quad.reset();
+  }
+  if (this->MaskQuad)
+  {
+    this->MaskQuad->ReleaseGraphicsResources(window);
+    this->MaskQuad.reset();
   }
   if (this->Framebuffer)
   {

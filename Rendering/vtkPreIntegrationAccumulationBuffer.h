@@ -5,11 +5,14 @@
  * A slice contributes little (a few 1/1000 of intensity at one slice per voxel on a
  * smooth transfer function). Blended one by one into VTK's 8-bit framebuffer, each
  * contribution would be rounded to 1/255: a bias that grows with the number of slices.
- * The slices are therefore composited back to front into an RGBA32F texture of the
+ * The slices are therefore composited front to back (the "under" operator, so that
+ * early ray termination can stop opaque pixels) into an RGBA32F texture of the
  * viewport's size, cleared to transparent black, and the result is composited once over
  * the framebuffer ("over" is associative, so this equals blending each slice there).
+ * MarkOpaque turns the pixels that have become opaque into a stencil mask.
  *
- * Knows nothing of slices, slabs or transfer functions: only the target and its composite.
+ * Knows nothing of slices, slabs or transfer functions: only the target, its mask of
+ * opaque pixels and its composite.
  */
 #ifndef vtkPreIntegrationAccumulationBuffer_h
 #define vtkPreIntegrationAccumulationBuffer_h
@@ -37,12 +40,28 @@ public:
    * and scissor to it and clears it. With previous, a second RG32F attachment is bound
    * too (both drawn to) and cleared to (0, -10): the front samples kept for reuse by
    * the next slice. With depthStencil, a depth/stencil attachment (24/8 bits) is bound
-   * too, cleared to depth 1 and stencil 255 (the empty-space bounds). The caller saves
-   * and restores viewport, scissor, clear colour, depth and stencil state.
+   * too, cleared to depth 1 and stencil clearStencil (255 under the empty-space near
+   * bound, which writes its groups there; 0 for early ray termination alone). The caller
+   * saves and restores viewport, scissor, clear colour, depth and stencil state.
    * Returns false and sets error on failure (nothing is bound then).
    */
   bool Begin(vtkOpenGLRenderWindow* window, int w, int h, bool previous, bool depthStencil,
-    std::string& error);
+    std::string& error, int clearStencil = 255);
+
+  /**
+   * Early ray termination's mask (target begun, with its depth/stencil attachment): sets
+   * the stencil to 255 where the accumulated opacity is at least threshold, with colour
+   * writes off and the depth test failing every fragment (the stencil is its "depth
+   * fail" op: no depth written, no sample counted as passed); the caller sets the slices'
+   * state again afterwards (program, vertex array, depth and stencil tests). With fetch
+   * (GL_EXT_shader_framebuffer_fetch) the target's alpha is read in place, otherwise
+   * sampled after a glTextureBarrier (which makes llvmpipe finish the queued slices).
+   * Only the pixels of rect (normalized device coordinates: x, y low; x, y high; a pixel
+   * of margin added) are drawn, with the scissor test; the scissor is the whole target
+   * again afterwards. Returns false and sets error when the shader fails.
+   */
+  bool MarkOpaque(vtkOpenGLRenderWindow* window, float threshold, bool fetch,
+    const double rect[4], std::string& error);
 
   /** Rebinds the framebuffers bound before Begin, without compositing (after an error). */
   void Abort(vtkOpenGLRenderWindow* window);
@@ -91,6 +110,8 @@ private:
   vtkSmartPointer<vtkTextureObject> DepthStencil;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::unique_ptr<vtkOpenGLQuadHelper> MaskQuad; // MarkOpaque's
+  bool MaskFetch = false;                        // MaskQuad reads by framebuffer fetch
   int Size[2] = { 0, 0 };
   float Scale = 1.0f;
   float Bias = 0.0f;

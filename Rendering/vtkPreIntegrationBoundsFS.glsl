@@ -9,8 +9,11 @@
 // farthest point of the visible bricks' boundary surface on the pixel's ray.
 //
 // NEAR_BOUND (drawn with depth test LESS, stencil op REPLACE): the stencil gets the group
-// of the first slice whose slab can reach the nearest surface point: slice m (plane
-// z_m = sliceTop - (m + 1/2) d) spans [z_m - d, z_m], so m >= (sliceTop - z)/d - 3/2.
+// of the slice in front of the first slice whose slab can reach the nearest surface
+// point: slice m (plane z_m = sliceTop - (m + 1/2) d) spans [z_m - d, z_m], so
+// m >= (sliceTop - z)/d - 3/2, and one less. That slice's slab lies wholly in front of
+// the visible bricks (transparent): with back-sample reuse (slices drawn front to back)
+// it hands the next slice its front sample.
 // Slices of group g = floor(m / groupSize) are drawn with stencil test "g >= stored".
 // Otherwise (the far bound, depth test GREATER): the depth of the point one slab (and a
 // margin) behind the farthest surface point; slices are drawn with depth test LEQUAL.
@@ -28,7 +31,7 @@ in float zEye;
 void main()
 {
 #ifdef NEAR_BOUND
-  float m = ceil((sliceTop - zEye) / sampleDistance - 1.5 - 1e-3);
+  float m = ceil((sliceTop - zEye) / sampleDistance - 1.5 - 1e-3) - 1.0;
   gl_FragStencilRefARB = int(clamp(floor(max(m, 0.0) / groupSize), 0.0, 254.0));
 #else
   float z = zEye - 1.01 * sampleDistance;

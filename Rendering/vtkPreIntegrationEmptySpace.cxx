@@ -84,8 +84,9 @@ vtkPreIntegrationEmptySpace::Result vtkPreIntegrationEmptySpace::Prepare(vtkObje
   {
     return Nothing; // everything is transparent
   }
-  // The sub-box: the visible bricks and a margin of one slab (in voxels), so that every
-  // slice the bounds let through is drawn.
+  // The sub-box: the visible bricks and a margin of two slabs (in voxels), so that every
+  // slice the bounds let through is drawn, and the first slice drawn at a pixel (front to
+  // back) is wholly transparent: with back-sample reuse it only hands on its back sample.
   const double* m = frame.IndexToEye->GetData();
   double minLen = VTK_DOUBLE_MAX;
   for (int k = 0; k < 3; ++k)
@@ -96,7 +97,8 @@ vtkPreIntegrationEmptySpace::Result vtkPreIntegrationEmptySpace::Prepare(vtkObje
       minLen = len > 0.0 ? std::min(minLen, len) : minLen;
     }
   }
-  const double margin = minLen < VTK_DOUBLE_MAX ? std::ceil(frame.Distance / minLen) + 1.0 : 1.0;
+  const double margin =
+    minLen < VTK_DOUBLE_MAX ? std::ceil(2.0 * frame.Distance / minLen) + 1.0 : 1.0;
   for (int k = 0; k < 3; ++k)
   {
     subLo[k] = thin[k] ? frame.BoxLoIndex[k]

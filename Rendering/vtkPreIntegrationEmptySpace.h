@@ -57,7 +57,7 @@ public:
   /**
    * Classifies the bricks for the scalar opacity (bin: one table bin in scalar units)
    * and, when more than 15 % are invisible, computes the sub-box to slice (index
-   * coordinates, a margin of one slab around the visible bricks) and uploads the
+   * coordinates, a margin of two slabs around the visible bricks) and uploads the
    * boundary surface when the visible set or the box changed. skippedFraction receives
    * the fraction of bricks left out (0 when not skipping). Errors are reported on owner.
    */

@@ -1,5 +1,5 @@
 // Exit-pass main() of vtkPreIntegratedVolumeMapper's fragment shader (back-sample
-// reuse only, EXIT_PASS, drawn first over the box's far faces): the slab from the last
+// reuse only, EXIT_PASS, drawn last over the box's far faces): the slab from the last
 // slice plane in front of the ray's exit point (the far face or the opaque surface) to
 // that point, which the reusing slice pass leaves out. Needs the pre-integrated piece
 // (classifySlab); knows nothing of clipping planes (no reuse with them).

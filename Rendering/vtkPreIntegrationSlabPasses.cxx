@@ -1,6 +1,7 @@
 // vtkPreIntegrationSlabPasses: the frame's slice, entry and exit geometry, its vertex
-// buffer and arrays, and the back-to-front passes that draw it. Knows nothing of the
-// vtkVolumeProperty, of how the empty-space bounds were drawn, nor of window lifetimes.
+// buffer and arrays, and the front-to-back passes that draw it (with early ray
+// termination's masks between runs of slices). Knows nothing of the vtkVolumeProperty,
+// of how the empty-space bounds were drawn, nor of window lifetimes.
 #include "vtkPreIntegrationSlabPasses.h"
 
 #include "vtkMatrix4x4.h"
@@ -118,6 +119,19 @@ vtkPreIntegrationSlabPasses::Geometry vtkPreIntegrationSlabPasses::Build(
     slices = vtkPreIntegrationSlicer::BuildSlices(
       frame.Corners, frame.Distance, frame.ZCut, this->Vertices, zTop, &this->Planes);
   }
+  // Nearest first (the slicer gives the farthest first): slabs are composited front to
+  // back, so that early ray termination can stop the pixels that became opaque.
+  std::vector<float> sorted(this->Vertices.size());
+  size_t at = 0;
+  std::reverse(this->Planes.begin(), this->Planes.end());
+  for (auto& plane : this->Planes)
+  {
+    std::copy_n(this->Vertices.begin() + 3 * plane[1], 3 * plane[2], sorted.begin() + at);
+    plane[1] = static_cast<int>(at / 3);
+    at += 3 * static_cast<size_t>(plane[2]);
+  }
+  this->Vertices.swap(sorted);
+  this->BoundSlices(frame);
   g.Slices = slices;
   g.ZTop = zTop;
   g.SliceVerts = static_cast<int>(this->Vertices.size() / 3);
@@ -130,6 +144,36 @@ vtkPreIntegrationSlabPasses::Geometry vtkPreIntegrationSlabPasses::Build(
 }
 
 //------------------------------------------------------------------------------
+void vtkPreIntegrationSlabPasses::BoundSlices(const vtkPreIntegrationFrame& frame)
+{
+  // The slices' vertices (eye coordinates, all in front of the near plane) projected:
+  // early ray termination's masks need not cover the pixels that no slice reaches.
+  const float* m = frame.Projection; // column-major
+  double lo[2] = { 1.0, 1.0 }, hi[2] = { -1.0, -1.0 };
+  for (size_t v = 0; v + 2 < this->Vertices.size(); v += 3)
+  {
+    const double x = this->Vertices[v], y = this->Vertices[v + 1], z = this->Vertices[v + 2];
+    const double w = m[3] * x + m[7] * y + m[11] * z + m[15];
+    if (w <= 0.0)
+    {
+      lo[0] = lo[1] = -1.0; // (not expected) the whole viewport
+      hi[0] = hi[1] = 1.0;
+      break;
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      const double c = (m[k] * x + m[4 + k] * y + m[8 + k] * z + m[12 + k]) / w;
+      lo[k] = std::min(lo[k], c);
+      hi[k] = std::max(hi[k], c);
+    }
+  }
+  this->SliceRect[0] = lo[0];
+  this->SliceRect[1] = lo[1];
+  this->SliceRect[2] = hi[0];
+  this->SliceRect[3] = hi[1];
+}
+
+//------------------------------------------------------------------------------
 bool vtkPreIntegrationSlabPasses::Upload()
 {
   return this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
@@ -139,9 +183,10 @@ bool vtkPreIntegrationSlabPasses::Upload()
 void vtkPreIntegrationSlabPasses::Draw(vtkObject* owner, vtkOpenGLRenderWindow* win,
   const vtkPreIntegrationFrame& frame, const Geometry& g, const Parameters& p)
 {
-  // Back to front: the exit slabs (reuse only), the slices, the entry slabs.
+  // Front to back: the entry slabs, the slices, the exit slabs (reuse only).
   using Shaders = vtkPreIntegrationSlabShaders;
-  for (const int pass : { Shaders::ExitPass, Shaders::SlicePass, Shaders::EntryPass })
+  this->TerminationPasses = 0;
+  for (const int pass : { Shaders::EntryPass, Shaders::SlicePass, Shaders::ExitPass })
   {
     const int first = pass == Shaders::SlicePass
       ? 0
@@ -175,7 +220,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   using Shaders = vtkPreIntegrationSlabShaders;
   vtkOpenGLState* state = win->GetState();
   const bool slicePass = pass == Shaders::SlicePass;
-  const bool tested = slicePass && p.Skip;
+  const bool tested = slicePass && (p.Skip || p.Terminate);
   Shaders::Variant variant;
   variant.Pass = pass;
   variant.PreIntegrated = p.PreIntegrated;
@@ -197,8 +242,10 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   const std::string fs = Shaders::Fragment(variant, frame);
   if (p.Reuse)
   {
-    // The reusing slice pass blends in its shader and keeps its front samples.
-    if (slicePass)
+    // The reusing slice and entry passes blend in their shader and keep their back
+    // samples; the exit pass blends.
+    const bool keeps = pass != Shaders::ExitPass;
+    if (keeps)
     {
       state->vtkglDisable(GL_BLEND);
     }
@@ -206,26 +253,17 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
     {
       state->vtkglEnable(GL_BLEND);
     }
-    p.Accumulation->DrawToBoth(slicePass);
+    p.Accumulation->DrawToBoth(keeps);
   }
-  // Only the slices are bounded; the entry and exit slabs are one layer each.
-  if (tested && p.FarBound)
+  // Only the slices are bounded and terminated; the entry and exit slabs are one layer
+  // each.
+  if (slicePass)
   {
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_LEQUAL);
+    SetSliceTests(win, p);
   }
   else
   {
     state->vtkglDisable(GL_DEPTH_TEST);
-  }
-  if (tested && p.NearBound)
-  {
-    state->vtkglEnable(GL_STENCIL_TEST);
-    state->vtkglStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    state->vtkglStencilMask(0);
-  }
-  else
-  {
     state->vtkglDisable(GL_STENCIL_TEST);
   }
   vtkShaderProgram* program =
@@ -253,29 +291,91 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
     return false;
   }
   SetPassUniforms(program, frame, zTop, p, pass);
-  if (tested && p.NearBound)
+  bool ok = true;
+  if (slicePass && (p.NearBound || p.Terminate))
   {
-    // One draw per group of slices: the stencil test lets group g through where the
-    // near bound's group is <= g.
-    const int groupSize = p.GroupSize;
-    for (size_t i = 0; i < this->Planes.size();)
-    {
-      const int g = this->Planes[i][0] / groupSize;
-      const int start = this->Planes[i][1];
-      int end = start;
-      for (; i < this->Planes.size() && this->Planes[i][0] / groupSize == g; ++i)
-      {
-        end = this->Planes[i][1] + this->Planes[i][2];
-      }
-      state->vtkglStencilFunc(GL_GEQUAL, std::min(g, 254), 0xFF);
-      glDrawArrays(GL_TRIANGLES, start, end - start);
-    }
+    ok = this->DrawSlices(owner, win, p, program, vao);
   }
   else
   {
     glDrawArrays(GL_TRIANGLES, first, count);
   }
   vao->Release();
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationSlabPasses::SetSliceTests(vtkOpenGLRenderWindow* win, const Parameters& p)
+{
+  vtkOpenGLState* state = win->GetState();
+  if (p.Skip && p.FarBound)
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
+  }
+  else
+  {
+    state->vtkglDisable(GL_DEPTH_TEST);
+  }
+  // The stencil holds the near bound's group (255: no visible brick) and 255 where early
+  // ray termination found the pixel opaque; DrawSlices sets the reference per run.
+  if ((p.Skip && p.NearBound) || p.Terminate)
+  {
+    state->vtkglEnable(GL_STENCIL_TEST);
+    state->vtkglStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    state->vtkglStencilMask(0);
+  }
+  else
+  {
+    state->vtkglDisable(GL_STENCIL_TEST);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationSlabPasses::DrawSlices(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  const Parameters& p, vtkShaderProgram* program, vtkOpenGLVertexArrayObject* vao)
+{
+  // Runs of slices: one near-bound group each (the stencil test lets group g through where
+  // the near bound's group is <= g; without the near bound the reference 254 lets every
+  // pixel through but the terminated ones), and with early ray termination at most
+  // TerminationInterval slices, after which the opaque pixels are marked (stencil 255).
+  // Opacity only grows front to back: a marked pixel stays opaque, and its later slabs
+  // would change it by less than 1 - threshold of their colour.
+  vtkOpenGLState* state = win->GetState();
+  const bool nearBound = p.Skip && p.NearBound;
+  const int groupSize = std::max(p.GroupSize, 1);
+  const int interval = p.Terminate ? std::max(p.TerminationInterval, 1) : 0;
+  int sinceMask = 0;
+  for (size_t i = 0; i < this->Planes.size();)
+  {
+    const int g = nearBound ? this->Planes[i][0] / groupSize : 254;
+    const int start = this->Planes[i][1];
+    int end = start;
+    for (; i < this->Planes.size() && (!nearBound || this->Planes[i][0] / groupSize == g) &&
+         (interval == 0 || sinceMask < interval);
+         ++i, ++sinceMask)
+    {
+      end = this->Planes[i][1] + this->Planes[i][2];
+    }
+    state->vtkglStencilFunc(GL_GEQUAL, std::min(g, 254), 0xFF);
+    glDrawArrays(GL_TRIANGLES, start, end - start);
+    if (interval > 0 && sinceMask >= interval && i < this->Planes.size())
+    {
+      std::string error;
+      if (!p.Accumulation->MarkOpaque(
+            win, p.TerminationThreshold, p.TerminationFetch, this->SliceRect, error))
+      {
+        vtkErrorWithObjectMacro(owner, "Cannot terminate rays: " << error << ".");
+        return false;
+      }
+      ++this->TerminationPasses;
+      sinceMask = 0;
+      // The slices' program, vertex array and tests again.
+      win->GetShaderCache()->ReadyShaderProgram(program);
+      vao->Bind();
+      SetSliceTests(win, p);
+    }
+  }
   return true;
 }
 

@@ -5,10 +5,11 @@
  *
  * Owns the frame's CPU geometry (the slices, the entry surface and, with back-sample
  * reuse, the exit surface, in one vertex buffer; the slices' plane list), its GL vertex
- * buffer and the three passes' vertex arrays. Draw runs the passes back to front (exit,
- * slices, entry), each with its shader variant (vtkPreIntegrationSlabShaders), its
+ * buffer and the three passes' vertex arrays. Draw runs the passes front to back (entry,
+ * slices, exit), each with its shader variant (vtkPreIntegrationSlabShaders), its
  * blending and, for bounded slices, the depth/stencil test against the empty-space
- * bounds.
+ * bounds; with early ray termination, every few slices the accumulation target marks
+ * its opaque pixels in the stencil, which the next slices test before their shader.
  *
  * Knows nothing of the vtkVolumeProperty (the table texture and its scale/bias come in
  * ready), nothing of how the bounds were drawn, and nothing of the window's lifetime
@@ -51,13 +52,13 @@ public:
 
   /**
    * Builds the frame's geometry on the CPU: the slices of the whole box, or with skip of
-   * the sub-box [subLo, subHi] (index coordinates) on the whole box's plane lattice; the
-   * entry surface; with reuse the exit surface.
+   * the sub-box [subLo, subHi] (index coordinates) on the whole box's plane lattice,
+   * nearest first; the entry surface; with reuse the exit surface.
    */
   Geometry Build(const vtkPreIntegrationFrame& frame, bool skip, const double subLo[3],
     const double subHi[3], bool reuse);
 
-  /** The slices built, {m, first vertex, vertex count} each. */
+  /** The slices built, nearest first, {m, first vertex, vertex count} each. */
   const std::vector<std::array<int, 3>>& GetPlanes() const { return this->Planes; }
 
   /** Uploads the geometry built; false on failure. */
@@ -77,6 +78,10 @@ public:
     bool NearBound = false; // in the stencil attachment
     bool FarBound = false;  // in the depth attachment
     int GroupSize = 1;      // slices per stencil group
+    bool Terminate = false; // early ray termination (a depth/stencil attachment is bound)
+    int TerminationInterval = 8; // slices between two masks of the opaque pixels
+    float TerminationThreshold = 1.0f; // the accumulated opacity of a done pixel
+    bool TerminationFetch = false;     // the masks read the target by framebuffer fetch
     int SamplesPerSlab = 1;
     vtkPreIntegrationAccumulationBuffer* Accumulation = nullptr; // begun
     // Blend modes other than composite (vtkPreIntegrationBlendModes).
@@ -89,12 +94,16 @@ public:
   };
 
   /**
-   * Draws the passes back to front: the exit slabs (reuse only), the slices, the entry
-   * slabs. The caller has blending on (premultiplied), depth and stencil tests off, and
-   * restores the GL state afterwards. Errors are reported on owner (and end the draw).
+   * Draws the passes front to back: the entry slabs, the slices, the exit slabs (reuse
+   * only). The caller has blending on (premultiplied, front to back), depth and stencil
+   * tests off, and restores the GL state afterwards. Errors are reported on owner (and
+   * end the draw).
    */
   void Draw(vtkObject* owner, vtkOpenGLRenderWindow* win, const vtkPreIntegrationFrame& frame,
     const Geometry& geometry, const Parameters& p);
+
+  /** How many masks of opaque pixels the last Draw made (early ray termination). */
+  int GetLastTerminationPasses() const { return this->TerminationPasses; }
 
   /** Bytes of the uploaded vertex buffer. */
   size_t GetMemorySize() const;
@@ -112,6 +121,16 @@ private:
   // One pass over the vertices [first, first + count); false after an error.
   bool DrawPass(vtkObject* owner, vtkOpenGLRenderWindow* win, const vtkPreIntegrationFrame& frame,
     double zTop, const Parameters& p, int pass, int first, int count);
+  // The slice pass's draws (program and vertex array bound): runs of slices of one
+  // near-bound group and, with early ray termination, of at most TerminationInterval
+  // slices, each run but the last followed by a mask of the opaque pixels. False after
+  // an error.
+  bool DrawSlices(vtkObject* owner, vtkOpenGLRenderWindow* win, const Parameters& p,
+    vtkShaderProgram* program, vtkOpenGLVertexArrayObject* vao);
+  // SliceRect from the slices' vertices (Build).
+  void BoundSlices(const vtkPreIntegrationFrame& frame);
+  // The slice pass's depth and stencil tests (set again after each mask).
+  static void SetSliceTests(vtkOpenGLRenderWindow* win, const Parameters& p);
   // Whether the passes get shading's code and uniforms: composite with shading or gradient
   // opacity, the isosurface with ShadeOn (lit, as VTK 9.1's); the other blend modes are unlit.
   static bool IsLit(const Parameters& p);
@@ -122,6 +141,8 @@ private:
   std::vector<std::array<double, 24>> SubBox; // the part of the box sliced, eye space
   std::vector<std::array<int, 3>> Planes;     // per slice: m, first vertex, vertex count
   std::vector<float> Vertices;
+  int TerminationPasses = 0;
+  double SliceRect[4] = { -1.0, -1.0, 1.0, 1.0 }; // the slices' bounds, NDC (x, y lo; hi)
 
   vtkSmartPointer<vtkOpenGLBufferObject> VBO;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> SliceVAO;

@@ -40,6 +40,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define REUSE_BACK_SAMPLES\n";
   }
+  if (v.Reuse && pass == EntryPass)
+  {
+    defs << "#define REUSE_ENTRY\n"; // keeps its back sample for the first slice
+  }
   if (pass == SlicePass)
   {
     defs << "#define SLICE_PASS\n";

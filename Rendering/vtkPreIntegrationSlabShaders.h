@@ -37,9 +37,9 @@ public:
   {
     int Pass = SlicePass;
     bool PreIntegrated = true;
-    bool Reuse = false;      // back-sample reuse (slice pass: REUSE_BACK_SAMPLES)
+    bool Reuse = false;      // back-sample reuse (REUSE_BACK_SAMPLES, entry: REUSE_ENTRY)
     int SamplesPerSlab = 1;  // pre-integrated sub-slabs
-    bool EarlyTests = false; // slice pass with the empty-space bounds
+    bool EarlyTests = false; // slice pass with the empty-space bounds or termination
     int BlendMode = 0;       // vtkPreIntegrationBlendModes::Mode (0: composite)
     int IsoValues = 0;       // isosurface mode: the number of iso-values
     bool Cropping = false;   // a cropping region mask (CROPPING)
