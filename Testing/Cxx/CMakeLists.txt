@@ -38,6 +38,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperWindowLifetime.cxx
   TestPreIntegratedVolumeMapperResources.cxx
   TestPreIntegratedVolumeMapperReuse.cxx
+  TestPreIntegratedVolumeMapperTermination.cxx
   TestPreIntegratedVolumeMapperTypes.cxx
   TestPreIntegratedVolumeMapperUploads.cxx
   )

@@ -69,6 +69,11 @@ foreach (_case IN ITEMS rotated-sharp spacing-sharp posed-sharp parallel-sharp r
     gradient-opacity shaded-gradient-opacity light-kit)
   preint_add_python_test(MapperShadedQuality-${_case} TestMapperShadedQuality.py ${_case})
 endforeach ()
+# Early ray termination (issue 12): on and off within 0.1 dB of each other against the
+# reference on the quality tests' frames: every standard scene (sharp and smooth TFs, both
+# modes; an opaque TF) and every shaded case.
+preint_add_python_test(MapperTermination-standard TestMapperTermination.py all)
+preint_add_python_test(MapperTermination-shaded TestMapperTermination.py shaded)
 # The C++ regression-image scene from Python, against the same baselines, with numeric
 # checks (baseline, CPU slicing emulation, reference).
 foreach (_mode IN ITEMS pre-integrated post-classification)
