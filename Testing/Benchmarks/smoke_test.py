@@ -5,7 +5,8 @@ Runs every benchmark on tiny synthetic scenes (build/bench/RESULTS-quick.md and
 build/bench/bench-quality.png, never RESULTS.md) and checks that the report is whole:
 each section present, the mapper table has its six scene rows and its shaded table
 three (ours shaded pre and post, VTK's shaded GPU ray caster, the gradient texture's
-memory), the quality sweep has its shaded scene, the plot is a fresh PNG,
+memory), the quality sweep has its shaded scene, the early-ray-termination table its five transfer
+functions and the first-frame table its three scenes, the plot is a fresh PNG,
 and the quality sweep says what the product is for (pre-integrated well above
 post-classification at one slice per voxel). Times are not judged: tiny scenes measure
 overheads, not rendering.
@@ -36,7 +37,7 @@ def main():
         print(proc.stderr[-4000:])
         fail("run.py --quick exited with %d" % proc.returncode)
     report = (build / "bench" / "RESULTS-quick.md").read_text()
-    for name in ("table", "mapper", "quality"):
+    for name in ("table", "mapper", "quality", "termination", "firstframe"):
         if "<!-- BEGIN %s -->" % name not in report:
             fail("section %s missing" % name)
     rows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| (?:sharp|smooth) \|", report, re.M)
@@ -67,6 +68,14 @@ def main():
         cells = [c.strip() for c in m.group(1).split("|")]
         return float(cells[cols.index("×1")].split("/")[0])
 
+    # Early ray termination: its five TF rows (on, off, ratio); the first frame: three scenes.
+    trows = re.findall(r"^\| [^|]+ \| (?:opaque|transparent) \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \|",
+                       report, re.M)
+    if len(trows) != 5:
+        fail("termination table: %d rows, expected 5" % len(trows))
+    frows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \(\w[\w ]*\) \| [0-9]+ \|", report, re.M)
+    if len(frows) != 3:
+        fail("first-frame table: %d rows, expected 3" % len(frows))
     pre, post = psnr_at_1("ours pre-integrated"), psnr_at_1("ours post-classification")
     print("quick sweep at 1 slice/voxel: pre-integrated %.2f dB, post-classification %.2f dB"
           % (pre, post))
