@@ -211,32 +211,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   }
 
   vtkTextureObject* volumeTex = this->Volume.GetTexture();
-  const int filter = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
-    ? vtkTextureObject::Nearest
-    : vtkTextureObject::Linear;
-  volumeTex->SetMinificationFilter(filter);
-  volumeTex->SetMagnificationFilter(filter);
-  volumeTex->Activate();
-  table.Texture->Activate();
-  if (frame.UseDepth)
-  {
-    this->Depth.GetTexture()->Activate();
-  }
-  vtkTextureObject* front = nullptr;
-  if (this->Shading.IsActive())
-  {
-    this->Shading.Activate();
-    // A cached entry keeps its front table when the lighting weights change.
-    front = this->Shading.GetShade() &&
-        self->GetSlabLighting() == vtkPreIntegratedVolumeMapper::FrontWeightedLighting
-      ? table.FrontTexture.Get()
-      : nullptr;
-    if (front)
-    {
-      front->Activate();
-    }
-  }
-
+  vtkTextureObject* front = this->ActivateTextures(self, info, frame, table);
   vtkPreIntegrationSlabPasses::Parameters p;
   p.VolumeTexture = volumeTex;
   p.TableTexture = table.Texture;
@@ -268,24 +243,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   self->LastEarlyRayTermination = terminate;
   self->LastNumberOfTerminationPasses = this->Slabs.GetLastTerminationPasses();
 
-  if (front)
-  {
-    front->Deactivate();
-  }
-  if (p.Shading)
-  {
-    this->Shading.Deactivate();
-  }
-  if (frame.UseDepth)
-  {
-    this->Depth.GetTexture()->Deactivate();
-  }
-  if (p.BlendTexture)
-  {
-    p.BlendTexture->Deactivate();
-  }
-  table.Texture->Deactivate();
-  volumeTex->Deactivate();
+  this->DeactivateTextures(frame, table, p);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_STENCIL_TEST);
   state->vtkglEnable(GL_BLEND); // the composite blends "over" (the reusing pass did not)
@@ -302,6 +260,65 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
     return;
   }
   self->LastNumberOfSlices = geometry.Slices;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPreIntegratedVolumeMapper::vtkInternals::ActivateTextures(
+  vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info,
+  const vtkPreIntegrationFrame& frame, const vtkPreIntegrationTableTextures::Entry& table)
+{
+  vtkTextureObject* volumeTex = this->Volume.GetTexture();
+  const int filter = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? vtkTextureObject::Nearest
+    : vtkTextureObject::Linear;
+  volumeTex->SetMinificationFilter(filter);
+  volumeTex->SetMagnificationFilter(filter);
+  volumeTex->Activate();
+  table.Texture->Activate();
+  if (frame.UseDepth)
+  {
+    this->Depth.GetTexture()->Activate();
+  }
+  vtkTextureObject* front = nullptr;
+  if (this->Shading.IsActive())
+  {
+    this->Shading.Activate();
+    // A cached entry keeps its front table when the lighting weights change.
+    front = this->Shading.GetShade() &&
+        self->GetSlabLighting() == vtkPreIntegratedVolumeMapper::FrontWeightedLighting
+      ? table.FrontTexture.Get()
+      : nullptr;
+    if (front)
+    {
+      front->Activate();
+    }
+  }
+  return front;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
+  const vtkPreIntegrationFrame& frame, const vtkPreIntegrationTableTextures::Entry& table,
+  const vtkPreIntegrationSlabPasses::Parameters& p)
+{
+  if (p.FrontTexture)
+  {
+    p.FrontTexture->Deactivate();
+  }
+  if (p.Shading)
+  {
+    this->Shading.Deactivate();
+  }
+  if (frame.UseDepth)
+  {
+    this->Depth.GetTexture()->Deactivate();
+  }
+  if (p.BlendTexture)
+  {
+    p.BlendTexture->Deactivate();
+  }
+  table.Texture->Deactivate();
+  this->Volume.GetTexture()->Deactivate();
 }
 
 //------------------------------------------------------------------------------

@@ -133,6 +133,14 @@ private:
     const vtkPreIntegrationTableTextures::Entry& table,
     const vtkPreIntegrationSlabPasses::Geometry& geometry, bool skip, bool reuse,
     bool nearBound, bool farBound, bool terminate);
+  // DrawSlabs' texture units: bound before the passes (returns the front-weighted table
+  // where the shading uses it), released after.
+  vtkTextureObject* ActivateTextures(vtkPreIntegratedVolumeMapper* self,
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+    const vtkPreIntegrationTableTextures::Entry& table);
+  void DeactivateTextures(const vtkPreIntegrationFrame& frame,
+    const vtkPreIntegrationTableTextures::Entry& table,
+    const vtkPreIntegrationSlabPasses::Parameters& p);
 
   // The blend modes' scalar range (VTK's normalized scalar) and the passes' parameters.
   double BlendScalarRange[2] = { 0.0, 1.0 };
