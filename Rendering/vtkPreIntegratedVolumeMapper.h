@@ -225,6 +225,9 @@ public:
    * following slices test before their shader runs: an opaque pixel costs nothing more.
    * What is left out changes a pixel by less than 1 - threshold of its colour. Not in the
    * maximum, minimum, average and additive modes (no ray of theirs is ever done).
+   * Where fewer than 2 % of the sliced pixels became opaque in a frame, the masks cost
+   * more than they save: the next 7 frames go without them (the same picture), then it
+   * is tried again, at once when the mapper, the property or the data change.
    * GetLastEarlyRayTermination() tells whether the last render terminated rays,
    * GetLastNumberOfTerminationPasses() how many masks it made.
    */

@@ -8,6 +8,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkTextureObject.h"
+#include "vtkImageData.h"
 #include "vtkContourValues.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -130,7 +131,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // Early ray termination: where slabs are composited ("over"; not the modes that take a
   // maximum, minimum or sum, whose rays are never done).
   const bool terminate = self->EarlyRayTermination &&
-    vtkPreIntegrationBlendModes::IsComposited(info.BlendMode) && this->SupportsTermination();
+    vtkPreIntegrationBlendModes::IsComposited(info.BlendMode) && this->SupportsTermination() &&
+    this->TerminationWanted(self, win, info);
 
   std::string error;
   if (frame.UseDepth &&
@@ -235,6 +237,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.TerminationInterval = self->EarlyRayTerminationInterval;
   p.TerminationThreshold = static_cast<float>(self->EarlyRayTerminationThreshold);
   p.TerminationFetch = terminate && this->SupportsFramebufferFetch();
+  p.CountMarks = terminate && this->TerminationPending;
   p.SamplesPerSlab = self->SamplesPerSlab;
   p.Accumulation = &this->Accumulation;
   p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
@@ -260,6 +263,43 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
     return;
   }
   self->LastNumberOfSlices = geometry.Slices;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::TerminationWanted(
+  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationInputInfo& info)
+{
+  // The last mask of a frame counts the pixels that ended (read a frame later, when its
+  // work is done). Where fewer than TerminationMinimumOpaque of the slices' pixels did,
+  // the masks and the stencil test cost more than they save: the next
+  // TerminationRestFrames frames go without them (the same picture, within what the
+  // threshold leaves out), then it is tried again; at once when the mapper, the property
+  // (its transfer functions) or the data change. The camera's changes wait for the try.
+  const vtkMTimeType key = std::max(
+    { self->GetMTime(), info.Property->GetMTime(), info.Image->GetMTime() });
+  if (key != this->TerminationKey)
+  {
+    this->TerminationKey = key;
+    this->TerminationRest = 0;
+    this->TerminationPending = false;
+  }
+  if (this->TerminationPending)
+  {
+    this->TerminationPending = false;
+    const double opaque = this->Accumulation.ReadMarks();
+    if (opaque >= 0.0 && opaque < TerminationMinimumOpaque)
+    {
+      this->TerminationRest = TerminationRestFrames;
+    }
+  }
+  if (this->TerminationRest > 0)
+  {
+    --this->TerminationRest;
+    return false;
+  }
+  this->TerminationPending = this->Accumulation.ResetMarks(win);
+  return true;
 }
 
 //------------------------------------------------------------------------------

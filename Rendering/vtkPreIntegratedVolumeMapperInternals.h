@@ -107,6 +107,16 @@ public:
   bool SupportsFramebufferFetch();
   bool SupportsBounds();
   bool SupportsTermination();
+  // Early ray termination rests where almost no ray ends: after a frame in which fewer
+  // than TerminationMinimumOpaque of the sliced pixels became opaque, the next
+  // TerminationRestFrames frames draw no masks (TerminationWanted).
+  static constexpr int TerminationRestFrames = 7;
+  static constexpr double TerminationMinimumOpaque = 0.02;
+  int TerminationRest = 0;         // frames left to rest
+  bool TerminationPending = false; // the last frame counted its opaque pixels, unread
+  vtkMTimeType TerminationKey = 0; // the mapper's, property's and data's MTime then
+  bool TerminationWanted(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationInputInfo& info);
 
   // --- Frame set-up (vtkPreIntegratedVolumeMapperFrame.cxx) ---
 

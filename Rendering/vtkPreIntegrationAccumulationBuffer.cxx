@@ -129,21 +129,29 @@ bool vtkPreIntegrationAccumulationBuffer::Begin(vtkOpenGLRenderWindow* window, i
 }
 
 bool vtkPreIntegrationAccumulationBuffer::MarkOpaque(vtkOpenGLRenderWindow* window,
-  float threshold, bool fetch, const double rect[4], std::string& error)
+  float threshold, bool fetch, const double rect[4], std::string& error, bool count)
 {
-  if (!this->MaskQuad || this->MaskFetch != fetch)
+  if (this->MaskFetch != fetch)
   {
-    std::string fs = vtkPreIntegrationTerminationFS;
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::PreIntegration::Defines", fetch ? "#define FETCH\n" : "");
-    if (this->MaskQuad)
+    for (auto& quad : this->MaskQuads)
     {
-      this->MaskQuad->ReleaseGraphicsResources(window);
+      if (quad)
+      {
+        quad->ReleaseGraphicsResources(window);
+        quad.reset();
+      }
     }
-    this->MaskQuad.reset(new vtkOpenGLQuadHelper(window, nullptr, fs.c_str(), ""));
     this->MaskFetch = fetch;
   }
-  if (!this->MaskQuad->Program)
+  std::unique_ptr<vtkOpenGLQuadHelper>& mask = this->MaskQuads[count ? 1 : 0];
+  if (!mask)
+  {
+    std::string fs = vtkPreIntegrationTerminationFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::PreIntegration::Defines",
+      std::string(fetch ? "#define FETCH\n" : "") + (count ? "#define COUNT\n" : ""));
+    mask.reset(new vtkOpenGLQuadHelper(window, nullptr, fs.c_str(), ""));
+  }
+  if (!mask->Program)
   {
     error = "could not compile the early ray termination shader";
     return false;
@@ -173,13 +181,27 @@ bool vtkPreIntegrationAccumulationBuffer::MarkOpaque(vtkOpenGLRenderWindow* wind
   {
     return true; // no slice on screen
   }
+  if (!this->Marks && !this->ResetMarks(window))
+  {
+    error = "could not allocate the termination flag";
+    return false;
+  }
   state->vtkglEnable(GL_SCISSOR_TEST);
   state->vtkglScissor(box[0], box[1], box[2] - box[0], box[3] - box[1]);
-  window->GetShaderCache()->ReadyShaderProgram(this->MaskQuad->Program);
-  this->MaskQuad->Program->SetUniformf("threshold", threshold);
+  window->GetShaderCache()->ReadyShaderProgram(mask->Program);
+  mask->Program->SetUniformf("threshold", threshold);
+  if (count)
+  {
+    // Image unit 0 is free while the mask draws (the slab shaders use none).
+    glBindImageTexture(0, this->Marks->GetHandle(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    mask->Program->SetUniformi("marked", 0);
+    // The shader counts the pixels whose coordinates are multiples of 8.
+    this->MarkArea = static_cast<double>((box[2] + 7) / 8 - (box[0] + 7) / 8) *
+      ((box[3] + 7) / 8 - (box[1] + 7) / 8);
+  }
   if (fetch)
   {
-    this->MaskQuad->Render(); // reads the target in place
+    mask->Render(); // reads the target in place
   }
   else
   {
@@ -194,9 +216,13 @@ bool vtkPreIntegrationAccumulationBuffer::MarkOpaque(vtkOpenGLRenderWindow* wind
       glTextureBarrierNV();
     }
     this->Color->Activate();
-    this->MaskQuad->Program->SetUniformi("accumulation", this->Color->GetTextureUnit());
-    this->MaskQuad->Render();
+    mask->Program->SetUniformi("accumulation", this->Color->GetTextureUnit());
+    mask->Render();
     this->Color->Deactivate();
+  }
+  if (count)
+  {
+    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   }
   state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -261,12 +287,16 @@ void vtkPreIntegrationAccumulationBuffer::Drop()
 {
   // The quad's vertex array would be deleted in the current context: kept, like the rest.
   this->Quad.release(); // NOLINT(bugprone-unused-return-value): a deliberate leak
-  this->MaskQuad.release(); // NOLINT(bugprone-unused-return-value): likewise
+  for (auto& quad : this->MaskQuads)
+  {
+    quad.release(); // NOLINT(bugprone-unused-return-value): likewise
+  }
   vtkPreIntegrationAbandon(this->Framebuffer);
   this->Framebuffer = nullptr;
   this->Color = nullptr;
   this->Previous = nullptr;
   this->DepthStencil = nullptr;
+  this->Marks = nullptr;
   this->Size[0] = this->Size[1] = 0;
 }
 
@@ -277,10 +307,13 @@ void vtkPreIntegrationAccumulationBuffer::ReleaseGraphicsResources(vtkWindow* wi
     this->Quad->ReleaseGraphicsResources(window);
     this->Quad.reset();
   }
-  if (this->MaskQuad)
+  for (auto& quad : this->MaskQuads)
   {
-    this->MaskQuad->ReleaseGraphicsResources(window);
-    this->MaskQuad.reset();
+    if (quad)
+    {
+      quad->ReleaseGraphicsResources(window);
+      quad.reset();
+    }
   }
   if (this->Framebuffer)
   {
@@ -302,7 +335,53 @@ void vtkPreIntegrationAccumulationBuffer::ReleaseGraphicsResources(vtkWindow* wi
     this->DepthStencil->ReleaseGraphicsResources(window);
     this->DepthStencil = nullptr;
   }
+  if (this->Marks)
+  {
+    this->Marks->ReleaseGraphicsResources(window);
+    this->Marks = nullptr;
+  }
   this->Size[0] = this->Size[1] = 0;
+}
+
+bool vtkPreIntegrationAccumulationBuffer::ResetMarks(vtkOpenGLRenderWindow* window)
+{
+  const unsigned int zero = 0;
+  this->MarkArea = 0.0;
+  if (!this->Marks)
+  {
+    this->Marks = vtkSmartPointer<vtkTextureObject>::New();
+    this->Marks->SetContext(window);
+    this->Marks->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Marks->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->Marks->SetInternalFormat(GL_R32UI);
+    this->Marks->SetFormat(GL_RED_INTEGER);
+    this->Marks->SetDataType(GL_UNSIGNED_INT);
+    if (!this->Marks->Create2DFromRaw(1, 1, 1, VTK_UNSIGNED_INT, const_cast<unsigned int*>(&zero)))
+    {
+      this->Marks = nullptr;
+      return false;
+    }
+    return true;
+  }
+  this->Marks->Activate(); // (a unit of its own: Bind would take the active one's)
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  this->Marks->Deactivate();
+  return true;
+}
+
+double vtkPreIntegrationAccumulationBuffer::ReadMarks()
+{
+  if (!this->Marks || this->MarkArea <= 0.0)
+  {
+    return -1.0;
+  }
+  // The masks' image stores must be visible to the read.
+  glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
+  unsigned int value = 0;
+  this->Marks->Activate();
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &value);
+  this->Marks->Deactivate();
+  return value / this->MarkArea;
 }
 
 vtkIdType vtkPreIntegrationAccumulationBuffer::GetMemorySize() const

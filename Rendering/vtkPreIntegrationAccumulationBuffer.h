@@ -58,10 +58,21 @@ public:
    * sampled after a glTextureBarrier (which makes llvmpipe finish the queued slices).
    * Only the pixels of rect (normalized device coordinates: x, y low; x, y high; a pixel
    * of margin added) are drawn, with the scissor test; the scissor is the whole target
-   * again afterwards. Returns false and sets error when the shader fails.
+   * again afterwards. With count, the marked pixels are counted (ResetMarks, ReadMarks).
+   * Returns false and sets error when the shader fails.
    */
   bool MarkOpaque(vtkOpenGLRenderWindow* window, float threshold, bool fetch,
-    const double rect[4], std::string& error);
+    const double rect[4], std::string& error, bool count = false);
+
+  /**
+   * The termination counter: a MarkOpaque with count adds 1 per pixel it marks on the
+   * grid of one pixel in 8 x 8 (and keeps the grid's size in its rectangle). ResetMarks sets it to 0 (allocating it: a 1 x 1 R32UI
+   * texture; false when that fails); ReadMarks returns the count over that area (the
+   * fraction of its pixels found opaque), -1 when nothing was counted since the reset
+   * (or the counter was released with the target). The read waits for the masks drawn.
+   */
+  bool ResetMarks(vtkOpenGLRenderWindow* window);
+  double ReadMarks();
 
   /** Rebinds the framebuffers bound before Begin, without compositing (after an error). */
   void Abort(vtkOpenGLRenderWindow* window);
@@ -108,10 +119,12 @@ private:
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Previous;
   vtkSmartPointer<vtkTextureObject> DepthStencil;
+  vtkSmartPointer<vtkTextureObject> Marks; // the termination counter (ResetMarks)
+  double MarkArea = 0.0;                   // pixels the counting mask covered
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
-  std::unique_ptr<vtkOpenGLQuadHelper> MaskQuad; // MarkOpaque's
-  bool MaskFetch = false;                        // MaskQuad reads by framebuffer fetch
+  std::unique_ptr<vtkOpenGLQuadHelper> MaskQuads[2]; // MarkOpaque's: plain, counting
+  bool MaskFetch = false; // MaskQuads read by framebuffer fetch
   int Size[2] = { 0, 0 };
   float Scale = 1.0f;
   float Bias = 0.0f;

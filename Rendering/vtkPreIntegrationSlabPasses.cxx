@@ -376,6 +376,20 @@ bool vtkPreIntegrationSlabPasses::DrawSlices(vtkObject* owner, vtkOpenGLRenderWi
       SetSliceTests(win, p);
     }
   }
+  if (interval > 0 && p.CountMarks)
+  {
+    // The pixels that ended (the mapper rests the masks where almost none do).
+    std::string error;
+    if (!p.Accumulation->MarkOpaque(
+          win, p.TerminationThreshold, p.TerminationFetch, this->SliceRect, error, true))
+    {
+      vtkErrorWithObjectMacro(owner, "Cannot terminate rays: " << error << ".");
+      return false;
+    }
+    win->GetShaderCache()->ReadyShaderProgram(program);
+    vao->Bind();
+    SetSliceTests(win, p);
+  }
   return true;
 }
 

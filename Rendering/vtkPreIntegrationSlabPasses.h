@@ -82,6 +82,7 @@ public:
     int TerminationInterval = 8; // slices between two masks of the opaque pixels
     float TerminationThreshold = 1.0f; // the accumulated opacity of a done pixel
     bool TerminationFetch = false;     // the masks read the target by framebuffer fetch
+    bool CountMarks = false; // one more mask after the slices counts the opaque pixels
     int SamplesPerSlab = 1;
     vtkPreIntegrationAccumulationBuffer* Accumulation = nullptr; // begun
     // Blend modes other than composite (vtkPreIntegrationBlendModes).

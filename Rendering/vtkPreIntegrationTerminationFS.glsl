@@ -4,6 +4,9 @@
 #extension GL_EXT_shader_framebuffer_fetch : require
 #extension GL_ARB_explicit_attrib_location : require
 #endif
+#ifdef COUNT
+#extension GL_ARB_shader_image_load_store : require
+#endif
 
 // Early ray termination's mask pass of vtkPreIntegratedVolumeMapper: over the float
 // accumulation target (premultiplied RGBA, slabs composited front to back), the pixels
@@ -16,6 +19,11 @@
 // order of the draws, so the slices' queued work need not be finished first (llvmpipe
 // would otherwise rasterize everything queued before this draw may sample the target).
 // Otherwise it is sampled as a texture after a glTextureBarrier.
+//
+// COUNT: every marked pixel of the grid of one pixel in 8 x 8 also adds 1 to the 1 x 1
+// counter image: the last mask of a frame estimates the fraction of its pixels that are
+// opaque, so that the mapper can rest the masks where almost no ray ends. (A variant of
+// its own: with the image access in it, every mask of llvmpipe's was slower.)
 
 in vec2 texCoord; // texel centres at the viewport's pixel centres
 #ifdef FETCH
@@ -25,6 +33,9 @@ uniform sampler2D accumulation;
 //VTK::Output::Dec
 #endif
 uniform float threshold; // EarlyRayTerminationThreshold (default 1 - 1/1024)
+#ifdef COUNT
+layout(r32ui) uniform coherent uimage2D marked; // the counter
+#endif
 
 void main()
 {
@@ -35,11 +46,25 @@ void main()
   {
     discard;
   }
+#ifdef COUNT
+  // (One pixel in 8 x 8 is counted: atomics on one address are slow on llvmpipe.)
+  if (all(equal(ivec2(gl_FragCoord.xy) & 7, ivec2(0))))
+  {
+    imageAtomicAdd(marked, ivec2(0), 1u);
+  }
+#endif
 #else
   if (texture(accumulation, texCoord).a < threshold)
   {
     discard;
   }
+#ifdef COUNT
+  // (One pixel in 8 x 8 is counted: atomics on one address are slow on llvmpipe.)
+  if (all(equal(ivec2(gl_FragCoord.xy) & 7, ivec2(0))))
+  {
+    imageAtomicAdd(marked, ivec2(0), 1u);
+  }
+#endif
   gl_FragData[0] = vec4(0.0);
 #endif
 }

@@ -6,7 +6,8 @@
 // fragments with it on (the masks' fragments fail the depth test, so they are not counted:
 // without termination, or with masks that the slices did not honour, the count would be
 // the same as off's). On a transparent scene nothing terminates (the same pixels and
-// fragment count); the maximum, minimum, average and additive modes never terminate.
+// fragment count), and the frame after the first rests (no masks: the first found no
+// opaque pixel; TestMapperTerminationRest.py follows the rest over frames); the maximum, minimum, average and additive modes never terminate.
 #include "PreIntegrationMapperTestUtilities.h"
 
 #include "vtkContourValues.h"
@@ -166,14 +167,15 @@ int TestPreIntegratedVolumeMapperTermination(int, char*[])
     }
   }
 
-  // A transparent scene: no pixel reaches the threshold, so nothing changes.
+  // A transparent scene: no pixel reaches the threshold, so nothing changes; the warm-up
+  // frame's last mask counted no opaque pixel, so the measured frame rests.
   {
     vtkSmartPointer<vtkVolumeProperty> faint = SmoothProperty(0.0, 255.0, 0.02);
     const Frame off = Render(img, faint, none, false, "transparent");
     const Frame on = Render(img, faint, none, true, "transparent");
     std::printf("transparent          fragments on / off %u / %u, masks %d\n", on.Samples,
       off.Samples, on.Masks);
-    Check(on.Terminated, "transparent: termination applies");
+    Check(!on.Terminated && on.Masks == 0, "transparent: termination rests (no masks)");
     Check(on.Pixels == off.Pixels, "transparent: the same pixels");
     Check(on.Samples == off.Samples, "transparent: the same fragments (the masks pass none)");
   }

@@ -71,9 +71,11 @@ foreach (_case IN ITEMS rotated-sharp spacing-sharp posed-sharp parallel-sharp r
 endforeach ()
 # Early ray termination (issue 12): on and off within 0.1 dB of each other against the
 # reference on the quality tests' frames: every standard scene (sharp and smooth TFs, both
-# modes; an opaque TF) and every shaded case.
+# modes; an opaque TF) and every shaded case; and that it rests (no masks) where almost no
+# ray ends, and only there.
 preint_add_python_test(MapperTermination-standard TestMapperTermination.py all)
 preint_add_python_test(MapperTermination-shaded TestMapperTermination.py shaded)
+preint_add_python_test(MapperTerminationRest TestMapperTerminationRest.py)
 # The C++ regression-image scene from Python, against the same baselines, with numeric
 # checks (baseline, CPU slicing emulation, reference).
 foreach (_mode IN ITEMS pre-integrated post-classification)
