@@ -29,6 +29,7 @@ import vtk
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
+from TestMapperCompatibility import Events  # warnings and errors a VTK object sends
 
 # case -> (shade, gradient opacity ("constant" | "ramp" | None), lights, limit dB)
 CASES = {
@@ -40,25 +41,6 @@ CASES = {
 CONTROL_MARGIN = 8.0
 RAMP_TOP = 0.5
 RATIO_TOLERANCE = 0.1
-
-
-class Events:
-    """Counts the warnings and errors a VTK object sends."""
-
-    def __init__(self, obj):
-        self.warnings, self.errors = [], []
-
-        @vtk.calldata_type(vtk.VTK_STRING)
-        def on_warning(_obj, _event, text):
-            self.warnings.append(text)
-
-        @vtk.calldata_type(vtk.VTK_STRING)
-        def on_error(_obj, _event, text):
-            self.errors.append(text)
-
-        self._keep = (on_warning, on_error)
-        obj.AddObserver("WarningEvent", on_warning)
-        obj.AddObserver("ErrorEvent", on_error)
 
 
 def gradient_opacity(kind, image):
