@@ -6,9 +6,10 @@ run(args) -> markdown text. run.py replaces (or appends) the text between
 "<!-- BEGIN <name> -->" and "<!-- END <name> -->" in RESULTS.md, so each benchmark owns
 its section and leaves the others alone.
 
-  Testing/Benchmarks/run.py [--build build] [--only table|mapper|quality] [--runs 11]
+  Testing/Benchmarks/run.py [--build build] [--only NAME] [--runs 11]
                             [--frames 7] [--rounds 3] [--quick] [--no-write]
 
+NAME: table, mapper, quality, termination, firstframe, slabs (repeatable).
 --quick (the ctest smoke test, label Benchmark): small synthetic scenes, few frames; it
 writes build/bench/RESULTS-quick.md and its plot there, never RESULTS.md or docs/.
 

@@ -6,7 +6,10 @@ build/bench/bench-quality.png, never RESULTS.md) and checks that the report is w
 each section present, the mapper table has its six scene rows and its shaded table
 three (ours shaded pre and post, VTK's shaded GPU ray caster, the gradient texture's
 memory), the quality sweep has its shaded scene, the early-ray-termination table its five transfer
-functions and the first-frame table its three scenes, the plot is a fresh PNG,
+functions, the first-frame table its three scenes and the samples-per-slab table its
+three scenes with a PSNR spread under 2 dB (the same samples; up to 1.2 dB apart on these
+tiny scenes, where the slices' lattice moves the samples by a fraction of a voxel, and
+under 0.3 dB on the real ones), the plot is a fresh PNG,
 and the quality sweep says what the product is for (pre-integrated well above
 post-classification at one slice per voxel). Times are not judged: tiny scenes measure
 overheads, not rendering.
@@ -37,10 +40,14 @@ def main():
         print(proc.stderr[-4000:])
         fail("run.py --quick exited with %d" % proc.returncode)
     report = (build / "bench" / "RESULTS-quick.md").read_text()
-    for name in ("table", "mapper", "quality", "termination", "firstframe"):
+    for name in ("table", "mapper", "quality", "termination", "firstframe", "slabs"):
         if "<!-- BEGIN %s -->" % name not in report:
             fail("section %s missing" % name)
-    rows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| (?:sharp|smooth) \|", report, re.M)
+    def section(name):
+        return report.split("<!-- BEGIN %s -->" % name, 1)[1].split("<!-- END %s -->" % name, 1)[0]
+
+    rows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| (?:sharp|smooth) \|", section("mapper"),
+                      re.M)
     if len(rows) != 6:
         fail("mapper table: %d scene rows, expected 6" % len(rows))
     shaded = report.split("### Shaded, sharp TF", 1)
@@ -76,6 +83,14 @@ def main():
     frows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \(\w[\w ]*\) \| [0-9]+ \|", report, re.M)
     if len(frows) != 3:
         fail("first-frame table: %d rows, expected 3" % len(frows))
+    # Samples per slab: the three scenes, each at one sampling, nearly the same picture
+    # (a k that drew wrong would be tens of dB off).
+    spreads = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| sharp \| 1 \| .* \| ([0-9.]+) dB \|$",
+                         section("slabs"), re.M)
+    if len(spreads) != 3:
+        fail("samples-per-slab table: %d rows, expected 3" % len(spreads))
+    if not all(float(x) < 2.0 for x in spreads):
+        fail("samples per slab: the same samples differ by %s dB" % ", ".join(spreads))
     pre, post = psnr_at_1("ours pre-integrated"), psnr_at_1("ours post-classification")
     print("quick sweep at 1 slice/voxel: pre-integrated %.2f dB, post-classification %.2f dB"
           % (pre, post))
