@@ -8,8 +8,8 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkTextureObject.h"
-#include "vtkImageData.h"
 #include "vtkContourValues.h"
+#include "vtkImageData.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 

@@ -181,9 +181,9 @@ bool vtkPreIntegrationAccumulationBuffer::MarkOpaque(vtkOpenGLRenderWindow* wind
   {
     return true; // no slice on screen
   }
-  if (!this->Marks && !this->ResetMarks(window))
+  if (count && !this->Marks && !this->ResetMarks(window))
   {
-    error = "could not allocate the termination flag";
+    error = "could not allocate the termination counter";
     return false;
   }
   state->vtkglEnable(GL_SCISSOR_TEST);

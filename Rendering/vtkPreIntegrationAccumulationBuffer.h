@@ -66,10 +66,11 @@ public:
 
   /**
    * The termination counter: a MarkOpaque with count adds 1 per pixel it marks on the
-   * grid of one pixel in 8 x 8 (and keeps the grid's size in its rectangle). ResetMarks sets it to 0 (allocating it: a 1 x 1 R32UI
-   * texture; false when that fails); ReadMarks returns the count over that area (the
-   * fraction of its pixels found opaque), -1 when nothing was counted since the reset
-   * (or the counter was released with the target). The read waits for the masks drawn.
+   * grid of one pixel in 8 x 8 (and keeps the grid's size in its rectangle). ResetMarks
+   * sets it to 0 (allocating it: a 1 x 1 R32UI texture; false when that fails);
+   * ReadMarks returns the count over that grid (the fraction of its pixels found
+   * opaque), -1 when nothing was counted since the reset (or the counter was released
+   * with the target). The read waits for the masks drawn.
    */
   bool ResetMarks(vtkOpenGLRenderWindow* window);
   double ReadMarks();
@@ -120,7 +121,7 @@ private:
   vtkSmartPointer<vtkTextureObject> Previous;
   vtkSmartPointer<vtkTextureObject> DepthStencil;
   vtkSmartPointer<vtkTextureObject> Marks; // the termination counter (ResetMarks)
-  double MarkArea = 0.0;                   // pixels the counting mask covered
+  double MarkArea = 0.0;                   // grid pixels the counting mask covered
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   std::unique_ptr<vtkOpenGLQuadHelper> MaskQuads[2]; // MarkOpaque's: plain, counting

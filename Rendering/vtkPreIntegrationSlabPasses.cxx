@@ -361,35 +361,33 @@ bool vtkPreIntegrationSlabPasses::DrawSlices(vtkObject* owner, vtkOpenGLRenderWi
     glDrawArrays(GL_TRIANGLES, start, end - start);
     if (interval > 0 && sinceMask >= interval && i < this->Planes.size())
     {
-      std::string error;
-      if (!p.Accumulation->MarkOpaque(
-            win, p.TerminationThreshold, p.TerminationFetch, this->SliceRect, error))
+      if (!this->MarkOpaque(owner, win, p, program, vao, false))
       {
-        vtkErrorWithObjectMacro(owner, "Cannot terminate rays: " << error << ".");
         return false;
       }
       ++this->TerminationPasses;
       sinceMask = 0;
-      // The slices' program, vertex array and tests again.
-      win->GetShaderCache()->ReadyShaderProgram(program);
-      vao->Bind();
-      SetSliceTests(win, p);
     }
   }
-  if (interval > 0 && p.CountMarks)
+  // The pixels that ended, counted (the mapper rests the masks where almost none do).
+  return interval == 0 || !p.CountMarks || this->MarkOpaque(owner, win, p, program, vao, true);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationSlabPasses::MarkOpaque(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  const Parameters& p, vtkShaderProgram* program, vtkOpenGLVertexArrayObject* vao, bool count)
+{
+  std::string error;
+  if (!p.Accumulation->MarkOpaque(
+        win, p.TerminationThreshold, p.TerminationFetch, this->SliceRect, error, count))
   {
-    // The pixels that ended (the mapper rests the masks where almost none do).
-    std::string error;
-    if (!p.Accumulation->MarkOpaque(
-          win, p.TerminationThreshold, p.TerminationFetch, this->SliceRect, error, true))
-    {
-      vtkErrorWithObjectMacro(owner, "Cannot terminate rays: " << error << ".");
-      return false;
-    }
-    win->GetShaderCache()->ReadyShaderProgram(program);
-    vao->Bind();
-    SetSliceTests(win, p);
+    vtkErrorWithObjectMacro(owner, "Cannot terminate rays: " << error << ".");
+    return false;
   }
+  // The slices' program, vertex array and tests again.
+  win->GetShaderCache()->ReadyShaderProgram(program);
+  vao->Bind();
+  SetSliceTests(win, p);
   return true;
 }
 

@@ -128,6 +128,10 @@ private:
   // an error.
   bool DrawSlices(vtkObject* owner, vtkOpenGLRenderWindow* win, const Parameters& p,
     vtkShaderProgram* program, vtkOpenGLVertexArrayObject* vao);
+  // One termination mask over SliceRect (with count, the counting one), then the slices'
+  // program, vertex array and tests again; errors reported on owner.
+  bool MarkOpaque(vtkObject* owner, vtkOpenGLRenderWindow* win, const Parameters& p,
+    vtkShaderProgram* program, vtkOpenGLVertexArrayObject* vao, bool count);
   // SliceRect from the slices' vertices (Build).
   void BoundSlices(const vtkPreIntegrationFrame& frame);
   // The slice pass's depth and stencil tests (set again after each mask).

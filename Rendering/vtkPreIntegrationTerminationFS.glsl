@@ -43,18 +43,9 @@ void main()
   // (texCoord, in [0, 1], is read so that the quad's texture coordinate attribute, which
   // vtkOpenGLQuadHelper binds, stays in the program.)
   if (accumulated.a < threshold || texCoord.x < -1.0)
-  {
-    discard;
-  }
-#ifdef COUNT
-  // (One pixel in 8 x 8 is counted: atomics on one address are slow on llvmpipe.)
-  if (all(equal(ivec2(gl_FragCoord.xy) & 7, ivec2(0))))
-  {
-    imageAtomicAdd(marked, ivec2(0), 1u);
-  }
-#endif
 #else
   if (texture(accumulation, texCoord).a < threshold)
+#endif
   {
     discard;
   }
@@ -65,6 +56,7 @@ void main()
     imageAtomicAdd(marked, ivec2(0), 1u);
   }
 #endif
+#ifndef FETCH
   gl_FragData[0] = vec4(0.0);
 #endif
 }
