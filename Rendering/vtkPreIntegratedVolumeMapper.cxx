@@ -113,7 +113,9 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  this->EffectiveSampleDistance = frame.Distance;
+  this->EffectiveSampleDistance = frame.SampleDistance;
+  this->EffectiveSliceSpacing = frame.Distance;
+  this->LastSamplesPerSlab = frame.SamplesPerSlab;
   if (!in.Shading.Prepare(this, win, ren, info, frame, in.Volume.GetScalarRange(), error))
   {
     vtkErrorMacro("Cannot shade the volume: " << error << ".");
@@ -126,10 +128,8 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     table->SetVolumeProperty(info.Property);
   }
   bool uploaded = false;
-  // Pre-integrated sub-slabs: the table is made for their length d / k.
-  const double tableDistance = this->ClassificationMode == PreIntegrated
-    ? frame.Distance / this->SamplesPerSlab
-    : frame.Distance;
+  // Pre-integrated sub-slabs: the table is made for their length, the sample distance.
+  const double tableDistance = frame.SampleDistance;
   // Shaded pre-integrated slabs with FrontWeightedLighting weigh their front and back
   // lighting by the front-weighted table; the isosurface's hits need none.
   const bool front = this->ClassificationMode == PreIntegrated && in.Shading.GetShade() &&
@@ -186,13 +186,16 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClassificationMode: " << this->GetClassificationModeAsString() << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "EffectiveSampleDistance: " << this->EffectiveSampleDistance << "\n";
+  os << indent << "EffectiveSliceSpacing: " << this->EffectiveSliceSpacing << "\n";
+  os << indent << "LastSamplesPerSlab: " << this->LastSamplesPerSlab << "\n";
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "CheckGLErrors: " << this->CheckGLErrors << "\n";
   os << indent << "PromoteEightBitScalars: " << this->PromoteEightBitScalars << "\n";
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "ReuseBackSamples: " << this->ReuseBackSamples << "\n";
   os << indent << "WorldSliceLattice: " << this->WorldSliceLattice << "\n";
-  os << indent << "SamplesPerSlab: " << this->SamplesPerSlab << "\n";
+  os << indent << "SamplesPerSlab: " << this->SamplesPerSlab
+     << (this->SamplesPerSlab == 0 ? " (automatic)" : "") << "\n";
   os << indent << "SlabLighting: "
      << (this->SlabLighting == FrontWeightedLighting ? "FrontWeighted" : "Averaged") << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";

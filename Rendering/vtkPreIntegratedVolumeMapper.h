@@ -10,7 +10,8 @@
  *
  * The scalars are uploaded once as a 3D texture in their own type (uchar, char, ushort,
  * short, float; other types are converted to float with a warning). Each frame, planes
- * perpendicular to the view direction, SampleDistance apart, are intersected with the
+ * perpendicular to the view direction, SamplesPerSlab samples of SampleDistance apart
+ * (both automatic by default: 2 samples per voxel, up to 8 per slab), are intersected with the
  * volume's box on the CPU and drawn back to front with premultiplied blending. Each
  * fragment is a slab from its slice to the next plane along the viewing ray, shortened at
  * the volume's boundary, at opaque geometry (the depth buffer is copied to a texture) and
@@ -113,20 +114,30 @@ public:
 
   ///@{
   /**
-   * Distance between slices in world units. <= 0 (the default) is automatic: the
-   * smallest voxel spacing in world units (one slice per voxel).
+   * Distance between samples along a ray in world units, as in VTK's ray casters. <= 0
+   * (the default) is automatic: half the smallest voxel spacing in world units (two
+   * samples per voxel). The slices lie SampleDistance x SamplesPerSlab apart (in
+   * PostClassification mode every sample is a slice). With LockSampleDistanceToInputSpacing
+   * VTK's spacing-adjusted distance is used instead.
    */
-  /// Sets the slice spacing in world units (<= 0: automatic).
+  /// Sets the distance between samples along a ray in world units (<= 0: automatic).
   vtkSetMacro(SampleDistance, double);
-  /// The slice spacing set (default 0: automatic).
+  /// The sample distance set (default 0: automatic).
   vtkGetMacro(SampleDistance, double);
   ///@}
 
   /**
-   * The slice spacing used by the last render (after the automatic choice and
-   * AutoAdjustSampleDistances); 0 before the first render.
+   * The distance between samples along a ray used by the last render (after the
+   * automatic choice and AutoAdjustSampleDistances); 0 before the first render.
    */
   double GetEffectiveSampleDistance() { return this->EffectiveSampleDistance; }
+  /**
+   * The slice spacing of the last render: GetEffectiveSampleDistance() times
+   * GetLastSamplesPerSlab(); 0 before the first render.
+   */
+  double GetEffectiveSliceSpacing() { return this->EffectiveSliceSpacing; }
+  /** The samples per slab of the last render (1 in PostClassification mode). */
+  int GetLastSamplesPerSlab() { return this->LastSamplesPerSlab; }
 
   ///@{
   /**
@@ -253,17 +264,19 @@ public:
 
   ///@{
   /**
-   * Pre-integrated mode: the number of pre-integrated sub-slabs per slab (default 1).
-   * With k > 1 each fragment also reads the scalar at k - 1 points inside its slab and
-   * composites k lookups of a table made for d / k, so the scalar is taken as linear
-   * over d / k instead of d: the quality of k times as many slices (pre-integration
-   * assumes the scalar linear between two samples, which trilinear data is not), at
-   * the fragment cost of k - 1 more 3D and k - 1 more 2D fetches, with the slices,
-   * rasterisation and blending of d. Ignored in PostClassification mode.
+   * Pre-integrated mode: the number of samples, i.e. pre-integrated sub-slabs, per slab;
+   * 0 (the default) is automatic. A slab is then k samples long and each fragment reads
+   * the scalar at its k - 1 inner samples too and composites k lookups of the table
+   * made for SampleDistance: the same samples along the ray as k times as many slices
+   * (the same picture, within 0.5 dB measured), with the slices, rasterisation and
+   * blending of 1/k of them (0.53-0.81 of the time measured on llvmpipe). Automatic:
+   * the largest k of 8, 4 and 2 that leaves at least 64 slices across the volume
+   * (the whole extent's depth along the view), else 1 (docs/decisions.md). Ignored
+   * (1) in PostClassification mode.
    */
-  /// Sets the number of pre-integrated sub-slabs per slab (clamped to [1, 8]).
-  vtkSetClampMacro(SamplesPerSlab, int, 1, 8);
-  /// The number of pre-integrated sub-slabs per slab (default 1).
+  /// Sets the samples per slab (clamped to [0, 8]; 0: automatic).
+  vtkSetClampMacro(SamplesPerSlab, int, 0, 8);
+  /// The samples per slab set (default 0: automatic; GetLastSamplesPerSlab: used).
   vtkGetMacro(SamplesPerSlab, int);
   ///@}
 
@@ -626,13 +639,15 @@ protected:
   int ClassificationMode = PreIntegrated;
   double SampleDistance = 0.0;
   double EffectiveSampleDistance = 0.0;
+  double EffectiveSliceSpacing = 0.0;
+  int LastSamplesPerSlab = 0;
   vtkTypeBool AutoAdjustSampleDistances = 0;
   vtkTypeBool CheckGLErrors = 0;
   vtkTypeBool PromoteEightBitScalars = 1;
   vtkTypeBool SkipEmptySpace = 1;
   vtkTypeBool ReuseBackSamples = 1;
   vtkTypeBool WorldSliceLattice = 0;
-  int SamplesPerSlab = 1;
+  int SamplesPerSlab = 0;
   int SlabLighting = AveragedLighting;
   vtkTypeBool EarlyRayTermination = 1;
   int EarlyRayTerminationInterval = 8;

@@ -238,7 +238,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.TerminationThreshold = static_cast<float>(self->EarlyRayTerminationThreshold);
   p.TerminationFetch = terminate && this->SupportsFramebufferFetch();
   p.CountMarks = terminate && this->TerminationPending;
-  p.SamplesPerSlab = self->SamplesPerSlab;
+  p.SamplesPerSlab = frame.SamplesPerSlab;
   p.Accumulation = &this->Accumulation;
   p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
   p.FrontTexture = front;

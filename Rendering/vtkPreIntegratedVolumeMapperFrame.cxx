@@ -11,6 +11,7 @@
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -26,6 +27,7 @@
 #include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -39,6 +41,8 @@ namespace
 constexpr int MaximumClippingPlanes = 6;
 constexpr int MaximumLODLevel = 3;    // interactive spacing up to 2^3 times the full one
 constexpr long MaximumSlices = 16384; // beyond this the spacing is raised (with a warning)
+constexpr int MaximumAutomaticSamplesPerSlab = 8; // automatic SamplesPerSlab: 8, 4, 2 or 1
+constexpr double MinimumAutomaticSlices = 64.0;   // ... the largest leaving this many slices
 }
 
 //------------------------------------------------------------------------------
@@ -371,8 +375,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Crop(vtkPreIntegratedVolumeMapp
 void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVolumeMapper* self,
   vtkVolume* vol, const int extent[6], vtkMatrix4x4* indexToWorld, vtkPreIntegrationFrame& frame)
 {
-  // Slice spacing: automatic = the smallest voxel edge in world units; interactive renders
-  // may use 2, 4 or 8 times that (AutoAdjust/InteractiveAdjustSampleDistances).
+  // The distance between samples along a ray: automatic = half the smallest voxel edge in
+  // world units (two samples per voxel); interactive renders may use 2, 4 or 8 times it
+  // (AutoAdjust/InteractiveAdjustSampleDistances).
   vtkImageData* image = vtkImageData::SafeDownCast(self->GetInput());
   double d = self->GetRequestedSampleDistance(image); // SampleDistance, or locked to spacing
   if (!(d > 0.0))
@@ -388,7 +393,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVo
         d = len > 0.0 ? std::min(d, len) : d;
       }
     }
-    d = d == VTK_DOUBLE_MAX ? 1.0 : d;
+    d = d == VTK_DOUBLE_MAX ? 0.5 : 0.5 * d;
   }
   int level = 0;
   if (self->AdjustsSampleDistances() &&
@@ -402,14 +407,61 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVo
   }
   d *= (1 << level);
   frame.Level = level;
+  const int k = self->ClassificationMode != PreIntegrated ? 1
+    : self->SamplesPerSlab > 0                            ? self->SamplesPerSlab
+                                                          : AutomaticSamplesPerSlab(self, frame, d);
   double zMin, zMax;
   vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zMax);
-  if ((zMax - zMin) / d > MaximumSlices)
+  if ((zMax - zMin) / (k * d) > MaximumSlices)
   {
-    d = (zMax - zMin) / MaximumSlices;
+    d = (zMax - zMin) / (k * MaximumSlices);
     this->WarnOnce(self, "The sample distance gives too many slices; it is raised.");
   }
-  frame.Distance = d;
+  frame.SampleDistance = d;
+  frame.SamplesPerSlab = k;
+  frame.Distance = k * d;
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::vtkInternals::AutomaticSamplesPerSlab(
+  vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationFrame& frame, double d)
+{
+  // The same samples drawn k per slab give the same picture in less time (fewer slices
+  // to rasterise and blend), until too few slices are left for the empty-space bounds
+  // and early termination to act (run.py --only slabs: k = 8 fastest on the 256-voxel
+  // scenes, 4 on the 128^3 one, where 8 leaves under 64). The depth is the whole
+  // extent's along the view, so that every piece of a distributed volume picks the same
+  // k (and so the same slice lattice).
+  int whole[6];
+  vtkInformation* info = self->GetInputInformation();
+  if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  }
+  else
+  {
+    vtkImageData::SafeDownCast(self->GetInput())->GetExtent(whole);
+  }
+  double zMin = VTK_DOUBLE_MAX, zMax = -VTK_DOUBLE_MAX;
+  for (int c = 0; c < 8; ++c)
+  {
+    const double p[4] = { static_cast<double>(whole[(c & 1) ? 1 : 0]),
+      static_cast<double>(whole[(c & 2) ? 3 : 2]), static_cast<double>(whole[(c & 4) ? 5 : 4]),
+      1.0 };
+    double e[4];
+    frame.IndexToEye->MultiplyPoint(p, e);
+    zMin = std::min(zMin, e[2]);
+    zMax = std::max(zMax, e[2]);
+  }
+  const double samples = (zMax - zMin) / d;
+  for (int k = MaximumAutomaticSamplesPerSlab; k > 1; k /= 2)
+  {
+    if (samples / k >= MinimumAutomaticSlices)
+    {
+      return k;
+    }
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -169,9 +169,13 @@ private:
   // sets the frame's cropping mask and planes (the shader's region test).
   void Crop(vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info,
     vtkPreIntegrationFrame& frame, double boxLo[3], double boxHi[3]);
-  // The slice spacing (automatic, level of detail, slice cap).
+  // The sample distance, samples per slab and slice spacing (automatic, level of detail,
+  // slice cap).
   void SetupSpacing(vtkPreIntegratedVolumeMapper* self, vtkVolume* vol, const int extent[6],
     vtkMatrix4x4* indexToWorld, vtkPreIntegrationFrame& frame);
+  // Automatic SamplesPerSlab at sample distance d: 8, 4, 2 or 1.
+  int AutomaticSamplesPerSlab(
+    vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationFrame& frame, double d);
   // The clipping planes in texture coordinates.
   void SetupClipPlanes(
     vtkPreIntegratedVolumeMapper* self, vtkMatrix4x4* texToWorld, vtkPreIntegrationFrame& frame);

@@ -41,6 +41,8 @@ struct vtkPreIntegrationFrame
   double DepthA = 0.0;   // projection terms: window depth -> eye z
   double DepthB = 0.0;
   double Distance = 1.0; // slice spacing (eye = world units)
+  double SampleDistance = 1.0; // between samples along a ray: Distance / SamplesPerSlab
+  int SamplesPerSlab = 1;      // pre-integrated sub-slabs per slab (1: post-classification)
   int Level = 0;         // Distance = 2^Level times the full-quality spacing
   bool WorldLattice = false; // slices anchored on the world origin (else the nearest corner)
   double WorldOriginZ = 0.0; // eye z of the world origin

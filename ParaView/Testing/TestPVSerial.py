@@ -50,10 +50,11 @@ vti = os.path.join(out, "volume.vti")
 T.write_volume(image, vti)
 cfg = dict(T.tf_config(prop), volume=vti, array=image.GetPointData().GetScalars().GetName(),
            size=size, cameras=[dict(azimuth=30, elevation=20, zoom=1.3)],
-           # Two sub-slabs per slab: at one slice per voxel the module's own quality on
-           # sharp spikes is ~40 dB (docs/quality.md); with k = 2 it is ~47 dB.
+           # Two samples per slab at the default two samples per voxel: one slice per
+           # voxel (at one sample per voxel the module's own quality on sharp spikes is
+           # ~40 dB, docs/quality.md; at two ~47 dB).
            properties=dict(PreIntegrationSamplesPerSlab=2),
-           variants=[dict(PreIntegrationSampleDistance=4.0),
+           variants=[dict(PreIntegrationSampleDistance=2.0),
                      dict(PreIntegrationClassificationMode="Post-classification")])
 res = T.render(cfg, out, "serial")
 cam = res["cameras"][0]
@@ -62,8 +63,8 @@ T.check("Pre-integrated Volume" in cam["available"] and "Volume" in cam["availab
 T.check(cam["representation"] == "Pre-integrated Volume", "the display uses it")
 slices = cam["PreIntegrationLastNumberOfSlices"][0]
 T.check(slices > 50, "the mapper drew %d slices" % slices)
-T.check(cam["PreIntegrationEffectiveSampleDistance"][0] == min(image.GetSpacing()),
-        "one slice per voxel by default (d = %g)" % cam["PreIntegrationEffectiveSampleDistance"][0])
+T.check(cam["PreIntegrationEffectiveSampleDistance"][0] == min(image.GetSpacing()) / 2,
+        "two samples per voxel by default (d = %g)" % cam["PreIntegrationEffectiveSampleDistance"][0])
 T.check(cam["PreIntegrationTableRange"] == list(image.GetScalarRange()),
         "the table covers the data's range %s" % cam["PreIntegrationTableRange"])
 
@@ -74,13 +75,14 @@ p = T.psnr(picture, ref)
 print("PSNR pvbatch vs float64 reference: %.2f dB" % p)
 T.check(p >= 40.0, "PSNR %.2f dB >= 40 dB" % p)
 
-# The plugin's properties arrive: 4x the spacing gives ~1/4 of the slices; the
+# The plugin's properties arrive: 4x the sample distance gives ~1/4 of the slices; the
 # post-classification picture is another (and worse) one.
 coarse, post = res["variants"]
 n4 = coarse["PreIntegrationLastNumberOfSlices"][0]
 # (Empty-space skipping slices only the visible part, whose depth is not the box's.)
 T.check(slices / 5.0 < n4 < slices / 3.0,
-        "SampleDistance 4: %d slices, about a quarter of the default's %d" % (n4, slices))
+        "SampleDistance 2 (slices 4 apart): %d slices, about a quarter of the default's %d"
+        % (n4, slices))
 p_post = T.psnr(T.read_png(post["png"]), ref)
 print("PSNR post-classification vs reference: %.2f dB" % p_post)
 T.check(p_post < p, "post-classification differs from pre-integration and is worse")

@@ -28,6 +28,11 @@ MAX_PRE_OVERHEAD = 0.15
 #: and shading's cost over ours unshaded
 MAX_SHADED_OVER_GPU = 0.7
 MAX_SHADING_COST = 0.40
+#: issue 12's targets (sharp TF, one sample per voxel): ours / VTK's GPU and fixed-point
+#: ray casters; the defaults' frame time over the old defaults' (1 sample per voxel and slab)
+MAX_PRE_OVER_GPU_12 = 0.5
+MAX_PRE_OVER_FIXED = 1.0
+MAX_DEFAULT_OVER_OLD = 1.0
 SHADED = ("post d=1 shaded", "pre d=1 shaded", "gpu d=1 shaded")
 
 
@@ -37,11 +42,13 @@ def _specs(paper_d, tf):
     return shaded + [
         timing.MapperSpec("post", 1.0, "post d=1"),
         timing.MapperSpec("pre", 1.0, "pre d=1"),
+        timing.MapperSpec("pre", 1.0, "pre d=1 k=1", SamplesPerSlab=1),
+        timing.MapperSpec("pre", 0.0, "pre default"),
         timing.MapperSpec("pre", 1.0, "pre d=1 noskip", SkipEmptySpace=0),
         timing.MapperSpec("gpu", 1.0, "gpu d=1"),
         timing.MapperSpec("fixed", 1.0, "fixed d=1"),
         timing.MapperSpec("post", paper_d, "post paper"),
-        timing.MapperSpec("pre", paper_d, "pre paper"),
+        timing.MapperSpec("pre", paper_d, "pre paper", SamplesPerSlab=1),
     ]
 
 
@@ -81,31 +88,57 @@ def _report(args, size, rows, memory):
         "ms/frame of %d frames (%d rounds, interleaved: every mapper in the same window, "
         "taking turns) of a camera turning 5° per frame, after a warm-up frame; a frame is "
         "Render() plus a one-pixel read-back, so it includes waiting for llvmpipe. d is "
-        "the slice spacing / sample distance in voxels. Ours: the defaults (empty-space "
-        "skipping and back-sample reuse on, 1 sample per slab); the last column is "
-        "pre-integrated with empty-space skipping off. VTK's mappers: no "
+        "the sample distance along the ray in voxels. Ours: the defaults (empty-space "
+        "skipping, back-sample reuse and early ray termination on, samples per slab "
+        "automatic: 8, 4 or 2 while at least 64 slices remain) at that sample distance; "
+        "'1 per slab' is the same at one sample per slab (one slice per sample, the "
+        "defaults before issue 12); the last column is pre-integrated with empty-space "
+        "skipping off. VTK's mappers: no "
         "auto-adjust, no jittering, image sample distance 1."
         % (" --quick" if args.quick else "", size, size, frames, args.rounds),
         "",
         "### One sample per voxel (d = 1)",
         "",
-        "| scene | TF | ours post | ours pre | VTK GPU ray caster | VTK fixed point | "
-        "pre / GPU | pre / post | bricks skipped | ours pre, no skipping |",
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "| scene | TF | ours post | ours pre | ours pre, 1 per slab (k) | VTK GPU ray caster "
+        "| VTK fixed point | pre / GPU | pre / fixed point | pre / post | bricks skipped | "
+        "ours pre, no skipping |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     misses = []
     for v, tf, _, r in rows:
-        post, pre, gpu, fixed = (r[k]["ms"] for k in ("post d=1", "pre d=1", "gpu d=1",
-                                                      "fixed d=1"))
-        out.append("| %s | %s | %.1f | %.1f | %.1f | %.1f | %.2f× | %+.0f %% | %.0f %% | %.1f |" % (
-            v.key, tf, post, pre, gpu, fixed, pre / gpu, 100 * (pre / post - 1),
-            100 * r["pre d=1"]["skipped"], r["pre d=1 noskip"]["ms"]))
-        if pre / gpu > MAX_PRE_OVER_GPU:
-            misses.append("%s %s: pre / GPU = %.2f× (target ≤ %.1f×)"
-                          % (v.key, tf, pre / gpu, MAX_PRE_OVER_GPU))
-        if pre / post - 1 > MAX_PRE_OVERHEAD:
-            misses.append("%s %s: pre-integration overhead %+.0f %% (target ≤ %d %%)"
-                          % (v.key, tf, 100 * (pre / post - 1), 100 * MAX_PRE_OVERHEAD))
+        post, pre, pre1, gpu, fixed = (r[k]["ms"] for k in (
+            "post d=1", "pre d=1", "pre d=1 k=1", "gpu d=1", "fixed d=1"))
+        out.append("| %s | %s | %.1f | %.1f | %.1f (%d) | %.1f | %.1f | %.2f× | %.2f× | "
+                   "%+.0f %% | %.0f %% | %.1f |" % (
+                       v.key, tf, post, pre, pre1, r["pre d=1"]["k"], gpu, fixed, pre / gpu,
+                       pre / fixed, 100 * (pre / post - 1), 100 * r["pre d=1"]["skipped"],
+                       r["pre d=1 noskip"]["ms"]))
+        if tf == "sharp" and pre / gpu > MAX_PRE_OVER_GPU_12:
+            misses.append("%s %s: pre / GPU = %.2f× (issue 12's target ≤ %.1f×)"
+                          % (v.key, tf, pre / gpu, MAX_PRE_OVER_GPU_12))
+        if tf == "sharp" and pre / fixed > MAX_PRE_OVER_FIXED:
+            misses.append("%s %s: pre / fixed point = %.2f× (target ≤ %.1f×)"
+                          % (v.key, tf, pre / fixed, MAX_PRE_OVER_FIXED))
+    out += [
+        "",
+        "### The defaults against the defaults before issue 12",
+        "",
+        "Ours pre-integrated with every setting at its default (SampleDistance automatic: "
+        "half the smallest voxel spacing, two samples per voxel; SamplesPerSlab automatic) "
+        "against one sample per voxel and per slab (one slice per voxel, the defaults "
+        "before issue 12), same interleaved run. The pictures: `ctest -R "
+        "'MapperQuality|PresetQuality' -V` (default row).",
+        "",
+        "| scene | TF | defaults (k, slices) | 1 per voxel and slab | defaults / before |",
+        "| --- | --- | ---: | ---: | ---: |",
+    ]
+    for v, tf, _, r in rows:
+        new, old = r["pre default"]["ms"], r["pre d=1 k=1"]["ms"]
+        out.append("| %s | %s | %.1f (%d, %d) | %.1f | %.2f× |" % (
+            v.key, tf, new, r["pre default"]["k"], r["pre default"]["slices"], old, new / old))
+        if new / old > MAX_DEFAULT_OVER_OLD:
+            misses.append("%s %s: the defaults' frame %.2f× the old defaults' (target ≤ "
+                          "%.1f×)" % (v.key, tf, new / old, MAX_DEFAULT_OVER_OLD))
     out += [
         "",
         "### The paper's slice counts",

@@ -1,10 +1,10 @@
 """Equal quality: frame time against PSNR for ours and VTK's GPU ray caster.
 
 On each Table 1 scene (scenes.py) with its sharp transfer function, in a 256 x 256
-window, every series is swept over its sampling rate (slices or samples per voxel; the
+window, every series is swept over its sampling rate (samples per voxel along the ray; the
 voxels are 1 world unit, so d = 1 / rate):
 
-  ours pre-integrated (1 sample per slab, the default), ours pre-integrated with 2
+  ours pre-integrated (samples per slab automatic, the default), ours pre-integrated with 2
   samples per slab, ours post-classification, vtkGPUVolumeRayCastMapper as shipped, and
   vtkGPUVolumeRayCastMapper at its best here (a float32 copy of the scalars, refined
   transfer-function tables: see TestMapperQuality.py; on llvmpipe its 8-bit textures are
@@ -74,7 +74,8 @@ def make_series(image, rates, shaded=False):
         return shade(R.refine_vtk_tables(p, rng))
 
     return [
-        Series("pre", "ours pre-integrated", "pre", rates["ours"], True, prop_hook=shade),
+        Series("pre", "ours pre-integrated (samples per slab automatic, the default)", "pre",
+               rates["ours"], True, prop_hook=shade),
         Series("pre2", "ours pre-integrated, 2 samples/slab", "pre", rates["pre2"], True,
                prop_hook=shade, SamplesPerSlab=2),
         Series("post", "ours post-classification", "post", rates["ours"], True,
@@ -184,7 +185,7 @@ def _plot(args, size, results):
         ax.grid(True, which="both", alpha=0.25)
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=min(3, len(labels)), fontsize=8)
-    fig.suptitle("Quality vs frame time; point labels: slices or samples per voxel",
+    fig.suptitle("Quality vs frame time; point labels: samples per voxel",
                  fontsize=10)
     fig.tight_layout(rect=(0, 0.12 if len(results) > 1 else 0.2, 1, 1))
     path = pathlib.Path(args.out_dir) / "bench-quality.png"
@@ -214,7 +215,7 @@ def _report(args, size, results, plot):
         "`Testing/Benchmarks/run.py --only quality%s`: %d x %d window, sharp transfer "
         "function (the first scene also shaded: ShadeOn, ka 0.2 kd 0.7 ks 0.3 p 20, the "
         "automatic headlight, against the shaded reference); each cell is PSNR dB / ms per frame (median of %d frames x %d rounds, "
-        "interleaved, turning camera) at that many slices or samples per voxel. PSNR: the "
+        "interleaved, turning camera) at that many samples per voxel along the ray (ours: slices k samples apart). PSNR: the "
         "first view's 8-bit RGB against the float64 reference (step 1/16 voxel). Times "
         "to reach a level are interpolated in log time between the sweep points around it."
         % (" --quick" if args.quick else "", size, size, args.frames, args.rounds),

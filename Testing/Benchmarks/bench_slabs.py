@@ -3,7 +3,7 @@
 On each Table 1 scene (scenes.py) with its sharp and its smooth transfer function, in a
 256 x 256 window, ours pre-integrated at a fixed spacing of the samples along the ray
 (1 and 2 samples per voxel), each drawn with k = 1, 2, 4 and 8 samples per slab, i.e.
-slices k / (samples per voxel) voxels apart (SampleDistance = that slice spacing,
+slices k / (samples per voxel) voxels apart (SampleDistance = the sample spacing,
 SamplesPerSlab = k; the other settings default). Same samples, so (nearly) the same
 picture: the PSNR of the first view against the float64 reference (as bench_quality.py,
 cached in the build's bench/cache) says so, and the median ms/frame (timing.py,
@@ -21,7 +21,7 @@ QUICK = dict(rates=(1,), ks=(1, 2), tfs=("sharp",), size=64)
 
 
 def _specs(conf):
-    return [(rate, k, timing.MapperSpec("pre", k / rate, "%g/voxel k=%d" % (rate, k),
+    return [(rate, k, timing.MapperSpec("pre", 1.0 / rate, "%g/voxel k=%d" % (rate, k),
                                         SamplesPerSlab=k))
             for rate in conf["rates"] for k in conf["ks"]]
 

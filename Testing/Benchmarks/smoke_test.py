@@ -48,8 +48,8 @@ def main():
 
     rows = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| (?:sharp|smooth) \|", section("mapper"),
                       re.M)
-    if len(rows) != 6:
-        fail("mapper table: %d scene rows, expected 6" % len(rows))
+    if len(rows) != 12:  # the d = 1 table and the defaults-vs-before table, 6 rows each
+        fail("mapper tables: %d scene rows, expected 12" % len(rows))
     shaded = report.split("### Shaded, sharp TF", 1)
     if len(shaded) != 2:
         fail("mapper: shaded table missing")
@@ -91,7 +91,7 @@ def main():
         fail("samples-per-slab table: %d rows, expected 3" % len(spreads))
     if not all(float(x) < 2.0 for x in spreads):
         fail("samples per slab: the same samples differ by %s dB" % ", ".join(spreads))
-    pre, post = psnr_at_1("ours pre-integrated"), psnr_at_1("ours post-classification")
+    pre, post = psnr_at_1("ours pre-integrated (samples per slab automatic, the default)"), psnr_at_1("ours post-classification")
     print("quick sweep at 1 slice/voxel: pre-integrated %.2f dB, post-classification %.2f dB"
           % (pre, post))
     if not pre >= post + 6.0:

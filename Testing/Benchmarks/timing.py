@@ -51,7 +51,8 @@ def shade(prop):
 
 class MapperSpec:
     """kind: 'post' | 'pre' (ours), 'gpu' (vtkGPUVolumeRayCastMapper), 'fixed'
-    (vtkFixedPointVolumeRayCastMapper); d: sample distance / slice spacing (world units);
+    (vtkFixedPointVolumeRayCastMapper); d: sample distance along the ray (world units; 0:
+    ours automatic);
     settings: extra setter calls on our mapper (e.g. {'SkipEmptySpace': 0}); image: an
     input replacing the bench's (e.g. a float copy); prop_hook(prop): edits this
     mapper's copy of the property (e.g. refine_vtk_tables)."""
@@ -198,5 +199,6 @@ def interleaved(image, prop, specs, views, size, rounds=2, progress=None, bench=
             min=1e3 * min(wall), frames=len(wall),
             slices=statistics.median(slices) if slices else None,
             skipped=mapper.GetLastSkippedBrickFraction() if s.ours else None,
+            k=mapper.GetLastSamplesPerSlab() if s.ours else None,
             memory=memory.get(s.label), mapper=mapper)
     return out

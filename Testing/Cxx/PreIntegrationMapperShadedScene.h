@@ -41,15 +41,15 @@ inline int RunShadedScene(int argc, char* argv[], int mode)
     same = Grab(s.Window);
   }
   {
-    Scene s(Ours(img, mode), flat, size);
+    Scene s(OursOneSlicePerVoxel(img, mode), flat, size);
     unshaded = Grab(s.Window);
   }
   {
-    Scene s(Ours(img, 1 - mode), prop, size);
+    Scene s(OursOneSlicePerVoxel(img, 1 - mode), prop, size);
     other = Grab(s.Window);
   }
 
-  auto mapper = Ours(img, mode);
+  auto mapper = OursOneSlicePerVoxel(img, mode);
   EventCounter events;
   events.Watch(mapper);
   Scene s(mapper, prop, size);

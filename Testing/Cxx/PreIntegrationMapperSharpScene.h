@@ -2,7 +2,9 @@
 // vtkRTAnalyticSource volume with a sharp two-spike transfer function at one slice per
 // voxel, checked against VTK's ray caster at sample distance 0.1 (on a float copy of the
 // same values, so that its 8-bit texture filtering does not limit it) and against the
-// other mode.
+// other mode. The sampling is set explicitly (1 voxel, 1 sample per slab: the defaults
+// before issue 12), so that the baselines pin that path; the defaults are tested
+// numerically (TestMapperQuality.py, TestMapperDefaults.py, TestPresetQuality.py).
 #ifndef PreIntegrationMapperSharpScene_h
 #define PreIntegrationMapperSharpScene_h
 
@@ -35,12 +37,12 @@ inline int RunSharpScene(int argc, char* argv[], int mode)
   // The other classification mode of ours, same slices.
   std::vector<unsigned char> other;
   {
-    auto m = Ours(img, 1 - mode);
+    auto m = OursOneSlicePerVoxel(img, 1 - mode);
     Scene s(m, prop, size);
     other = Grab(s.Window);
   }
 
-  auto mapper = Ours(img, mode);
+  auto mapper = OursOneSlicePerVoxel(img, mode);
   EventCounter events;
   events.Watch(mapper);
   Scene s(mapper, prop, size);
@@ -54,7 +56,7 @@ inline int RunSharpScene(int argc, char* argv[], int mode)
 
   Check(events.Errors == 0 && events.Warnings == 0, "no error or warning: " + events.Last);
   Check(mapper->GetGLErrorCount() == 0, "no OpenGL error");
-  Check(mapper->GetEffectiveSampleDistance() == 1.0, "automatic spacing is 1 voxel");
+  Check(mapper->GetEffectiveSampleDistance() == 1.0, "the set sample distance, 1 voxel");
   // The box's depth along the view is between 64 and 64 sqrt(3) voxels.
   Check(mapper->GetLastNumberOfSlices() >= 63 && mapper->GetLastNumberOfSlices() <= 111,
     "one slice per voxel");

@@ -255,6 +255,19 @@ inline vtkSmartPointer<vtkPreIntegratedVolumeMapper> Ours(vtkImageData* img, int
   return m;
 }
 
+// Ours at one sample per voxel (the smallest spacing) and one per slab: one slice per
+// voxel, the defaults before issue 12 (the regression scenes pin that path).
+inline vtkSmartPointer<vtkPreIntegratedVolumeMapper> OursOneSlicePerVoxel(
+  vtkImageData* img, int mode = 0)
+{
+  auto m = Ours(img, mode);
+  double s[3];
+  img->GetSpacing(s);
+  m->SetSampleDistance(std::min(s[0], std::min(s[1], s[2])));
+  m->SetSamplesPerSlab(1);
+  return m;
+}
+
 // A copy of the image with float scalars (same values): VTK's ray caster on llvmpipe
 // filters 8-bit textures only to whole scalar units, so references use float data.
 inline vtkSmartPointer<vtkImageData> FloatCopy(vtkImageData* img)

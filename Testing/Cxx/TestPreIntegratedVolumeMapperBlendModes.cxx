@@ -147,7 +147,8 @@ int TestPreIntegratedVolumeMapperBlendModes(int, char*[])
     for (int k = 1; k <= 2; ++k)
     {
       auto m = Ours(img);
-      m->SetSamplesPerSlab(k);
+      m->SetSamplesPerSlab(k); // at one slice per voxel: k samples 1 / k apart
+      m->SetSampleDistance(1.0 / k);
       p[k - 1] = PSNR(Render(m, sharp, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, nullptr), ref);
       Check(m->GetGLErrorCount() == 0, "samples per slab: no OpenGL error");
     }

@@ -63,7 +63,7 @@ int TestPreIntegratedVolumeMapperMemory(int, char*[])
     Scene s(m, SharpProperty(0.0, 255.0), size);
     s.Window->Render();
     const vtkIdType one = m->GetTableTextureMemorySize();
-    m->SetSampleDistance(0.5);
+    m->SetSampleDistance(0.25); // the automatic one is 0.5
     s.Window->Render();
     Check(m->GetTableTextureMemorySize() == 2 * one, "a table per cached spacing");
   }

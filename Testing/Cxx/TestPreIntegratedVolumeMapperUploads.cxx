@@ -50,11 +50,11 @@ int TestPreIntegratedVolumeMapperUploads(int, char*[])
   m->SetClassificationModeToPreIntegrated();
   s.Window->Render();
   expect(1, 5, "back to pre-integrated (cached)");
-  m->SetSampleDistance(0.5);
+  m->SetSampleDistance(0.25);
   s.Window->Render();
-  expect(1, 6, "sample distance 0.5");
-  Check(m->GetEffectiveSampleDistance() == 0.5, "the set sample distance is used");
-  Check(m->GetPreIntegrationTable()->GetSampleDistance() == 0.5, "the table follows it");
+  expect(1, 6, "sample distance 0.25");
+  Check(m->GetEffectiveSampleDistance() == 0.25, "the set sample distance is used");
+  Check(m->GetPreIntegrationTable()->GetSampleDistance() == 0.25, "the table follows it");
   m->SetSampleDistance(0.0);
   s.Window->Render();
   expect(1, 6, "automatic sample distance again (cached)");

@@ -76,6 +76,12 @@ endforeach ()
 preint_add_python_test(MapperTermination-standard TestMapperTermination.py all)
 preint_add_python_test(MapperTermination-shaded TestMapperTermination.py shaded)
 preint_add_python_test(MapperTerminationRest TestMapperTerminationRest.py)
+preint_add_python_test(MapperDefaults TestMapperDefaults.py)
+# CT presets (3D Slicer's) at the default settings: a phantom in HU always, the real CT
+# prone.mha when $PREINTEGRATION_DATA_DIR or <repo>/../shared/data has it (else 77).
+preint_add_python_test(PresetQuality-phantom TestPresetQuality.py phantom)
+preint_add_python_test(PresetQuality-prone TestPresetQuality.py prone)
+set_tests_properties(PreIntegrationPython-PresetQuality-prone PROPERTIES SKIP_RETURN_CODE 77)
 # The C++ regression-image scene from Python, against the same baselines, with numeric
 # checks (baseline, CPU slicing emulation, reference).
 foreach (_mode IN ITEMS pre-integrated post-classification)

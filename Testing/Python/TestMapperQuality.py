@@ -7,13 +7,17 @@ SCENE is one of preintegration.reference.STANDARD_SCENES (rt, rotated, spacing,
 uint16, parallel, inside, geometry) or "all". Each scene is rendered with its sharp
 transfer function (narrow +-2-unit opacity spikes) and its smooth one (a ramp), and
 every frame's 8-bit RGB is compared by PSNR with the reference of the same scene
-(DESIGN.md section 4; README "Measuring quality"). d is the smallest voxel spacing
-(one slice per voxel; the mapper's automatic spacing, checked).
+(DESIGN.md section 4; README "Measuring quality"). d is the smallest voxel spacing; the
+rows other than the default set SampleDistance (the distance between samples along the
+ray) and SamplesPerSlab explicitly. The default's automatic sample distance (d / 2) and
+samples per slab (2 on these 64^3 scenes: 4 would leave under 64 slices) are checked.
 
 The targets of issue 3, asserted per scene (README "Quality"):
 
 sharp TF
-  * pre-integrated, 1 slice per voxel (automatic spacing), 2 samples per slab  >= 40 dB
+  * the default settings (2 samples per voxel, samples per slab automatic)      >= 44 dB
+    (issue 12; where ideal slicing at those samples stays below, within 0.5 dB of it)
+  * pre-integrated, 1 slice per voxel, 2 samples per slab                      >= 40 dB
   * pre-integrated, 0.5 slice per voxel (SampleDistance = 2 d), 2 per slab     >= 34 dB
   * post-classification, 1 slice per voxel, "clearly worse": at least 6 dB below
     pre-integrated at the same slices with the default 1 sample per slab (4x the
@@ -58,6 +62,7 @@ from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
 import slicing_emulation
 
+SHARP_DEFAULT = 44.0   # dB, the default settings
 SHARP_PRE = 40.0       # dB, pre-integrated, 1 slice per voxel
 SHARP_PRE_HALF = 34.0  # dB, pre-integrated, 0.5 slice per voxel
 CLEARLY_WORSE = 6.0    # dB, post-classification below pre-integrated
@@ -82,12 +87,13 @@ class Watch:
         return mapper
 
 
-def ours(watch, mode, sample_distance=None, samples_per_slab=1):
-    """A factory of our mapper; sample_distance None leaves the automatic spacing."""
+def ours(watch, mode, sample_distance=None, samples_per_slab=None):
+    """A factory of our mapper; None leaves a setting at its default (automatic)."""
     def make():
         m = watch.watch(vtkPreIntegratedVolumeMapper())
         m.SetClassificationMode(mode)
-        m.SetSamplesPerSlab(samples_per_slab)
+        if samples_per_slab is not None:
+            m.SetSamplesPerSlab(samples_per_slab)
         if sample_distance is not None:
             m.SetSampleDistance(sample_distance)
         m.AutoAdjustSampleDistancesOff()
@@ -105,14 +111,15 @@ def measure(name, tf, size, n, ideal=True):
     watch = Watch()
     pre = vtkPreIntegratedVolumeMapper.PreIntegrated
     post = vtkPreIntegratedVolumeMapper.PostClassification
-    pre1 = ours(watch, pre)  # automatic spacing: one slice per voxel
     factories = [
-        ("pre1", "ours pre-integrated, 1 slice/voxel (auto d=%g)" % d, pre1),
-        ("pre2", "ours pre-integrated, 0.5 slice/voxel (d=%g)" % (2 * d), ours(watch, pre, 2 * d)),
-        ("pre1k2", "ours pre-integrated, 1 slice/voxel, 2 samples/slab (auto d=%g)" % d,
-         ours(watch, pre, None, 2)),
-        ("pre2k2", "ours pre-integrated, 0.5 slice/voxel, 2 samples/slab (d=%g)" % (2 * d),
-         ours(watch, pre, 2 * d, 2)),
+        ("default", "ours, the default settings", ours(watch, pre)),
+        ("pre1", "ours pre-integrated, 1 slice/voxel (d=%g)" % d, ours(watch, pre, d, 1)),
+        ("pre2", "ours pre-integrated, 0.5 slice/voxel (d=%g)" % (2 * d),
+         ours(watch, pre, 2 * d, 1)),
+        ("pre1k2", "ours pre-integrated, 1 slice/voxel, 2 samples/slab (d=%g)" % (d / 2),
+         ours(watch, pre, d / 2, 2)),
+        ("pre2k2", "ours pre-integrated, 0.5 slice/voxel, 2 samples/slab (d=%g)" % d,
+         ours(watch, pre, d, 2)),
         ("post1", "ours post-classification, 1 slice/voxel (d=%g)" % d, ours(watch, post, d)),
     ]
     rows = []
@@ -122,6 +129,8 @@ def measure(name, tf, size, n, ideal=True):
         row["gl_errors"] = fac.mapper.GetGLErrorCount()
         row["slices"] = fac.mapper.GetLastNumberOfSlices()
         row["effective_d"] = fac.mapper.GetEffectiveSampleDistance()
+        row["k"] = fac.mapper.GetLastSamplesPerSlab()
+        row["spacing"] = fac.mapper.GetEffectiveSliceSpacing()
         rows.append(row)
     # VTK's ray caster at its best (float copy of the same values, refined tables) ...
     fair = R.standard_scene(name, tf, size=(size, size), n=n,
@@ -152,6 +161,9 @@ def measure(name, tf, size, n, ideal=True):
                          "(CPU emulation, 8-bit)" % (mode, dist, phase),
                          "psnr": R.psnr(ideal, ref), "ssim": R.ssim(ideal, ref),
                          "ms": float("nan")})
+        # The default samples as pre1k2 does (checked below), so it shares its ideal.
+        by_key = {r["key"]: r for r in rows}
+        rows.append(dict(by_key["ideal_pre1k2"], key="ideal_default"))
     for r in rows:
         r.setdefault("gl_errors", 0)
         r["vs_ideal_s"] = "%.2f" % r["vs_ideal"] if "vs_ideal" in r else "-"
@@ -180,6 +192,7 @@ def check(name, tf, rows, meta):
             target("%s >= %g dB" % (what, threshold), value, value >= threshold)
 
     if tf == "sharp":
+        target_or_limit("the default settings", "default", SHARP_DEFAULT)
         target_or_limit("pre-integrated 1 slice/voxel", "pre1", SHARP_PRE)
         target_or_limit("pre-integrated 0.5 slice/voxel", "pre2", SHARP_PRE_HALF)
         target_or_limit("pre-integrated 1 slice/voxel, 2 samples/slab", "pre1k2", SHARP_PRE)
@@ -192,18 +205,26 @@ def check(name, tf, rows, meta):
         target("post-classification within %g dB of VTK's ray caster" % VTK_AGREEMENT, diff,
                abs(diff) <= VTK_AGREEMENT)
     else:
-        for key, what in (("pre1", "pre-integrated"), ("pre1k2", "pre-integrated 2 samples/slab"),
+        for key, what in (("default", "the default settings"), ("pre1", "pre-integrated"),
+                          ("pre1k2", "pre-integrated 2 samples/slab"),
                           ("post1", "post-classification")):
             target("%s 1 slice/voxel >= %g dB" % (what, SMOOTH), by[key]["psnr"],
                    by[key]["psnr"] >= SMOOTH)
-    for key in ("pre1", "pre2", "pre1k2", "pre2k2"):
+    for key in ("pre1", "pre2", "pre1k2", "pre2k2"):  # (the default: identical to pre1k2)
         if "vs_ideal" in by[key]:
             target("%s renders its algorithm (vs CPU slicing emulation >= %g dB)"
                    % (by[key]["label"].split(" (")[0], IDEAL), by[key]["vs_ideal"],
                    by[key]["vs_ideal"] >= IDEAL)
     d = meta["d"]
-    target("automatic spacing is one slice per voxel", by["pre1"]["effective_d"],
-           math.isclose(by["pre1"]["effective_d"], d, rel_tol=1e-9))
+    dflt = by["default"]
+    target("automatic sample distance is half a voxel", dflt["effective_d"],
+           math.isclose(dflt["effective_d"], d / 2, rel_tol=1e-9))
+    target("automatic samples per slab is 2 (64^3: 4 would leave < 64 slices)", dflt["k"],
+           dflt["k"] == 2 and math.isclose(dflt["spacing"], d, rel_tol=1e-9))
+    # (>= 80 dB, not identical: a rotated volume's automatic distance is d / 2 to rounding.)
+    same = R.psnr(dflt["image"], by["pre1k2"]["image"])
+    target("the default draws what 1 slice/voxel, 2 samples/slab does (>= 80 dB)",
+           same, same >= 80.0)
     target("slices drawn", by["pre1"]["slices"], by["pre1"]["slices"] > 0)
     target("no OpenGL error", sum(r["gl_errors"] for r in rows),
            all(r["gl_errors"] == 0 for r in rows))
@@ -246,17 +267,19 @@ def main(argv=None):
                     R.save_png(r["image"], "%s/%s-%s_%s.png" % (args.save, name, tf, r["key"]))
             results += check(name, tf, rows, meta)
             by = {r["key"]: "%.1f" % r["psnr"] for r in rows}
-            for key in ("ideal_pre1", "ideal_pre2"):
+            for key in ("ideal_pre1", "ideal_pre2", "ideal_default"):
                 by.setdefault(key, "-")
             by.setdefault("pre1k2", "-")
             by.setdefault("pre2k2", "-")
             summary.append(dict(scene=name, tf=tf, **by))
     print(R.format_table(summary, columns=(
-        ("scene", "%s"), ("tf", "%s"), ("pre1", "%s"), ("pre2", "%s"), ("pre1k2", "%s"),
+        ("scene", "%s"), ("tf", "%s"), ("default", "%s"), ("pre1", "%s"), ("pre2", "%s"),
+        ("pre1k2", "%s"),
         ("pre2k2", "%s"), ("post1", "%s"),
         ("vtk", "%s"), ("vtk_shipped", "%s"), ("ideal_pre1", "%s"), ("ideal_pre2", "%s")),
-        title="PSNR (dB) against the reference: pre1/pre2 = ours pre-integrated at 1 / 0.5 "
-        "slice per voxel (1 sample per slab, the default), pre1k2/pre2k2 = the same with 2 "
+        title="PSNR (dB) against the reference: default = ours with the default settings, "
+        "pre1/pre2 = ours pre-integrated at 1 / 0.5 "
+        "slice per voxel (1 sample per slab), pre1k2/pre2k2 = the same with 2 "
         "samples per slab, post1 = ours post-classification at 1, vtk = VTK's ray caster at "
         "d (float data, refined tables), vtk_shipped = as shipped, ideal_pre1/2 = the CPU "
         "emulation of pre-integrated slicing at 1 / 0.5 slice per voxel"))

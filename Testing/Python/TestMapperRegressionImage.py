@@ -6,7 +6,8 @@ The scene of Testing/Cxx/PreIntegrationMapperSharpScene.h (TestPreIntegratedVolu
 and TestPreIntegratedVolumeMapperPostClassification): vtkRTAnalyticSource 64^3 shifted
 and scaled into unsigned char, two +-2-unit opacity spikes (at 0.45 and 0.62 of
 0..255), a 200x200 window, camera reset then azimuth 30, elevation 20, the mapper's
-automatic spacing (one slice per voxel). The frame is compared with the C++ test's
+sampling set as the C++ scene sets it (SampleDistance 1 voxel, SamplesPerSlab 1: one
+slice per voxel, the defaults before issue 12). The frame is compared with the C++ test's
 baseline PNG through vtkTesting (VTK's own regression test, threshold 0.15 as
 vtkRegressionTestImage), and, since that comparison tolerates a lot, numerically:
 
@@ -71,6 +72,8 @@ def scene(image, prop, mode):
     mapper = vtkPreIntegratedVolumeMapper()
     mapper.SetInputData(image)
     mapper.SetClassificationMode(mode)
+    mapper.SetSampleDistance(1.0)
+    mapper.SetSamplesPerSlab(1)
     mapper.CheckGLErrorsOn()
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)

@@ -71,11 +71,13 @@ CASES = {
 }
 
 
-def ours(watch, mode, samples_per_slab=1, front_weighted=False):
+def ours(watch, mode, d, samples_per_slab=1, front_weighted=False):
+    """Our mapper at one slice per voxel d: samples_per_slab samples d / k apart."""
     def make():
         m = watch.watch(vtkPreIntegratedVolumeMapper())
         m.SetClassificationMode(mode)
         m.SetSamplesPerSlab(samples_per_slab)
+        m.SetSampleDistance(d / samples_per_slab)
         if front_weighted:
             m.SetSlabLightingToFrontWeighted()
         m.AutoAdjustSampleDistancesOff()
@@ -120,12 +122,12 @@ def measure(case, size, n):
     scene = scene_for(name, tf, flags, size, n)
     ref = R.reference_for(scene)
     d = float(min(scene.image.GetSpacing()))
-    factories = [("pre1", "ours pre-integrated, 1 slice/voxel", ours(watch, pre)),
+    factories = [("pre1", "ours pre-integrated, 1 slice/voxel", ours(watch, pre, d)),
                  ("pre1k2", "ours pre-integrated, 1 slice/voxel, 2 samples/slab",
-                  ours(watch, pre, 2)),
+                  ours(watch, pre, d, 2)),
                  ("pre1fw", "ours pre-integrated, 1 slice/voxel, front-weighted lighting",
-                  ours(watch, pre, 1, True)),
-                 ("post1", "ours post-classification, 1 slice/voxel", ours(watch, post))]
+                  ours(watch, pre, d, 1, True)),
+                 ("post1", "ours post-classification, 1 slice/voxel", ours(watch, post, d))]
     rows = []
     for key, label, fac in factories:
         row = R.quality_rows(scene, [(label, fac)], ref)[0]
@@ -151,7 +153,7 @@ def measure(case, size, n):
         by[key]["vs_ideal"] = R.psnr(by[key]["image"], img)
     # The same scene unshaded (the lights of a kit change nothing there).
     flat = scene_for(name, tf, flags, size, n, lit=False)
-    fac = ours(watch, pre)
+    fac = ours(watch, pre, d)
     row = R.quality_rows(flat, [("ours pre-integrated, unshaded scene", fac)])[0]
     row.update(key="unshaded_pre1", gl_errors=fac.mapper.GetGLErrorCount())
     rows.append(row)

@@ -24,13 +24,13 @@
           command="SetPreIntegrationSampleDistance"
           number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Slice spacing in world units; 0: one slice per voxel.</Documentation>
+        <Documentation>Distance between samples along a ray in world units; 0: two samples per voxel. The slices lie SamplesPerSlab samples apart.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="PreIntegrationSamplesPerSlab"
           command="SetPreIntegrationSamplesPerSlab"
-          number_of_elements="1" default_values="1">
-        <IntRangeDomain name="range" min="1" max="8"/>
-        <Documentation>Pre-integrated sub-slabs per slab (quality of k times the slices).</Documentation>
+          number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Samples (pre-integrated sub-slabs) per slab; 0: automatic (8, 4 or 2 while at least 64 slices remain). The same samples in fewer slices.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PreIntegrationSkipEmptySpace"
           command="SetPreIntegrationSkipEmptySpace"
