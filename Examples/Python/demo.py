@@ -56,7 +56,11 @@ def phantom_scene(n=128, size=256):
 def time_mode(scene, mode, frames=7, warmup=2):
     """Render with our mapper in the given mode; (frame uint8, median ms, mapper)."""
     mapper = vtkPreIntegratedVolumeMapper()
-    mapper.SetClassificationMode(mode)  # SampleDistance left automatic: 1 slice/voxel
+    mapper.SetClassificationMode(mode)
+    # Both modes at the same slices, one per voxel, one sample per slab: the comparison of
+    # the paper (the defaults sample twice per voxel, k per slab: docs/mapper.md "Sampling").
+    mapper.SetSampleDistance(min(scene.image.GetSpacing()))
+    mapper.SetSamplesPerSlab(1)
     mapper.SetInputData(scene.image)
     scene.volume.SetMapper(mapper)
     camera = scene.renderer.GetActiveCamera()
