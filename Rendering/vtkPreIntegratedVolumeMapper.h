@@ -230,7 +230,8 @@ public:
    * Early ray termination (default on; composite and isosurface blend modes, where the
    * context has early fragment tests and a texture barrier, as Mesa's llvmpipe has): the
    * slabs are composited front to back and, every EarlyRayTerminationInterval slices
-   * (default 8), a pass over the viewport marks the pixels whose accumulated opacity has
+   * (default 0, automatic: every 8 samples along the ray, i.e. 8 / SamplesPerSlab slices,
+   * at least 1), a pass over the viewport marks the pixels whose accumulated opacity has
    * reached EarlyRayTerminationThreshold (default 1 - 1/1024; VTK's ray casters stop at
    * 1 - 1/255, which costs up to 0.2 dB on the quality tests) in a stencil that the
    * following slices test before their shader runs: an opaque pixel costs nothing more.
@@ -248,9 +249,10 @@ public:
   vtkGetMacro(EarlyRayTermination, vtkTypeBool);
   /// EarlyRayTerminationOn() / EarlyRayTerminationOff().
   vtkBooleanMacro(EarlyRayTermination, vtkTypeBool);
-  /// Sets the slices drawn between two masks of opaque pixels (clamped to [1, 1024]).
-  vtkSetClampMacro(EarlyRayTerminationInterval, int, 1, 1024);
-  /// The slices drawn between two masks of opaque pixels (default 8).
+  /// Sets the slices drawn between two masks of opaque pixels (clamped to [0, 1024]; 0:
+  /// automatic, 8 samples' worth).
+  vtkSetClampMacro(EarlyRayTerminationInterval, int, 0, 1024);
+  /// The slices drawn between two masks of opaque pixels (default 0: automatic).
   vtkGetMacro(EarlyRayTerminationInterval, int);
   /// Sets the accumulated opacity at which a pixel is done (clamped to [0.5, 1]).
   vtkSetClampMacro(EarlyRayTerminationThreshold, double, 0.5, 1.0);
@@ -650,7 +652,7 @@ protected:
   int SamplesPerSlab = 0;
   int SlabLighting = AveragedLighting;
   vtkTypeBool EarlyRayTermination = 1;
-  int EarlyRayTerminationInterval = 8;
+  int EarlyRayTerminationInterval = 0;
   double EarlyRayTerminationThreshold = 1.0 - 1.0 / 1024.0;
   bool LastEarlyRayTermination = false;
   int LastNumberOfTerminationPasses = 0;

@@ -19,6 +19,7 @@
 namespace
 {
 constexpr int MaximumIsoValues = 32; // isosurface mode (ValidateInput warns beyond)
+constexpr int SamplesPerTerminationMask = 8; // automatic EarlyRayTerminationInterval
 
 // Saves the stencil function, operations and write mask, restores them on destruction
 // (vtkOpenGLState has no scoped saver for them).
@@ -234,7 +235,11 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.FarBound = farBound;
   p.GroupSize = this->EmptySpace.GetGroupSize();
   p.Terminate = terminate;
-  p.TerminationInterval = self->EarlyRayTerminationInterval;
+  // Automatic: a mask every 8 samples along the ray (8 slices of one sample, as measured
+  // for issue 12; with thicker slabs the masks are relatively cheaper).
+  p.TerminationInterval = self->EarlyRayTerminationInterval > 0
+    ? self->EarlyRayTerminationInterval
+    : std::max(1, SamplesPerTerminationMask / frame.SamplesPerSlab);
   p.TerminationThreshold = static_cast<float>(self->EarlyRayTerminationThreshold);
   p.TerminationFetch = terminate && this->SupportsFramebufferFetch();
   p.CountMarks = terminate && this->TerminationPending;

@@ -8,8 +8,10 @@ data the CT-like 12-bit phantom, read the same way), in one 512 x 512 window:
           (the air/tissue boundary), shaded: most rays end at the skin;
   transparent: the scene's own smooth (a ramp, peak 0.08) and sharp TFs (spikes).
 
-Each TF is one interleaved run (timing.py) of ours pre-integrated at d = 1 with
-EarlyRayTermination on and off (the other settings default), so the ratio on / off is
+Each TF is one interleaved run (timing.py) of ours pre-integrated with the default
+settings (two samples per voxel, samples per slab and the termination interval
+automatic) with EarlyRayTermination on, on with a mask every 8 slices (the interval's
+default before the automatic one), and off, so the ratio on / off is
 taken on the same frames of the same loaded machine. Also the number of termination
 masks drawn per frame, and the fraction of the window's pixels that become opaque (8-bit
 alpha 255 in one frame read back with alpha; only their slices behind that point can be
@@ -53,9 +55,11 @@ def bone_property(unit_distance=1.0, name="ct-bone"):
 def _specs(shaded):
     hook = timing.shade if shaded else None
     suffix = " shaded" if shaded else ""
-    return [timing.MapperSpec("pre", 1.0, "ERT on" + suffix, prop_hook=hook),
-            timing.MapperSpec("pre", 1.0, "ERT off" + suffix, prop_hook=hook,
-                              EarlyRayTermination=0)]
+    return [timing.MapperSpec("pre", 0.0, "ERT on" + suffix, prop_hook=hook),
+            timing.MapperSpec("pre", 0.0, "ERT off" + suffix, prop_hook=hook,
+                              EarlyRayTermination=0),
+            timing.MapperSpec("pre", 0.0, "ERT on 8" + suffix, prop_hook=hook,
+                              EarlyRayTerminationInterval=8)]
 
 
 def run(args):
@@ -75,10 +79,10 @@ def run(args):
         specs = _specs(shaded)
         res = timing.interleaved(v.image, prop, specs, views, size, args.rounds,
                                  progress=lambda s: print(s, flush=True))
-        on, off = res[specs[0].label], res[specs[1].label]
+        on, off, on8 = (res[s.label] for s in specs)
         masks = on["mapper"].GetLastNumberOfTerminationPasses()
         cover = _coverage(v.image, prop, shaded, views[1], size)
-        rows.append((name, kind, on, off, masks, cover))
+        rows.append((name, kind, on, off, masks, cover, on8))
     return _report(args, v, size, rows)
 
 
@@ -89,23 +93,27 @@ def _report(args, v, size, rows):
         "%s." % args.machine,
         "",
         "`Testing/Benchmarks/run.py --only termination%s`: scene %s (%s), %d x %d window, "
-        "ours pre-integrated at d = 1 voxel (other settings default), median wall-clock "
-        "ms/frame of %d frames (%d rounds, interleaved: on and off take turns on the same "
-        "camera path, so a load from other users slows both alike). Masks: the "
-        "termination masks of the last frame (one every EarlyRayTerminationInterval = 8 "
-        "slices)." % (" --quick" if args.quick else "", v.key, v.source, size, size,
-                      on_frames(rows), args.rounds),
+        "ours pre-integrated with the default settings (two samples per voxel, k per slab "
+        "and the termination interval automatic: a mask every 8 samples), median "
+        "wall-clock ms/frame of %d frames (%d rounds, interleaved: the mappers take turns "
+        "on the same camera path, so a load from other users slows all alike). Masks: the "
+        "termination masks of the last frame; k: samples per slab; 'every 8 slices': "
+        "EarlyRayTerminationInterval = 8, the interval before it was automatic."
+        % (" --quick" if args.quick else "", v.key, v.source, size, size,
+           on_frames(rows), args.rounds),
         "",
-        "| TF | kind | ERT on ms | ERT off ms | on / off | CPU on / off | slices | masks "
-        "| opaque px | any opacity px |",
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "| TF | kind | ERT on ms | ERT off ms | on / off | CPU on / off | on, every 8 slices "
+        "/ off | slices (k) | masks | opaque px | any opacity px |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     misses = []
-    for name, kind, on, off, masks, cover in rows:
+    for name, kind, on, off, masks, cover, on8 in rows:
         ratio = on["ms"] / off["ms"]
-        out.append("| %s | %s | %.1f | %.1f | %.2f | %.2f | %.0f | %d | %.1f %% | %.1f %% |" % (
-            name, kind, on["ms"], off["ms"], ratio, on["cpu"] / off["cpu"],
-            on["slices"] or 0, masks, 100.0 * cover[0], 100.0 * cover[1]))
+        out.append("| %s | %s | %.1f | %.1f | %.2f | %.2f | %.2f | %.0f (%d) | %d | %.1f %% "
+                   "| %.1f %% |" % (
+                       name, kind, on["ms"], off["ms"], ratio, on["cpu"] / off["cpu"],
+                       on8["ms"] / off["ms"], on["slices"] or 0, on["k"], masks,
+                       100.0 * cover[0], 100.0 * cover[1]))
         if name == "ct-bone, shaded" and ratio > MAX_OPAQUE_RATIO:
             misses.append("%s: on / off = %.2f (target ≤ %.2f)" % (name, ratio, MAX_OPAQUE_RATIO))
         if kind == "transparent" and ratio > MAX_TRANSPARENT_RATIO:
