@@ -8,7 +8,8 @@ voxels are 1 world unit, so d = 1 / rate):
   samples per slab, ours post-classification, vtkGPUVolumeRayCastMapper as shipped, and
   vtkGPUVolumeRayCastMapper at its best here (a float32 copy of the scalars, refined
   transfer-function tables: see TestMapperQuality.py; on llvmpipe its 8-bit textures are
-  filtered only to whole scalar units and VTK 9.1 stretches its 1D tables).
+  filtered only to whole scalar units and VTK 9.1 stretches its 1D tables), and
+  vtkFixedPointVolumeRayCastMapper (VTK's CPU ray caster, as shipped; issue 12).
 
 Time: median ms/frame over a turning camera (timing.py, interleaved); quality: PSNR of the
 first view's 8-bit RGB against the float64 reference (preintegration.reference, step 1/16
@@ -84,6 +85,8 @@ def make_series(image, rates, shaded=False):
                prop_hook=shade),
         Series("gpubest", "VTK GPU ray caster (float data, refined tables)", "gpu",
                rates["gpu"], False, image=floats, prop_hook=best),
+        Series("fixed", "VTK fixed-point ray caster (CPU)", "fixed", rates["gpu"], False,
+               prop_hook=shade),
     ]
 
 
@@ -162,7 +165,7 @@ def _plot(args, size, results):
     import matplotlib.ticker
 
     styles = dict(pre=("C0", "o", "-"), pre2=("C2", "D", "-"), post=("C1", "s", "-"),
-                  gpu=("C3", "^", "--"), gpubest=("C4", "v", ":"))
+                  gpu=("C3", "^", "--"), gpubest=("C4", "v", ":"), fixed=("C5", "x", "-."))
     fig, axes = plt.subplots(1, len(results), figsize=(5.2 * len(results), 5.2), squeeze=False)
     for ax, (v, shaded, series) in zip(axes[0], results):
         for ser in series:
@@ -238,7 +241,7 @@ def _report(args, size, results, plot):
                                                           for l in LEVELS)))
         ours = [ser for ser in series if ser.key in ("pre", "pre2")]
         line = []
-        for vtk_key in ("gpu", "gpubest"):
+        for vtk_key in ("gpu", "gpubest", "fixed"):
             vser = next(s for s in series if s.key == vtk_key)
             for level in LEVELS:
                 best = [s.time_to(level)[0] for s in ours if s.time_to(level)[0] is not None]
@@ -258,8 +261,9 @@ def _report(args, size, results, plot):
     if args.quick:
         out.append("(--quick: a smoke test of a tiny scene; not a measurement.)")
         return "\n".join(out)
-    out.append("Targets (time to 40 dB ≥ %g× faster than VTK's GPU ray caster; ours: the "
-               "faster of the two pre-integrated series):" % TARGET_SPEEDUP_40DB)
+    out.append("Targets (time to 40 dB ≥ %g× faster than VTK's GPU and fixed-point ray "
+               "casters; ours: the faster of the two pre-integrated series):"
+               % TARGET_SPEEDUP_40DB)
     for key, label, vt, ot in verdicts:
         if ot is None:
             out.append("- %s vs %s: ours does not reach 40 dB: target **missed**." % (key, label))
