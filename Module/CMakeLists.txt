@@ -22,6 +22,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationSlabShaders
   ${_rendering}/vtkPreIntegrationSlicer
   ${_rendering}/vtkPreIntegrationTableTextures
+  ${_rendering}/vtkPreIntegrationVolumeBricks
   ${_rendering}/vtkPreIntegrationVolumeTexture)
 set(sources
   # The table math, by job (see vtkPreIntegrationTableInternals.h).

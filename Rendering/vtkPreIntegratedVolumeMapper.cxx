@@ -14,6 +14,7 @@
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
 #include <cmath>
@@ -114,7 +115,15 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->EffectiveSampleDistance = frame.Distance;
-  if (!in.Shading.Prepare(this, win, ren, info, frame, in.Volume.GetScalarRange(), error))
+  if (in.IsBricked() &&
+    (info.Property->GetShade(0) ||
+      vtkPreIntegrationShading::HasEffectiveGradientOpacity(info.Property)))
+  {
+    // Not per brick yet (docs/mapper.md, "Volumes of any size").
+    in.WarnOnce(this, "Shading and the gradient opacity are off for a volume in bricks.");
+    in.Shading.Disable();
+  }
+  else if (!in.Shading.Prepare(this, win, ren, info, frame, in.GetScalarRange(), error))
   {
     vtkErrorMacro("Cannot shade the volume: " << error << ".");
     return;
@@ -207,6 +216,18 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";
   os << indent << "GLErrorCount: " << this->GLErrorCount << "\n";
+  os << indent << "MaximumGraphicsMemory: " << this->MaximumGraphicsMemory << " (effective "
+     << this->EffectiveMaximumGraphicsMemory << ") bytes\n";
+  os << indent << "MaximumBrickSize: " << this->MaximumBrickSize << "\n";
+  os << indent << "NumberOfVolumeBricks: " << this->GetNumberOfVolumeBricks() << "\n";
+  for (int i = 0; i < this->GetNumberOfVolumeBricks(); ++i)
+  {
+    int e[6];
+    this->GetVolumeBrickExtent(i, e);
+    os << indent << "  Brick " << i << ": extent " << e[0] << " " << e[1] << " " << e[2] << " "
+       << e[3] << " " << e[4] << " " << e[5] << ", " << this->GetVolumeBrickMemorySize(i)
+       << " bytes\n";
+  }
   os << indent << "GraphicsMemory (volume, tables, other): "
      << this->Internals->Volume.GetMemorySize() << ", "
      << this->Internals->Tables.GetMemorySize() << ", " << this->GetOtherGraphicsMemorySize()

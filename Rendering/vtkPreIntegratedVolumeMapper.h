@@ -324,7 +324,7 @@ public:
    * the vertex buffers. The gradient texture (6 bytes per voxel: three half floats) is
    * made only when the property shades or has a gradient opacity, and reported apart.
    */
-  /// Bytes of the volume texture.
+  /// Bytes of the volume texture (of all its bricks when bricked).
   vtkIdType GetVolumeTextureMemorySize();
   /// Bytes of the cached table textures.
   vtkIdType GetTableTextureMemorySize();
@@ -334,6 +334,45 @@ public:
   vtkIdType GetGradientTextureMemorySize();
   /// How many times the gradient texture was computed and uploaded (a data change).
   int GetGradientTextureUploadCount();
+  ///@}
+
+  ///@{
+  /**
+   * Volumes of any size. A volume whose texture would exceed GL_MAX_3D_TEXTURE_SIZE texels
+   * along an axis (or MaximumBrickSize, when set), or MaximumGraphicsMemory bytes, is cut
+   * into bricks, each its own texture with one ghost layer of texels on its inner sides,
+   * and drawn brick by brick, front to back, into one accumulation target (the same
+   * picture: docs/mapper.md, "Volumes of any size"). MaximumGraphicsMemory is the budget
+   * of one texture (every brick stays resident: the sum is GetVolumeTextureMemorySize());
+   * 0 (the default) takes half the video memory the context reports
+   * (GL_NVX_gpu_memory_info, GL_ATI_meminfo), else DefaultGraphicsMemory (512 MiB).
+   * A budget or size too small for a brick of MinimumBrickIntervals (8) voxels per cut
+   * axis is an error (nothing drawn). Changing either re-plans and re-uploads. In bricks
+   * the empty-space bounds, the back-sample reuse, shading and the gradient opacity are
+   * off (the last two with a warning). After a render, GetNumberOfVolumeBricks() (1: one
+   * texture, 0: none) and per brick its texels as an extent of the input (ghosts
+   * included) and its bytes.
+   */
+  static constexpr vtkIdType DefaultGraphicsMemory = vtkIdType(512) * 1024 * 1024;
+  /// Sets the budget in bytes of one volume texture (0: automatic).
+  vtkSetClampMacro(MaximumGraphicsMemory, vtkIdType, 0, VTK_ID_MAX);
+  /// The budget of one volume texture (default 0: automatic).
+  vtkGetMacro(MaximumGraphicsMemory, vtkIdType);
+  /// The budget the last render used (MaximumGraphicsMemory or the automatic one).
+  vtkGetMacro(EffectiveMaximumGraphicsMemory, vtkIdType);
+  /// Sets the most texels per axis of a volume texture (0: GL_MAX_3D_TEXTURE_SIZE).
+  vtkSetClampMacro(MaximumBrickSize, int, 0, VTK_INT_MAX);
+  /// The most texels per axis of a volume texture (default 0: GL_MAX_3D_TEXTURE_SIZE).
+  vtkGetMacro(MaximumBrickSize, int);
+  /// How many textures the volume is in (1: not bricked; 0: none uploaded).
+  int GetNumberOfVolumeBricks();
+  /// Brick i's texels as an extent of the input's points (cells); false for no brick i.
+  bool GetVolumeBrickExtent(int i, int extent[6]);
+  /// Bytes of brick i's texture (0 for no brick i).
+  vtkIdType GetVolumeBrickMemorySize(int i);
+  /// Whether the last render in bricks drew the same slabs as one texture (its slabs
+  /// reach at most 2 voxels, within the ghost texels), rather than cut at the bricks.
+  bool GetLastContinuousBricks() { return this->LastContinuousBricks; }
   ///@}
 
   ///@{
@@ -645,6 +684,10 @@ protected:
   int TableUploadCount = 0;
   int LastNumberOfSlices = 0;
   int GLErrorCount = 0;
+  vtkIdType MaximumGraphicsMemory = 0;
+  vtkIdType EffectiveMaximumGraphicsMemory = 0;
+  int MaximumBrickSize = 0;
+  bool LastContinuousBricks = false;
 
   // Compatibility with vtkGPUVolumeRayCastMapper / vtkSmartVolumeMapper (implemented in
   // vtkPreIntegratedVolumeMapperCompatibility.cxx).

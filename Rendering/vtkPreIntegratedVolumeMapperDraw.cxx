@@ -1,7 +1,8 @@
 // vtkPreIntegratedVolumeMapper's draw of one frame (vtkInternals::Draw): decides the
 // empty-space skipping and the back-sample reuse, has the slices built, captures the
 // opaque depth, saves and sets the GL state, begins the accumulation target, has the
-// bounds and the slab passes drawn, and composites the result. The order of things only:
+// bounds and the slab passes drawn (a volume in bricks: brick by brick, front to back),
+// and composites the result. The order of things only:
 // knows no geometry, no shader text and no transfer-function math.
 #include "vtkPreIntegratedVolumeMapperInternals.h"
 
@@ -70,9 +71,13 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   self->LastNumberOfTerminationPasses = 0;
   bool skip = false;
   double subLo[3], subHi[3];
+  // A volume in bricks (vtkPreIntegrationVolumeBricks) is drawn brick by brick, each
+  // sliced whole on the world lattice: no empty-space bounds, no back-sample reuse.
+  const bool bricked = this->IsBricked();
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
   // shows the extreme scalar whatever its opacity, and an average counts every sample.)
-  if (self->SkipEmptySpace && info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
+  if (!bricked && self->SkipEmptySpace &&
+    info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
     this->EmptySpace.GetNumberOfBricks() > 1 && this->SupportsBounds())
   {
     const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
@@ -98,13 +103,17 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // Nor with the blend modes or cropping masks (the reusing pass composites in its shader),
   // nor when shaded: the back sample's gradient would have to be kept too, more than the
   // second attachment holds (docs/mapper.md, "Shading and gradient opacity").
-  const bool reuse = preIntegrated && self->ReuseBackSamples && frame.ClipPlanes.empty() &&
+  const bool reuse = !bricked && preIntegrated && self->ReuseBackSamples &&
+    frame.ClipPlanes.empty() &&
     info.BlendMode == vtkPreIntegrationBlendModes::Composite && frame.CroppingMask == 0 &&
     !this->Shading.IsActive() && this->SupportsFramebufferFetch();
   self->LastReusedBackSamples = reuse;
-  const vtkPreIntegrationSlabPasses::Geometry geometry =
-    this->Slabs.Build(frame, skip, subLo, subHi, reuse);
-  if (geometry.SliceVerts + geometry.EntryVerts == 0)
+  vtkPreIntegrationSlabPasses::Geometry geometry;
+  if (!bricked)
+  {
+    geometry = this->Slabs.Build(frame, skip, subLo, subHi, reuse);
+  }
+  if (!bricked && geometry.SliceVerts + geometry.EntryVerts == 0)
   {
     return; // behind the camera
   }
@@ -142,7 +151,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     vtkErrorWithObjectMacro(self, "Cannot read the depth buffer: " << error << ".");
     return;
   }
-  if (!this->Slabs.Upload())
+  if (!bricked && !this->Slabs.Upload())
   {
     vtkErrorWithObjectMacro(self, "Could not upload the slice geometry.");
     return;
@@ -212,8 +221,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
     return;
   }
 
-  vtkTextureObject* volumeTex = this->Volume.GetTexture();
-  vtkTextureObject* front = this->ActivateTextures(self, info, frame, table);
+  vtkTextureObject* volumeTex = this->IsBricked() ? nullptr : this->Volume.GetTexture();
+  vtkTextureObject* front = this->ActivateTextures(self, info, frame, table, volumeTex);
   vtkPreIntegrationSlabPasses::Parameters p;
   p.VolumeTexture = volumeTex;
   p.TableTexture = table.Texture;
@@ -221,7 +230,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
   const double n = table.Size;
   const double width = table.Range[1] - table.Range[0];
-  p.ScalarScaleBias[0] = static_cast<float>(this->Volume.GetValueScale() * (n - 1) / (n * width));
+  p.ScalarScaleBias[0] = static_cast<float>(this->GetValueScale() * (n - 1) / (n * width));
   p.ScalarScaleBias[1] = static_cast<float>(-table.Range[0] * (n - 1) / (n * width) + 0.5 / n);
   if (blendMode != vtkPreIntegrationBlendModes::Composite)
   {
@@ -242,9 +251,19 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.Accumulation = &this->Accumulation;
   p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
   p.FrontTexture = front;
-  this->Slabs.Draw(self, win, frame, geometry, p);
+  int slices = geometry.Slices;
+  if (volumeTex)
+  {
+    this->Slabs.Draw(self, win, frame, geometry, p);
+    self->LastNumberOfTerminationPasses = this->Slabs.GetLastTerminationPasses();
+  }
+  else if ((slices = this->DrawBricks(self, win, info, frame, p)) < 0)
+  {
+    this->DeactivateTextures(frame, table, p);
+    this->Accumulation.Abort(win);
+    return;
+  }
   self->LastEarlyRayTermination = terminate;
-  self->LastNumberOfTerminationPasses = this->Slabs.GetLastTerminationPasses();
 
   this->DeactivateTextures(frame, table, p);
   state->vtkglDisable(GL_DEPTH_TEST);
@@ -262,7 +281,59 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
     vtkErrorWithObjectMacro(self, "Cannot composite the volume: " << error << ".");
     return;
   }
-  self->LastNumberOfSlices = geometry.Slices;
+  self->LastNumberOfSlices = slices;
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolumeMapper* self,
+  vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info,
+  const vtkPreIntegrationFrame& frame, vtkPreIntegrationSlabPasses::Parameters& p)
+{
+  // Front to back into the one accumulation target (composited once, at the end): each
+  // brick's slices and entry slabs, clamped to its box, on the world lattice, so that a
+  // slab cut by a brick boundary is the same slab split in two. The stencil marks of
+  // early ray termination persist: the bricks behind opaque pixels are not shaded.
+  const int filter = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? vtkTextureObject::Nearest
+    : vtkTextureObject::Linear;
+  // Continuous (the slabs reach at most the bricks' ghost texels): each brick draws the
+  // slabs whose front it holds, the same slabs as one texture. Otherwise (slabs longer
+  // than 2 voxels: coarse sample distances) the slabs are cut at the brick boundaries.
+  const bool continuous = this->Bricks.Continuous(frame);
+  self->LastContinuousBricks = continuous;
+  vtkPreIntegrationFrame brick;
+  double lo[3], hi[3];
+  int slices = 0, passes = 0;
+  for (const int i : this->Bricks.Order(frame))
+  {
+    if (!this->Bricks.MakeFrame(frame, i, continuous, brick, lo, hi))
+    {
+      continue; // cropped away
+    }
+    const vtkPreIntegrationSlabPasses::Geometry g =
+      this->Slabs.Build(brick, continuous, lo, hi, false);
+    if (g.SliceVerts + g.EntryVerts == 0)
+    {
+      continue; // behind the camera
+    }
+    if (!this->Slabs.Upload())
+    {
+      vtkErrorWithObjectMacro(self, "Could not upload the slice geometry.");
+      return -1;
+    }
+    vtkTextureObject* texture = this->Bricks.GetTexture(i);
+    texture->SetMinificationFilter(filter);
+    texture->SetMagnificationFilter(filter);
+    texture->Activate();
+    p.VolumeTexture = texture;
+    this->Slabs.Draw(self, win, brick, g, p);
+    texture->Deactivate();
+    p.VolumeTexture = nullptr;
+    slices += g.Slices;
+    passes += this->Slabs.GetLastTerminationPasses();
+  }
+  self->LastNumberOfTerminationPasses = passes;
+  return slices;
 }
 
 //------------------------------------------------------------------------------
@@ -305,15 +376,18 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::TerminationWanted(
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkPreIntegratedVolumeMapper::vtkInternals::ActivateTextures(
   vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info,
-  const vtkPreIntegrationFrame& frame, const vtkPreIntegrationTableTextures::Entry& table)
+  const vtkPreIntegrationFrame& frame, const vtkPreIntegrationTableTextures::Entry& table,
+  vtkTextureObject* volumeTex)
 {
-  vtkTextureObject* volumeTex = this->Volume.GetTexture();
   const int filter = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
     ? vtkTextureObject::Nearest
     : vtkTextureObject::Linear;
-  volumeTex->SetMinificationFilter(filter);
-  volumeTex->SetMagnificationFilter(filter);
-  volumeTex->Activate();
+  if (volumeTex) // (bricks: DrawBricks activates each)
+  {
+    volumeTex->SetMinificationFilter(filter);
+    volumeTex->SetMagnificationFilter(filter);
+    volumeTex->Activate();
+  }
   table.Texture->Activate();
   if (frame.UseDepth)
   {
@@ -358,14 +432,17 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
     p.BlendTexture->Deactivate();
   }
   table.Texture->Deactivate();
-  this->Volume.GetTexture()->Deactivate();
+  if (p.VolumeTexture)
+  {
+    p.VolumeTexture->Deactivate();
+  }
 }
 
 //------------------------------------------------------------------------------
 const double* vtkPreIntegratedVolumeMapper::vtkInternals::BlendRange()
 {
   // VTK's normalized scalar: 0 .. 1 over the data's range (a flat volume: +-0.5 around it).
-  const double* r = this->Volume.GetScalarRange();
+  const double* r = this->GetScalarRange();
   const bool flat = !(r[1] > r[0]);
   this->BlendScalarRange[0] = flat ? r[0] - 0.5 : r[0];
   this->BlendScalarRange[1] = flat ? r[1] + 0.5 : r[1];
@@ -380,7 +457,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
   // The slabs see VTK's normalized scalar s = (v * scale - lo) / (hi - lo).
   const double* r = this->BlendScalarRange;
   const double width = r[1] - r[0];
-  p.ScalarScaleBias[0] = static_cast<float>(this->Volume.GetValueScale() / width);
+  p.ScalarScaleBias[0] = static_cast<float>(this->GetValueScale() / width);
   p.ScalarScaleBias[1] = static_cast<float>(-r[0] / width);
   p.BlendMode = info.BlendMode;
   p.BlendTexture = this->Blend.GetTexture();

@@ -27,6 +27,8 @@
 // Blending is done here, on the fetched colour.
 // (Without a branch: llvmpipe runs both sides of a branch for every fragment.)
 // Lengths are in eye (= world) units: ScalarOpacityUnitDistance is a world distance.
+// OWNED_ENTRY (a brick of a volume in bricks): the entry pass keeps the fragments whose
+// entry point lies in the brick's part [ownLo, ownHi) of the box.
 // EARLY_TESTS (slices with empty-space bounds or early ray termination's stencil): the
 // early-tests piece (vtkPreIntegrationEarlyTestsFS.glsl) is inserted with the extensions.
 //
@@ -59,6 +61,10 @@ uniform float sliceTop;        // slice planes are z = sliceTop - (m + 1/2) d
 #endif
 #ifdef EXIT_PASS
 uniform float boxEpsilon;      // tolerance of the box test, texture coordinates
+#endif
+#ifdef OWNED_ENTRY
+uniform vec3 ownLo;            // a brick's part of the entry surface, texture coordinates
+uniform vec3 ownHi;
 #endif
 #if NUMBER_OF_CLIP_PLANES > 0
 uniform vec4 clipPlanes[NUMBER_OF_CLIP_PLANES]; // texture coordinates, kept where >= 0
@@ -112,6 +118,13 @@ void main()
   float rayLength = sampleDistance;
 #endif
 #else
+#ifdef OWNED_ENTRY
+  // A brick's entry pass: the whole box's entry surface where it lies in the brick.
+  if (any(lessThan(tcF, ownLo)) || any(greaterThanEqual(tcF, ownHi)))
+  {
+    discard;
+  }
+#endif
   float zF = posEye.z;
   float mP = ceil((sliceTop - zF) / sampleDistance - 0.5); // the first slice behind
   float zP = sliceTop - sampleDistance * (mP + 0.5);

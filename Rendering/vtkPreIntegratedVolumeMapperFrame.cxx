@@ -1,6 +1,7 @@
 // vtkPreIntegratedVolumeMapper's frame set-up (members of its vtkInternals): the input's
-// validation, the volume texture's upload (and the bricks and the table filter's range
-// input made with it), and the per-frame vtkPreIntegrationFrame: matrices, the cropped
+// validation, the volume texture's upload (one texture, or the volume's bricks when it
+// exceeds a texture's limits; the empty-space bricks and the table filter's range input
+// made with it), and the per-frame vtkPreIntegrationFrame: matrices, the cropped
 // box (or, for cropping masks other than the sub-volume, the cropping regions), the slice
 // spacing, the clipping planes, the viewport. CPU only apart from the
 // upload; knows no transfer-function math and nothing of the passes that use the frame.
@@ -93,16 +94,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     vtkErrorWithObjectMacro(self, "The scalars do not match the image extent.");
     return false;
   }
-  const int maxSize = vtkTextureObject::GetMaximumTextureSize3D(win);
-  if (maxSize > 0 &&
-    *std::max_element(info.TextureSize, info.TextureSize + 3) > maxSize)
-  {
-    vtkErrorWithObjectMacro(self,
-      "The volume (" << info.TextureSize[0] << " x " << info.TextureSize[1] << " x "
-                     << info.TextureSize[2] << ") exceeds GL_MAX_3D_TEXTURE_SIZE (" << maxSize
-                     << "); resample it (e.g. with vtkImageResample).");
-    return false;
-  }
+  // A volume beyond GL_MAX_3D_TEXTURE_SIZE or the memory budget is cut into bricks
+  // (UpdateVolume).
   info.Property = vol->GetProperty();
   vtkPiecewiseFunction* opacity = info.Property->GetScalarOpacity(0);
   if (!opacity || opacity->GetSize() == 0)
@@ -135,19 +128,41 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
 bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVolumeMapper* self,
   vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info)
 {
-  if (this->Volume.GetTexture() && this->Volume.GetTexture()->GetHandle() &&
-    this->UploadedArray == info.Scalars &&
+  // The limits a texture must fit: texels per axis, bytes (MaximumGraphicsMemory, or
+  // what the context reports).
+  const int glMaxAxis = vtkTextureObject::GetMaximumTextureSize3D(win);
+  int maxAxis = glMaxAxis > 0 ? glMaxAxis : VTK_INT_MAX;
+  maxAxis = self->MaximumBrickSize > 0 ? std::min(maxAxis, self->MaximumBrickSize) : maxAxis;
+  const vtkIdType maxBytes =
+    self->MaximumGraphicsMemory > 0 ? self->MaximumGraphicsMemory : this->QueryGraphicsMemory();
+  self->EffectiveMaximumGraphicsMemory = maxBytes;
+  const bool uploaded = this->IsBricked() ||
+    (this->Volume.GetTexture() && this->Volume.GetTexture()->GetHandle());
+  if (uploaded && this->UploadedArray == info.Scalars &&
     info.Scalars->GetMTime() <= this->UploadTime.GetMTime() &&
     std::equal(info.TextureSize, info.TextureSize + 3, this->UploadedSize) &&
-    this->UploadedPromoted == (self->PromoteEightBitScalars != 0))
+    this->UploadedPromoted == (self->PromoteEightBitScalars != 0) &&
+    this->UploadedMaxAxis == maxAxis && this->UploadedMaxBytes == maxBytes)
   {
     return true;
   }
   std::string error;
   bool converted = false;
   this->UploadedArray = nullptr;
-  if (!this->Volume.Upload(win, info.Scalars, info.TextureSize,
-        self->PromoteEightBitScalars != 0, error, converted))
+  // Nothing of the last upload is kept: a failure below leaves no texture to draw.
+  this->Volume.ReleaseGraphicsResources(win);
+  this->Bricks.ReleaseGraphicsResources(win);
+  const bool promote = self->PromoteEightBitScalars != 0;
+  const int bricks = this->Bricks.Plan(info, maxAxis, maxBytes,
+    vtkPreIntegrationVolumeBricks::TexelBytes(info.Scalars->GetDataType(), promote), error);
+  if (bricks == 0)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
+    return false;
+  }
+  if (bricks == 1 ? !this->Volume.Upload(win, info.Scalars, info.TextureSize, promote, error,
+                      converted)
+                  : !this->Bricks.Upload(win, info.Scalars, promote, error, converted))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return false;
@@ -159,17 +174,24 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
                          << " are converted to float for rendering.");
   }
   ++self->VolumeUploadCount;
-  this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
+  if (bricks == 1) // (bricked volumes are drawn without the empty-space bounds)
+  {
+    this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
+  }
   this->UploadedArray = info.Scalars;
   std::copy(info.TextureSize, info.TextureSize + 3, this->UploadedSize);
+  std::copy(info.Extent, info.Extent + 6, this->UploadedExtent);
   this->UploadedPromoted = self->PromoteEightBitScalars != 0;
+  this->UploadedMaxAxis = maxAxis;
+  this->UploadedMaxBytes = maxBytes;
   this->UploadTime.Modified();
 
   // The table filter sees the data's type and range through a two-point image, changed
   // only when they change (new values in the same range keep the tables).
-  const double* r = this->Volume.GetScalarRange();
+  const double* r = this->GetScalarRange();
   const bool flat = !(r[1] > r[0]);
-  const int type = flat ? VTK_FLOAT : this->Volume.GetScalarType();
+  const int type = flat ? VTK_FLOAT
+                        : (bricks > 1 ? this->Bricks.GetScalarType() : this->Volume.GetScalarType());
   const double lo = flat ? r[0] - 0.5 : r[0];
   const double hi = flat ? r[1] + 0.5 : r[1];
   vtkDataArray* old = this->RangeProxy->GetPointData()->GetScalars();

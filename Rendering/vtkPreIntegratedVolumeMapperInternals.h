@@ -34,6 +34,7 @@
 #include "vtkPreIntegrationSlabPasses.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkPreIntegrationTableTextures.h"
+#include "vtkPreIntegrationVolumeBricks.h"
 #include "vtkPreIntegrationVolumeTexture.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h" // vtkPreIntegrationDepthCopy::GetTexture converts
@@ -50,7 +51,8 @@ class vtkPreIntegratedVolumeMapper::vtkInternals
 public:
   vtkNew<vtkPreIntegrationTable> Table;
   vtkNew<vtkImageData> RangeProxy; // two points [lo, hi] in the texture's type
-  vtkPreIntegrationVolumeTexture Volume;
+  vtkPreIntegrationVolumeTexture Volume; // the volume in one texture, or
+  vtkPreIntegrationVolumeBricks Bricks;  // cut into bricks (then Volume holds none)
   vtkPreIntegrationTableTextures Tables;
   vtkPreIntegrationDepthCopy Depth;
   vtkPreIntegrationAccumulationBuffer Accumulation;
@@ -66,8 +68,27 @@ public:
   // What the volume texture holds.
   vtkDataArray* UploadedArray = nullptr;
   int UploadedSize[3] = { 0, 0, 0 };
+  int UploadedExtent[6] = { 0, 0, 0, 0, 0, 0 };
   bool UploadedPromoted = false;
+  int UploadedMaxAxis = 0;        // the per-axis texel limit of the plan uploaded
+  vtkIdType UploadedMaxBytes = 0; // and its budget per texture
   vtkTimeStamp UploadTime;
+  // The budget per texture when MaximumGraphicsMemory is 0 (asked once per window; 0:
+  // not asked yet).
+  vtkIdType AutomaticMaxBytes = 0;
+  vtkIdType QueryGraphicsMemory();
+
+  // Whether the volume is drawn in bricks; the texel value scale and scalar range of the
+  // uploaded volume, one texture or bricks.
+  bool IsBricked() const { return this->Bricks.GetNumberOfBricks() > 0; }
+  double GetValueScale() const
+  {
+    return this->IsBricked() ? this->Bricks.GetValueScale() : this->Volume.GetValueScale();
+  }
+  const double* GetScalarRange() const
+  {
+    return this->IsBricked() ? this->Bricks.GetScalarRange() : this->Volume.GetScalarRange();
+  }
 
   // AutoAdjustSampleDistances: estimated full-quality draw time in seconds.
   double FullQualitySeconds = -1.0;
@@ -147,7 +168,12 @@ private:
   // where the shading uses it), released after.
   vtkTextureObject* ActivateTextures(vtkPreIntegratedVolumeMapper* self,
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
-    const vtkPreIntegrationTableTextures::Entry& table);
+    const vtkPreIntegrationTableTextures::Entry& table, vtkTextureObject* volume);
+  // The bricks, front to back, each with its frame, geometry and texture (the passes'
+  // parameters p otherwise set); the slices drawn, -1 after an error.
+  int DrawBricks(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+    vtkPreIntegrationSlabPasses::Parameters& p);
   void DeactivateTextures(const vtkPreIntegrationFrame& frame,
     const vtkPreIntegrationTableTextures::Entry& table,
     const vtkPreIntegrationSlabPasses::Parameters& p);

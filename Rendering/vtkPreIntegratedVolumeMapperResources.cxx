@@ -1,7 +1,8 @@
 // vtkPreIntegratedVolumeMapper's GL resources: which window holds its GL objects, their
 // release in that window's context (ReleaseGraphicsResources, the window's DeleteEvent),
-// forgetting them when that context is gone, the context's extensions, and the graphics
-// memory report. Knows nothing of what the objects are drawn with or for.
+// forgetting them when that context is gone, the context's extensions and graphics
+// memory, and the graphics memory report (per volume brick too). Knows nothing of what
+// the objects are drawn with or for.
 #include "vtkPreIntegratedVolumeMapperInternals.h"
 
 #include "vtkCallbackCommand.h"
@@ -39,6 +40,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Attach(
 void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
 {
   this->Volume.ReleaseGraphicsResources(w);
+  this->Bricks.ReleaseGraphicsResources(w);
   this->Depth.ReleaseGraphicsResources(w);
   this->Accumulation.ReleaseGraphicsResources(w);
   this->Blend.ReleaseGraphicsResources(w);
@@ -50,6 +52,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->StencilExport = -1;
   this->Termination = -1;
   this->UploadedArray = nullptr;
+  this->AutomaticMaxBytes = 0;
   this->HasGLObjects = false;
 }
 
@@ -60,6 +63,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   // window's). The wrappers that would delete names in the current context anyway are
   // kept forever (vtkPreIntegrationAbandon).
   this->Volume.Drop();
+  this->Bricks.Drop();
   this->Tables.Drop();
   this->Depth.Drop();
   this->Accumulation.Drop();
@@ -71,6 +75,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->StencilExport = -1;
   this->Termination = -1;
   this->UploadedArray = nullptr;
+  this->AutomaticMaxBytes = 0;
   this->HasGLObjects = false;
 }
 
@@ -126,6 +131,45 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::QueryExtensions()
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::QueryGraphicsMemory()
+{
+  // The budget of one volume texture when MaximumGraphicsMemory is 0: half the dedicated
+  // video memory (GL_NVX_gpu_memory_info) or half the free texture memory
+  // (GL_ATI_meminfo) the context reports, else DefaultGraphicsMemory (512 MiB; Mesa's
+  // llvmpipe reports neither and refuses a texture over 1 GiB).
+  if (this->AutomaticMaxBytes > 0)
+  {
+    return this->AutomaticMaxBytes;
+  }
+  bool nvx = false, ati = false;
+  GLint n = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint i = 0; i < n; ++i)
+  {
+    const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+    const std::string name = e ? e : "";
+    nvx = nvx || name == "GL_NVX_gpu_memory_info";
+    ati = ati || name == "GL_ATI_meminfo";
+  }
+  GLint kb[4] = { 0, 0, 0, 0 };
+  if (nvx)
+  {
+    glGetIntegerv(0x9047, kb); // GL_GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX
+  }
+  else if (ati)
+  {
+    glGetIntegerv(0x87FC, kb); // GL_TEXTURE_FREE_MEMORY_ATI
+  }
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  this->AutomaticMaxBytes = kb[0] > 0
+    ? static_cast<vtkIdType>(kb[0]) * 1024 / 2
+    : vtkPreIntegratedVolumeMapper::DefaultGraphicsMemory;
+  return this->AutomaticMaxBytes;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPreIntegratedVolumeMapper::vtkInternals::SupportsFramebufferFetch()
 {
   if (this->FramebufferFetch < 0)
@@ -167,7 +211,49 @@ vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
 //------------------------------------------------------------------------------
 vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeTextureMemorySize()
 {
-  return this->Internals->Volume.GetMemorySize();
+  return this->Internals->Volume.GetMemorySize() + this->Internals->Bricks.GetMemorySize();
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::GetNumberOfVolumeBricks()
+{
+  const vtkInternals& in = *this->Internals;
+  return in.IsBricked() ? in.Bricks.GetNumberOfBricks() : (in.Volume.GetMemorySize() > 0 ? 1 : 0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::GetVolumeBrickExtent(int i, int extent[6])
+{
+  const vtkInternals& in = *this->Internals;
+  if (i < 0 || i >= this->GetNumberOfVolumeBricks())
+  {
+    return false;
+  }
+  if (in.IsBricked())
+  {
+    in.Bricks.GetBrickExtent(i, extent);
+  }
+  else
+  {
+    // One texture: its texels (the points, or the cells, of the extent uploaded).
+    for (int k = 0; k < 3; ++k)
+    {
+      extent[2 * k] = in.UploadedExtent[2 * k];
+      extent[2 * k + 1] = in.UploadedExtent[2 * k] + in.UploadedSize[k] - 1;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeBrickMemorySize(int i)
+{
+  const vtkInternals& in = *this->Internals;
+  if (i < 0 || i >= this->GetNumberOfVolumeBricks())
+  {
+    return 0;
+  }
+  return in.IsBricked() ? in.Bricks.GetBrickMemorySize(i) : in.Volume.GetMemorySize();
 }
 
 //------------------------------------------------------------------------------

@@ -31,7 +31,26 @@ struct vtkPreIntegrationInputInfo
   int BlendMode = 0; // vtkPreIntegrationBlendModes::Mode
 };
 
-// Everything a frame's draw needs, computed on the CPU.
+// A vtkMatrix4x4 held by value: copying the frame copies the matrix (a brick's frame is
+// the volume's frame, copied and changed; see vtkPreIntegrationVolumeBricks).
+struct vtkPreIntegrationFrameMatrix
+{
+  vtkNew<vtkMatrix4x4> Matrix;
+  vtkPreIntegrationFrameMatrix() = default;
+  vtkPreIntegrationFrameMatrix(const vtkPreIntegrationFrameMatrix& o)
+  {
+    this->Matrix->DeepCopy(o.Matrix);
+  }
+  vtkPreIntegrationFrameMatrix& operator=(const vtkPreIntegrationFrameMatrix& o)
+  {
+    this->Matrix->DeepCopy(o.Matrix);
+    return *this;
+  }
+  vtkMatrix4x4* operator->() const { return this->Matrix; }
+  operator vtkMatrix4x4*() const { return this->Matrix; }
+};
+
+// Everything a frame's draw needs, computed on the CPU (copyable).
 struct vtkPreIntegrationFrame
 {
   bool Perspective = true;
@@ -53,12 +72,18 @@ struct vtkPreIntegrationFrame
   bool UseDepth = true;             // opaque geometry may be in the depth buffer
   double BoxLoIndex[3];             // the (cropped) box in index coordinates
   double BoxHiIndex[3];
-  vtkNew<vtkMatrix4x4> IndexToEye;
+  vtkPreIntegrationFrameMatrix IndexToEye;
   // Cropping by a region mask other than VTK_CROP_SUBVOLUME (0: none, or the sub-volume,
   // which crops the box instead): bit i keeps region i; the planes in texture coordinates.
   int CroppingMask = 0;
   float CropLo[3] = { 0.0f, 0.0f, 0.0f };
   float CropHi[3] = { 1.0f, 1.0f, 1.0f };
+  // A brick of a volume in bricks (vtkPreIntegrationVolumeBricks) whose entry pass draws
+  // the whole box's entry surface, kept where the entry point lies in [OwnLo, OwnHi)
+  // (texture coordinates).
+  bool Owned = false;
+  float OwnLo[3] = { 0.0f, 0.0f, 0.0f };
+  float OwnHi[3] = { 1.0f, 1.0f, 1.0f };
 };
 
 // Column-major float copy of a (row-major) vtkMatrix4x4, for glUniformMatrix4fv.

@@ -63,6 +63,8 @@ public:
 
   /** Whether the frame is shaded or has a gradient opacity (after Prepare). */
   bool IsActive() const { return this->Shade || this->GradientOpacity; }
+  /** Makes the frame unshaded and without gradient opacity (instead of Prepare). */
+  void Disable() { this->Shade = this->GradientOpacity = false; }
   bool GetShade() const { return this->Shade; }
   bool GetGradientOpacity() const { return this->GradientOpacity; }
 

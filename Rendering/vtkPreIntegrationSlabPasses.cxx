@@ -419,6 +419,11 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   {
     program->SetUniformf("boxEpsilon", 1e-5f);
   }
+  if (pass == Shaders::EntryPass && frame.Owned)
+  {
+    program->SetUniform3f("ownLo", frame.OwnLo);
+    program->SetUniform3f("ownHi", frame.OwnHi);
+  }
   if (IsLit(p)) // the blend modes but the shaded isosurface are unlit (see DrawPass)
   {
     p.Shading->SetUniforms(program);

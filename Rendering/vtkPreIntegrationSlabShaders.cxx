@@ -52,6 +52,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define EXIT_PASS\n";
   }
+  if (pass == EntryPass && frame.Owned)
+  {
+    defs << "#define OWNED_ENTRY\n";
+  }
   if (frame.Perspective)
   {
     defs << "#define PERSPECTIVE\n";

@@ -1,0 +1,139 @@
+/**
+ * @class   vtkPreIntegrationVolumeBricks
+ * @brief   A volume too large for one 3D texture, cut into bricks, each its own texture
+ *          (private helper of vtkPreIntegratedVolumeMapper).
+ *
+ * Plan cuts the texel grid into a grid of bricks (more pieces along the axis whose brick
+ * is largest, until every brick fits the per-axis texture limit and the memory budget of
+ * one texture). Neighbouring bricks share their boundary plane of points (for cell data,
+ * the boundary between two cells), and each brick's texture holds one ghost layer of
+ * texels beyond it on every inner side (three: trilinear interpolation needs one, a slab
+ * starting in the brick reads its back sample up to a slab further), so that a brick's
+ * texture reads what the whole texture would wherever its slabs reach. Upload copies each brick's texels (ghosts
+ * included) and uploads them as a vtkPreIntegrationVolumeTexture; the scalar range and
+ * value scale are the whole volume's (the union of the bricks'), so that a texel reads
+ * the same scalar as in one texture. Order gives the bricks front to back for a frame
+ * (for every ray from the eye, or along the view direction in parallel projection, the
+ * brick grid's index distance from the eye's brick never decreases), and MakeFrame the
+ * frame of one brick: its box, corners, eye -> texture matrix, clipping and cropping
+ * planes in its texture coordinates, on the world-anchored slice lattice (every brick
+ * cuts the same planes).
+ *
+ * Knows nothing of the vtkVolumeProperty, of the passes that draw a brick, nor of the
+ * window's lifetime (the mapper calls ReleaseGraphicsResources or Drop in the right
+ * context).
+ */
+#ifndef vtkPreIntegrationVolumeBricks_h
+#define vtkPreIntegrationVolumeBricks_h
+
+#include "vtkPreIntegrationVolumeTexture.h"
+#include "vtkType.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+struct vtkPreIntegrationFrame;
+struct vtkPreIntegrationInputInfo;
+
+class vtkPreIntegrationVolumeBricks
+{
+public:
+  vtkPreIntegrationVolumeBricks();
+  ~vtkPreIntegrationVolumeBricks();
+
+  /** The fewest index intervals a brick keeps along an axis that is cut. */
+  static constexpr int MinimumBrickIntervals = 8;
+  /** The most bricks a volume is cut into. */
+  static constexpr int MaximumBricks = 4096;
+
+  /** Bytes per texel of the volume texture of scalars of vtkType (see Upload). */
+  static int TexelBytes(int vtkType, bool promote8Bit);
+
+  /**
+   * Plans the bricks of the input (its texture size, extent, point or cell data) for a
+   * per-axis texture limit maxAxis and a budget of maxBytes per texture, with texelBytes
+   * per texel. Returns the number of bricks (1: the volume fits one texture), or 0 with
+   * error when no brick of at least MinimumBrickIntervals per cut axis fits. Keeps the
+   * plan (and releases nothing).
+   */
+  int Plan(const vtkPreIntegrationInputInfo& info, int maxAxis, vtkIdType maxBytes,
+    int texelBytes, std::string& error);
+
+  /**
+   * Uploads every planned brick (more than one planned). False with error on failure (the
+   * textures made are then released); converted as vtkPreIntegrationVolumeTexture's.
+   */
+  bool Upload(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, bool promote8Bit,
+    std::string& error, bool& converted);
+
+  /** The bricks uploaded (0 when none). */
+  int GetNumberOfBricks() const { return static_cast<int>(this->Textures.size()); }
+  /** The texels of brick i, ghosts included, as an extent of the input's points (cells). */
+  void GetBrickExtent(int i, int extent[6]) const;
+  /** Bytes of brick i's texture. */
+  vtkIdType GetBrickMemorySize(int i) const;
+  /** Bytes of all the bricks' textures. */
+  vtkIdType GetMemorySize() const;
+  vtkTextureObject* GetTexture(int i) const;
+  /** The whole volume's, as vtkPreIntegrationVolumeTexture's of one texture. */
+  double GetValueScale() const { return this->ValueScale; }
+  const double* GetScalarRange() const { return this->Range; }
+  int GetScalarType() const { return this->ScalarType; }
+
+  /** The uploaded bricks, nearest first, for frame. */
+  std::vector<int> Order(const vtkPreIntegrationFrame& frame) const;
+  /**
+   * Whether every slab of frame whose front lies in a brick reads its back sample within
+   * the brick's ghost texels (a slab moves at most 2 voxels along a cut axis, 1.5 for cell
+   * data): then the bricks draw the same slabs as one texture would (MakeFrame).
+   */
+  bool Continuous(const vtkPreIntegrationFrame& frame) const;
+  /**
+   * Brick i's frame: frame's, in the brick's texture coordinates (eye -> texture, box,
+   * clipping and cropping planes), and its part of the (cropped) box in index
+   * coordinates, [subLo, subHi]: the part to slice. Continuous: the box and the slice
+   * lattice stay the whole volume's (the slabs are clamped at its box, not the brick's)
+   * and the entry pass keeps the whole box's entry surface where it lies in the brick
+   * (frame.Owned). Otherwise the slabs are cut at the brick's box: its corners and box,
+   * the world slice lattice (so that every brick cuts the same planes), the entry
+   * surface its own. False when the brick lies outside the (cropped) box.
+   */
+  bool MakeFrame(const vtkPreIntegrationFrame& frame, int i, bool continuous,
+    vtkPreIntegrationFrame& out, double subLo[3], double subHi[3]) const;
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+  /** Forgets the textures without a GL call (their window is gone). */
+  void Drop();
+
+private:
+  vtkPreIntegrationVolumeBricks(const vtkPreIntegrationVolumeBricks&) = delete;
+  void operator=(const vtkPreIntegrationVolumeBricks&) = delete;
+
+  struct Brick
+  {
+    int Grid[3];   // its place in the brick grid
+    int Owned[6];  // its box: index intervals [lo, hi] from the extent's start, per axis
+    int Texels[6]; // its texels, ghosts included: [lo, hi] in the whole texture, per axis
+  };
+  // The texels of one piece of an axis cut into n pieces.
+  void Piece(int axis, int piece, int n, int owned[2], int texels[2]) const;
+
+  std::vector<Brick> Bricks; // the plan
+  int Pieces[3] = { 1, 1, 1 };
+  int Size[3] = { 0, 0, 0 };     // texels per axis of the whole volume
+  int Intervals[3] = { 0, 0, 0 }; // index intervals per axis (0: an axis one sample thick)
+  int Extent[6] = { 0, 0, 0, 0, 0, 0 };
+  bool Cells = false;
+  std::vector<std::unique_ptr<vtkPreIntegrationVolumeTexture>> Textures; // uploaded
+  double ValueScale = 1.0;
+  double Range[2] = { 0.0, 1.0 };
+  int ScalarType = VTK_VOID;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationVolumeBricks.h
