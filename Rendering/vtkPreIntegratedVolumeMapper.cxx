@@ -102,8 +102,21 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
     }
   }
+  // After the draw, or an upload that failed (a brick plan refused, a texture not made).
+  auto checkErrors = [this]()
+  {
+    if (this->CheckGLErrors)
+    {
+      for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
+      {
+        ++this->GLErrorCount;
+        vtkErrorMacro("OpenGL error 0x" << std::hex << e << std::dec << " while rendering.");
+      }
+    }
+  };
   if (!in.UpdateVolume(this, win, info))
   {
+    checkErrors();
     return;
   }
   this->LastUsedRenderMode = GPURenderMode;
@@ -177,15 +190,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       in.FullQualitySeconds > 0.0 ? 0.5 * (in.FullQualitySeconds + full) : full;
   }
   this->WarnAboutMemory();
-
-  if (this->CheckGLErrors)
-  {
-    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
-    {
-      ++this->GLErrorCount;
-      vtkErrorMacro("OpenGL error 0x" << std::hex << e << std::dec << " while rendering.");
-    }
-  }
+  checkErrors();
 }
 
 //------------------------------------------------------------------------------

@@ -76,6 +76,13 @@ endforeach ()
 preint_add_python_test(MapperTermination-standard TestMapperTermination.py all)
 preint_add_python_test(MapperTermination-shaded TestMapperTermination.py shaded)
 preint_add_python_test(MapperTerminationRest TestMapperTerminationRest.py)
+# Volumes in bricks (issue 12 part 3): a forced brick size on volumes that fit, against
+# one texture (>= 55 dB, every standard scene and more); a 2100 x 64 x 64 volume (beyond
+# GL_MAX_3D_TEXTURE_SIZE) against the reference and another split; bad budgets and sizes,
+# the budget changed between renders, the bricks released.
+preint_add_python_test(MapperBricks TestMapperBricks.py)
+preint_add_python_test(MapperBricksLarge TestMapperBricksLarge.py)
+preint_add_python_test(MapperBricksErrors TestMapperBricksErrors.py)
 # The C++ regression-image scene from Python, against the same baselines, with numeric
 # checks (baseline, CPU slicing emulation, reference).
 foreach (_mode IN ITEMS pre-integrated post-classification)

@@ -1,0 +1,204 @@
+"""Volumes in bricks keep the picture (issue 12 part 3): a forced small brick size on
+volumes that fit one texture, against the unbricked render.
+
+usage: TestMapperBricks.py [--size SIZE] [--n N]
+
+Every standard scene of preintegration.reference (rt, rotated, spacing (extent not from 0,
+anisotropic spacing), uint16, parallel, inside (the camera in the volume), geometry
+(opaque geometry)), sharp and smooth transfer functions, pre-integrated; the rt and
+rotated scenes post-classified too; and on the rotated scene a clipping plane, MIP, cell
+data and a coarse sample distance (3 voxels: longer slabs than the ghost texels reach,
+the slabs are cut at the bricks). Each rendered with MaximumBrickSize 40 (a 64^3 volume in
+2 x 2 x 2 bricks) and without (one texture), everything else default.
+Asserted per case: the bricked frame >= 55 dB from the unbricked one (the coarse case
+against the unbricked frame on the world slice lattice, the planes the cut bricks use),
+8 bricks whose extents (ghosts included) lie in the input's extent, overlap their
+neighbours and cover it, whose memory is each brick's texels x 2 bytes (8-bit data
+promoted; 4 for float) and sums to GetVolumeTextureMemorySize(), the continuous draw where expected
+(GetLastContinuousBricks), no OpenGL error. A shaded property: the bricks render it
+unshaded with a warning (shading is not per brick): asserted equal (>= 55 dB) to the
+unbricked unshaded frame, and the warning given.
+"""
+import argparse
+import sys
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+
+from preintegration import reference as R
+from preintegration import vtkPreIntegratedVolumeMapper
+
+SAME = 55.0  # dB, bricked vs unbricked (issue 12)
+BRICK = 40   # texels per axis: a 64^3 volume in 2 x 2 x 2 bricks
+PRE = vtkPreIntegratedVolumeMapper.PreIntegrated
+POST = vtkPreIntegratedVolumeMapper.PostClassification
+
+
+class Warnings:
+    """Collects a vtkObject's warning messages."""
+    CallDataType = vtk.VTK_STRING
+
+    def __init__(self, obj):
+        self.messages = []
+        obj.AddObserver("WarningEvent", self)
+
+    def __call__(self, obj, event, data=None):
+        self.messages.append(str(data))
+
+
+def factory(brick, mode=PRE, **settings):
+    def make():
+        m = vtkPreIntegratedVolumeMapper()
+        m.SetClassificationMode(mode)
+        m.AutoAdjustSampleDistancesOff()
+        m.CheckGLErrorsOn()
+        m.SetMaximumBrickSize(brick)
+        for key, value in settings.items():
+            getattr(m, "Set" + key)(value)
+        make.mapper = m
+        make.warnings = Warnings(m)
+        return m
+    return make
+
+
+def to_cells(scene):
+    """The scene's image with its point scalars as cell scalars (one more point per axis)."""
+    img = scene.image
+    out = vtk.vtkImageData()
+    e = img.GetExtent()
+    out.SetExtent(e[0], e[1] + 1, e[2], e[3] + 1, e[4], e[5] + 1)
+    out.SetSpacing(img.GetSpacing())
+    out.SetOrigin(img.GetOrigin())
+    out.GetCellData().SetScalars(img.GetPointData().GetScalars())
+    scene.image = out
+    return scene
+
+
+def brick_checks(what, m, image, cells, texel_bytes):
+    """The brick plan's invariants: count, extents in and covering the input, memory."""
+    checks = []
+    n = m.GetNumberOfVolumeBricks()
+    checks.append((what + ": 8 bricks (%d)" % n, n == 8))
+    ext = list(image.GetExtent())
+    if cells:
+        ext = [ext[0], ext[1] - 1, ext[2], ext[3] - 1, ext[4], ext[5] - 1]
+    covered = np.zeros([ext[2 * k + 1] - ext[2 * k] + 1 for k in range(3)], dtype=int)
+    total = 0
+    inside = memory = True
+    for i in range(n):
+        b = [0] * 6
+        m.GetVolumeBrickExtent(i, b)
+        inside = inside and all(b[2 * k] >= ext[2 * k] and b[2 * k + 1] <= ext[2 * k + 1]
+                                for k in range(3))
+        covered[b[0] - ext[0]:b[1] - ext[0] + 1, b[2] - ext[2]:b[3] - ext[2] + 1,
+                b[4] - ext[4]:b[5] - ext[4] + 1] += 1
+        texels = (b[1] - b[0] + 1) * (b[3] - b[2] + 1) * (b[5] - b[4] + 1)
+        memory = memory and m.GetVolumeBrickMemorySize(i) == texels * texel_bytes
+        total += m.GetVolumeBrickMemorySize(i)
+    checks.append((what + ": brick extents inside the input's", inside))
+    checks.append((what + ": bricks cover every texel", covered.min() >= 1))
+    checks.append((what + ": neighbours overlap (ghost texels)", covered.max() >= 2))
+    checks.append((what + ": brick memory = texels x %d bytes" % texel_bytes, memory))
+    checks.append((what + ": the bricks' memory sums to the volume's",
+                   total == m.GetVolumeTextureMemorySize()))
+    return checks
+
+
+def cases(size, n):
+    """(label, scene factory, mode, settings, continuous expected, lattice for reference)."""
+    def std(name, tf):
+        return lambda: R.standard_scene(name, tf, (size, size), n)
+
+    def clipped():
+        scene = std("rotated", "smooth")()
+        plane = vtk.vtkPlane()
+        c = scene.volume.GetCenter()
+        plane.SetOrigin(c)
+        plane.SetNormal(0.6, -0.5, 0.62)
+        scene.clip = plane
+        return scene
+
+    def shaded():
+        scene = std("rotated", "smooth")()
+        R.shade_property(scene.volume.GetProperty())
+        return scene
+
+    out = []
+    for name in R.STANDARD_SCENES:
+        for tf in ("sharp", "smooth"):
+            out.append(("%s %s pre" % (name, tf), std(name, tf), PRE, {}, True, False))
+    for name in ("rt", "rotated"):
+        for tf in ("sharp", "smooth"):
+            out.append(("%s %s post" % (name, tf), std(name, tf), POST, {}, True, False))
+    out.append(("rotated smooth clipping plane", clipped, PRE, {}, True, False))
+    out.append(("rotated sharp MIP", std("rotated", "sharp"), PRE,
+                {"BlendMode": vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND}, True, False))
+    out.append(("rotated smooth cell data", lambda: to_cells(std("rotated", "smooth")()),
+                PRE, {}, True, False))
+    out.append(("rotated smooth d = 3 (cut slabs)", std("rotated", "smooth"), PRE,
+                {"SampleDistance": 3.0}, False, True))
+    out.append(("rotated smooth shaded (rendered unshaded)", shaded, PRE, {}, True, False))
+    return out
+
+
+def render(scene, fac):
+    clip = getattr(scene, "clip", None)
+    if clip is not None:
+        orig = fac
+
+        def fac():
+            m = orig()
+            m.AddClippingPlane(clip)
+            return m
+        fac.mapper_of = orig
+    img, _ = R.render_with(fac, scene)
+    return img
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--size", type=int, default=160)
+    ap.add_argument("--n", type=int, default=64)
+    args = ap.parse_args(argv)
+    checks = []
+    print("| case | bricks | continuous | bricked vs one texture (dB) |")
+    print("| --- | ---: | --- | ---: |")
+    for label, make_scene, mode, settings, continuous, lattice in cases(args.size, args.n):
+        scene = make_scene()
+        shaded = scene.volume.GetProperty().GetShade(0)
+        one = dict(settings, WorldSliceLattice=1) if lattice else dict(settings)
+        bricked = factory(BRICK, mode, **settings)
+        img_b = render(scene, bricked)
+        if shaded:
+            scene.volume.GetProperty().ShadeOff()  # the bricks' picture: unshaded
+        unbricked = factory(0, mode, **one)
+        img_u = render(scene, unbricked)
+        m, u = bricked.mapper, unbricked.mapper
+        between = R.psnr(img_b, img_u)
+        print("| %s | %d | %s | %.2f |" % (label, m.GetNumberOfVolumeBricks(),
+                                          m.GetLastContinuousBricks(), between), flush=True)
+        checks.append((label + ": bricked vs one texture >= %g dB" % SAME, between >= SAME))
+        checks.append((label + ": one texture unbricked", u.GetNumberOfVolumeBricks() == 1))
+        checks.append((label + ": continuous %s" % continuous,
+                       m.GetLastContinuousBricks() == continuous))
+        checks.append((label + ": slices drawn", m.GetLastNumberOfSlices() > 0))
+        checks.append((label + ": no OpenGL error",
+                       m.GetGLErrorCount() == 0 and u.GetGLErrorCount() == 0))
+        cells = scene.image.GetCellData().GetScalars() is not None
+        scalars = (scene.image.GetCellData() if cells else scene.image.GetPointData()).GetScalars()
+        texel_bytes = 4 if scalars.GetDataType() == vtk.VTK_FLOAT else 2  # 8-bit promoted
+        checks += brick_checks(label, m, scene.image, cells, texel_bytes)
+        warned = any("Shading and the gradient opacity are off" in w
+                     for w in bricked.warnings.messages)
+        checks.append((label + ": shading-off warning %s" % bool(shaded), warned == bool(shaded)))
+    failed = [c for c, ok in checks if not ok]
+    for c, ok in checks:
+        if not ok:
+            print("FAIL", c)
+    print("%d checks, %d failed" % (len(checks), len(failed)))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
