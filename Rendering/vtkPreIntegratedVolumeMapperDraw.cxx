@@ -71,14 +71,17 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   self->LastNumberOfTerminationPasses = 0;
   bool skip = false;
   double subLo[3], subHi[3];
-  // A volume in bricks (vtkPreIntegrationVolumeBricks) is drawn brick by brick, each
-  // sliced whole on the world lattice: no empty-space bounds, no back-sample reuse.
+  // A volume in bricks (vtkPreIntegrationVolumeBricks) is drawn brick by brick, without
+  // back-sample reuse; continuous bricks (see DrawBricks) on the whole box's slice
+  // lattice, so the ray bounds apply to them as to one texture, the others get only the
+  // sub-box.
   const bool bricked = this->IsBricked();
+  const bool continuous = bricked && this->Bricks.Continuous(frame);
+  this->BrickSubBox = false;
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
   // shows the extreme scalar whatever its opacity, and an average counts every sample.)
-  if (!bricked && self->SkipEmptySpace &&
-    info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
-    this->EmptySpace.GetNumberOfBricks() > 1 && this->SupportsBounds())
+  if (self->SkipEmptySpace && info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
+    this->EmptySpace.GetNumberOfBricks() > 1 && (bricked || this->SupportsBounds()))
   {
     const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
     double skipped = 0.0;
@@ -94,7 +97,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     {
       return;
     }
-    skip = r == vtkPreIntegrationEmptySpace::Skip;
+    skip = (!bricked || continuous) && r == vtkPreIntegrationEmptySpace::Skip;
+    this->BrickSubBox = bricked && r == vtkPreIntegrationEmptySpace::Skip;
+    std::copy(subLo, subLo + 3, this->BrickSubLo);
+    std::copy(subHi, subHi + 3, this->BrickSubHi);
   }
 
   // Back-sample reuse leaves the slabs cut by the box or opaque geometry to an exit pass
@@ -109,8 +115,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     !this->Shading.IsActive() && this->SupportsFramebufferFetch();
   self->LastReusedBackSamples = reuse;
   vtkPreIntegrationSlabPasses::Geometry geometry;
-  if (!bricked)
+  if (!bricked || skip)
   {
+    // (Bricks: the whole sub-box's slices, for the bounds' groups; each brick is built
+    // and uploaded in DrawBricks.)
     geometry = this->Slabs.Build(frame, skip, subLo, subHi, reuse);
   }
   if (!bricked && geometry.SliceVerts + geometry.EntryVerts == 0)
@@ -299,7 +307,7 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
   // Continuous (the slabs reach at most the bricks' ghost texels): each brick draws the
   // slabs whose front it holds, the same slabs as one texture. Otherwise (slabs longer
   // than 2 voxels: coarse sample distances) the slabs are cut at the brick boundaries.
-  const bool continuous = this->Bricks.Continuous(frame);
+  const bool continuous = this->Bricks.Continuous(frame); // (as Draw decided)
   self->LastContinuousBricks = continuous;
   vtkPreIntegrationFrame brick;
   double lo[3], hi[3];
@@ -309,6 +317,17 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
     if (!this->Bricks.MakeFrame(frame, i, continuous, brick, lo, hi))
     {
       continue; // cropped away
+    }
+    bool empty = false; // its part of empty-space skipping's sub-box
+    for (int k = 0; k < 3 && this->BrickSubBox; ++k)
+    {
+      lo[k] = std::max(lo[k], this->BrickSubLo[k]);
+      hi[k] = std::min(hi[k], this->BrickSubHi[k]);
+      empty = empty || !(hi[k] > lo[k]);
+    }
+    if (empty)
+    {
+      continue; // invisible (its entry slabs too: two slabs or more from a visible brick)
     }
     const vtkPreIntegrationSlabPasses::Geometry g =
       this->Slabs.Build(brick, continuous, lo, hi, false);

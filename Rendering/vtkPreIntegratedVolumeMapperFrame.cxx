@@ -174,10 +174,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
                          << " are converted to float for rendering.");
   }
   ++self->VolumeUploadCount;
-  if (bricks == 1) // (bricked volumes are drawn without the empty-space bounds)
-  {
-    this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
-  }
+  this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
   this->UploadedArray = info.Scalars;
   std::copy(info.TextureSize, info.TextureSize + 3, this->UploadedSize);
   std::copy(info.Extent, info.Extent + 6, this->UploadedExtent);

@@ -178,6 +178,10 @@ private:
     const vtkPreIntegrationTableTextures::Entry& table,
     const vtkPreIntegrationSlabPasses::Parameters& p);
 
+  // Empty-space skipping's sub-box for the bricks (index coordinates), when it applies.
+  bool BrickSubBox = false;
+  double BrickSubLo[3], BrickSubHi[3];
+
   // The blend modes' scalar range (VTK's normalized scalar) and the passes' parameters.
   double BlendScalarRange[2] = { 0.0, 1.0 };
   const double* BlendRange();

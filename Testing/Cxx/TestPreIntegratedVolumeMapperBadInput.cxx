@@ -109,7 +109,7 @@ int TestPreIntegratedVolumeMapperBadInput(int, char*[])
       SmoothProperty(37.0, 277.0, 0.6));
   }
 
-  // Larger than GL_MAX_3D_TEXTURE_SIZE along x.
+  // Larger than GL_MAX_3D_TEXTURE_SIZE along x: rendered in bricks (once refused).
   {
     vtkNew<vtkRenderWindow> probe;
     probe->SetSize(10, 10);
@@ -121,8 +121,15 @@ int TestPreIntegratedVolumeMapperBadInput(int, char*[])
     vtkNew<vtkUnsignedCharArray> wide;
     wide->SetNumberOfTuples(static_cast<vtkIdType>(maxSize + 1) * 2 * 2);
     wide->Fill(200);
-    Case("too large", Image(maxSize + 1, 2, 2, wide), true, false, false);
+    Case("larger than GL_MAX_3D_TEXTURE_SIZE (bricks)", Image(maxSize + 1, 2, 2, wide), false,
+      false, true);
   }
+
+  // A graphics memory budget smaller than any brick, a brick size below 8 voxels + ghosts.
+  Case("budget too small for one brick", Wavelet(VTK_UNSIGNED_CHAR, 16), true, false, false,
+    nullptr, [](vtkPreIntegratedVolumeMapper* m) { m->SetMaximumGraphicsMemory(100); });
+  Case("brick size too small", Wavelet(VTK_UNSIGNED_CHAR, 16), true, false, false, nullptr,
+    [](vtkPreIntegratedVolumeMapper* m) { m->SetMaximumBrickSize(4); });
 
   // A transfer function without points.
   {

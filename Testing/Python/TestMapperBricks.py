@@ -15,7 +15,8 @@ against the unbricked frame on the world slice lattice, the planes the cut brick
 8 bricks whose extents (ghosts included) lie in the input's extent, overlap their
 neighbours and cover it, whose memory is each brick's texels x 2 bytes (8-bit data
 promoted; 4 for float) and sums to GetVolumeTextureMemorySize(), the continuous draw where expected
-(GetLastContinuousBricks), no OpenGL error. A shaded property: the bricks render it
+(GetLastContinuousBricks), no OpenGL error; and that empty-space skipping (its sub-box
+and ray bounds, on the continuous bricks) applied in some case. A shaded property: the bricks render it
 unshaded with a warning (shading is not per brick): asserted equal (>= 55 dB) to the
 unbricked unshaded frame, and the warning given.
 """
@@ -162,8 +163,9 @@ def main(argv=None):
     ap.add_argument("--n", type=int, default=64)
     args = ap.parse_args(argv)
     checks = []
-    print("| case | bricks | continuous | bricked vs one texture (dB) |")
-    print("| --- | ---: | --- | ---: |")
+    print("| case | bricks | continuous | bricks skipped | bricked vs one texture (dB) |")
+    print("| --- | ---: | --- | ---: | ---: |")
+    skipping = []
     for label, make_scene, mode, settings, continuous, lattice in cases(args.size, args.n):
         scene = make_scene()
         shaded = scene.volume.GetProperty().GetShade(0)
@@ -176,8 +178,11 @@ def main(argv=None):
         img_u = render(scene, unbricked)
         m, u = bricked.mapper, unbricked.mapper
         between = R.psnr(img_b, img_u)
-        print("| %s | %d | %s | %.2f |" % (label, m.GetNumberOfVolumeBricks(),
-                                          m.GetLastContinuousBricks(), between), flush=True)
+        skipped = m.GetLastSkippedBrickFraction()
+        skipping.append(skipped > 0.0 and u.GetLastSkippedBrickFraction() > 0.0)
+        print("| %s | %d | %s | %.2f | %.2f |" % (
+            label, m.GetNumberOfVolumeBricks(), m.GetLastContinuousBricks(), skipped, between),
+            flush=True)
         checks.append((label + ": bricked vs one texture >= %g dB" % SAME, between >= SAME))
         checks.append((label + ": one texture unbricked", u.GetNumberOfVolumeBricks() == 1))
         checks.append((label + ": continuous %s" % continuous,
@@ -192,6 +197,7 @@ def main(argv=None):
         warned = any("Shading and the gradient opacity are off" in w
                      for w in bricked.warnings.messages)
         checks.append((label + ": shading-off warning %s" % bool(shaded), warned == bool(shaded)))
+    checks.append(("empty-space skipping applied to the bricks in some case", any(skipping)))
     failed = [c for c, ok in checks if not ok]
     for c, ok in checks:
         if not ok:
