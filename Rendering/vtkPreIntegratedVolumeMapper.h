@@ -490,7 +490,8 @@ public:
   vtkGetMacro(FinalColorLevel, float);
 
   /// Graphics memory VTK may use for the volume (it streams bricks beyond): kept; the
-  /// whole volume is one texture here, so a volume texture larger than MaxMemoryInBytes x
+  /// volume's textures all stay resident here (bricks follow MaximumGraphicsMemory, the
+  /// budget of one texture), so a volume larger than MaxMemoryInBytes x
   /// MaxMemoryFraction is rendered anyway, with a one-time warning. 0 (default): unset.
   vtkSetMacro(MaxMemoryInBytes, vtkIdType);
   /// The memory limit set (default 0: unset).

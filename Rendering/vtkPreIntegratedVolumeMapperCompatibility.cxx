@@ -290,7 +290,7 @@ void vtkPreIntegratedVolumeMapper::WarnAboutMemory()
   if (this->MaxMemoryInBytes > 0 && static_cast<double>(bytes) > limit)
   {
     this->Internals->WarnOnce(this, "The volume texture exceeds MaxMemoryInBytes x "
-                                    "MaxMemoryFraction; it is one texture here (VTK would "
+                                    "MaxMemoryFraction; it stays resident here (VTK would "
                                     "stream it in partitions).");
   }
 }

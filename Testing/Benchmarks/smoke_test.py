@@ -6,7 +6,9 @@ build/bench/bench-quality.png, never RESULTS.md) and checks that the report is w
 each section present, the mapper table has its six scene rows and its shaded table
 three (ours shaded pre and post, VTK's shaded GPU ray caster, the gradient texture's
 memory), the quality sweep has its shaded scene, the early-ray-termination table its five transfer
-functions, the first-frame table its three scenes and the samples-per-slab table its
+functions, the first-frame table its three scenes, the bricks section its bricked large volume
+(one row per brick, no OpenGL error) and three forced-brick scenes >= 55 dB from one
+texture, and the samples-per-slab table its
 three scenes with a PSNR spread under 2 dB (the same samples; up to 1.2 dB apart on these
 tiny scenes, where the slices' lattice moves the samples by a fraction of a voxel, and
 under 0.3 dB on the real ones), the plot is a fresh PNG,
@@ -40,7 +42,7 @@ def main():
         print(proc.stderr[-4000:])
         fail("run.py --quick exited with %d" % proc.returncode)
     report = (build / "bench" / "RESULTS-quick.md").read_text()
-    for name in ("table", "mapper", "quality", "termination", "firstframe", "slabs"):
+    for name in ("table", "mapper", "quality", "termination", "firstframe", "slabs", "bricks"):
         if "<!-- BEGIN %s -->" % name not in report:
             fail("section %s missing" % name)
     def section(name):
@@ -91,6 +93,19 @@ def main():
         fail("samples-per-slab table: %d rows, expected 3" % len(spreads))
     if not all(float(x) < 2.0 for x in spreads):
         fail("samples per slab: the same samples differ by %s dB" % ", ".join(spreads))
+    # Volumes of any size: the large volume bricked (--quick: a 1 MiB budget) without OpenGL
+    # error, a row per brick, and the three forced-brick scenes the same picture (>= 55 dB).
+    big = re.findall(r"^\| [0-9]+ ms \| [0-9]+ ms \| ([0-9]+) \| [0-9.]+ MiB \| [0-9]+ \| "
+                     r"(?:yes|no) \| (?:yes|no) \| ([0-9]+) \|", section("bricks"), re.M)
+    if len(big) != 1 or int(big[0][0]) < 2 or int(big[0][1]) != 0:
+        fail("bricks: the large volume's row %s (expected bricks >= 2, no OpenGL error)" % big)
+    brows = re.findall(r"^\| [0-9]+ \| [0-9]+-[0-9]+ x ", section("bricks"), re.M)
+    if len(brows) != int(big[0][0]):
+        fail("bricks: %d brick rows for %s bricks" % (len(brows), big[0][0]))
+    forced = re.findall(r"^\| (?:32\^3|64x64x56|64x64x70) \| [0-9]+ \| 8 \| .* \| "
+                        r"(identical|[0-9.]+) \|$", section("bricks"), re.M)
+    if len(forced) != 3 or not all(p == "identical" or float(p) >= 55.0 for p in forced):
+        fail("bricks: forced-brick rows %s (expected 3, each >= 55 dB)" % forced)
     pre, post = psnr_at_1("ours pre-integrated"), psnr_at_1("ours post-classification")
     print("quick sweep at 1 slice/voxel: pre-integrated %.2f dB, post-classification %.2f dB"
           % (pre, post))
