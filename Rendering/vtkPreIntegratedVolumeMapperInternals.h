@@ -11,7 +11,7 @@
  *   per-frame set-up (matrices, box, cropping, spacing, clipping planes, viewport);
  *   the shading set-up is vtkPreIntegrationShading's (called from Render);
  * - vtkPreIntegratedVolumeMapperDraw.cxx: one frame's draw (empty space, slicing, GL
- *   state, the passes, the composite);
+ *   state, the passes, brick by brick for a volume in bricks, the composite);
  * - vtkPreIntegratedVolumeMapperResources.cxx: the GL objects' lifetime (release, drop,
  *   the window's DeleteEvent) and the context's extensions.
  * Only the mapper's source files include it.
