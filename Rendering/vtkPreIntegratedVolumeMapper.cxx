@@ -128,15 +128,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->EffectiveSampleDistance = frame.Distance;
-  if (in.IsBricked() &&
-    (info.Property->GetShade(0) ||
-      vtkPreIntegrationShading::HasEffectiveGradientOpacity(info.Property)))
-  {
-    // Not per brick yet (docs/mapper.md, "Volumes of any size").
-    in.WarnOnce(this, "Shading and the gradient opacity are off for a volume in bricks.");
-    in.Shading.Disable();
-  }
-  else if (!in.Shading.Prepare(this, win, ren, info, frame, in.GetScalarRange(), error))
+  if (!in.PrepareShading(this, win, ren, info, frame, error))
   {
     vtkErrorMacro("Cannot shade the volume: " << error << ".");
     return;

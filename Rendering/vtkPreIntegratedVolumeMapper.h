@@ -348,10 +348,10 @@ public:
    * (GL_NVX_gpu_memory_info, GL_ATI_meminfo), else DefaultGraphicsMemory (512 MiB).
    * A budget or size too small for a brick of MinimumBrickIntervals (8) voxels per cut
    * axis is an error (nothing drawn). Changing either re-plans and re-uploads. In bricks
-   * the empty-space bounds, the back-sample reuse, shading and the gradient opacity are
-   * off (the last two with a warning). After a render, GetNumberOfVolumeBricks() (1: one
-   * texture, 0: none) and per brick its texels as an extent of the input (ghosts
-   * included) and its bytes.
+   * the back-sample reuse is off (and the empty-space ray bounds where slabs are cut at
+   * the bricks); shading has a gradient texture per brick. After a render,
+   * GetNumberOfVolumeBricks() (1: one texture, 0: none) and per brick its texels as an
+   * extent of the input (ghosts included) and its bytes.
    */
   static constexpr vtkIdType DefaultGraphicsMemory = vtkIdType(512) * 1024 * 1024;
   /// Sets the budget in bytes of one volume texture (0: automatic).

@@ -230,6 +230,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   }
 
   vtkTextureObject* volumeTex = this->IsBricked() ? nullptr : this->Volume.GetTexture();
+  if (!volumeTex && this->Shading.IsActive())
+  {
+    this->Shading.SetBrick(frame, this->Bricks.GetGradientTexture(0)); // (DrawBricks: each)
+  }
   vtkTextureObject* front = this->ActivateTextures(self, info, frame, table, volumeTex);
   vtkPreIntegrationSlabPasses::Parameters p;
   p.VolumeTexture = volumeTex;
@@ -344,6 +348,12 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
     texture->SetMinificationFilter(filter);
     texture->SetMagnificationFilter(filter);
     texture->Activate();
+    if (p.Shading) // the brick's gradient texture and texture coordinates
+    {
+      this->Shading.Deactivate();
+      this->Shading.SetBrick(brick, this->Bricks.GetGradientTexture(i));
+      this->Shading.Activate();
+    }
     p.VolumeTexture = texture;
     this->Slabs.Draw(self, win, brick, g, p);
     texture->Deactivate();

@@ -187,8 +187,9 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   // only when they change (new values in the same range keep the tables).
   const double* r = this->GetScalarRange();
   const bool flat = !(r[1] > r[0]);
-  const int type = flat ? VTK_FLOAT
-                        : (bricks > 1 ? this->Bricks.GetScalarType() : this->Volume.GetScalarType());
+  const int type = flat      ? VTK_FLOAT
+    : bricks > 1 ? this->Bricks.GetScalarType()
+                 : this->Volume.GetScalarType();
   const double lo = flat ? r[0] - 0.5 : r[0];
   const double hi = flat ? r[1] + 0.5 : r[1];
   vtkDataArray* old = this->RangeProxy->GetPointData()->GetScalars();
@@ -206,6 +207,23 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   return true;
 }
 
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
+  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
+  const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+  std::string& error)
+{
+  // A volume in bricks has a gradient texture per brick, not the volume's.
+  const bool bricked = this->IsBricked();
+  if (!this->Shading.Prepare(self, win, ren, info, frame, this->GetScalarRange(), error, !bricked))
+  {
+    return false;
+  }
+  double spacing[3];
+  info.Image->GetSpacing(spacing);
+  return !bricked || !this->Shading.IsActive() ||
+    this->Bricks.UpdateGradients(win, info.Scalars, spacing, this->GetScalarRange(), error);
+}
 
 //------------------------------------------------------------------------------
 bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolumeMapper* self,

@@ -145,6 +145,11 @@ public:
     vtkVolume* vol, vtkPreIntegrationInputInfo& info);
   bool UpdateVolume(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationInputInfo& info);
+  // The shading's set-up (vtkPreIntegrationShading::Prepare), with a gradient texture per
+  // brick for a volume in bricks; false with error on failure.
+  bool PrepareShading(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    vtkRenderer* ren, const vtkPreIntegrationInputInfo& info,
+    const vtkPreIntegrationFrame& frame, std::string& error);
   // The frame's matrices, box, spacing, clipping planes and viewport; false when the box
   // is cropped away.
   bool SetupFrame(vtkPreIntegratedVolumeMapper* self, vtkRenderer* ren, vtkVolume* vol,

@@ -265,13 +265,15 @@ vtkIdType vtkPreIntegratedVolumeMapper::GetTableTextureMemorySize()
 //------------------------------------------------------------------------------
 vtkIdType vtkPreIntegratedVolumeMapper::GetGradientTextureMemorySize()
 {
-  return this->Internals->Shading.GetGradientMemorySize();
+  return this->Internals->Shading.GetGradientMemorySize() +
+    this->Internals->Bricks.GetGradientMemorySize();
 }
 
 //------------------------------------------------------------------------------
 int vtkPreIntegratedVolumeMapper::GetGradientTextureUploadCount()
 {
-  return this->Internals->Shading.GetGradientUploadCount();
+  return this->Internals->Shading.GetGradientUploadCount() +
+    this->Internals->Bricks.GetGradientUploadCount();
 }
 
 //------------------------------------------------------------------------------

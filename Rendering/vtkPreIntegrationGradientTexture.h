@@ -43,6 +43,14 @@ public:
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
     const double spacing[3], const double range[2], std::string& error);
+  /**
+   * The same gradient for the texels [texels[0], texels[1]] x ... only (a brick of a
+   * volume in bricks, vtkPreIntegrationVolumeBricks): each texel's difference is the whole
+   * volume's (its neighbours read beyond the block, clamped to the volume's edges), always
+   * computed and uploaded.
+   */
+  bool UpdateBlock(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
+    const int texels[6], const double spacing[3], const double range[2], std::string& error);
 
   vtkTextureObject* GetTexture() const { return this->Texture; }
   /** The stored gradient times Scale is in scalar units per average voxel edge. */

@@ -67,9 +67,10 @@ bool vtkPreIntegrationShading::HasEffectiveGradientOpacity(vtkVolumeProperty* pr
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win,
   vtkRenderer* ren, const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
-  const double dataRange[2], std::string& error)
+  const double dataRange[2], std::string& error, bool gradient)
 {
   vtkVolumeProperty* prop = info.Property;
+  this->BrickGradient = nullptr;
   // Which blend modes are lit is decided here, once: the composite mode and the
   // isosurface's hits are shaded and weighted by the gradient opacity (as VTK 9.1's); the
   // other modes are unlit and without gradient opacity (VTK's average and additive ignore
@@ -85,7 +86,8 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   }
   double spacing[3];
   info.Image->GetSpacing(spacing);
-  if (!this->Gradient.Update(win, info.Scalars, info.TextureSize, spacing, dataRange, error))
+  if (gradient &&
+    !this->Gradient.Update(win, info.Scalars, info.TextureSize, spacing, dataRange, error))
   {
     return false;
   }
@@ -107,25 +109,12 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
         static_cast<float>(eyeToIndex->GetElement(c, r) * spacing[c]);
     }
   }
-  vtkNew<vtkMatrix4x4> eyeToTex;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      eyeToTex->SetElement(r, c, frame.EyeToTexture[c * 4 + r]);
-    }
-  }
-  eyeToTex->Invert();
-  vtkPreIntegrationToColumnMajor(eyeToTex, this->TextureToEye);
   this->EntryZMax = static_cast<float>(frame.ZCut);
   vtkNew<vtkMatrix4x4> eyeToDataset;
   vtkMatrix4x4::Multiply4x4(info.Image->GetIndexToPhysicalMatrix(), eyeToIndex, eyeToDataset);
   vtkPreIntegrationToColumnMajor(eyeToDataset, this->EyeToDataset);
-  // The headlight per fragment (perspective): texture -> dataset in one product, and the
-  // camera's dataset position, rather than two matrix products and a third for the eye.
-  vtkNew<vtkMatrix4x4> textureToDataset;
-  vtkMatrix4x4::Multiply4x4(eyeToDataset, eyeToTex, textureToDataset);
-  vtkPreIntegrationToColumnMajor(textureToDataset, this->TextureToDataset);
+  this->EyeToDatasetMatrix->DeepCopy(eyeToDataset);
+  this->SetTextureFrame(frame);
   for (int r = 0; r < 3; ++r)
   {
     this->CameraDataset[r] = static_cast<float>(eyeToDataset->GetElement(r, 3));
@@ -140,6 +129,40 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   vtkMatrix4x4::DeepCopy(worldToEye, ren->GetActiveCamera()->GetModelViewTransformMatrix());
   this->CollectLights(owner, ren, worldToEye);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::SetTextureFrame(const vtkPreIntegrationFrame& frame)
+{
+  vtkNew<vtkMatrix4x4> eyeToTex;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      eyeToTex->SetElement(r, c, frame.EyeToTexture[c * 4 + r]);
+    }
+  }
+  eyeToTex->Invert();
+  vtkPreIntegrationToColumnMajor(eyeToTex, this->TextureToEye);
+  // The headlight per fragment (perspective): texture -> dataset in one product, and the
+  // camera's dataset position, rather than two matrix products and a third for the eye.
+  vtkNew<vtkMatrix4x4> textureToDataset;
+  vtkMatrix4x4::Multiply4x4(this->EyeToDatasetMatrix, eyeToTex, textureToDataset);
+  vtkPreIntegrationToColumnMajor(textureToDataset, this->TextureToDataset);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::SetBrick(
+  const vtkPreIntegrationFrame& brick, vtkTextureObject* gradient)
+{
+  this->SetTextureFrame(brick);
+  this->BrickGradient = gradient;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPreIntegrationShading::GetGradientTexture() const
+{
+  return this->BrickGradient ? this->BrickGradient : this->Gradient.GetTexture();
 }
 
 //------------------------------------------------------------------------------
@@ -261,7 +284,7 @@ void vtkPreIntegrationShading::Configure(vtkPreIntegrationSlabShaders::Variant& 
 //------------------------------------------------------------------------------
 void vtkPreIntegrationShading::Activate()
 {
-  this->Gradient.GetTexture()->Activate();
+  this->GetGradientTexture()->Activate();
   if (this->GradientOpacity)
   {
     this->GradientOpacityTexture->Activate();
@@ -275,13 +298,13 @@ void vtkPreIntegrationShading::Deactivate()
   {
     this->GradientOpacityTexture->Deactivate();
   }
-  this->Gradient.GetTexture()->Deactivate();
+  this->GetGradientTexture()->Deactivate();
 }
 
 //------------------------------------------------------------------------------
 void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
 {
-  program->SetUniformi("gradientTex", this->Gradient.GetTexture()->GetTextureUnit());
+  program->SetUniformi("gradientTex", this->GetGradientTexture()->GetTextureUnit());
   program->SetUniformMatrix3x3("gradientToEye", const_cast<float*>(this->GradientToEye));
   program->SetUniformMatrix4x4("textureToEye", const_cast<float*>(this->TextureToEye));
   program->SetUniformf("entryZMax", this->EntryZMax); // parallel projection only

@@ -19,6 +19,8 @@
 #ifndef vtkPreIntegrationShading_h
 #define vtkPreIntegrationShading_h
 
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkPreIntegrationGradientTexture.h"
 #include "vtkPreIntegrationSlabShaders.h"
 #include "vtkSmartPointer.h"
@@ -59,12 +61,15 @@ public:
    */
   bool Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
-    const double dataRange[2], std::string& error);
+    const double dataRange[2], std::string& error, bool gradient = true);
+  /**
+   * A volume in bricks (Prepare without gradient): the brick's frame (its texture
+   * coordinates) and gradient texture for the passes that follow; nullptr: the volume's.
+   */
+  void SetBrick(const vtkPreIntegrationFrame& brick, vtkTextureObject* gradient);
 
   /** Whether the frame is shaded or has a gradient opacity (after Prepare). */
   bool IsActive() const { return this->Shade || this->GradientOpacity; }
-  /** Makes the frame unshaded and without gradient opacity (instead of Prepare). */
-  void Disable() { this->Shade = this->GradientOpacity = false; }
   bool GetShade() const { return this->Shade; }
   bool GetGradientOpacity() const { return this->GradientOpacity; }
 
@@ -92,10 +97,14 @@ private:
   // The gradient opacity texture, remade when the function or the range changes.
   bool UpdateGradientOpacity(vtkOpenGLRenderWindow* win, vtkVolumeProperty* property,
     const double dataRange[2], std::string& error);
+  // TextureToEye and TextureToDataset for frame's texture coordinates (EyeToDataset set).
+  void SetTextureFrame(const vtkPreIntegrationFrame& frame);
   // The renderer's lights in eye space (worldToEye: row-major 4x4).
   void CollectLights(vtkObject* owner, vtkRenderer* ren, const double worldToEye[16]);
 
   vtkPreIntegrationGradientTexture Gradient;
+  vtkTextureObject* BrickGradient = nullptr; // SetBrick's, instead of Gradient's
+  vtkTextureObject* GetGradientTexture() const;
   vtkSmartPointer<vtkTextureObject> GradientOpacityTexture;
   vtkVolumeProperty* GradientOpacityProperty = nullptr;
   vtkMTimeType GradientOpacityMTime = 0;
@@ -111,6 +120,7 @@ private:
   float TextureToEye[16];
   float EntryZMax = 0.0f; // the frame's ZCut
   float EyeToDataset[16]; // eye -> the image's physical frame (before the volume matrix)
+  vtkNew<vtkMatrix4x4> EyeToDatasetMatrix; // the same
   float TextureToDataset[16]; // texture -> the same frame
   float CameraDataset[3];      // the camera in that frame
   float Ambient[3] = { 0, 0, 0 }; // the lights' ambient colours x intensity, summed

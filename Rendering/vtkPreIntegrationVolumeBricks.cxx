@@ -204,6 +204,7 @@ bool vtkPreIntegrationVolumeBricks::Upload(vtkOpenGLRenderWindow* window,
 {
   converted = false;
   this->Textures.clear();
+  this->Gradients.clear(); // (made again for the new textures)
   this->Range[0] = VTK_DOUBLE_MAX;
   this->Range[1] = -VTK_DOUBLE_MAX;
   for (const Brick& b : this->Bricks)
@@ -229,6 +230,62 @@ bool vtkPreIntegrationVolumeBricks::Upload(vtkOpenGLRenderWindow* window,
     this->Textures.push_back(std::move(texture));
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationVolumeBricks::UpdateGradients(vtkOpenGLRenderWindow* window,
+  vtkDataArray* scalars, const double spacing[3], const double range[2], std::string& error)
+{
+  const double key[5] = { spacing[0], spacing[1], spacing[2], range[0], range[1] };
+  if (this->Gradients.size() == this->Textures.size() && this->GradientArray == scalars &&
+    scalars->GetMTime() <= this->GradientMTime && std::equal(key, key + 5, this->GradientKey))
+  {
+    return true;
+  }
+  for (auto& g : this->Gradients)
+  {
+    g->ReleaseGraphicsResources(window);
+  }
+  this->Gradients.clear();
+  this->GradientArray = nullptr;
+  for (size_t i = 0; i < this->Textures.size(); ++i)
+  {
+    std::unique_ptr<vtkPreIntegrationGradientTexture> g(new vtkPreIntegrationGradientTexture);
+    if (!g->UpdateBlock(window, scalars, this->Size, this->Bricks[i].Texels, spacing, range,
+          error))
+    {
+      for (auto& made : this->Gradients)
+      {
+        made->ReleaseGraphicsResources(window);
+      }
+      this->Gradients.clear();
+      return false;
+    }
+    this->Gradients.push_back(std::move(g));
+    ++this->GradientUploads;
+  }
+  this->GradientArray = scalars;
+  this->GradientMTime = scalars->GetMTime();
+  std::copy(key, key + 5, this->GradientKey);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPreIntegrationVolumeBricks::GetGradientTexture(int i) const
+{
+  return i < static_cast<int>(this->Gradients.size()) ? this->Gradients[i]->GetTexture()
+                                                      : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegrationVolumeBricks::GetGradientMemorySize() const
+{
+  vtkIdType sum = 0;
+  for (const auto& g : this->Gradients)
+  {
+    sum += g->GetMemorySize();
+  }
+  return sum;
 }
 
 //------------------------------------------------------------------------------
@@ -425,7 +482,13 @@ void vtkPreIntegrationVolumeBricks::ReleaseGraphicsResources(vtkWindow* window)
   {
     t->ReleaseGraphicsResources(window);
   }
+  for (auto& g : this->Gradients)
+  {
+    g->ReleaseGraphicsResources(window);
+  }
   this->Textures.clear();
+  this->Gradients.clear();
+  this->GradientArray = nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -435,5 +498,11 @@ void vtkPreIntegrationVolumeBricks::Drop()
   {
     t->Drop();
   }
+  for (auto& g : this->Gradients)
+  {
+    g->Drop();
+  }
   this->Textures.clear();
+  this->Gradients.clear();
+  this->GradientArray = nullptr;
 }

@@ -6,18 +6,20 @@
  * Plan cuts the texel grid into a grid of bricks (more pieces along the axis whose brick
  * is largest, until every brick fits the per-axis texture limit and the memory budget of
  * one texture). Neighbouring bricks share their boundary plane of points (for cell data,
- * the boundary between two cells), and each brick's texture holds one ghost layer of
- * texels beyond it on every inner side (three: trilinear interpolation needs one, a slab
- * starting in the brick reads its back sample up to a slab further), so that a brick's
- * texture reads what the whole texture would wherever its slabs reach. Upload copies each brick's texels (ghosts
- * included) and uploads them as a vtkPreIntegrationVolumeTexture; the scalar range and
+ * the boundary between two cells), and each brick's texture holds three ghost layers of
+ * texels beyond it on every inner side (trilinear interpolation needs one; a slab starting
+ * in the brick reads its back sample up to a slab further), so that a brick's texture
+ * reads what the whole texture would wherever its slabs reach. Upload copies each brick's
+ * texels (ghosts included) and uploads them as a vtkPreIntegrationVolumeTexture;
+ * UpdateGradients makes a gradient texture per brick (shading). The scalar range and
  * value scale are the whole volume's (the union of the bricks'), so that a texel reads
  * the same scalar as in one texture. Order gives the bricks front to back for a frame
- * (for every ray from the eye, or along the view direction in parallel projection, the
- * brick grid's index distance from the eye's brick never decreases), and MakeFrame the
- * frame of one brick: its box, corners, eye -> texture matrix, clipping and cropping
- * planes in its texture coordinates, on the world-anchored slice lattice (every brick
- * cuts the same planes).
+ * (along every ray from the eye, or along the view direction in parallel projection, the
+ * brick grid's index distance from the eye's brick never decreases). MakeFrame gives the
+ * frame of one brick in its texture coordinates: continuous (Continuous: the slabs reach
+ * at most the ghosts) on the whole box's slice lattice and clamp, its part of the box to
+ * slice and of the entry surface to draw; otherwise with its own box and entry surface,
+ * on the world-anchored lattice (every brick cuts the same planes).
  *
  * Knows nothing of the vtkVolumeProperty, of the passes that draw a brick, nor of the
  * window's lifetime (the mapper calls ReleaseGraphicsResources or Drop in the right
@@ -26,6 +28,7 @@
 #ifndef vtkPreIntegrationVolumeBricks_h
 #define vtkPreIntegrationVolumeBricks_h
 
+#include "vtkPreIntegrationGradientTexture.h"
 #include "vtkPreIntegrationVolumeTexture.h"
 #include "vtkType.h"
 
@@ -85,6 +88,18 @@ public:
   const double* GetScalarRange() const { return this->Range; }
   int GetScalarType() const { return this->ScalarType; }
 
+  /**
+   * The gradient texture of each brick (vtkPreIntegrationGradientTexture::UpdateBlock:
+   * the whole volume's differences at its texels), made when missing or when the
+   * scalars, spacing or range changed. False with error on failure.
+   */
+  bool UpdateGradients(vtkOpenGLRenderWindow* window, vtkDataArray* scalars,
+    const double spacing[3], const double range[2], std::string& error);
+  vtkTextureObject* GetGradientTexture(int i) const;
+  /** Bytes of the bricks' gradient textures; how many were computed and uploaded. */
+  vtkIdType GetGradientMemorySize() const;
+  int GetGradientUploadCount() const { return this->GradientUploads; }
+
   /** The uploaded bricks, nearest first, for frame. */
   std::vector<int> Order(const vtkPreIntegrationFrame& frame) const;
   /**
@@ -130,6 +145,11 @@ private:
   int Extent[6] = { 0, 0, 0, 0, 0, 0 };
   bool Cells = false;
   std::vector<std::unique_ptr<vtkPreIntegrationVolumeTexture>> Textures; // uploaded
+  std::vector<std::unique_ptr<vtkPreIntegrationGradientTexture>> Gradients; // per brick
+  vtkDataArray* GradientArray = nullptr; // what the gradients were made of
+  vtkMTimeType GradientMTime = 0;
+  double GradientKey[5] = { 0, 0, 0, 0, 0 }; // spacing, range
+  int GradientUploads = 0;
   double ValueScale = 1.0;
   double Range[2] = { 0.0, 1.0 };
   int ScalarType = VTK_VOID;

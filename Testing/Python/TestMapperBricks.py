@@ -7,18 +7,20 @@ Every standard scene of preintegration.reference (rt, rotated, spacing (extent n
 anisotropic spacing), uint16, parallel, inside (the camera in the volume), geometry
 (opaque geometry)), sharp and smooth transfer functions, pre-integrated; the rt and
 rotated scenes post-classified too; and on the rotated scene a clipping plane, MIP, cell
-data and a coarse sample distance (3 voxels: longer slabs than the ghost texels reach,
-the slabs are cut at the bricks). Each rendered with MaximumBrickSize 40 (a 64^3 volume in
+data, a coarse sample distance (3 voxels: longer slabs than the ghost texels reach,
+the slabs are cut at the bricks), shaded (headlight; and parallel projection, whose
+headlight direction varies per pixel; and a light kit), shaded post-classified, and a
+gradient opacity. Each rendered with MaximumBrickSize 40 (a 64^3 volume in
 2 x 2 x 2 bricks) and without (one texture), everything else default.
 Asserted per case: the bricked frame >= 55 dB from the unbricked one (the coarse case
 against the unbricked frame on the world slice lattice, the planes the cut bricks use),
 8 bricks whose extents (ghosts included) lie in the input's extent, overlap their
 neighbours and cover it, whose memory is each brick's texels x 2 bytes (8-bit data
 promoted; 4 for float) and sums to GetVolumeTextureMemorySize(), the continuous draw where expected
-(GetLastContinuousBricks), no OpenGL error; and that empty-space skipping (its sub-box
-and ray bounds, on the continuous bricks) applied in some case. A shaded property: the bricks render it
-unshaded with a warning (shading is not per brick): asserted equal (>= 55 dB) to the
-unbricked unshaded frame, and the warning given.
+(GetLastContinuousBricks), no OpenGL error, a gradient texture per brick exactly where
+the property shades or has a gradient opacity (its memory 6 bytes per brick texel); and
+that empty-space skipping (its sub-box and ray bounds, on the continuous bricks) applied
+in some case.
 """
 import argparse
 import sys
@@ -120,10 +122,18 @@ def cases(size, n):
         scene.clip = plane
         return scene
 
-    def shaded():
-        scene = std("rotated", "smooth")()
-        R.shade_property(scene.volume.GetProperty())
-        return scene
+    def shaded(name="rotated", tf="smooth", gradient_opacity=False, kit=False):
+        def make():
+            scene = std(name, tf)()
+            prop = scene.volume.GetProperty()
+            if gradient_opacity:
+                prop.SetGradientOpacity(R.phantom_gradient_opacity(scene.image))
+            else:
+                R.shade_property(prop)
+            if kit:
+                R.add_light_kit(scene.renderer)
+            return scene
+        return make
 
     out = []
     for name in R.STANDARD_SCENES:
@@ -139,7 +149,14 @@ def cases(size, n):
                 PRE, {}, True, False))
     out.append(("rotated smooth d = 3 (cut slabs)", std("rotated", "smooth"), PRE,
                 {"SampleDistance": 3.0}, False, True))
-    out.append(("rotated smooth shaded (rendered unshaded)", shaded, PRE, {}, True, False))
+    out.append(("rotated smooth shaded", shaded(), PRE, {}, True, False))
+    out.append(("rotated sharp shaded", shaded(tf="sharp"), PRE, {}, True, False))
+    out.append(("parallel smooth shaded", shaded("parallel"), PRE, {}, True, False))
+    out.append(("spacing smooth shaded, light kit", shaded("spacing", kit=True), PRE, {}, True,
+                False))
+    out.append(("rotated smooth shaded post", shaded(), POST, {}, True, False))
+    out.append(("rotated smooth gradient opacity", shaded(gradient_opacity=True), PRE, {}, True,
+                False))
     return out
 
 
@@ -168,12 +185,11 @@ def main(argv=None):
     skipping = []
     for label, make_scene, mode, settings, continuous, lattice in cases(args.size, args.n):
         scene = make_scene()
-        shaded = scene.volume.GetProperty().GetShade(0)
+        prop = scene.volume.GetProperty()
+        lit = bool(prop.GetShade(0)) or prop.HasGradientOpacity(0)
         one = dict(settings, WorldSliceLattice=1) if lattice else dict(settings)
         bricked = factory(BRICK, mode, **settings)
         img_b = render(scene, bricked)
-        if shaded:
-            scene.volume.GetProperty().ShadeOff()  # the bricks' picture: unshaded
         unbricked = factory(0, mode, **one)
         img_u = render(scene, unbricked)
         m, u = bricked.mapper, unbricked.mapper
@@ -194,9 +210,16 @@ def main(argv=None):
         scalars = (scene.image.GetCellData() if cells else scene.image.GetPointData()).GetScalars()
         texel_bytes = 4 if scalars.GetDataType() == vtk.VTK_FLOAT else 2  # 8-bit promoted
         checks += brick_checks(label, m, scene.image, cells, texel_bytes)
-        warned = any("Shading and the gradient opacity are off" in w
-                     for w in bricked.warnings.messages)
-        checks.append((label + ": shading-off warning %s" % bool(shaded), warned == bool(shaded)))
+        texels = 0
+        for i in range(m.GetNumberOfVolumeBricks()):
+            e = [0] * 6
+            m.GetVolumeBrickExtent(i, e)
+            texels += (e[1] - e[0] + 1) * (e[3] - e[2] + 1) * (e[5] - e[4] + 1)
+        gradient = m.GetGradientTextureMemorySize()
+        checks.append((label + ": gradient textures %s (%d bytes)" % (lit, gradient),
+                       gradient == (6 * texels if lit else 0)))
+        checks.append((label + ": no warning (%s)" % bricked.warnings.messages[:1],
+                       not bricked.warnings.messages))
     checks.append(("empty-space skipping applied to the bricks in some case", any(skipping)))
     failed = [c for c, ok in checks if not ok]
     for c, ok in checks:

@@ -15,7 +15,8 @@ with CheckGLErrors on, rendered in turn with:
    automatic again: an error naming the size, nothing drawn;
 6. both back to automatic: one texture again, the picture of step 1 (>= 55 dB);
 7. MaximumGraphicsMemory 300000 again, then ReleaseGraphicsResources: no brick, no
-   memory; the next render uploads the bricks again with the same picture.
+   memory; the next render uploads the bricks again with the same picture;
+8. shaded: a gradient texture per brick; released with the bricks (no gradient memory).
 Every step asserts no OpenGL error (GetGLErrorCount, checked after failed uploads too).
 """
 import sys
@@ -116,6 +117,14 @@ def main():
     img = render()
     check("7: bricks again after the release", mapper.GetNumberOfVolumeBricks() == n > 1)
     check("7: same picture (%.2f dB)" % R.psnr(img, bricked), R.psnr(img, bricked) >= SAME)
+
+    R.shade_property(scene.volume.GetProperty())
+    render()
+    check("8: shaded: gradient textures (%d bytes)" % mapper.GetGradientTextureMemorySize(),
+          mapper.GetGradientTextureMemorySize() > 0)
+    mapper.ReleaseGraphicsResources(scene.window)
+    check("8: released: no gradient memory", mapper.GetGradientTextureMemorySize() == 0
+          and mapper.GetVolumeTextureMemorySize() == 0)
     check("no OpenGL error (%d)" % mapper.GetGLErrorCount(), mapper.GetGLErrorCount() == 0)
 
     failed = [c for c, ok in checks if not ok]

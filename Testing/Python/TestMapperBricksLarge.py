@@ -13,7 +13,9 @@ brick boundaries), in a 240 x 160 window, smooth and sharp transfer functions. A
   for the same sampling (TestMapperQuality.py): the smooth TF at one slice per voxel
   >= 45 dB, the sharp TF at one slice per voxel with 2 samples per slab >= 40 dB;
 - two different brick splits (GL's limit: 2 bricks; MaximumBrickSize 300: 8 along x)
-  >= 55 dB from each other.
+  >= 55 dB from each other;
+- shaded (the smooth TF, headlight): the two splits >= 55 dB from each other, a gradient
+  texture per brick, and the shading visible (< 40 dB from the unshaded frame).
 """
 import argparse
 import sys
@@ -86,6 +88,26 @@ def main(argv=None):
                        m.GetGLErrorCount() == 0 and m2.GetGLErrorCount() == 0))
         checks.append((what + ": vs reference >= %g dB" % target, vs_ref >= target))
         checks.append((what + ": two splits >= %g dB" % SAME, split >= SAME))
+    # Shaded: a gradient texture per brick; the two splits agree; the light shows.
+    prop = R.shade_property(R.phantom_smooth_property(image))
+    scene = R.make_scene(image, prop, (args.width, args.height), azimuth=25, elevation=30,
+                         zoom=5.0, name="large-shaded")
+    shaded, fine = factory(0), factory(300)
+    img, _ = R.render_with(shaded, scene)
+    img2, _ = R.render_with(fine, scene)
+    prop.ShadeOff()
+    flat, _ = R.render_with(factory(0), scene)
+    m, m2 = shaded.mapper, fine.mapper
+    split, lit = R.psnr(img, img2), R.psnr(img, flat)
+    print("shaded: %d / %d bricks, split vs split %.2f dB, shaded vs unshaded %.2f dB" % (
+        m.GetNumberOfVolumeBricks(), m2.GetNumberOfVolumeBricks(), split, lit))
+    what = "%d x 64 x 64 shaded" % args.nx
+    checks.append((what + ": gradient textures made",
+                   m.GetGradientTextureMemorySize() > 0 and m2.GetGradientTextureMemorySize() > 0))
+    checks.append((what + ": two splits >= %g dB" % SAME, split >= SAME))
+    checks.append((what + ": shading visible (< 40 dB from unshaded)", lit < 40.0))
+    checks.append((what + ": no OpenGL error",
+                   m.GetGLErrorCount() == 0 and m2.GetGLErrorCount() == 0))
     failed = [c for c, ok in checks if not ok]
     for c, ok in checks:
         print("%-4s %s" % ("ok" if ok else "FAIL", c))
