@@ -6,21 +6,22 @@ usage: TestMapperBricks.py [--size SIZE] [--n N]
 Every standard scene of preintegration.reference (rt, rotated, spacing (extent not from 0,
 anisotropic spacing), uint16, parallel, inside (the camera in the volume), geometry
 (opaque geometry)), sharp and smooth transfer functions, pre-integrated; the rt and
-rotated scenes post-classified too; and on the rotated scene a clipping plane, MIP, cell
-data, a coarse sample distance (3 voxels: longer slabs than the ghost texels reach,
-the slabs are cut at the bricks), shaded (headlight; and parallel projection, whose
-headlight direction varies per pixel; and a light kit), shaded post-classified, and a
-gradient opacity. Each rendered with MaximumBrickSize 40 (a 64^3 volume in
-2 x 2 x 2 bricks) and without (one texture), everything else default.
+rotated scenes post-classified too; and on the rotated scene a clipping plane, cropping
+(the sub-volume, a cross of regions), MIP, cell data, a coarse sample distance (3 voxels:
+longer slabs than the ghost texels reach, the slabs are cut at the bricks), shaded
+(headlight; and parallel projection, whose headlight direction varies per pixel; and a
+light kit), shaded post-classified, and a gradient opacity. Each rendered with
+MaximumBrickSize 40 (a 64^3 volume in 2 x 2 x 2 bricks) and without (one texture),
+everything else default.
 Asserted per case: the bricked frame >= 55 dB from the unbricked one (the coarse case
 against the unbricked frame on the world slice lattice, the planes the cut bricks use),
 8 bricks whose extents (ghosts included) lie in the input's extent, overlap their
 neighbours and cover it, whose memory is each brick's texels x 2 bytes (8-bit data
-promoted; 4 for float) and sums to GetVolumeTextureMemorySize(), the continuous draw where expected
-(GetLastContinuousBricks), no OpenGL error, a gradient texture per brick exactly where
-the property shades or has a gradient opacity (its memory 6 bytes per brick texel); and
-that empty-space skipping (its sub-box and ray bounds, on the continuous bricks) applied
-in some case.
+promoted; 4 for float) and sums to GetVolumeTextureMemorySize(), the continuous draw
+where expected (GetLastContinuousBricks), no OpenGL error, no warning, a gradient texture
+per brick exactly where the property shades or has a gradient opacity (its memory 6
+bytes per brick texel); and that empty-space skipping (its sub-box and ray bounds, on
+the continuous bricks) applied in some case.
 """
 import argparse
 import sys
@@ -145,6 +146,13 @@ def cases(size, n):
     out.append(("rotated smooth clipping plane", clipped, PRE, {}, True, False))
     out.append(("rotated sharp MIP", std("rotated", "sharp"), PRE,
                 {"BlendMode": vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND}, True, False))
+    planes = (16.0, 48.0, 10.0, 50.0, 20.0, 44.0)
+    out.append(("rotated smooth cropped sub-volume", std("rotated", "smooth"), PRE,
+                {"Cropping": 1, "CroppingRegionPlanes": planes,
+                 "CroppingRegionFlags": vtk.VTK_CROP_SUBVOLUME}, True, False))
+    out.append(("rotated smooth cropping cross", std("rotated", "smooth"), PRE,
+                {"Cropping": 1, "CroppingRegionPlanes": planes,
+                 "CroppingRegionFlags": vtk.VTK_CROP_CROSS}, True, False))
     out.append(("rotated smooth cell data", lambda: to_cells(std("rotated", "smooth")()),
                 PRE, {}, True, False))
     out.append(("rotated smooth d = 3 (cut slabs)", std("rotated", "smooth"), PRE,
