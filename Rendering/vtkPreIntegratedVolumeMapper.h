@@ -371,7 +371,7 @@ public:
   /// Bytes of brick i's texture (0 for no brick i).
   vtkIdType GetVolumeBrickMemorySize(int i);
   /// Whether the last render in bricks drew the same slabs as one texture (its slabs
-  /// reach at most 2 voxels, within the ghost texels), rather than cut at the bricks.
+  /// reach at most 7 voxels, within the ghost texels), rather than cut at the bricks.
   bool GetLastContinuousBricks() { return this->LastContinuousBricks; }
   ///@}
 

@@ -310,7 +310,7 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
     : vtkTextureObject::Linear;
   // Continuous (the slabs reach at most the bricks' ghost texels): each brick draws the
   // slabs whose front it holds, the same slabs as one texture. Otherwise (slabs longer
-  // than 2 voxels: coarse sample distances) the slabs are cut at the brick boundaries.
+  // than 7 voxels: very coarse slices) the slabs are cut at the brick boundaries.
   const bool continuous = this->Bricks.Continuous(frame); // (as Draw decided)
   self->LastContinuousBricks = continuous;
   vtkPreIntegrationFrame brick;

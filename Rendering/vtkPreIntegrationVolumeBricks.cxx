@@ -21,9 +21,10 @@
 namespace
 {
 // Texels beyond a brick's box on each inner side: trilinear interpolation needs one; a
-// slab whose front lies in the brick reads its back sample up to a slab further (2 voxels
-// of points, 1.5 of cells: see Continuous).
-constexpr int Ghosts = 3;
+// slab whose front lies in the brick reads its samples up to a slab further (7 voxels of
+// points, 6.5 of cells: see Continuous; slabs of 8 samples at 2 per voxel, 4 voxels
+// along the view axis, seen up to 55 degrees off it).
+constexpr int Ghosts = 8;
 
 // The texels [t[0], t[1]] x ... of scalars (size texels per axis, x fastest) as a new array.
 vtkSmartPointer<vtkDataArray> CopyTexels(vtkDataArray* scalars, const int size[3], const int t[6])

@@ -6,9 +6,9 @@
  * Plan cuts the texel grid into a grid of bricks (more pieces along the axis whose brick
  * is largest, until every brick fits the per-axis texture limit and the memory budget of
  * one texture). Neighbouring bricks share their boundary plane of points (for cell data,
- * the boundary between two cells), and each brick's texture holds three ghost layers of
+ * the boundary between two cells), and each brick's texture holds eight ghost layers of
  * texels beyond it on every inner side (trilinear interpolation needs one; a slab starting
- * in the brick reads its back sample up to a slab further), so that a brick's texture
+ * in the brick reads its samples up to a slab further), so that a brick's texture
  * reads what the whole texture would wherever its slabs reach. Upload copies each brick's
  * texels (ghosts included) and uploads them as a vtkPreIntegrationVolumeTexture;
  * UpdateGradients makes a gradient texture per brick (shading). The scalar range and
@@ -103,8 +103,8 @@ public:
   /** The uploaded bricks, nearest first, for frame. */
   std::vector<int> Order(const vtkPreIntegrationFrame& frame) const;
   /**
-   * Whether every slab of frame whose front lies in a brick reads its back sample within
-   * the brick's ghost texels (a slab moves at most 2 voxels along a cut axis, 1.5 for cell
+   * Whether every slab of frame whose front lies in a brick reads its samples within the
+   * brick's ghost texels (a slab moves at most 7 voxels along a cut axis, 6.5 for cell
    * data): then the bricks draw the same slabs as one texture would (MakeFrame).
    */
   bool Continuous(const vtkPreIntegrationFrame& frame) const;

@@ -8,7 +8,7 @@
    uploaded, the table, the shaders) and the steady frame time (median over a camera
    path), the bricks, their memory, the process's peak resident memory.
 2. Forced bricks against one texture on the benchmark scenes (scenes.py, sharp TF, 512 x
-   512, d = 1): MaximumBrickSize half the largest axis plus 8 (2 x 2 x 2 bricks), the two
+   512, d = 1): MaximumBrickSize half the largest axis plus 9 (2 x 2 x 2 bricks), the two
    mappers interleaved (timing.interleaved): median ms per frame, their ratio, and the
    PSNR between the two frames of the last view.
 --quick: a 128 x 128 x 64 volume (with a 1 MiB budget: bricked) and the small scenes at
@@ -99,7 +99,7 @@ def _forced(args, size):
     from preintegration import reference as R
     rows = []
     for v in scenes.load_all(quick=args.quick):
-        limit = max(v.dims) // 2 + 8
+        limit = max(v.dims) // 2 + 9  # half an axis + 1 point + 8 ghost texels
         one = timing.MapperSpec("pre", 1.0, "one texture")
         cut = timing.MapperSpec("pre", 1.0, "bricks", MaximumBrickSize=limit)
         views = scenes.camera_path(v.image, args.frames)
@@ -168,7 +168,7 @@ def _report(args, shape, size, big, forced):
         "### Forced bricks against one texture, %d x %d, sharp TF, d = 1" % (size, size),
         "",
         "Interleaved (%d rounds of %d frames each): MaximumBrickSize = half the largest "
-        "axis + 8 (2 x 2 x 2 bricks) against the same mapper in one texture; PSNR between "
+        "axis + 9 (2 x 2 x 2 bricks) against the same mapper in one texture; PSNR between "
         "the two frames of the last view." % (args.rounds, args.frames),
         "",
         "| scene | brick size | bricks | one texture (ms) | bricks (ms) | bricks / one | "

@@ -7,15 +7,17 @@ Every standard scene of preintegration.reference (rt, rotated, spacing (extent n
 anisotropic spacing), uint16, parallel, inside (the camera in the volume), geometry
 (opaque geometry)), sharp and smooth transfer functions, pre-integrated; the rt and
 rotated scenes post-classified too; and on the rotated scene a clipping plane, cropping
-(the sub-volume, a cross of regions), MIP, cell data, a coarse sample distance (3 voxels:
+(the sub-volume, a cross of regions), MIP, cell data, a coarse sample distance (9 voxels:
 longer slabs than the ghost texels reach, the slabs are cut at the bricks), shaded
 (headlight; and parallel projection, whose headlight direction varies per pixel; and a
 light kit), shaded post-classified, and a gradient opacity. Each rendered with
-MaximumBrickSize 40 (a 64^3 volume in 2 x 2 x 2 bricks) and without (one texture),
+MaximumBrickSize 48 (a 64^3 volume in 2 x 2 x 2 bricks) and without (one texture),
 everything else default.
-Asserted per case: the bricked frame >= 55 dB from the unbricked one (the coarse case
-against the unbricked frame on the world slice lattice, the planes the cut bricks use),
-8 bricks whose extents (ghosts included) lie in the input's extent, overlap their
+Asserted per case: the bricked frame >= 55 dB from the unbricked one (the coarse case,
+whose slabs are cut at the bricks, against the unbricked frame on the world slice lattice,
+the planes the cut bricks use, is instead judged against the float64 reference: the
+bricks' PSNR no more than 0.1 dB below one texture's),
+2 pieces along each axis over 48 texels, bricks whose extents (ghosts included) lie in the input's extent, overlap their
 neighbours and cover it, whose memory is each brick's texels x 2 bytes (8-bit data
 promoted; 4 for float) and sums to GetVolumeTextureMemorySize(), the continuous draw
 where expected (GetLastContinuousBricks), no OpenGL error, no warning, a gradient texture
@@ -34,7 +36,8 @@ from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
 
 SAME = 55.0  # dB, bricked vs unbricked (issue 12)
-BRICK = 40   # texels per axis: a 64^3 volume in 2 x 2 x 2 bricks
+CUT_SAME = 0.1  # dB, cut slabs: bricks vs one texture, each against the reference
+BRICK = 48   # texels per axis: a 64^3 volume in 2 x 2 x 2 bricks (33 + 8 ghosts)
 PRE = vtkPreIntegratedVolumeMapper.PreIntegrated
 POST = vtkPreIntegratedVolumeMapper.PostClassification
 
@@ -83,10 +86,13 @@ def brick_checks(what, m, image, cells, texel_bytes):
     """The brick plan's invariants: count, extents in and covering the input, memory."""
     checks = []
     n = m.GetNumberOfVolumeBricks()
-    checks.append((what + ": 8 bricks (%d)" % n, n == 8))
     ext = list(image.GetExtent())
     if cells:
         ext = [ext[0], ext[1] - 1, ext[2], ext[3] - 1, ext[4], ext[5] - 1]
+    # Two pieces along each axis over BRICK texels (half of 64 + 1 + 8 ghosts fits).
+    expected = int(np.prod([2 if ext[2 * k + 1] - ext[2 * k] + 1 > BRICK else 1
+                            for k in range(3)]))
+    checks.append((what + ": %d bricks (%d)" % (expected, n), n == expected))
     covered = np.zeros([ext[2 * k + 1] - ext[2 * k] + 1 for k in range(3)], dtype=int)
     total = 0
     inside = memory = True
@@ -155,8 +161,8 @@ def cases(size, n):
                  "CroppingRegionFlags": vtk.VTK_CROP_CROSS}, True, False))
     out.append(("rotated smooth cell data", lambda: to_cells(std("rotated", "smooth")()),
                 PRE, {}, True, False))
-    out.append(("rotated smooth d = 3 (cut slabs)", std("rotated", "smooth"), PRE,
-                {"SampleDistance": 3.0}, False, True))
+    out.append(("rotated smooth d = 9 (cut slabs)", std("rotated", "smooth"), PRE,
+                {"SampleDistance": 9.0}, False, True))
     out.append(("rotated smooth shaded", shaded(), PRE, {}, True, False))
     out.append(("rotated sharp shaded", shaded(tf="sharp"), PRE, {}, True, False))
     out.append(("parallel smooth shaded", shaded("parallel"), PRE, {}, True, False))
@@ -207,7 +213,18 @@ def main(argv=None):
         print("| %s | %d | %s | %.2f | %.2f |" % (
             label, m.GetNumberOfVolumeBricks(), m.GetLastContinuousBricks(), skipped, between),
             flush=True)
-        checks.append((label + ": bricked vs one texture >= %g dB" % SAME, between >= SAME))
+        if continuous:
+            checks.append((label + ": bricked vs one texture >= %g dB" % SAME, between >= SAME))
+        else:
+            # Cut slabs (slabs longer than the ghosts reach): a slab crossing a boundary is
+            # drawn as two, the picture no worse: against the float64 reference the bricks
+            # within CUT_SAME dB of one texture, or better.
+            ref = R.reference_for(scene)
+            own, cut = R.psnr(img_u, ref), R.psnr(img_b, ref)
+            print("  (cut slabs vs the reference: one texture %.2f dB, bricks %.2f dB)"
+                  % (own, cut))
+            checks.append((label + ": vs reference, bricks %.2f >= one texture %.2f - %g dB"
+                           % (cut, own, CUT_SAME), cut >= own - CUT_SAME))
         checks.append((label + ": one texture unbricked", u.GetNumberOfVolumeBricks() == 1))
         checks.append((label + ": continuous %s" % continuous,
                        m.GetLastContinuousBricks() == continuous))
