@@ -340,7 +340,7 @@ public:
   /**
    * Volumes of any size. A volume whose texture would exceed GL_MAX_3D_TEXTURE_SIZE texels
    * along an axis (or MaximumBrickSize, when set), or MaximumGraphicsMemory bytes, is cut
-   * into bricks, each its own texture with one ghost layer of texels on its inner sides,
+   * into bricks, each its own texture with eight ghost layers of texels on its inner sides,
    * and drawn brick by brick, front to back, into one accumulation target (the same
    * picture: docs/mapper.md, "Volumes of any size"). MaximumGraphicsMemory is the budget
    * of one texture (every brick stays resident: the sum is GetVolumeTextureMemorySize());

@@ -63,20 +63,24 @@ writer.SetInputConnection(canvas.GetOutputPort())
 writer.SetFileName(path("rgb.vti"))
 writer.Write()
 cases.append(([path("rgb.vti")], "has 3 components per voxel: choose one with --component"))
-# Render failures, reported by the mapper: NaN voxels (a float EXR stack), and a volume
-# wider than GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe; skipped where it is larger).
+# Render failures, reported by the mapper: NaN voxels (a float EXR stack). (A volume wider
+# than GL_MAX_3D_TEXTURE_SIZE, once refused, renders in bricks: checked below.)
 nan = C.phantom().astype(np.float32)[:4]
 nan[1, 10, 10] = np.nan
 nan_stack = os.path.dirname(C.write_stack(path("nan"), nan, ".exr", "float"))
 cases.append(([nan_stack], "rendering failed (pre-integrated)"))
-wide = np.zeros((2, 4, 2100), np.uint8)
-wide[:, 1:3, 1000:1100] = 200
+wide = np.zeros((8, 64, 2100), np.uint8)
+wide[:, 16:48, 900:1200] = 200
 wide_stack = os.path.dirname(C.write_png_stack(path("wide"), wide))
-cases.append(([wide_stack, "--tf", "ramp"], "rendering failed (pre-integrated)"))
 
 for args, expected in cases:
     line = C.check_error(list(args) + ["-o", out, "--size", "32x32", "--frames", 1], 1,
                          expected)
     print(line)
 check(not os.path.exists(out), "an error case wrote %s" % out)
+# 2100 voxels wide (beyond llvmpipe's GL_MAX_3D_TEXTURE_SIZE, 2048): rendered in bricks.
+wide_out = path("wide.png")
+C.run_ok([wide_stack, "--tf", "ramp", "-o", wide_out, "--size", "128x128", "--frames", 1])
+check(os.path.exists(wide_out) and int(C.read_png8(wide_out).max()) > 0,
+      "the 2100-voxel-wide volume: no picture, or a black one")
 print("ok: %d cases" % len(cases))
