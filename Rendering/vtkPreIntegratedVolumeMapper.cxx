@@ -14,6 +14,7 @@
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
 #include <cmath>
@@ -101,8 +102,21 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
     }
   }
+  // After the draw, or an upload that failed (a brick plan refused, a texture not made).
+  auto checkErrors = [this]()
+  {
+    if (this->CheckGLErrors)
+    {
+      for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
+      {
+        ++this->GLErrorCount;
+        vtkErrorMacro("OpenGL error 0x" << std::hex << e << std::dec << " while rendering.");
+      }
+    }
+  };
   if (!in.UpdateVolume(this, win, info))
   {
+    checkErrors();
     return;
   }
   this->LastUsedRenderMode = GPURenderMode;
@@ -116,7 +130,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->EffectiveSampleDistance = frame.SampleDistance;
   this->EffectiveSliceSpacing = frame.Distance;
   this->LastSamplesPerSlab = frame.SamplesPerSlab;
-  if (!in.Shading.Prepare(this, win, ren, info, frame, in.Volume.GetScalarRange(), error))
+  if (!in.PrepareShading(this, win, ren, info, frame, error))
   {
     vtkErrorMacro("Cannot shade the volume: " << error << ".");
     return;
@@ -168,15 +182,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       in.FullQualitySeconds > 0.0 ? 0.5 * (in.FullQualitySeconds + full) : full;
   }
   this->WarnAboutMemory();
-
-  if (this->CheckGLErrors)
-  {
-    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
-    {
-      ++this->GLErrorCount;
-      vtkErrorMacro("OpenGL error 0x" << std::hex << e << std::dec << " while rendering.");
-    }
-  }
+  checkErrors();
 }
 
 //------------------------------------------------------------------------------
@@ -210,6 +216,18 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";
   os << indent << "GLErrorCount: " << this->GLErrorCount << "\n";
+  os << indent << "MaximumGraphicsMemory: " << this->MaximumGraphicsMemory << " (effective "
+     << this->EffectiveMaximumGraphicsMemory << ") bytes\n";
+  os << indent << "MaximumBrickSize: " << this->MaximumBrickSize << "\n";
+  os << indent << "NumberOfVolumeBricks: " << this->GetNumberOfVolumeBricks() << "\n";
+  for (int i = 0; i < this->GetNumberOfVolumeBricks(); ++i)
+  {
+    int e[6];
+    this->GetVolumeBrickExtent(i, e);
+    os << indent << "  Brick " << i << ": extent " << e[0] << " " << e[1] << " " << e[2] << " "
+       << e[3] << " " << e[4] << " " << e[5] << ", " << this->GetVolumeBrickMemorySize(i)
+       << " bytes\n";
+  }
   os << indent << "GraphicsMemory (volume, tables, other): "
      << this->Internals->Volume.GetMemorySize() << ", "
      << this->Internals->Tables.GetMemorySize() << ", " << this->GetOtherGraphicsMemorySize()

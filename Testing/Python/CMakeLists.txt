@@ -82,6 +82,13 @@ preint_add_python_test(MapperDefaults TestMapperDefaults.py)
 preint_add_python_test(PresetQuality-phantom TestPresetQuality.py phantom)
 preint_add_python_test(PresetQuality-prone TestPresetQuality.py prone)
 set_tests_properties(PreIntegrationPython-PresetQuality-prone PROPERTIES SKIP_RETURN_CODE 77)
+# Volumes in bricks (issue 12 part 3): a forced brick size on volumes that fit, against
+# one texture (>= 55 dB, every standard scene and more); a 2100 x 64 x 64 volume (beyond
+# GL_MAX_3D_TEXTURE_SIZE) against the reference and another split; bad budgets and sizes,
+# the budget changed between renders, the bricks released.
+preint_add_python_test(MapperBricks TestMapperBricks.py)
+preint_add_python_test(MapperBricksLarge TestMapperBricksLarge.py)
+preint_add_python_test(MapperBricksErrors TestMapperBricksErrors.py)
 # The C++ regression-image scene from Python, against the same baselines, with numeric
 # checks (baseline, CPU slicing emulation, reference).
 foreach (_mode IN ITEMS pre-integrated post-classification)
