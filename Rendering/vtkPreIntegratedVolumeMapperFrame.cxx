@@ -236,6 +236,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
 {
   vtkNew<vtkMatrix4x4> indexToWorld, eyeToClip, indexToTex;
   this->SetupMatrices(ren, vol, info, frame, indexToWorld, eyeToClip);
+  vtkPreIntegrationToColumnMajor(eyeToClip, frame.Projection); // (the bricks' reach needs it)
   frame.WorldLattice = self->GetWorldSliceLattice() != 0;
   if (!this->SetupBox(self, info, frame, indexToTex))
   {
@@ -263,7 +264,6 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
   vtkNew<vtkMatrix4x4> eyeToIndex, eyeToTex;
   vtkMatrix4x4::Invert(frame.IndexToEye, eyeToIndex);
   vtkMatrix4x4::Multiply4x4(indexToTex, eyeToIndex, eyeToTex);
-  vtkPreIntegrationToColumnMajor(eyeToClip, frame.Projection);
   vtkPreIntegrationToColumnMajor(eyeToTex, frame.EyeToTexture);
   SetupViewport(ren, frame);
   return true;
@@ -444,9 +444,20 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVo
   }
   d *= (1 << level);
   frame.Level = level;
-  const int k = self->ClassificationMode != PreIntegrated ? 1
-    : self->SamplesPerSlab > 0                            ? self->SamplesPerSlab
-                                                          : AutomaticSamplesPerSlab(self, frame, d);
+  int k = self->ClassificationMode != PreIntegrated ? 1
+    : self->SamplesPerSlab > 0                      ? self->SamplesPerSlab
+                                                    : AutomaticSamplesPerSlab(self, frame, d);
+  // In bricks, an automatic k keeps the slabs within the ghost texels' reach, so that the
+  // bricks draw the slabs of one texture (vtkPreIntegrationVolumeBricks::Continuous).
+  while (self->SamplesPerSlab == 0 && k > 1 && this->IsBricked())
+  {
+    frame.Distance = k * d;
+    if (this->Bricks.Continuous(frame))
+    {
+      break;
+    }
+    k /= 2;
+  }
   double zMin, zMax;
   vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zMax);
   if ((zMax - zMin) / (k * d) > MaximumSlices)

@@ -18,6 +18,10 @@ a 64^3 volume whose z spacing is stretched, seen along each axis (160 x 160):
   explicitly (the automatic choice changes nothing else);
 - a piece of a larger whole extent (as a ParaView rank renders) picks the k of the whole
   extent, so all pieces cut the same slices;
+- in bricks an automatic k keeps the slabs within the bricks' ghost texels (a 48 x 48 x
+  600 volume seen along z at one sample per voxel: k = 8 in one texture, 4 in bricks of
+  at most 256 texels, which draw the slabs of one texture: >= 55 dB from the one-texture
+  frame at k = 4);
 - no OpenGL error and no error or warning event.
 """
 import sys
@@ -119,6 +123,35 @@ class Scene:
         return R.grab_rgb(self.window)
 
 
+def bricks(scene):
+    """The automatic k in bricks; returns the OpenGL errors counted."""
+    deep = vtk.vtkImageData()
+    src = volume((1.0, 1.0, 1.0))
+    tile = vtk.vtkImageWrapPad()  # the 64^3 volume repeated along z
+    tile.SetInputData(src)
+    tile.SetOutputWholeExtent(0, 47, 0, 47, 0, 599)
+    tile.Update()
+    deep.DeepCopy(tile.GetOutput())
+    bounds = deep.GetBounds()
+    scene.view(2, bounds)
+    one = scene.mapper(deep, SampleDistance=1.0)
+    scene.render(one)
+    check(one.GetLastSamplesPerSlab() == 8 and one.GetNumberOfVolumeBricks() == 1,
+          "one texture, one sample per voxel, 599 deep: k = 8 (%d)" % one.GetLastSamplesPerSlab())
+    brk = scene.mapper(deep, SampleDistance=1.0, MaximumBrickSize=256)
+    frame = scene.render(brk)
+    print("bricks: %d, k %d, continuous %d" % (brk.GetNumberOfVolumeBricks(),
+                                                brk.GetLastSamplesPerSlab(),
+                                                brk.GetLastContinuousBricks()))
+    check(brk.GetNumberOfVolumeBricks() > 1 and brk.GetLastSamplesPerSlab() == 4 and
+          brk.GetLastContinuousBricks(),
+          "in bricks: k = 4, slabs within the ghosts (%d)" % brk.GetLastSamplesPerSlab())
+    same = scene.mapper(deep, SampleDistance=1.0, SamplesPerSlab=4)
+    p = R.psnr(frame, scene.render(same))
+    check(p >= 55.0, "in bricks the frame of one texture at k = 4 (%.1f dB)" % p)
+    return one.GetGLErrorCount() + brk.GetGLErrorCount() + same.GetGLErrorCount()
+
+
 def main():
     spacing = (1.0, 1.0, 4.0)
     img = volume(spacing)
@@ -182,6 +215,7 @@ def main():
           "a piece picks the whole extent's k (%d)" % m.GetLastSamplesPerSlab())
     gl_errors += m.GetGLErrorCount()
 
+    gl_errors += bricks(scene)
     check(gl_errors == 0, "no OpenGL error (%d)" % gl_errors)
     check(not scene.events, "no error or warning event (%s)" % scene.events)
     if failures:
