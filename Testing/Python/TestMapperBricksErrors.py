@@ -25,6 +25,7 @@ import vtk
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
+from TestMapperTermination import report
 
 SAME = 55.0      # dB
 NOTHING = 60.0   # dB, the frame without the volume vs the geometry's alone
@@ -127,10 +128,7 @@ def main():
           and mapper.GetVolumeTextureMemorySize() == 0)
     check("no OpenGL error (%d)" % mapper.GetGLErrorCount(), mapper.GetGLErrorCount() == 0)
 
-    failed = [c for c, ok in checks if not ok]
-    for c, ok in checks:
-        print("%-4s %s" % ("ok" if ok else "FAIL", c))
-    return 1 if failed else 0
+    return report(checks)
 
 
 if __name__ == "__main__":

@@ -24,6 +24,7 @@ import vtk
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
+from TestMapperTermination import report
 
 SMOOTH = 45.0  # dB vs reference, 1 slice per voxel (TestMapperQuality's SMOOTH)
 SHARP = 40.0   # dB vs reference, 1 slice per voxel, 2 samples per slab (SHARP_PRE)
@@ -108,10 +109,7 @@ def main(argv=None):
     checks.append((what + ": shading visible (< 40 dB from unshaded)", lit < 40.0))
     checks.append((what + ": no OpenGL error",
                    m.GetGLErrorCount() == 0 and m2.GetGLErrorCount() == 0))
-    failed = [c for c, ok in checks if not ok]
-    for c, ok in checks:
-        print("%-4s %s" % ("ok" if ok else "FAIL", c))
-    return 1 if failed else 0
+    return report(checks)
 
 
 if __name__ == "__main__":

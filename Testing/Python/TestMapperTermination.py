@@ -129,10 +129,14 @@ def main(argv=None):
             checks.append((what + ": no OpenGL error", on["errors"] == 0 and off["errors"] == 0))
             if is_opaque:
                 checks.append((what + ": masks of opaque pixels drawn", on["masks"] > 0))
-    failed = [c for c, ok in checks if not ok]
+    return report(checks)
+
+
+def report(checks):
+    """Prints (what, ok) checks; 1 when one failed, else 0 (the exit status)."""
     for c, ok in checks:
         print("%-4s %s" % ("ok" if ok else "FAIL", c))
-    return 1 if failed else 0
+    return 0 if all(ok for _, ok in checks) else 1
 
 
 if __name__ == "__main__":
