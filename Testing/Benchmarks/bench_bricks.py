@@ -144,7 +144,8 @@ def _report(args, shape, size, big, forced):
         "### A %d x %d x %d uint16 volume (%.0f MiB), %d x %d" % (
             shape[0], shape[1], shape[2], big["bytes"] / mib, size, size),
         "",
-        "Ours pre-integrated, one slice per voxel, the defaults otherwise (early ray "
+        "Ours pre-integrated, one sample per voxel (d = 1; samples per slab automatic: halved "
+        "in bricks until the slabs stay within the ghosts), the defaults otherwise (early ray "
         "termination on); memory budget %.0f MiB per texture (%s); the volume made "
         "by numpy in %.1f s (not timed below)." % (
             big["budget"] / mib, "forced" if args.quick else "automatic", big["made"]),

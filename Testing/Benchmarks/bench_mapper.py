@@ -99,7 +99,7 @@ def _report(args, size, rows, memory):
         "",
         "### One sample per voxel (d = 1)",
         "",
-        "| scene | TF | ours post | ours pre | ours pre, 1 per slab (k) | VTK GPU ray caster "
+        "| scene | TF | ours post | ours pre (k) | ours pre, 1 per slab | VTK GPU ray caster "
         "| VTK fixed point | pre / GPU | pre / fixed point | pre / post | bricks skipped | "
         "ours pre, no skipping |",
         "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
@@ -108,9 +108,9 @@ def _report(args, size, rows, memory):
     for v, tf, _, r in rows:
         post, pre, pre1, gpu, fixed = (r[k]["ms"] for k in (
             "post d=1", "pre d=1", "pre d=1 k=1", "gpu d=1", "fixed d=1"))
-        out.append("| %s | %s | %.1f | %.1f | %.1f (%d) | %.1f | %.1f | %.2f× | %.2f× | "
+        out.append("| %s | %s | %.1f | %.1f (%d) | %.1f | %.1f | %.1f | %.2f× | %.2f× | "
                    "%+.0f %% | %.0f %% | %.1f |" % (
-                       v.key, tf, post, pre, pre1, r["pre d=1"]["k"], gpu, fixed, pre / gpu,
+                       v.key, tf, post, pre, r["pre d=1"]["k"], pre1, gpu, fixed, pre / gpu,
                        pre / fixed, 100 * (pre / post - 1), 100 * r["pre d=1"]["skipped"],
                        r["pre d=1 noskip"]["ms"]))
         if tf == "sharp" and pre / gpu > MAX_PRE_OVER_GPU_12:

@@ -199,6 +199,7 @@ def interleaved(image, prop, specs, views, size, rounds=2, progress=None, bench=
             min=1e3 * min(wall), frames=len(wall),
             slices=statistics.median(slices) if slices else None,
             skipped=mapper.GetLastSkippedBrickFraction() if s.ours else None,
-            k=mapper.GetLastSamplesPerSlab() if s.ours else None,
+            # (getattr: compare_builds.py also runs builds from before it existed)
+            k=getattr(mapper, "GetLastSamplesPerSlab", lambda: None)() if s.ours else None,
             memory=memory.get(s.label), mapper=mapper)
     return out
