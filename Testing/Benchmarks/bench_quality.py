@@ -9,7 +9,10 @@ voxels are 1 world unit, so d = 1 / rate):
   vtkGPUVolumeRayCastMapper at its best here (a float32 copy of the scalars, refined
   transfer-function tables: see TestMapperQuality.py; on llvmpipe its 8-bit textures are
   filtered only to whole scalar units and VTK 9.1 stretches its 1D tables), and
-  vtkFixedPointVolumeRayCastMapper (VTK's CPU ray caster, as shipped; issue 12).
+  vtkFixedPointVolumeRayCastMapper (VTK's CPU ray caster; issue 12) as shipped and on the
+  float32 copy (measured on the 128^3 scene at 4 samples per voxel: on the 8-bit data its
+  frame is darker, mean 4.1 vs 5.7 of 255, and 25 dB from the GPU caster's; on the float
+  copy 39 dB, mean 5.8: it loses most of the sharp spikes on 8-bit data).
 
 Time: median ms/frame over a turning camera (timing.py, interleaved); quality: PSNR of the
 first view's 8-bit RGB against the float64 reference (preintegration.reference, step 1/16
@@ -87,6 +90,8 @@ def make_series(image, rates, shaded=False):
                rates["gpu"], False, image=floats, prop_hook=best),
         Series("fixed", "VTK fixed-point ray caster (CPU)", "fixed", rates["gpu"], False,
                prop_hook=shade),
+        Series("fixedbest", "VTK fixed-point ray caster (CPU, float data)", "fixed",
+               rates["gpu"], False, image=floats, prop_hook=shade),
     ]
 
 
@@ -165,7 +170,8 @@ def _plot(args, size, results):
     import matplotlib.ticker
 
     styles = dict(pre=("C0", "o", "-"), pre2=("C2", "D", "-"), post=("C1", "s", "-"),
-                  gpu=("C3", "^", "--"), gpubest=("C4", "v", ":"), fixed=("C5", "x", "-."))
+                  gpu=("C3", "^", "--"), gpubest=("C4", "v", ":"), fixed=("C5", "x", "-."),
+                  fixedbest=("C6", "+", "-."))
     fig, axes = plt.subplots(1, len(results), figsize=(5.2 * len(results), 5.2), squeeze=False)
     for ax, (v, shaded, series) in zip(axes[0], results):
         for ser in series:
@@ -241,7 +247,7 @@ def _report(args, size, results, plot):
                                                           for l in LEVELS)))
         ours = [ser for ser in series if ser.key in ("pre", "pre2")]
         line = []
-        for vtk_key in ("gpu", "gpubest", "fixed"):
+        for vtk_key in ("gpu", "gpubest", "fixed", "fixedbest"):
             vser = next(s for s in series if s.key == vtk_key)
             for level in LEVELS:
                 best = [s.time_to(level)[0] for s in ours if s.time_to(level)[0] is not None]
