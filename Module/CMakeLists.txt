@@ -36,7 +36,9 @@ set(sources
   ${_rendering}/vtkPreIntegratedVolumeMapperCompatibility.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperDraw.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
-  ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx)
+  ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx
+  # vtkPreIntegrationVolumeBricks' residency and streaming.
+  ${_rendering}/vtkPreIntegrationVolumeBricksStreaming.cxx)
 set(private_headers
   ${_filters}/vtkPreIntegrationTableExactModel.h
   ${_filters}/vtkPreIntegrationTableIntegrators.h

@@ -114,6 +114,8 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
     }
   };
+  in.Bricks.TakeUploadCount(); // (this render's uploads, streamed or not, from here)
+  in.Bricks.TakePeakResidentBytes();
   if (!in.UpdateVolume(this, win, info))
   {
     checkErrors();
@@ -181,6 +183,8 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.FullQualitySeconds =
       in.FullQualitySeconds > 0.0 ? 0.5 * (in.FullQualitySeconds + full) : full;
   }
+  this->LastNumberOfBrickUploads = in.Bricks.TakeUploadCount();
+  this->LastResidentMemory = in.Bricks.TakePeakResidentBytes();
   this->WarnAboutMemory();
   checkErrors();
 }
@@ -219,6 +223,9 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumGraphicsMemory: " << this->MaximumGraphicsMemory << " (effective "
      << this->EffectiveMaximumGraphicsMemory << ") bytes\n";
   os << indent << "MaximumBrickSize: " << this->MaximumBrickSize << "\n";
+  os << indent << "EffectiveMaxMemoryInBytes: " << this->EffectiveMaxMemoryInBytes << "\n";
+  os << indent << "LastNumberOfBrickUploads: " << this->LastNumberOfBrickUploads << "\n";
+  os << indent << "LastResidentMemory: " << this->LastResidentMemory << "\n";
   os << indent << "NumberOfVolumeBricks: " << this->GetNumberOfVolumeBricks() << "\n";
   for (int i = 0; i < this->GetNumberOfVolumeBricks(); ++i)
   {

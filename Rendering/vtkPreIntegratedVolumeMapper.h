@@ -358,9 +358,11 @@ public:
    * into bricks, each its own texture with eight ghost layers of texels on its inner sides,
    * and drawn brick by brick, front to back, into one accumulation target (the same
    * picture: docs/mapper.md, "Volumes of any size"). MaximumGraphicsMemory is the budget
-   * of one texture (every brick stays resident: the sum is GetVolumeTextureMemorySize());
-   * 0 (the default) takes half the video memory the context reports
+   * of one texture; 0 (the default) takes half the video memory the context reports
    * (GL_NVX_gpu_memory_info, GL_ATI_meminfo), else DefaultGraphicsMemory (512 MiB).
+   * Bricks beyond the resident budget (MaxMemoryInBytes x MaxMemoryFraction, as VTK's
+   * GPU ray caster reads them) are streamed: uploaded again when drawn, the least
+   * recently drawn released first (GetLastNumberOfBrickUploads, GetLastResidentMemory).
    * A budget or size too small for a brick of MinimumBrickIntervals (8) voxels per cut
    * axis is an error (nothing drawn). Changing either re-plans and re-uploads. In bricks
    * the back-sample reuse is off (and the empty-space ray bounds where slabs are cut at
@@ -388,6 +390,13 @@ public:
   /// Whether the last render in bricks drew the same slabs as one texture (its slabs
   /// reach at most 7 voxels, within the ghost texels), rather than cut at the bricks.
   bool GetLastContinuousBricks() { return this->LastContinuousBricks; }
+  /// The resident budget of the last render (0: none): MaxMemoryInBytes x MaxMemoryFraction,
+  /// or when unset the video memory the context reports times MaxMemoryFraction.
+  vtkGetMacro(EffectiveMaxMemoryInBytes, vtkIdType);
+  /// Brick textures uploaded in the last render (0 once all are resident; streaming: more).
+  vtkGetMacro(LastNumberOfBrickUploads, int);
+  /// The most bytes of brick textures (volume and gradients) resident in the last render.
+  vtkGetMacro(LastResidentMemory, vtkIdType);
   ///@}
 
   ///@{
@@ -504,10 +513,10 @@ public:
   /// The final colour level (default 0.5).
   vtkGetMacro(FinalColorLevel, float);
 
-  /// Graphics memory VTK may use for the volume (it streams bricks beyond): kept; the
-  /// volume's textures all stay resident here (bricks follow MaximumGraphicsMemory, the
-  /// budget of one texture), so a volume larger than MaxMemoryInBytes x
-  /// MaxMemoryFraction is rendered anyway, with a one-time warning. 0 (default): unset.
+  /// Graphics memory the volume's textures may take (VTK's meaning): bricks beyond
+  /// MaxMemoryInBytes x MaxMemoryFraction are streamed; one texture over it (or one brick,
+  /// when no brick fits) is drawn anyway, with a one-time warning. 0 (default): the video
+  /// memory the context reports, none when it reports none (llvmpipe).
   vtkSetMacro(MaxMemoryInBytes, vtkIdType);
   /// The memory limit set (default 0: unset).
   vtkGetMacro(MaxMemoryInBytes, vtkIdType);
@@ -704,6 +713,9 @@ protected:
   int GLErrorCount = 0;
   vtkIdType MaximumGraphicsMemory = 0;
   vtkIdType EffectiveMaximumGraphicsMemory = 0;
+  vtkIdType EffectiveMaxMemoryInBytes = 0;
+  vtkIdType LastResidentMemory = 0;
+  int LastNumberOfBrickUploads = 0;
   int MaximumBrickSize = 0;
   bool LastContinuousBricks = false;
 

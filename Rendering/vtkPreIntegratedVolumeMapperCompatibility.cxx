@@ -285,13 +285,15 @@ void vtkPreIntegratedVolumeMapper::WarnAboutCompatibility(
 //------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::WarnAboutMemory()
 {
-  const vtkIdType bytes = this->GetVolumeTextureMemorySize();
+  // Streamed bricks keep to the budget; one texture, or a brick, larger than it cannot.
+  const vtkIdType bytes = this->Internals->IsBricked() ? this->LastResidentMemory
+                                                      : this->GetVolumeTextureMemorySize();
   const double limit = this->MaxMemoryFraction * static_cast<double>(this->MaxMemoryInBytes);
   if (this->MaxMemoryInBytes > 0 && static_cast<double>(bytes) > limit)
   {
     this->Internals->WarnOnce(this, "The volume texture exceeds MaxMemoryInBytes x "
-                                    "MaxMemoryFraction; it stays resident here (VTK would "
-                                    "stream it in partitions).");
+                                    "MaxMemoryFraction and no brick of the volume fits that "
+                                    "budget: it is drawn over it.");
   }
 }
 

@@ -233,7 +233,17 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   vtkTextureObject* volumeTex = this->IsBricked() ? nullptr : this->Volume.GetTexture();
   if (!volumeTex && this->Shading.IsActive())
   {
-    this->Shading.SetBrick(frame, this->Bricks.GetGradientTexture(0)); // (DrawBricks: each)
+    // A brick's gradient to activate until DrawBricks sets each (streaming: the first
+    // drawn, made resident).
+    const std::vector<int> order = this->Bricks.Order(frame);
+    const int first = order.empty() ? 0 : order.front();
+    if (!this->Bricks.MakeResident(win, first, info.Scalars, true, error))
+    {
+      vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
+      this->Accumulation.Abort(win);
+      return;
+    }
+    this->Shading.SetBrick(frame, this->Bricks.GetGradientTexture(first)); // (then each)
   }
   vtkTextureObject* front = this->ActivateTextures(self, info, frame, table, volumeTex);
   vtkPreIntegrationSlabPasses::Parameters p;
@@ -321,6 +331,7 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
   vtkPreIntegrationFrame brick;
   double lo[3], hi[3];
   int slices = 0, passes = 0;
+  std::string error;
   for (const int i : this->Bricks.Order(frame))
   {
     if (!this->Bricks.MakeFrame(frame, i, continuous, brick, lo, hi))
@@ -347,6 +358,11 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
     if (!this->Slabs.Upload())
     {
       vtkErrorWithObjectMacro(self, "Could not upload the slice geometry.");
+      return -1;
+    }
+    if (!this->Bricks.MakeResident(win, i, info.Scalars, p.Shading, error))
+    {
+      vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
       return -1;
     }
     vtkTextureObject* texture = this->Bricks.GetTexture(i);

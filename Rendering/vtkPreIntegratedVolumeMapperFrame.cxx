@@ -140,13 +140,16 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   const vtkIdType maxBytes =
     self->MaximumGraphicsMemory > 0 ? self->MaximumGraphicsMemory : this->QueryGraphicsMemory();
   self->EffectiveMaximumGraphicsMemory = maxBytes;
+  const vtkIdType resident = this->ResidentBudget(self);
+  self->EffectiveMaxMemoryInBytes = resident;
   const bool uploaded = this->IsBricked() ||
     (this->Volume.GetTexture() && this->Volume.GetTexture()->GetHandle());
   if (uploaded && this->UploadedArray == info.Scalars &&
     info.Scalars->GetMTime() <= this->UploadTime.GetMTime() &&
     std::equal(info.TextureSize, info.TextureSize + 3, this->UploadedSize) &&
     this->UploadedPromoted == (self->PromoteEightBitScalars != 0) &&
-    this->UploadedMaxAxis == maxAxis && this->UploadedMaxBytes == maxBytes)
+    this->UploadedMaxAxis == maxAxis && this->UploadedMaxBytes == maxBytes &&
+    this->UploadedResident == resident)
   {
     return true;
   }
@@ -157,13 +160,25 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   this->Volume.ReleaseGraphicsResources(win);
   this->Bricks.ReleaseGraphicsResources(win);
   const bool promote = self->PromoteEightBitScalars != 0;
-  const int bricks = this->Bricks.Plan(info, maxAxis, maxBytes,
-    vtkPreIntegrationVolumeBricks::TexelBytes(info.Scalars->GetDataType(), promote), error);
+  const int texelBytes =
+    vtkPreIntegrationVolumeBricks::TexelBytes(info.Scalars->GetDataType(), promote);
+  // No texture larger than the resident budget, where bricks that small can be planned
+  // (then streamed); else the plan of the texture budget, drawn over the resident one.
+  int bricks = 0;
+  if (resident > 0 && resident < maxBytes)
+  {
+    bricks = this->Bricks.Plan(info, maxAxis, resident, texelBytes, error); // (warned after)
+  }
+  if (bricks == 0)
+  {
+    bricks = this->Bricks.Plan(info, maxAxis, maxBytes, texelBytes, error);
+  }
   if (bricks == 0)
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return false;
   }
+  this->Bricks.SetResidentBudget(resident);
   if (bricks == 1 ? !this->Volume.Upload(win, info.Scalars, info.TextureSize, promote, error,
                       converted)
                   : !this->Bricks.Upload(win, info.Scalars, promote, error, converted))
@@ -185,6 +200,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   this->UploadedPromoted = self->PromoteEightBitScalars != 0;
   this->UploadedMaxAxis = maxAxis;
   this->UploadedMaxBytes = maxBytes;
+  this->UploadedResident = resident;
   this->UploadTime.Modified();
 
   // The table filter sees the data's type and range through a two-point image, changed

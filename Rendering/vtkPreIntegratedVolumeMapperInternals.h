@@ -72,11 +72,16 @@ public:
   bool UploadedPromoted = false;
   int UploadedMaxAxis = 0;        // the per-axis texel limit of the plan uploaded
   vtkIdType UploadedMaxBytes = 0; // and its budget per texture
+  vtkIdType UploadedResident = 0; // and the resident budget
   vtkTimeStamp UploadTime;
   // The budget per texture when MaximumGraphicsMemory is 0 (asked once per window; 0:
   // not asked yet).
   vtkIdType AutomaticMaxBytes = 0;
+  vtkIdType ReportedVideoMemory = 0; // bytes the context reports (0: none)
   vtkIdType QueryGraphicsMemory();
+  // The resident budget (MaxMemoryInBytes x MaxMemoryFraction, or the reported video
+  // memory times the fraction; 0: no limit).
+  vtkIdType ResidentBudget(vtkPreIntegratedVolumeMapper* self);
 
   // Whether the volume is drawn in bricks; the texel value scale and scalar range of the
   // uploaded volume, one texture or bricks.

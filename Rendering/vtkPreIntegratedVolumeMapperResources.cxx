@@ -10,6 +10,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <string>
 
 //------------------------------------------------------------------------------
@@ -163,10 +164,23 @@ vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::QueryGraphicsMemory()
   while (glGetError() != GL_NO_ERROR)
   {
   }
-  this->AutomaticMaxBytes = kb[0] > 0
-    ? static_cast<vtkIdType>(kb[0]) * 1024 / 2
-    : vtkPreIntegratedVolumeMapper::DefaultGraphicsMemory;
+  this->ReportedVideoMemory = static_cast<vtkIdType>(std::max(kb[0], 0)) * 1024;
+  this->AutomaticMaxBytes = kb[0] > 0 ? this->ReportedVideoMemory / 2
+                                      : vtkPreIntegratedVolumeMapper::DefaultGraphicsMemory;
   return this->AutomaticMaxBytes;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::ResidentBudget(
+  vtkPreIntegratedVolumeMapper* self)
+{
+  // VTK's meaning: MaxMemoryInBytes of texture memory, of which MaxMemoryFraction may
+  // hold the volume; unset, the card's size. A context that reports none (llvmpipe,
+  // whose textures are system memory) sets no limit.
+  this->QueryGraphicsMemory();
+  const vtkIdType bytes =
+    self->MaxMemoryInBytes > 0 ? self->MaxMemoryInBytes : this->ReportedVideoMemory;
+  return static_cast<vtkIdType>(static_cast<double>(bytes) * self->MaxMemoryFraction);
 }
 
 //------------------------------------------------------------------------------

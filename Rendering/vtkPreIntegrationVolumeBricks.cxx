@@ -1,6 +1,7 @@
 // vtkPreIntegrationVolumeBricks: the plan of a volume's bricks (per-axis texture limit,
 // memory budget, ghost texels), their upload as one texture each, their front-to-back
-// order for a frame and the frame of each brick. Knows nothing of the vtkVolumeProperty,
+// order for a frame and the frame of each brick (which are resident, and streaming:
+// vtkPreIntegrationVolumeBricksStreaming.cxx). Knows nothing of the vtkVolumeProperty,
 // of the passes that draw a brick, nor of the window's lifetime.
 #include "vtkPreIntegrationVolumeBricks.h"
 
@@ -108,6 +109,7 @@ int vtkPreIntegrationVolumeBricks::Plan(const vtkPreIntegrationInputInfo& info, 
   vtkIdType maxBytes, int texelBytes, std::string& error)
 {
   this->Bricks.clear();
+  this->TexelSize = texelBytes;
   this->Cells = info.Cells;
   std::copy(info.Extent, info.Extent + 6, this->Extent);
   for (int k = 0; k < 3; ++k)
@@ -206,30 +208,51 @@ bool vtkPreIntegrationVolumeBricks::Upload(vtkOpenGLRenderWindow* window,
   converted = false;
   this->Textures.clear();
   this->Gradients.clear(); // (made again for the new textures)
+  this->GradientArray = nullptr;
+  this->Promote = promote8Bit;
+  this->LastUse.assign(this->Bricks.size(), 0);
   this->Range[0] = VTK_DOUBLE_MAX;
   this->Range[1] = -VTK_DOUBLE_MAX;
-  for (const Brick& b : this->Bricks)
+  for (size_t i = 0; i < this->Bricks.size(); ++i)
   {
-    const int dims[3] = { b.Texels[1] - b.Texels[0] + 1, b.Texels[3] - b.Texels[2] + 1,
-      b.Texels[5] - b.Texels[4] + 1 };
-    vtkSmartPointer<vtkDataArray> texels = CopyTexels(scalars, this->Size, b.Texels);
-    std::unique_ptr<vtkPreIntegrationVolumeTexture> texture(new vtkPreIntegrationVolumeTexture);
+    this->Textures.emplace_back(new vtkPreIntegrationVolumeTexture);
+    // Streaming: the earlier bricks make room (each is uploaded once here, for the range).
+    this->Evict(window, static_cast<int>(i), this->TextureBytes(static_cast<int>(i)));
     bool conv = false;
-    if (!texture->Upload(window, texels, dims, promote8Bit, error, conv))
+    if (!this->UploadBrick(window, static_cast<int>(i), scalars, error, conv))
     {
-      texture->ReleaseGraphicsResources(window);
       this->ReleaseGraphicsResources(window);
-      error += " (brick " + std::to_string(this->Textures.size()) + ")";
+      error += " (brick " + std::to_string(i) + ")";
       return false;
     }
     converted = conv;
+    const vtkPreIntegrationVolumeTexture* texture = this->Textures[i].get();
     // The union of the bricks' ranges is the volume's (every texel is in a brick).
     this->Range[0] = std::min(this->Range[0], texture->GetScalarRange()[0]);
     this->Range[1] = std::max(this->Range[1], texture->GetScalarRange()[1]);
     this->ValueScale = texture->GetValueScale();
     this->ScalarType = texture->GetScalarType();
-    this->Textures.push_back(std::move(texture));
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationVolumeBricks::UploadBrick(vtkOpenGLRenderWindow* window, int i,
+  vtkDataArray* scalars, std::string& error, bool& converted)
+{
+  const Brick& b = this->Bricks[i];
+  const int dims[3] = { b.Texels[1] - b.Texels[0] + 1, b.Texels[3] - b.Texels[2] + 1,
+    b.Texels[5] - b.Texels[4] + 1 };
+  vtkSmartPointer<vtkDataArray> texels =
+    CopyTexels(scalars, this->Size, b.Texels);
+  if (!this->Textures[i]->Upload(window, texels, dims, this->Promote, error, converted))
+  {
+    this->Textures[i]->ReleaseGraphicsResources(window);
+    return false;
+  }
+  ++this->Uploads;
+  this->LastUse[i] = ++this->UseClock;
+  this->PeakResident = std::max(this->PeakResident, this->ResidentBytes());
   return true;
 }
 
@@ -238,44 +261,36 @@ bool vtkPreIntegrationVolumeBricks::UpdateGradients(vtkOpenGLRenderWindow* windo
   vtkDataArray* scalars, const double spacing[3], const double range[2], std::string& error)
 {
   const double key[5] = { spacing[0], spacing[1], spacing[2], range[0], range[1] };
-  if (this->Gradients.size() == this->Textures.size() && this->GradientArray == scalars &&
-    scalars->GetMTime() <= this->GradientMTime && std::equal(key, key + 5, this->GradientKey))
+  if (!(this->GradientArray == scalars && scalars->GetMTime() <= this->GradientMTime &&
+        std::equal(key, key + 5, this->GradientKey)))
   {
-    return true;
+    this->ReleaseGradients(window);
+    this->Gradients.resize(this->Textures.size());
+    this->GradientArray = scalars;
+    this->GradientMTime = scalars->GetMTime();
+    std::copy(key, key + 5, this->GradientKey);
   }
-  for (auto& g : this->Gradients)
+  if (this->IsStreaming(true))
   {
-    g->ReleaseGraphicsResources(window);
+    return true; // each is made with its brick (MakeResident)
   }
-  this->Gradients.clear();
-  this->GradientArray = nullptr;
-  for (size_t i = 0; i < this->Textures.size(); ++i)
+  for (size_t i = 0; i < this->Gradients.size(); ++i)
   {
-    std::unique_ptr<vtkPreIntegrationGradientTexture> g(new vtkPreIntegrationGradientTexture);
-    if (!g->UpdateBlock(window, scalars, this->Size, this->Bricks[i].Texels, spacing, range,
-          error))
+    if (!this->Gradients[i] && !this->MakeGradient(window, static_cast<int>(i), scalars, error))
     {
-      for (auto& made : this->Gradients)
-      {
-        made->ReleaseGraphicsResources(window);
-      }
-      this->Gradients.clear();
+      this->ReleaseGradients(window);
       return false;
     }
-    this->Gradients.push_back(std::move(g));
-    ++this->GradientUploads;
   }
-  this->GradientArray = scalars;
-  this->GradientMTime = scalars->GetMTime();
-  std::copy(key, key + 5, this->GradientKey);
   return true;
 }
 
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkPreIntegrationVolumeBricks::GetGradientTexture(int i) const
 {
-  return i < static_cast<int>(this->Gradients.size()) ? this->Gradients[i]->GetTexture()
-                                                      : nullptr;
+  return i < static_cast<int>(this->Gradients.size()) && this->Gradients[i]
+    ? this->Gradients[i]->GetTexture()
+    : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -284,7 +299,7 @@ vtkIdType vtkPreIntegrationVolumeBricks::GetGradientMemorySize() const
   vtkIdType sum = 0;
   for (const auto& g : this->Gradients)
   {
-    sum += g->GetMemorySize();
+    sum += g ? g->GetMemorySize() : 0;
   }
   return sum;
 }
@@ -302,7 +317,7 @@ void vtkPreIntegrationVolumeBricks::GetBrickExtent(int i, int extent[6]) const
 //------------------------------------------------------------------------------
 vtkIdType vtkPreIntegrationVolumeBricks::GetBrickMemorySize(int i) const
 {
-  return this->Textures[i]->GetMemorySize();
+  return this->TextureBytes(i);
 }
 
 //------------------------------------------------------------------------------
@@ -483,13 +498,8 @@ void vtkPreIntegrationVolumeBricks::ReleaseGraphicsResources(vtkWindow* window)
   {
     t->ReleaseGraphicsResources(window);
   }
-  for (auto& g : this->Gradients)
-  {
-    g->ReleaseGraphicsResources(window);
-  }
   this->Textures.clear();
-  this->Gradients.clear();
-  this->GradientArray = nullptr;
+  this->ReleaseGradients(window);
 }
 
 //------------------------------------------------------------------------------
@@ -501,7 +511,10 @@ void vtkPreIntegrationVolumeBricks::Drop()
   }
   for (auto& g : this->Gradients)
   {
-    g->Drop();
+    if (g)
+    {
+      g->Drop();
+    }
   }
   this->Textures.clear();
   this->Gradients.clear();

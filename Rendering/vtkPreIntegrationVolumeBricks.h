@@ -21,6 +21,11 @@
  * slice and of the entry surface to draw; otherwise with its own box and entry surface,
  * on the world-anchored lattice (every brick cuts the same planes).
  *
+ * Streaming: with a resident budget smaller than all the bricks (SetResidentBudget),
+ * MakeResident uploads a brick again when it is drawn and releases the most recently
+ * drawn others first (the bricks are drawn in nearly the same order every frame) (one brick stays resident even when it alone exceeds the budget);
+ * its gradient texture follows it. Without a budget every brick stays resident.
+ *
  * Knows nothing of the vtkVolumeProperty, of the passes that draw a brick, nor of the
  * window's lifetime (the mapper calls ReleaseGraphicsResources or Drop in the right
  * context).
@@ -74,13 +79,36 @@ public:
   bool Upload(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, bool promote8Bit,
     std::string& error, bool& converted);
 
+  /**
+   * Bytes of volume and gradient textures that may be resident at once (0: no limit).
+   * Upload and MakeResident keep to it; a brick beyond it is uploaded when drawn.
+   */
+  void SetResidentBudget(vtkIdType bytes) { this->ResidentBudget = bytes; }
+  vtkIdType GetResidentBudget() const { return this->ResidentBudget; }
+  /** Whether the bricks' volume textures (and gradient textures, with gradients) exceed
+   * the budget: drawn by streaming. */
+  bool IsStreaming(bool gradients = false) const;
+  /**
+   * Makes brick i's texture, and its gradient texture when gradients (after
+   * UpdateGradients), resident: uploaded again from scalars (the array Upload had) when
+   * streaming released them, releasing the most recently drawn other bricks first
+   * while the budget would be exceeded. False with error on failure.
+   */
+  bool MakeResident(vtkOpenGLRenderWindow* window, int i, vtkDataArray* scalars,
+    bool gradients, std::string& error);
+  /** Brick textures uploaded (first uploads and streamed ones) since the last call. */
+  int TakeUploadCount();
+  /** The largest resident bytes (volume and gradient textures) since the last call, or
+   * now when larger. */
+  vtkIdType TakePeakResidentBytes();
+
   /** The bricks uploaded (0 when none). */
   int GetNumberOfBricks() const { return static_cast<int>(this->Textures.size()); }
   /** The texels of brick i, ghosts included, as an extent of the input's points (cells). */
   void GetBrickExtent(int i, int extent[6]) const;
-  /** Bytes of brick i's texture. */
+  /** Bytes of brick i's texture (when resident). */
   vtkIdType GetBrickMemorySize(int i) const;
-  /** Bytes of all the bricks' textures. */
+  /** Bytes of the bricks' resident textures. */
   vtkIdType GetMemorySize() const;
   vtkTextureObject* GetTexture(int i) const;
   /** The whole volume's, as vtkPreIntegrationVolumeTexture's of one texture. */
@@ -137,6 +165,19 @@ private:
   };
   // The texels of one piece of an axis cut into n pieces.
   void Piece(int axis, int piece, int n, int owned[2], int texels[2]) const;
+  // Uploads brick i's texels into Textures[i].
+  bool UploadBrick(vtkOpenGLRenderWindow* window, int i, vtkDataArray* scalars,
+    std::string& error, bool& converted);
+  // Computes and uploads brick i's gradient texture (with the key of UpdateGradients).
+  bool MakeGradient(vtkOpenGLRenderWindow* window, int i, vtkDataArray* scalars,
+    std::string& error);
+  // Releases the most recently drawn bricks other than keep while the resident bytes
+  // plus need exceed the budget.
+  void Evict(vtkWindow* window, int keep, vtkIdType need);
+  vtkIdType ResidentBytes() const;
+  vtkIdType TextureBytes(int i) const; // brick i's volume texture when resident
+  vtkIdType GradientBytes(int i) const; // its gradient texture (6 bytes a texel)
+  void ReleaseGradients(vtkWindow* window);
 
   std::vector<Brick> Bricks; // the plan
   int Pieces[3] = { 1, 1, 1 };
@@ -150,6 +191,13 @@ private:
   vtkMTimeType GradientMTime = 0;
   double GradientKey[5] = { 0, 0, 0, 0, 0 }; // spacing, range
   int GradientUploads = 0;
+  vtkIdType ResidentBudget = 0;
+  int TexelSize = 1; // bytes per texel of the planned textures
+  bool Promote = false;
+  std::vector<unsigned long> LastUse; // per brick, of UseClock
+  unsigned long UseClock = 0;
+  int Uploads = 0;
+  vtkIdType PeakResident = 0;
   double ValueScale = 1.0;
   double Range[2] = { 0.0, 1.0 };
   int ScalarType = VTK_VOID;

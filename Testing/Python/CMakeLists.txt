@@ -89,6 +89,9 @@ set_tests_properties(PreIntegrationPython-PresetQuality-prone PROPERTIES SKIP_RE
 preint_add_python_test(MapperBricks TestMapperBricks.py)
 preint_add_python_test(MapperBricksLarge TestMapperBricksLarge.py)
 preint_add_python_test(MapperBricksErrors TestMapperBricksErrors.py)
+# Bricks streamed through MaxMemoryInBytes x MaxMemoryFraction: the picture of resident
+# bricks, uploads every frame, the resident peak within the budget.
+preint_add_python_test(MapperBricksStreaming TestMapperBricksStreaming.py)
 # The C++ regression-image scene from Python, against the same baselines, with numeric
 # checks (baseline, CPU slicing emulation, reference).
 foreach (_mode IN ITEMS pre-integrated post-classification)
