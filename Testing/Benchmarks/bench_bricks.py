@@ -6,7 +6,10 @@
    texture where the context reports no video memory, as llvmpipe): the first frame
    (Render() on a new mapper in a window whose context exists: the bricks copied and
    uploaded, the table, the shaders) and the steady frame time (median over a camera
-   path), the bricks, their memory, the process's peak resident memory.
+   path), the bricks, their memory, the process's peak resident memory; then streamed:
+   the same mapper with MaxMemoryInBytes about half its bricks (MaxMemoryFraction 1),
+   its frame time, brick uploads per frame, resident peak and PSNR against the resident
+   frame of the same view.
 2. Forced bricks against one texture on the benchmark scenes (scenes.py, sharp TF, 512 x
    512, d = 1): MaximumBrickSize half the largest axis plus 9 (2 x 2 x 2 bricks), the two
    mappers interleaved (timing.interleaved): median ms per frame, their ratio, and the
@@ -85,14 +88,40 @@ def _large(args, shape, size):
         e = [0] * 6
         m.GetVolumeBrickExtent(i, e)
         bricks.append((e, m.GetVolumeBrickMemorySize(i)))
-    out = dict(made=made, first=1e3 * first, ms=1e3 * statistics.median(wall),
-               frames=len(wall), bricks=bricks, total=m.GetVolumeTextureMemorySize(),
+    total = m.GetVolumeTextureMemorySize()
+    stream = _streamed(bench, m, views, sum(b for _, b in bricks))
+    out = dict(stream=stream, made=made, first=1e3 * first, ms=1e3 * statistics.median(wall),
+               frames=len(wall), bricks=bricks, total=total,
                budget=m.GetEffectiveMaximumGraphicsMemory(),
                continuous=m.GetLastContinuousBricks(), slices=m.GetLastNumberOfSlices(),
                terminated=m.GetLastEarlyRayTermination(), errors=m.GetGLErrorCount(),
                rss=timing.max_rss_mb(), bytes=image.GetPointData().GetScalars().GetNumberOfValues() * 2)
     bench.window.Finalize()
     return out
+
+
+def _streamed(bench, m, views, total):
+    """The same mapper streamed through a resident budget of 55 % of its bricks."""
+    from preintegration import reference as R
+    scenes.set_view(bench.renderer, views[-1])
+    bench.frame()
+    resident = R.grab_rgb(bench.window)
+    m.SetMaxMemoryInBytes(int(0.55 * total))
+    m.SetMaxMemoryFraction(1.0)
+    scenes.set_view(bench.renderer, views[0])
+    bench.frame()  # re-planned and uploaded (untimed)
+    wall, uploads, peak = [], [], []
+    for v in views[1:4]:
+        scenes.set_view(bench.renderer, v)
+        wall.append(bench.frame()[0])
+        uploads.append(m.GetLastNumberOfBrickUploads())
+        peak.append(m.GetLastResidentMemory())
+    scenes.set_view(bench.renderer, views[-1])
+    bench.frame()
+    psnr = R.psnr(R.grab_rgb(bench.window), resident)
+    return dict(budget=m.GetEffectiveMaxMemoryInBytes(), ms=1e3 * statistics.median(wall),
+                frames=len(wall), uploads=statistics.median(uploads), peak=max(peak),
+                bricks=m.GetNumberOfVolumeBricks(), psnr=psnr, errors=m.GetGLErrorCount())
 
 
 def _forced(args, size):
@@ -164,6 +193,20 @@ def _report(args, shape, size, big, forced):
     out[4] = out[4] % (" --quick" if args.quick else "")
     for i, (e, b) in enumerate(big["bricks"]):
         out.append("| %d | %d-%d x %d-%d x %d-%d | %.1f MiB |" % (i, *e, b / mib))
+    st = big["stream"]
+    out += [
+        "",
+        "Streamed: MaxMemoryInBytes %.1f MiB (55 %% of the bricks), MaxMemoryFraction 1, on "
+        "the same mapper (re-planned: %d bricks), median of %d frames:" % (
+            st["budget"] / mib, st["bricks"], st["frames"]),
+        "",
+        "| frame | brick uploads a frame | resident peak | PSNR vs resident (same view) | "
+        "OpenGL errors |",
+        "| ---: | ---: | ---: | ---: | ---: |",
+        "| %.0f ms | %g | %.1f MiB | %s | %d |" % (
+            st["ms"], st["uploads"], st["peak"] / mib,
+            "identical" if st["psnr"] == float("inf") else "%.1f dB" % st["psnr"], st["errors"]),
+    ]
     out += [
         "",
         "### Forced bricks against one texture, %d x %d, sharp TF, d = 1" % (size, size),

@@ -10,7 +10,8 @@ A mapper is kind:d[:Setting=value...]: kind gpu (vtkGPUVolumeRayCastMapper, no
 auto-adjust, no jitter), fixed (vtkFixedPointVolumeRayCastMapper), post or pre (ours,
 post-classification / pre-integrated) at sample distance / slice spacing d (world units
 = voxels here); Settings are calls of our mapper's setters (ReuseBackSamples=0,
-SkipEmptySpace=0, PromoteEightBitScalars=0, ...). Scenes: the keys of scenes.SIZES
+SkipEmptySpace=0, PromoteEightBitScalars=0, ...), except Float=1: the mapper renders a
+float32 copy of the scalars (any kind; e.g. fixed:1:Float=1). Scenes: the keys of scenes.SIZES
 (real data when present, else the phantom), or phantomN (the n^3 8-bit phantom, as the
 mapper's first measurements used). The camera turns 5 degrees per frame.
 Run under Xvfb (-noreset) with PYTHONPATH holding the build's python/, Testing/Python
@@ -28,14 +29,15 @@ import scenes  # noqa: E402
 import timing  # noqa: E402
 
 
-def parse_mapper(text):
+def parse_mapper(text, image):
     parts = text.split(":")
     settings = {}
     for p in parts[2:]:
         k, v = p.split("=")
         settings[k] = int(v) if v.lstrip("-").isdigit() else float(v)
+    floats = R.as_scalar_type(image, "float32") if settings.pop("Float", 0) else None
     return timing.MapperSpec(parts[0], float(parts[1]) if len(parts) > 1 else 1.0,
-                             label=text, **settings)
+                             label=text, image=floats, **settings)
 
 
 def main():
@@ -57,7 +59,7 @@ def main():
         v = scenes.load(args.scene, sizes[args.scene])
         image, prop = v.image, v.props[args.tf]
         print("scene: %s, %s, %s TF" % (args.scene, v.source, args.tf))
-    specs = [parse_mapper(m) for m in args.mappers.split(",")]
+    specs = [parse_mapper(m, image) for m in args.mappers.split(",")]
     views = scenes.camera_path(image, args.frames)
     res = timing.interleaved(image, prop, specs, views, args.size, args.rounds,
                              progress=lambda s: print(s, flush=True))
