@@ -46,6 +46,8 @@ else:
     prop = R.phantom_sharp_property(image)
     size = [200, 200]
 
+# The volume texture's MiB (8-bit data is held as 16-bit).
+volume_mib = image.GetNumberOfPoints() * 2 / 1048576.0
 vti = os.path.join(out, "volume.vti")
 T.write_volume(image, vti)
 cfg = dict(T.tf_config(prop), volume=vti, array=image.GetPointData().GetScalars().GetName(),
@@ -55,7 +57,10 @@ cfg = dict(T.tf_config(prop), volume=vti, array=image.GetPointData().GetScalars(
            # ~40 dB, docs/quality.md; at two ~47 dB).
            properties=dict(PreIntegrationSamplesPerSlab=2),
            variants=[dict(PreIntegrationSampleDistance=2.0),
-                     dict(PreIntegrationClassificationMode="Post-classification")])
+                     dict(PreIntegrationClassificationMode="Post-classification"),
+                     # Bricks of at most a fifth of the volume, two of them resident.
+                     dict(PreIntegrationMaximumGraphicsMemory=0.2 * volume_mib,
+                          PreIntegrationMaxMemory=0.4 * volume_mib / 0.75)])
 res = T.render(cfg, out, "serial")
 cam = res["cameras"][0]
 T.check("Pre-integrated Volume" in cam["available"] and "Volume" in cam["available"],
@@ -77,7 +82,7 @@ T.check(p >= 40.0, "PSNR %.2f dB >= 40 dB" % p)
 
 # The plugin's properties arrive: 4x the sample distance gives ~1/4 of the slices; the
 # post-classification picture is another (and worse) one.
-coarse, post = res["variants"]
+coarse, post, bricked = res["variants"]
 n4 = coarse["PreIntegrationLastNumberOfSlices"][0]
 # (Empty-space skipping slices only the visible part, whose depth is not the box's.)
 T.check(slices / 5.0 < n4 < slices / 3.0,
@@ -86,3 +91,14 @@ T.check(slices / 5.0 < n4 < slices / 3.0,
 p_post = T.psnr(T.read_png(post["png"]), ref)
 print("PSNR post-classification vs reference: %.2f dB" % p_post)
 T.check(p_post < p, "post-classification differs from pre-integration and is worse")
+
+# The memory properties arrive: the volume in bricks (>= 5), streamed (uploads in the
+# frame), the same picture as one texture (>= 55 dB: issue 12's bound for bricks).
+bricks = bricked["PreIntegrationNumberOfVolumeBricks"][0]
+uploads = bricked["PreIntegrationLastNumberOfBrickUploads"][0]
+T.check(cam["PreIntegrationNumberOfVolumeBricks"][0] == 1, "one texture by default")
+T.check(bricks >= 5, "a budget of a fifth of the volume: %d bricks" % bricks)
+T.check(uploads > 0, "two bricks resident: %d brick uploads in the frame" % uploads)
+p_bricks = T.psnr(T.read_png(bricked["png"]), picture)
+print("PSNR streamed bricks vs one texture: %.2f dB" % p_bricks)
+T.check(p_bricks >= 55.0, "streamed bricks %.2f dB >= 55 dB from one texture" % p_bricks)

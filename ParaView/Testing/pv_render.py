@@ -57,7 +57,8 @@ def _camera_record(view, display):
         "size": list(view.ViewSize),
     }
     for name in ("PreIntegrationLastNumberOfSlices", "PreIntegrationEffectiveSampleDistance",
-                 "PreIntegrationTableRange"):
+                 "PreIntegrationTableRange", "PreIntegrationNumberOfVolumeBricks",
+                 "PreIntegrationLastNumberOfBrickUploads"):
         if display.GetProperty(name) is not None:
             display.UpdatePropertyInformation()
             rec[name] = list(display.GetProperty(name))
@@ -66,14 +67,29 @@ def _camera_record(view, display):
     return rec
 
 
-def _shot(cfg, view, display, c, png):
-    """Renders from ParaView's reset camera turned by c; the PNG and what was used."""
-    view.ResetCamera(False)
+def _value(display, key):
+    """The property's current value as plain Python data (str, number or list)."""
+    v = getattr(display, key)
+    data = v.GetData() if hasattr(v, "GetData") else v
+    return list(data) if isinstance(data, (list, tuple)) else data
+
+
+def _shot(cfg, view, display, c, png, same_as=None):
+    """Renders from ParaView's reset camera turned by c (or exactly the camera of the
+    record same_as); the PNG and what was used."""
     cam = view.GetActiveCamera()
-    cam.Azimuth(c.get("azimuth", 0.0))
-    cam.Elevation(c.get("elevation", 0.0))
-    cam.OrthogonalizeViewUp()
-    cam.Zoom(c.get("zoom", 1.0))
+    if same_as is None:
+        view.ResetCamera(False)
+        cam.Azimuth(c.get("azimuth", 0.0))
+        cam.Elevation(c.get("elevation", 0.0))
+        cam.OrthogonalizeViewUp()
+        cam.Zoom(c.get("zoom", 1.0))
+    else:  # (ResetCamera keeps the view angle, which Zoom changed: it would zoom again)
+        cam.SetPosition(same_as["position"])
+        cam.SetFocalPoint(same_as["focal_point"])
+        cam.SetViewUp(same_as["view_up"])
+        cam.SetViewAngle(same_as["view_angle"])
+        cam.SetParallelScale(same_as["parallel_scale"])
     S.Render(view)
     S.SaveScreenshot(png, view, ImageResolution=cfg["size"], TransparentBackground=0)
     rec = _camera_record(view, display)
@@ -124,14 +140,17 @@ def run(cfg):
     cameras = cfg.get("cameras", [])
     results["cameras"] = [_shot(cfg, view, display, c, "%s-%d.png" % (cfg["output"], i))
                           for i, c in enumerate(cameras)]
-    # Variants: property changes rendered from the first camera, one at a time.
+    # Variants: property changes rendered from the first camera (exactly), one at a time.
     results["variants"] = []
     for i, variant in enumerate(cfg.get("variants", [])):
-        old = {k: getattr(display, k) for k in variant}
+        # (A copy of each value: getattr gives an enumeration property itself, which
+        # would follow the change and restore nothing.)
+        old = {k: _value(display, k) for k in variant}
         for key, value in variant.items():
             setattr(display, key, value)
         png = "%s-variant%d.png" % (cfg["output"], i)
-        results["variants"].append(_shot(cfg, view, display, cameras[0], png))
+        results["variants"].append(
+            _shot(cfg, view, display, cameras[0], png, same_as=results["cameras"][0]))
         for key, value in old.items():
             setattr(display, key, value)
     with open(cfg["output"] + ".json", "w") as f:

@@ -44,6 +44,28 @@
         <BooleanDomain name="bool"/>
         <Documentation>Interactive renders use 2, 4 or 8 times the slice spacing.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="PreIntegrationMaximumGraphicsMemory"
+          command="SetPreIntegrationMaximumGraphicsMemory"
+          number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The largest volume texture, MiB; a volume beyond it (or beyond GL_MAX_3D_TEXTURE_SIZE) is drawn in bricks, the same picture. 0: half the video memory the driver reports, else 512.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PreIntegrationMaxMemory"
+          command="SetPreIntegrationMaxMemory"
+          number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Graphics memory the volume's bricks may hold at once, MiB (VTK's MaxMemoryInBytes, times 0.75); bricks beyond it are uploaded again as they are drawn. 0: the video memory the driver reports (none reported: no limit).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PreIntegrationNumberOfVolumeBricks"
+          command="GetPreIntegrationNumberOfVolumeBricks"
+          information_only="1" number_of_elements="1" default_values="0">
+        <SimpleIntInformationHelper/>
+      </IntVectorProperty>
+      <IntVectorProperty name="PreIntegrationLastNumberOfBrickUploads"
+          command="GetPreIntegrationLastNumberOfBrickUploads"
+          information_only="1" number_of_elements="1" default_values="0">
+        <SimpleIntInformationHelper/>
+      </IntVectorProperty>
       <IntVectorProperty name="PreIntegrationLastNumberOfSlices"
           command="GetPreIntegrationLastNumberOfSlices"
           information_only="1" number_of_elements="1" default_values="0">
@@ -98,6 +120,8 @@
             <Property name="PreIntegrationSamplesPerSlab"/>
             <Property name="PreIntegrationSkipEmptySpace"/>
             <Property name="PreIntegrationInteractiveLOD"/>
+            <Property name="PreIntegrationMaximumGraphicsMemory"/>
+            <Property name="PreIntegrationMaxMemory"/>
             <!-- The stock controls, shared above, shown again under names of their own:
                  the stock ones are visible for "Volume" only. -->
             <Property name="ScalarOpacityUnitDistance"
@@ -112,6 +136,8 @@
           <Property name="PreIntegrationLastNumberOfSlices"/>
           <Property name="PreIntegrationEffectiveSampleDistance"/>
           <Property name="PreIntegrationTableRange"/>
+          <Property name="PreIntegrationNumberOfVolumeBricks"/>
+          <Property name="PreIntegrationLastNumberOfBrickUploads"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>

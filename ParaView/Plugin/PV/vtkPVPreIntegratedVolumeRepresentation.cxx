@@ -85,6 +85,30 @@ void vtkPVPreIntegratedVolumeRepresentation::SetPreIntegrationInteractiveLOD(int
   this->Modified();
 }
 
+void vtkPVPreIntegratedVolumeRepresentation::SetPreIntegrationMaximumGraphicsMemory(double mib)
+{
+  this->GetPreIntegratedMapper()->SetMaximumGraphicsMemory(
+    static_cast<vtkIdType>(std::max(mib, 0.0) * 1024.0 * 1024.0));
+  this->Modified();
+}
+
+void vtkPVPreIntegratedVolumeRepresentation::SetPreIntegrationMaxMemory(double mib)
+{
+  this->GetPreIntegratedMapper()->SetMaxMemoryInBytes(
+    static_cast<vtkIdType>(std::max(mib, 0.0) * 1024.0 * 1024.0));
+  this->Modified();
+}
+
+int vtkPVPreIntegratedVolumeRepresentation::GetPreIntegrationNumberOfVolumeBricks()
+{
+  return this->GetPreIntegratedMapper()->GetNumberOfVolumeBricks();
+}
+
+int vtkPVPreIntegratedVolumeRepresentation::GetPreIntegrationLastNumberOfBrickUploads()
+{
+  return this->GetPreIntegratedMapper()->GetLastNumberOfBrickUploads();
+}
+
 int vtkPVPreIntegratedVolumeRepresentation::GetPreIntegrationLastNumberOfSlices()
 {
   return this->GetPreIntegratedMapper()->GetLastNumberOfSlices();

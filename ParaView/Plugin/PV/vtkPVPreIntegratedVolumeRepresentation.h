@@ -42,12 +42,19 @@ public:
   void SetPreIntegrationSamplesPerSlab(int samples);
   void SetPreIntegrationSkipEmptySpace(int skip);
   void SetPreIntegrationInteractiveLOD(int lod);
+  /// MaximumGraphicsMemory (the budget of one texture) in MiB; 0: automatic.
+  void SetPreIntegrationMaximumGraphicsMemory(double mib);
+  /// MaxMemoryInBytes (the resident budget; bricks beyond it are streamed) in MiB; 0: the
+  /// video memory the context reports.
+  void SetPreIntegrationMaxMemory(double mib);
   ///@}
 
   ///@{
   /// Read back after a render (this process's mapper; information-only properties).
   int GetPreIntegrationLastNumberOfSlices();
   double GetPreIntegrationEffectiveSampleDistance();
+  int GetPreIntegrationNumberOfVolumeBricks();
+  int GetPreIntegrationLastNumberOfBrickUploads();
   ///@}
 
   /// The range the table is built over: the dataset's, over all ranks.
