@@ -24,24 +24,13 @@ import argparse
 import sys
 
 import numpy as np
-import vtk
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
+from TestMapperBricks import Warnings
 
 SAME = 55.0  # dB, the bricks vs one texture (issue 12)
 BRICK = 48
-
-
-class Warnings:
-    CallDataType = vtk.VTK_STRING
-
-    def __init__(self, obj):
-        self.messages = []
-        obj.AddObserver("WarningEvent", self)
-
-    def __call__(self, obj, event, data=None):
-        self.messages.append(str(data))
 
 
 def mapper(brick=0, budget=0, fraction=1.0):
