@@ -130,13 +130,15 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // Which bounds apply: the near one when the near plane does not cut the surface (its
   // nearest point is then in front of the camera), the far one when the far plane does
   // not (the volume's corners tell, the surface lies inside the box).
-  // With few slices the two bound passes over the brick surface (its overdraw) cost more
-  // than the fragments they save: below 48 slices only the sub-box is sliced (measured
-  // on the 128^3 CT scene at 256 x 256, 85 % of its bricks empty: 22 slices 6.0 ms
-  // without the bounds vs 7.2 with, 86 slices 13.8 vs 11.3).
-  constexpr int minimumSlicesForRayBounds = 48;
+  // With few samples along a ray the two bound passes over the brick surface (its
+  // overdraw) cost more than the fragments they save: below 48 samples (slices times
+  // samples per slab: a fragment of k samples saves k) only the sub-box is sliced
+  // (measured on the 128^3 CT scene, 85 % of its bricks empty: at 256 x 256 and one
+  // sample per slab 22 slices 6.0 ms without the bounds vs 7.2 with, 86 slices 13.8 vs
+  // 11.3; at 512 x 512, 8 per slab, 23 slices 44.4 ms without, 24.6 with).
+  constexpr int minimumSamplesForRayBounds = 48;
   bool nearBound = false, farBound = false;
-  if (skip && geometry.Slices >= minimumSlicesForRayBounds)
+  if (skip && geometry.Slices * std::max(1, frame.SamplesPerSlab) >= minimumSamplesForRayBounds)
   {
     nearBound = farBound = true;
     for (int c = 0; c < 8; ++c)
