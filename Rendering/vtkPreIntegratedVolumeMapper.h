@@ -361,7 +361,7 @@ public:
    * of one texture; 0 (the default) takes half the video memory the context reports
    * (GL_NVX_gpu_memory_info, GL_ATI_meminfo), else DefaultGraphicsMemory (512 MiB).
    * Bricks beyond the resident budget (MaxMemoryInBytes x MaxMemoryFraction, as VTK's
-   * GPU ray caster reads them) are streamed: uploaded again when drawn, the least
+   * GPU ray caster reads them) are streamed: uploaded again when drawn, the most
    * recently drawn released first (GetLastNumberOfBrickUploads, GetLastResidentMemory).
    * A budget or size too small for a brick of MinimumBrickIntervals (8) voxels per cut
    * axis is an error (nothing drawn). Changing either re-plans and re-uploads. In bricks

@@ -233,11 +233,12 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   }
 
   vtkTextureObject* volumeTex = this->IsBricked() ? nullptr : this->Volume.GetTexture();
+  // Bricks: their front-to-back order, once per frame (DrawBricks draws them in it).
+  const std::vector<int> order = volumeTex ? std::vector<int>() : this->Bricks.Order(frame);
   if (!volumeTex && this->Shading.IsActive())
   {
     // A brick's gradient to activate until DrawBricks sets each (streaming: the first
     // drawn, made resident).
-    const std::vector<int> order = this->Bricks.Order(frame);
     const int first = order.empty() ? 0 : order.front();
     if (!this->Bricks.MakeResident(win, first, info.Scalars, true, error))
     {
@@ -286,7 +287,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
     this->Slabs.Draw(self, win, frame, geometry, p);
     self->LastNumberOfTerminationPasses = this->Slabs.GetLastTerminationPasses();
   }
-  else if ((slices = this->DrawBricks(self, win, info, frame, p)) < 0)
+  else if ((slices = this->DrawBricks(self, win, info, frame, order, p)) < 0)
   {
     this->DeactivateTextures(frame, table, p);
     this->Accumulation.Abort(win);
@@ -316,9 +317,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
 //------------------------------------------------------------------------------
 int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolumeMapper* self,
   vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info,
-  const vtkPreIntegrationFrame& frame, vtkPreIntegrationSlabPasses::Parameters& p)
+  const vtkPreIntegrationFrame& frame, const std::vector<int>& order,
+  vtkPreIntegrationSlabPasses::Parameters& p)
 {
-  // Front to back into the one accumulation target (composited once, at the end): each
+  // Front to back (order) into the one accumulation target (composited once, at the end): each
   // brick's slices and entry slabs, clamped to its box, on the world lattice, so that a
   // slab cut by a brick boundary is the same slab split in two. The stencil marks of
   // early ray termination persist: the bricks behind opaque pixels are not shaded.
@@ -334,7 +336,7 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
   double lo[3], hi[3];
   int slices = 0, passes = 0;
   std::string error;
-  for (const int i : this->Bricks.Order(frame))
+  for (const int i : order)
   {
     if (!this->Bricks.MakeFrame(frame, i, continuous, brick, lo, hi))
     {

@@ -43,6 +43,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 class vtkDataArray;
 
@@ -179,11 +180,11 @@ private:
   vtkTextureObject* ActivateTextures(vtkPreIntegratedVolumeMapper* self,
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
     const vtkPreIntegrationTableTextures::Entry& table, vtkTextureObject* volume);
-  // The bricks, front to back, each with its frame, geometry and texture (the passes'
-  // parameters p otherwise set); the slices drawn, -1 after an error.
+  // The bricks in order (front to back: Bricks.Order), each with its frame, geometry and
+  // texture (the passes' parameters p otherwise set); the slices drawn, -1 after an error.
   int DrawBricks(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
-    vtkPreIntegrationSlabPasses::Parameters& p);
+    const std::vector<int>& order, vtkPreIntegrationSlabPasses::Parameters& p);
   void DeactivateTextures(const vtkPreIntegrationFrame& frame,
     const vtkPreIntegrationTableTextures::Entry& table,
     const vtkPreIntegrationSlabPasses::Parameters& p);

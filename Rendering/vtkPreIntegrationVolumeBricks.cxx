@@ -243,8 +243,7 @@ bool vtkPreIntegrationVolumeBricks::UploadBrick(vtkOpenGLRenderWindow* window, i
   const Brick& b = this->Bricks[i];
   const int dims[3] = { b.Texels[1] - b.Texels[0] + 1, b.Texels[3] - b.Texels[2] + 1,
     b.Texels[5] - b.Texels[4] + 1 };
-  vtkSmartPointer<vtkDataArray> texels =
-    CopyTexels(scalars, this->Size, b.Texels);
+  vtkSmartPointer<vtkDataArray> texels = CopyTexels(scalars, this->Size, b.Texels);
   if (!this->Textures[i]->Upload(window, texels, dims, this->Promote, error, converted))
   {
     this->Textures[i]->ReleaseGraphicsResources(window);

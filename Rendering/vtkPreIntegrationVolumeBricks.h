@@ -23,8 +23,9 @@
  *
  * Streaming: with a resident budget smaller than all the bricks (SetResidentBudget),
  * MakeResident uploads a brick again when it is drawn and releases the most recently
- * drawn others first (the bricks are drawn in nearly the same order every frame) (one brick stays resident even when it alone exceeds the budget);
- * its gradient texture follows it. Without a budget every brick stays resident.
+ * drawn others first (the bricks are drawn in nearly the same order every frame); one
+ * brick stays resident even when it alone exceeds the budget, and its gradient texture
+ * follows it. Without a budget every brick stays resident.
  *
  * Knows nothing of the vtkVolumeProperty, of the passes that draw a brick, nor of the
  * window's lifetime (the mapper calls ReleaseGraphicsResources or Drop in the right
@@ -84,10 +85,9 @@ public:
    * Upload and MakeResident keep to it; a brick beyond it is uploaded when drawn.
    */
   void SetResidentBudget(vtkIdType bytes) { this->ResidentBudget = bytes; }
-  vtkIdType GetResidentBudget() const { return this->ResidentBudget; }
   /** Whether the bricks' volume textures (and gradient textures, with gradients) exceed
    * the budget: drawn by streaming. */
-  bool IsStreaming(bool gradients = false) const;
+  bool IsStreaming(bool gradients) const;
   /**
    * Makes brick i's texture, and its gradient texture when gradients (after
    * UpdateGradients), resident: uploaded again from scalars (the array Upload had) when
