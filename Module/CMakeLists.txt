@@ -14,6 +14,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationAccumulationBuffer
   ${_rendering}/vtkPreIntegrationBlendModes
   ${_rendering}/vtkPreIntegrationBricks
+  ${_rendering}/vtkPreIntegrationComponents
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationEmptySpace
   ${_rendering}/vtkPreIntegrationGradientTexture

@@ -447,7 +447,9 @@ public:
    * 1 when this mapper can render with window and property: an OpenGL render window
    * with a 3.2 (core) or later context (a window not yet initialised is probed with
    * vtkOpenGLRenderWindow::SupportsOpenGL, without touching it) and, when an input is
-   * connected, one scalar component (the input is updated to know). 0 otherwise. The
+   * connected, scalars this mapper renders with property and the vector mode (one
+   * component; several, rendered by magnitude, by one component, or independent with one
+   * visible: docs/mapper.md "Components"; the input is updated to know). 0 otherwise. The
    * property's shading, blend and gradient settings never make it 0: what is not
    * supported is warned at render time and ignored.
    */
@@ -563,15 +565,19 @@ public:
   void SetInterpolationModeToLinear() { this->SetInterpolationMode(VTK_LINEAR_INTERPOLATION); }
   /// SetInterpolationMode(VTK_CUBIC_INTERPOLATION).
   void SetInterpolationModeToCubic() { this->SetInterpolationMode(VTK_CUBIC_INTERPOLATION); }
-  /// vtkSmartVolumeMapper: how multi-component data would become one component. Kept; for
-  /// one-component data DISABLED and COMPONENT 0 change nothing, MAGNITUDE is warned once
-  /// (not applied: the scalars render as they are); multi-component data is refused as
-  /// always (extract the component or the magnitude first, e.g.
-  /// vtkImageExtractComponents, vtkImageMagnitude).
+  /**
+   * vtkSmartVolumeMapper: how multi-component scalars are rendered. DISABLED (the
+   * default): as they are (independent components, see docs/mapper.md "Components");
+   * MAGNITUDE: |v| of each tuple with the functions of property slot 0; COMPONENT:
+   * component VectorComponent with slot 0's colour, opacity and gradient opacity (as
+   * vtkSmartVolumeMapper, which copies them into that slot, renders it) and that slot's
+   * unit distance and material. One-component scalars render as they are in every mode.
+   * The property is not changed (vtkSmartVolumeMapper changes its weights and slots).
+   */
   void SetVectorMode(int mode);
   /// The vector mode set (default DISABLED).
   vtkGetMacro(VectorMode, int);
-  /// The component of COMPONENT mode (clamped to [0, 3]); kept, see SetVectorMode.
+  /// The component of COMPONENT mode (clamped to [0, 3]); see SetVectorMode.
   vtkSetClampMacro(VectorComponent, int, 0, 3);
   /// The vector component set (default 0).
   vtkGetMacro(VectorComponent, int);

@@ -64,7 +64,7 @@ const char* RenderModeName(int mode)
 
 //------------------------------------------------------------------------------
 int vtkPreIntegratedVolumeMapper::IsRenderSupported(
-  vtkRenderWindow* window, vtkVolumeProperty* vtkNotUsed(property))
+  vtkRenderWindow* window, vtkVolumeProperty* property)
 {
   vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(window);
   if (!win)
@@ -98,7 +98,10 @@ int vtkPreIntegratedVolumeMapper::IsRenderSupported(
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
     image, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  return scalars && scalars->GetNumberOfComponents() == 1 ? 1 : 0;
+  return vtkPreIntegrationComponents::IsSupported(
+           this->VectorMode, this->VectorComponent, scalars, property)
+    ? 1
+    : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -261,11 +264,6 @@ void vtkPreIntegratedVolumeMapper::WarnAboutCompatibility(
                       "they clamp outside their range.");
   }
   vtkVolumeProperty* prop = vol ? vol->GetProperty() : nullptr;
-  if (this->VectorMode == MAGNITUDE)
-  {
-    in.WarnOnce(this, "VectorMode MAGNITUDE is not applied: one-component scalars are "
-                      "rendered as they are (vtkSmartVolumeMapper would render |s|).");
-  }
   if (prop &&
     (this->BlendMode == MAXIMUM_INTENSITY_BLEND || this->BlendMode == MINIMUM_INTENSITY_BLEND) &&
     vtkPreIntegrationShading::HasEffectiveGradientOpacity(prop))

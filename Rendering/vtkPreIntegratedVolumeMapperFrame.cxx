@@ -71,15 +71,6 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     return false;
   }
   info.Cells = cellFlag == 1;
-  if (info.Scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorWithObjectMacro(self,
-      "Only single-component scalars are supported; the array '"
-        << (info.Scalars->GetName() ? info.Scalars->GetName() : "") << "' has "
-        << info.Scalars->GetNumberOfComponents()
-        << " components (extract one, e.g. with vtkImageExtractComponents).");
-    return false;
-  }
   info.Image->GetExtent(info.Extent);
   for (int k = 0; k < 3; ++k)
   {
@@ -101,6 +92,19 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
   // A volume beyond GL_MAX_3D_TEXTURE_SIZE or the memory budget is cut into bricks
   // (UpdateVolume).
   info.Property = vol->GetProperty();
+  // Multi-component scalars and the vector modes: one scalar and one property slot.
+  std::string why;
+  switch (this->Components.Resolve(self->VectorMode, self->VectorComponent, info, why))
+  {
+    case vtkPreIntegrationComponents::Refused:
+      vtkErrorWithObjectMacro(self, "Cannot render the array '"
+          << (info.Scalars->GetName() ? info.Scalars->GetName() : "") << "': " << why << ".");
+      return false;
+    case vtkPreIntegrationComponents::Nothing:
+      return false; // every component weight is 0: nothing to draw, as in VTK
+    default:
+      break;
+  }
   vtkPiecewiseFunction* opacity = info.Property->GetScalarOpacity(0);
   if (!opacity || opacity->GetSize() == 0)
   {

@@ -27,6 +27,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
 #include "vtkPreIntegrationBlendModes.h"
+#include "vtkPreIntegrationComponents.h"
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationEmptySpace.h"
 #include "vtkPreIntegrationFrame.h"
@@ -61,6 +62,7 @@ public:
   vtkPreIntegrationSlabPasses Slabs;      // the slice geometry and its passes
   vtkPreIntegrationBlendModes Blend;      // maximum, minimum, average, additive
   vtkPreIntegrationShading Shading;       // gradient texture, gradient opacity, lights
+  vtkPreIntegrationComponents Components; // a multi-component input as one scalar
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release
   vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window

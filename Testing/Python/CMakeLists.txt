@@ -126,6 +126,9 @@ preint_add_python_test(ReferenceShadingEquivalences TestReferenceShadingEquivale
 # VTK's ray caster at fine sampling (a PSNR limit where the port uses only what the mapper
 # supports; the others report their PSNR and check the warnings).
 preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
+# Multi-component scalars (issue 17): a lone independent component, the vector modes,
+# shaded, the inputs refused, the caches; against VTK's ray caster and the reference.
+preint_add_python_test(MapperComponents TestMapperComponents.py)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear
                         interpolation-nearest jittering user-shader mip crop-cross
                         crop-inverted-cross crop-24600 crop-fence crop-inverted-fence crop-1

@@ -1,0 +1,367 @@
+// vtkPreIntegrationComponents: which one scalar and which property slot 0 the slab passes
+// render for a multi-component input (see the header for the rules); the derived array
+// (one component, or the magnitude) and the proxy property that carries the chosen
+// slot's functions. Knows no OpenGL and nothing of the passes.
+#include "vtkPreIntegrationComponents.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkFloatArray.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPreIntegratedVolumeMapper.h"
+#include "vtkPreIntegrationFrame.h"
+#include "vtkSMPTools.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+// |v| of every tuple, in parallel.
+struct MagnitudeWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* in, vtkFloatArray* out)
+  {
+    const auto tuples = vtk::DataArrayTupleRange(in);
+    float* dst = out->GetPointer(0);
+    vtkSMPTools::For(0, tuples.size(),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType t = begin; t < end; ++t)
+        {
+          double sum = 0.0;
+          for (const auto v : tuples[t])
+          {
+            sum += static_cast<double>(v) * static_cast<double>(v);
+          }
+          dst[t] = static_cast<float>(std::sqrt(sum));
+        }
+      });
+  }
+};
+
+// The slot whose functions are used where a weight is not 0 (-1: none, -2: several).
+int VisibleComponent(vtkVolumeProperty* prop, int n)
+{
+  int visible = -1;
+  for (int i = 0; i < n; ++i)
+  {
+    if (prop->GetComponentWeight(i) > 0.0)
+    {
+      visible = visible == -1 ? i : -2;
+    }
+  }
+  return visible;
+}
+
+void CopyIsoValues(vtkContourValues* from, vtkContourValues* to)
+{
+  const int n = from->GetNumberOfContours();
+  bool same = to->GetNumberOfContours() == n;
+  for (int i = 0; same && i < n; ++i)
+  {
+    same = to->GetValue(i) == from->GetValue(i);
+  }
+  if (!same)
+  {
+    to->SetNumberOfContours(n);
+    for (int i = 0; i < n; ++i)
+    {
+      to->SetValue(i, from->GetValue(i));
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationComponents::vtkPreIntegrationComponents() = default;
+vtkPreIntegrationComponents::~vtkPreIntegrationComponents() = default;
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Choose(int vectorMode,
+  int vectorComponent, vtkDataArray* scalars, vtkVolumeProperty* prop, Choice& choice,
+  std::string& error)
+{
+  const int n = scalars->GetNumberOfComponents();
+  choice = Choice();
+  if (n == 1)
+  {
+    return Render; // the vector modes change nothing (vtkSmartVolumeMapper's rule)
+  }
+  if (n > 4)
+  {
+    error = "the scalars have " + std::to_string(n) +
+      " components; VTK's volume mappers take 1 to 4 (extract some with "
+      "vtkImageExtractComponents)";
+    return Refused;
+  }
+  if (vectorMode == vtkPreIntegratedVolumeMapper::MAGNITUDE)
+  {
+    choice.Component = -2;
+    return Render;
+  }
+  if (!prop->GetIndependentComponents())
+  {
+    if (n == 3)
+    {
+      error = "if IndependentComponents is Off in the volume property, the data must have "
+              "either 2 or 4 component scalars (VTK's rule); this array has 3";
+    }
+    else
+    {
+      error = "dependent components (IndependentComponents Off: " +
+        std::string(n == 2 ? "LA" : "RGBA") +
+        ") are not supported yet; render one component (SetVectorMode(COMPONENT)) or the "
+        "magnitude (SetVectorMode(MAGNITUDE)), or turn IndependentComponents on";
+    }
+    return Refused;
+  }
+  if (vectorMode == vtkPreIntegratedVolumeMapper::COMPONENT)
+  {
+    if (vectorComponent >= n)
+    {
+      error = "VectorComponent is " + std::to_string(vectorComponent) + " but the scalars have " +
+        std::to_string(n) + " components";
+      return Refused;
+    }
+    choice.Component = vectorComponent;
+    choice.FunctionSlot = 0;
+    return Render;
+  }
+  const int visible = VisibleComponent(prop, n);
+  if (visible == -1)
+  {
+    return Nothing;
+  }
+  if (visible == -2)
+  {
+    error = "several independent components are visible (ComponentWeight > 0) and mixing "
+            "them is not supported yet; give all but one component the weight 0, or render "
+            "one (SetVectorMode(COMPONENT)) or the magnitude (SetVectorMode(MAGNITUDE))";
+    return Refused;
+  }
+  choice.Component = visible;
+  choice.FunctionSlot = visible;
+  choice.Weight = prop->GetComponentWeight(visible);
+  return Render;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationComponents::IsSupported(
+  int vectorMode, int vectorComponent, vtkDataArray* scalars, vtkVolumeProperty* prop)
+{
+  if (!scalars)
+  {
+    return false;
+  }
+  if (!prop)
+  {
+    return scalars->GetNumberOfComponents() == 1;
+  }
+  Choice choice;
+  std::string error;
+  return Choose(vectorMode, vectorComponent, scalars, prop, choice, error) != Refused;
+}
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vectorMode,
+  int vectorComponent, vtkPreIntegrationInputInfo& info, std::string& error)
+{
+  Choice choice;
+  const Result result =
+    Choose(vectorMode, vectorComponent, info.Scalars, info.Property, choice, error);
+  this->Rendered = choice.Component;
+  if (result != Render || choice.Component == -1)
+  {
+    this->Release(); // nothing derived is needed
+    return result;
+  }
+  info.Scalars = this->Derive(info.Scalars, choice.Component);
+  if (choice.Component >= 0)
+  {
+    this->Sync(info.Property, choice);
+    info.Property = this->Proxy;
+  }
+  return Render;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkPreIntegrationComponents::Derive(vtkDataArray* source, int component)
+{
+  if (this->Derived && this->DerivedSource == source &&
+    this->DerivedSourceMTime == source->GetMTime() && this->DerivedComponent == component)
+  {
+    return this->Derived;
+  }
+  const vtkIdType tuples = source->GetNumberOfTuples();
+  const std::string name = source->GetName() ? source->GetName() : "scalars";
+  if (component == -2)
+  {
+    vtkNew<vtkFloatArray> magnitude;
+    magnitude->SetNumberOfTuples(tuples);
+    MagnitudeWorker worker;
+    if (!vtkArrayDispatch::Dispatch::Execute(source, worker, magnitude.Get()))
+    {
+      worker(source, magnitude.Get()); // vtkDataArray's generic API
+    }
+    magnitude->SetName((name + "_Magnitude").c_str());
+    this->Derived = magnitude;
+  }
+  else
+  {
+    this->Derived.TakeReference(vtkDataArray::CreateDataArray(source->GetDataType()));
+    this->Derived->SetNumberOfComponents(1);
+    this->Derived->SetNumberOfTuples(tuples);
+    this->Derived->CopyComponent(0, source, component);
+    this->Derived->SetName((name + "_" + std::to_string(component)).c_str());
+  }
+  this->DerivedSource = source;
+  this->DerivedSourceMTime = source->GetMTime();
+  this->DerivedComponent = component;
+  return this->Derived;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationComponents::Sync(vtkVolumeProperty* prop, const Choice& choice)
+{
+  // Each setter modifies the proxy only on a change: its MTime (the table's, the caches'
+  // key) moves when the user's slot does.
+  vtkVolumeProperty* p = this->Proxy;
+  const int f = choice.FunctionSlot;
+  const int m = choice.Component; // the material and unit distance slot
+  const double w = choice.Weight;
+  p->SetIndependentComponents(1);
+  p->SetInterpolationType(prop->GetInterpolationType());
+  p->SetShade(0, prop->GetShade(0)); // Shade(0) shades every component (VTK's rule)
+  p->SetAmbient(0, prop->GetAmbient(m));
+  p->SetDiffuse(0, prop->GetDiffuse(m));
+  p->SetSpecular(0, prop->GetSpecular(m));
+  p->SetSpecularPower(0, prop->GetSpecularPower(m));
+  p->SetScalarOpacityUnitDistance(0, prop->GetScalarOpacityUnitDistance(m) * w);
+  p->SetScalarOpacity(0, prop->GetScalarOpacity(f));
+  if (prop->GetColorChannels(f) == 1)
+  {
+    p->SetColor(0, this->ScaledGray(prop->GetGrayTransferFunction(f), w * w));
+  }
+  else
+  {
+    p->SetColor(0, this->ScaledColor(prop->GetRGBTransferFunction(f), w * w));
+  }
+  // The chosen slot's own gradient opacity (not VTK's product over every slot and weight,
+  // which makes any zero weight render nothing: docs/mapper.md "Components").
+  const bool go = prop->HasGradientOpacity(f) && !prop->GetDisableGradientOpacity(f);
+  p->SetGradientOpacity(0, go ? prop->GetStoredGradientOpacity(f) : nullptr);
+  CopyIsoValues(prop->GetIsoSurfaceValues(), p->GetIsoSurfaceValues());
+}
+
+//------------------------------------------------------------------------------
+vtkColorTransferFunction* vtkPreIntegrationComponents::ScaledColor(
+  vtkColorTransferFunction* f, double scale)
+{
+  if (scale == 1.0)
+  {
+    this->Color = nullptr;
+    return f;
+  }
+  if (this->Color && this->ScaledSource == f && this->ScaledSourceMTime == f->GetMTime() &&
+    this->ScaledBy == scale)
+  {
+    return this->Color;
+  }
+  this->Color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  this->Color->SetClamping(f->GetClamping());
+  double range[2];
+  f->GetRange(range);
+  if (f->GetColorSpace() == VTK_CTF_RGB)
+  {
+    // Linear in RGB: scaling the nodes scales every value between them exactly.
+    this->Color->DeepCopy(f);
+    double node[6];
+    for (int i = 0; i < this->Color->GetSize(); ++i)
+    {
+      this->Color->GetNodeValue(i, node);
+      node[1] *= scale;
+      node[2] *= scale;
+      node[3] *= scale;
+      this->Color->SetNodeValue(i, node);
+    }
+  }
+  else
+  {
+    // Other colour spaces interpolate nonlinearly: the scaled function sampled densely
+    // (the nodes and 1024 steps), linear in RGB between the samples.
+    double node[6], rgb[3];
+    auto add = [&](double x)
+    {
+      f->GetColor(x, rgb);
+      this->Color->AddRGBPoint(x, scale * rgb[0], scale * rgb[1], scale * rgb[2]);
+    };
+    for (int i = 0; i < f->GetSize(); ++i)
+    {
+      f->GetNodeValue(i, node);
+      add(node[0]);
+    }
+    for (int k = 0; k <= 1024; ++k)
+    {
+      add(range[0] + (range[1] - range[0]) * k / 1024.0);
+    }
+  }
+  this->ScaledSource = f;
+  this->ScaledSourceMTime = f->GetMTime();
+  this->ScaledBy = scale;
+  this->Gray = nullptr;
+  return this->Color;
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseFunction* vtkPreIntegrationComponents::ScaledGray(
+  vtkPiecewiseFunction* f, double scale)
+{
+  if (scale == 1.0)
+  {
+    this->Gray = nullptr;
+    return f;
+  }
+  if (this->Gray && this->ScaledSource == f && this->ScaledSourceMTime == f->GetMTime() &&
+    this->ScaledBy == scale)
+  {
+    return this->Gray;
+  }
+  this->Gray = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  this->Gray->DeepCopy(f);
+  double node[4];
+  for (int i = 0; i < this->Gray->GetSize(); ++i)
+  {
+    this->Gray->GetNodeValue(i, node);
+    node[1] *= scale;
+    this->Gray->SetNodeValue(i, node);
+  }
+  this->ScaledSource = f;
+  this->ScaledSourceMTime = f->GetMTime();
+  this->ScaledBy = scale;
+  this->Color = nullptr;
+  return this->Gray;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegrationComponents::GetMemorySize() const
+{
+  return this->Derived ? static_cast<vtkIdType>(this->Derived->GetActualMemorySize()) * 1024 : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationComponents::Release()
+{
+  this->Derived = nullptr;
+  this->DerivedSource = nullptr;
+  this->DerivedSourceMTime = 0;
+  this->DerivedComponent = -1;
+  this->Color = nullptr;
+  this->Gray = nullptr;
+  this->ScaledSource = nullptr;
+}

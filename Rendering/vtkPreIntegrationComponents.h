@@ -1,0 +1,102 @@
+/**
+ * @file    vtkPreIntegrationComponents.h
+ * @brief   vtkPreIntegratedVolumeMapper's components unit (private helper): what of a
+ *          multi-component input the slab passes render, as one scalar and one property.
+ *
+ * VTK's mappers take scalars of 1 to 4 components: independent components (each its own
+ * functions over its own range, mixed per sample by the component weights; VTK 9.1's rule
+ * in shared/MULTICOMPONENT.md section 1), dependent ones (LA, RGBA) and
+ * vtkSmartVolumeMapper's vector modes. The slab passes render one scalar with the
+ * functions of property slot 0. Resolve turns an input into that wherever the result is
+ * VTK's (exact in the limit of small steps, which pre-integration computes per slab):
+ * - one component: as it is (VectorMode COMPONENT and MAGNITUDE change nothing, as in
+ *   vtkSmartVolumeMapper);
+ * - VectorMode MAGNITUDE: |v| of every tuple (float, whatever the input type);
+ * - VectorMode COMPONENT k: component k with slot 0's colour, opacity and gradient
+ *   opacity and slot k's unit distance and material (vtkSmartVolumeMapper copies slot 0's
+ *   functions into slot k and makes the weights one-hot);
+ * - independent components of which exactly one, i, has a weight w > 0: component i with
+ *   its own functions, material and gradient opacity, the unit distance u_i w and the
+ *   colour w^2 c_i (VTK's mixing of a lone component: extinction tau / w, colour w^2 c).
+ * Several visible independent components, dependent components and more than 4 are
+ * refused with the reason. Knows no OpenGL; the derived array and the proxy property are
+ * the only state, remade only when their sources change.
+ */
+#ifndef vtkPreIntegrationComponents_h
+#define vtkPreIntegrationComponents_h
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkColorTransferFunction;
+class vtkDataArray;
+class vtkPiecewiseFunction;
+class vtkVolumeProperty;
+struct vtkPreIntegrationInputInfo;
+
+class vtkPreIntegrationComponents
+{
+public:
+  vtkPreIntegrationComponents();
+  ~vtkPreIntegrationComponents();
+
+  enum Result
+  {
+    Render,  // info's scalars and property are what to render
+    Nothing, // valid, but no component is visible (every weight 0): draw nothing
+    Refused  // error says why
+  };
+  /**
+   * Replaces info.Scalars and info.Property with what the passes render (unchanged for a
+   * one-component input without a vector mode to apply).
+   */
+  Result Resolve(int vectorMode, int vectorComponent, vtkPreIntegrationInputInfo& info,
+    std::string& error);
+  /**
+   * Whether Resolve would render scalars with this property (IsRenderSupported): no
+   * array is made.
+   */
+  static bool IsSupported(
+    int vectorMode, int vectorComponent, vtkDataArray* scalars, vtkVolumeProperty* prop);
+
+  /// The component rendered (-1: all of a one-component input, -2: the magnitude).
+  int GetRenderedComponent() const { return this->Rendered; }
+  /// Bytes of the derived one-component array (0 when the input is rendered as it is).
+  vtkIdType GetMemorySize() const;
+  /// Frees the derived array (the next Resolve remakes it).
+  void Release();
+
+private:
+  // Which component (>= 0) or the magnitude (-2) of source, with whose functions.
+  struct Choice
+  {
+    int Component = -1;   // -1: the input as it is; -2: the magnitude
+    int FunctionSlot = 0; // the property slot of the colour, opacity, gradient opacity
+    double Weight = 1.0;  // unit distance x w, colour x w^2
+  };
+  static Result Choose(int vectorMode, int vectorComponent, vtkDataArray* scalars,
+    vtkVolumeProperty* prop, Choice& choice, std::string& error);
+  vtkDataArray* Derive(vtkDataArray* source, int component);
+  void Sync(vtkVolumeProperty* prop, const Choice& choice);
+  vtkColorTransferFunction* ScaledColor(vtkColorTransferFunction* f, double scale);
+  vtkPiecewiseFunction* ScaledGray(vtkPiecewiseFunction* f, double scale);
+
+  vtkSmartPointer<vtkDataArray> Derived;
+  vtkDataArray* DerivedSource = nullptr;
+  vtkMTimeType DerivedSourceMTime = 0;
+  int DerivedComponent = -1;
+  int Rendered = -1;
+  vtkNew<vtkVolumeProperty> Proxy;
+  // The w^2-scaled colour (only while a weight below 1 is rendered).
+  vtkSmartPointer<vtkColorTransferFunction> Color;
+  vtkSmartPointer<vtkPiecewiseFunction> Gray;
+  void* ScaledSource = nullptr;
+  vtkMTimeType ScaledSourceMTime = 0;
+  double ScaledBy = 1.0;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationComponents.h
