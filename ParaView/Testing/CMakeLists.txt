@@ -25,6 +25,10 @@ foreach (_ranks IN ITEMS 2 4)
   preint_add_paraview_test(Parallel-np${_ranks} TestPVParallel.py ${_ranks})
   set_tests_properties(PreIntegrationParaView-Parallel-np${_ranks} PROPERTIES PROCESSORS 2)
 endforeach ()
+# A 3-component array by the colour map's vector mode (Magnitude, Component), serial
+# against the reference and np 2 against serial.
+preint_add_paraview_test(Vectors TestPVVectors.py 2)
+set_tests_properties(PreIntegrationParaView-Vectors PROPERTIES PROCESSORS 2)
 # The "PreIntegration Table" filter against vtkPreIntegrationTable, serial and 2 ranks.
 preint_add_paraview_test(Table-serial TestPVTable.py 1)
 preint_add_paraview_test(Table-np2 TestPVTable.py 2)

@@ -9,7 +9,8 @@ exchange files (a .vti volume, this config, PNGs and JSON of what ParaView used)
     pv-run pvpython pv_render.py CONFIG.json      (config "server": "cs://host:port")
 
 Config keys: volume (.vti path), array, ctf ([x, r, g, b, ...]), opacity ([x, a, ...]),
-unit_distance, representation, properties (set on the display), size, cameras
+unit_distance, representation, properties (set on the display), vector (optional:
+{mode: "Magnitude" or "Component", component} of the colour map), size, cameras
 ([{azimuth, elevation, zoom}] from ParaView's reset camera), output (path prefix), server,
 table (optional: {output, sample_distance} for the PreIntegration Table filter),
 reader (optional: reader proxy properties, replacing the volume), gui (in the GUI: keep
@@ -112,6 +113,9 @@ def run(cfg):
     display = S.Show(src, view)
     S.ColorBy(display, ("POINTS", array))
     lut, pwf = _transfer_functions(cfg, array)
+    if "vector" in cfg:  # a multi-component array: the colour map's vector mode
+        lut.VectorMode = cfg["vector"]["mode"]
+        lut.VectorComponent = cfg["vector"].get("component", 0)
     display.SetRepresentationType(cfg.get("representation", "Pre-integrated Volume"))
     display.LookupTable = lut
     display.ScalarOpacityFunction = pwf

@@ -132,7 +132,7 @@ preint_add_python_test(MapperComponents TestMapperComponents.py)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear
                         interpolation-nearest jittering user-shader mip crop-cross
                         crop-inverted-cross crop-24600 crop-fence crop-inverted-fence crop-1
-                        crop-67117057)
+                        crop-67117057 independent-vector-mode)
   preint_add_python_test(CompatVTKScriptPort-${_port} TestVTKScriptPorts.py ${_port})
 endforeach ()
 

@@ -3,6 +3,7 @@
 #include "vtkPVPreIntegratedVolumeRepresentation.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -15,6 +16,7 @@
 #include "vtkPreIntegratedVolumeMapper.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkSmartPointer.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
@@ -127,10 +129,16 @@ int vtkPVPreIntegratedVolumeRepresentation::RequestData(
   {
     return 0;
   }
-  // This piece's range of the coloured array (component 0, what the mapper draws), then
-  // the whole dataset's: every rank runs RequestData for the same update, so the
-  // reduction is collective. A rank without data contributes nothing.
-  double local[2] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest() };
+  // This piece's ranges of the coloured array (each component's and the magnitude's:
+  // which one the mapper draws depends on the colour map's vector mode, read at render
+  // time), then the whole dataset's: every rank runs RequestData for the same update, so
+  // the reduction is collective (a fixed count: a rank without data does not know the
+  // array). A rank without data contributes nothing.
+  constexpr int count = MaximumComponents + 1;
+  double lows[count + 1], highs[count];
+  std::fill(lows, lows + count, std::numeric_limits<double>::max());
+  std::fill(highs, highs + count, std::numeric_limits<double>::lowest());
+  lows[count] = 0.0; // (minus) the number of components
   vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
   vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
   if (image)
@@ -139,19 +147,36 @@ int vtkPVPreIntegratedVolumeRepresentation::RequestData(
   }
   if (scalars && scalars->GetNumberOfTuples() > 0)
   {
-    scalars->GetFiniteRange(local, 0);
+    const int n = std::min(scalars->GetNumberOfComponents(), MaximumComponents);
+    double r[2];
+    for (int c = 0; c < n; ++c)
+    {
+      scalars->GetFiniteRange(r, c);
+      lows[c] = r[0];
+      highs[c] = r[1];
+    }
+    scalars->GetFiniteRange(r, -1); // the magnitude
+    lows[MaximumComponents] = r[0];
+    highs[MaximumComponents] = r[1];
+    lows[count] = -n;
   }
-  double lo = local[0], hi = local[1];
+  double lo[count + 1], hi[count];
+  std::copy(lows, lows + count + 1, lo);
+  std::copy(highs, highs + count, hi);
   if (vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController())
   {
     if (c->GetNumberOfProcesses() > 1)
     {
-      c->AllReduce(&local[0], &lo, 1, vtkCommunicator::MIN_OP);
-      c->AllReduce(&local[1], &hi, 1, vtkCommunicator::MAX_OP);
+      c->AllReduce(lows, lo, count + 1, vtkCommunicator::MIN_OP);
+      c->AllReduce(highs, hi, count, vtkCommunicator::MAX_OP);
     }
   }
-  this->GlobalScalarRange[0] = lo;
-  this->GlobalScalarRange[1] = hi;
+  for (int k = 0; k < count; ++k)
+  {
+    this->GlobalRanges[k][0] = lo[k];
+    this->GlobalRanges[k][1] = hi[k];
+  }
+  this->NumberOfComponents = static_cast<int>(-lo[count]);
   return 1;
 }
 
@@ -159,7 +184,29 @@ int vtkPVPreIntegratedVolumeRepresentation::RequestData(
 void vtkPVPreIntegratedVolumeRepresentation::UpdateMapperParameters()
 {
   this->Superclass::UpdateMapperParameters();
-  vtkPreIntegrationTable* table = this->GetPreIntegratedMapper()->GetPreIntegrationTable();
+  vtkPreIntegratedVolumeMapper* mapper = this->GetPreIntegratedMapper();
+  // The vector mode as ParaView gives vtkSmartVolumeMapper (vtkImageVolumeRepresentation::
+  // UpdateMapperParameters): the colour map's with independent components, else
+  // component 0 (dependent components).
+  int range = 0; // which of GlobalRanges the table spans
+  if (this->Property &&
+    this->Property->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D)
+  {
+    const bool independent = this->Property->GetIndependentComponents() != 0;
+    vtkColorTransferFunction* ctf = this->Property->GetRGBTransferFunction(0);
+    const bool magnitude = independent && ctf->GetVectorMode() == vtkScalarsToColors::MAGNITUDE;
+    const int component =
+      independent ? std::min(std::max(ctf->GetVectorComponent(), 0), MaximumComponents - 1) : 0;
+    mapper->SetVectorMode(magnitude ? vtkPreIntegratedVolumeMapper::MAGNITUDE
+                                    : vtkPreIntegratedVolumeMapper::COMPONENT);
+    mapper->SetVectorComponent(component);
+    if (this->NumberOfComponents > 1)
+    {
+      range = magnitude ? MaximumComponents : component;
+    }
+  }
+  std::copy(this->GlobalRanges[range], this->GlobalRanges[range] + 2, this->GlobalScalarRange);
+  vtkPreIntegrationTable* table = mapper->GetPreIntegrationTable();
   const double lo = this->GlobalScalarRange[0], hi = this->GlobalScalarRange[1];
   if (hi >= lo)
   {
@@ -213,6 +260,7 @@ void vtkPVPreIntegratedVolumeRepresentation::LogTable()
 void vtkPVPreIntegratedVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
   os << indent << "GlobalScalarRange: " << this->GlobalScalarRange[0] << ", "
      << this->GlobalScalarRange[1] << "\n";
 }

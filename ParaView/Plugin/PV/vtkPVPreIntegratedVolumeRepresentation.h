@@ -7,7 +7,9 @@
  *
  * Everything but the mapper is ParaView's "Volume" representation: data delivery, the
  * outline LOD, ordered compositing of the ranks' images (IceT, back to front by piece
- * bounds), the colour map, opacity function, unit distance, shading and blend mode.
+ * bounds), the colour map, opacity function, unit distance, shading and blend mode. A
+ * multi-component array is drawn as ParaView draws it with vtkSmartVolumeMapper: by the
+ * colour map's vector mode (its magnitude, or one component).
  *
  * In parallel each rank draws its own piece. So that the pieces meet without seams:
  * - the table is built over the scalar range of the whole dataset (a reduction over the
@@ -57,7 +59,9 @@ public:
   int GetPreIntegrationLastNumberOfBrickUploads();
   ///@}
 
-  /// The range the table is built over: the dataset's, over all ranks.
+  /// The range the table is built over: the dataset's, over all ranks, of what the
+  /// mapper draws (the component, or the magnitude, that the colour map's vector mode
+  /// selects; ParaView's rule, vtkImageVolumeRepresentation::UpdateMapperParameters).
   vtkGetVector2Macro(GlobalScalarRange, double);
 
 protected:
@@ -72,6 +76,11 @@ protected:
   void LogTable();
 
   double GlobalScalarRange[2] = { 0.0, -1.0 };
+  // The dataset's range of each component (up to 4) and of the magnitude (last), and the
+  // array's number of components, over all ranks (RequestData).
+  static constexpr int MaximumComponents = 4;
+  double GlobalRanges[MaximumComponents + 1][2] = {};
+  int NumberOfComponents = 0;
   int LocalExtent[6] = { 0, -1, 0, -1, 0, -1 };
 
 private:
