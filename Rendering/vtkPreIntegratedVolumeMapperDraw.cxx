@@ -278,6 +278,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.TerminationFetch = terminate && this->SupportsFramebufferFetch();
   p.CountMarks = terminate && this->TerminationPending;
   p.SamplesPerSlab = frame.SamplesPerSlab;
+  // Nearest interpolation: the scalar along a ray is piecewise constant (the slabs are
+  // looked up as two homogeneous halves, never through the values between).
+  p.Nearest = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   p.Accumulation = &this->Accumulation;
   p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
   p.FrontTexture = front;

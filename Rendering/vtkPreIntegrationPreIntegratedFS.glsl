@@ -3,6 +3,25 @@
 // a slab in the 2D pre-integration table. Knows nothing of how the slab was found
 // (slice, entry or exit pass) nor of the box, opaque depth or clipping planes.
 
+// One (sub-)slab from scalar u0 to u1, len table slabs long, as premultiplied RGBA. With
+// NEAREST (nearest interpolation) the scalar along the ray is piecewise constant: the slab
+// is u0 for its first half and u1 for its second, each a homogeneous slab (the table's
+// diagonal), so that no value between the two (a label between two labels) is integrated.
+vec4 lookupSlab(float u0, float u1, float len)
+{
+#ifdef NEAREST
+  vec4 t0 = texture(tableTex, vec2(u0, u0));
+  vec4 t1 = texture(tableTex, vec2(u1, u1));
+  float a0 = 1.0 - exp2(-0.5 * len * t0.a);
+  float a1 = 1.0 - exp2(-0.5 * len * t1.a);
+  return vec4(t0.rgb * a0, a0) + (1.0 - a0) * vec4(t1.rgb * a1, a1);
+#else
+  vec4 t = texture(tableTex, vec2(u0, u1));
+  float a = 1.0 - exp2(-len * t.a);
+  return vec4(t.rgb * a, a);
+#endif
+}
+
 // The slab from tcF (scalar uF) to tcB (uB), len table slabs long, as premultiplied
 // RGBA: SAMPLES_PER_SLAB sub-slabs, each looked up in the table (made for slabs of
 // d / SAMPLES_PER_SLAB, so each sub-slab is len of them long), composited front to back.
@@ -19,15 +38,11 @@ vec4 classifySlab(vec3 tcF, vec3 tcB, float uF, float uB, float len)
     float uNext = i == SAMPLES_PER_SLAB
       ? uB
       : texture(volumeTex, tcF + float(i) * subStep).r * scalarScaleBias.x + scalarScaleBias.y;
-    vec4 t = texture(tableTex, vec2(uPrev, uNext));
-    float ta = 1.0 - exp2(-len * t.a);
-    acc += (1.0 - acc.a) * vec4(t.rgb * ta, ta);
+    acc += (1.0 - acc.a) * lookupSlab(uPrev, uNext, len);
     uPrev = uNext;
   }
   return acc;
 #else
-  vec4 c = texture(tableTex, vec2(uF, uB));
-  float a = 1.0 - exp2(-len * c.a);
-  return vec4(c.rgb * a, a);
+  return lookupSlab(uF, uB, len);
 #endif
 }

@@ -11,7 +11,8 @@
 // front-weighted table as fractions (Cf / C per channel, Af / alpha) at the same (front,
 // back) coordinates, kept as they are for a slab of another length (the approximation);
 // without it (gradient opacity alone) the front and back weigh 1/2 each. The gradient
-// opacity scales the slab's optical depth by the mean of G at its two ends.
+// opacity scales the slab's optical depth by the mean of G at its two ends. With NEAREST
+// (nearest interpolation) a sub-slab is two homogeneous halves, each lit at its end.
 
 #ifdef FRONT_TABLE
 uniform sampler2D frontTex;
@@ -32,6 +33,18 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
       ? uB
       : texture(volumeTex, tcNext).r * scalarScaleBias.x + scalarScaleBias.y;
     Lit lNext = shadeAt(tcNext, L);
+#ifdef NEAREST
+    // Piecewise constant (nearest interpolation): the front half at uPrev lit at the
+    // front, the back half at uNext lit at the back (see lookupSlab).
+    vec4 t0 = texture(tableTex, vec2(uPrev, uPrev));
+    vec4 t1 = texture(tableTex, vec2(uNext, uNext));
+    float a0 = 1.0 - exp2(-0.5 * len * lPrev.G * t0.a);
+    float a1 = 1.0 - exp2(-0.5 * len * lNext.G * t1.a);
+    vec3 K0 = lPrev.M * t0.rgb * a0 + lPrev.S * a0;
+    vec3 K1 = lNext.M * t1.rgb * a1 + lNext.S * a1;
+    acc += (1.0 - acc.a) * vec4(clamp(K0, 0.0, a0), a0);
+    acc += (1.0 - acc.a) * vec4(clamp(K1, 0.0, a1), a1);
+#else
     vec4 t = texture(tableTex, vec2(uPrev, uNext));
     float ta = 1.0 - exp2(-len * 0.5 * (lPrev.G + lNext.G) * t.a);
     vec3 C = t.rgb * ta;
@@ -44,6 +57,7 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
     float Af = fraction.a * ta;
     vec3 K = lPrev.M * Cf + lNext.M * (C - Cf) + lPrev.S * Af + lNext.S * (ta - Af);
     acc += (1.0 - acc.a) * vec4(clamp(K, 0.0, ta), ta);
+#endif
     uPrev = uNext;
     lPrev = lNext;
   }

@@ -226,6 +226,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.PreIntegrated = p.PreIntegrated;
   variant.Reuse = p.Reuse;
   variant.SamplesPerSlab = p.SamplesPerSlab;
+  variant.Nearest = p.Nearest && p.PreIntegrated;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());

@@ -84,6 +84,7 @@ public:
     bool TerminationFetch = false;     // the masks read the target by framebuffer fetch
     bool CountMarks = false; // one more mask after the slices counts the opaque pixels
     int SamplesPerSlab = 1;
+    bool Nearest = false; // nearest interpolation (piecewise-constant slabs)
     vtkPreIntegrationAccumulationBuffer* Accumulation = nullptr; // begun
     // Blend modes other than composite (vtkPreIntegrationBlendModes).
     int BlendMode = 0;

@@ -32,6 +32,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   const int pass = v.Pass;
   std::ostringstream defs;
   defs << "#define SAMPLES_PER_SLAB " << (v.PreIntegrated ? v.SamplesPerSlab : 1) << "\n";
+  if (v.Nearest)
+  {
+    defs << "#define NEAREST\n";
+  }
   if (v.EarlyTests && pass == SlicePass)
   {
     defs << "#define EARLY_TESTS\n";

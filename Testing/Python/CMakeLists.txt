@@ -129,6 +129,8 @@ preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
 # Multi-component scalars (issue 17): a lone independent component, the vector modes,
 # shaded, the inputs refused, the caches; against VTK's ray caster and the reference.
 preint_add_python_test(MapperComponents TestMapperComponents.py)
+# Label volumes with nearest interpolation: exactly the labels present (issue 17 item 5).
+preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear
                         interpolation-nearest jittering user-shader mip crop-cross
                         crop-inverted-cross crop-24600 crop-fence crop-inverted-fence crop-1
