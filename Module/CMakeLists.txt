@@ -15,6 +15,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationBlendModes
   ${_rendering}/vtkPreIntegrationBricks
   ${_rendering}/vtkPreIntegrationComponents
+  ${_rendering}/vtkPreIntegrationComponentTables
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationEmptySpace
   ${_rendering}/vtkPreIntegrationGradientTexture
@@ -38,6 +39,8 @@ set(sources
   ${_rendering}/vtkPreIntegratedVolumeMapperDraw.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx
+  # vtkPreIntegrationVolumeTexture's multi-component upload.
+  ${_rendering}/vtkPreIntegrationVolumeTextureComponents.cxx
   # vtkPreIntegrationVolumeBricks' residency and streaming.
   ${_rendering}/vtkPreIntegrationVolumeBricksStreaming.cxx)
 set(private_headers
@@ -74,7 +77,9 @@ foreach (_shader IN ITEMS
     vtkPreIntegrationCroppingFS vtkPreIntegrationCroppingLoopFS vtkPreIntegrationCroppingEndFS
     # Shading and gradient opacity (only the shaded variants get them).
     vtkPreIntegrationShadingFS vtkPreIntegrationPostClassificationShadedFS
-    vtkPreIntegrationPreIntegratedShadedFS)
+    vtkPreIntegrationPreIntegratedShadedFS
+    # Independent components mixed in the slabs (vtkPreIntegrationComponents).
+    vtkPreIntegrationComponentsFS vtkPreIntegrationComponentsSlabFS)
   vtk_encode_string(
     INPUT         "${_rendering}/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

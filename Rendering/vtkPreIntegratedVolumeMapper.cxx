@@ -17,6 +17,7 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -151,14 +152,36 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const bool front = this->ClassificationMode == PreIntegrated && in.Shading.GetShade() &&
     this->SlabLighting == FrontWeightedLighting &&
     info.BlendMode == vtkPreIntegrationBlendModes::Composite;
-  const vtkPreIntegrationTableTextures::Entry* entry = in.Tables.Get(
-    win, table, this->ClassificationMode, tableDistance, uploaded, error, front);
+  const vtkPreIntegrationTableTextures::Entry* entry = nullptr;
+  if (info.IsMixed())
+  {
+    // One table per visible component (the first is the entry the passes take as theirs).
+    vtkVolumeProperty* props[vtkPreIntegrationComponentTables::MaximumComponents];
+    double ranges[vtkPreIntegrationComponentTables::MaximumComponents][2];
+    for (int k = 0; k < info.Components; ++k)
+    {
+      props[k] = in.Components.GetComponentProperty(k);
+      std::copy(in.Volume.GetComponentRange(k), in.Volume.GetComponentRange(k) + 2, ranges[k]);
+    }
+    int uploads = 0;
+    if (in.ComponentTables.Update(win, table, info.Components, props, ranges,
+          this->ClassificationMode, tableDistance, uploads, error))
+    {
+      entry = in.ComponentTables.GetEntry(0);
+    }
+    this->TableUploadCount += uploads;
+  }
+  else
+  {
+    entry = in.Tables.Get(win, table, this->ClassificationMode, tableDistance, uploaded, error,
+      front);
+    this->TableUploadCount += uploaded ? 1 : 0;
+  }
   if (!entry)
   {
     vtkErrorMacro("Cannot classify the volume: " << error << ".");
     return;
   }
-  this->TableUploadCount += uploaded ? 1 : 0;
 
   const bool timing = this->AdjustsSampleDistances();
   vtkNew<vtkTimerLog> timer;

@@ -81,7 +81,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   this->BrickSubBox = false;
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
   // shows the extreme scalar whatever its opacity, and an average counts every sample.)
+  // (Not mixed components yet: their bricks would be visible where any component is.)
   if (self->SkipEmptySpace && info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
+    !info.IsMixed() &&
     this->EmptySpace.GetNumberOfBricks() > 1 && (bricked || this->SupportsBounds()))
   {
     const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
@@ -113,7 +115,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   const bool reuse = !bricked && preIntegrated && self->ReuseBackSamples &&
     frame.ClipPlanes.empty() &&
     info.BlendMode == vtkPreIntegrationBlendModes::Composite && frame.CroppingMask == 0 &&
-    !this->Shading.IsActive() && this->SupportsFramebufferFetch();
+    !this->Shading.IsActive() && !info.IsMixed() && this->SupportsFramebufferFetch();
   self->LastReusedBackSamples = reuse;
   vtkPreIntegrationSlabPasses::Geometry geometry;
   if (!bricked || skip)
@@ -258,6 +260,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   const double width = table.Range[1] - table.Range[0];
   p.ScalarScaleBias[0] = static_cast<float>(this->GetValueScale() * (n - 1) / (n * width));
   p.ScalarScaleBias[1] = static_cast<float>(-table.Range[0] * (n - 1) / (n * width) + 0.5 / n);
+  if (info.IsMixed())
+  {
+    this->SetComponentParameters(info, p);
+  }
   if (blendMode != vtkPreIntegrationBlendModes::Composite)
   {
     this->SetBlendParameters(self, info, frame, p);
@@ -489,9 +495,38 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
     p.BlendTexture->Deactivate();
   }
   table.Texture->Deactivate();
+  for (int k = 1; k < p.Components; ++k)
+  {
+    p.ComponentTables[k - 1]->Deactivate();
+  }
   if (p.VolumeTexture)
   {
     p.VolumeTexture->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::SetComponentParameters(
+  const vtkPreIntegrationInputInfo& info, vtkPreIntegrationSlabPasses::Parameters& p)
+{
+  // Channel k holds u = (v - lo) / (hi - lo) of its component; its table coordinate is
+  // ((lo + u (hi - lo)) - R0) (N-1) / (N W) + 0.5 / N over the table's range [R0, R0 + W].
+  p.Components = info.Components;
+  for (int k = 0; k < info.Components; ++k)
+  {
+    const vtkPreIntegrationTableTextures::Entry* e = this->ComponentTables.GetEntry(k);
+    const double* r = this->Volume.GetComponentRange(k);
+    const double n = e->Size;
+    const double f = (n - 1) / (n * (e->Range[1] - e->Range[0]));
+    p.ComponentScale[k] = static_cast<float>((r[1] - r[0]) * f);
+    p.ComponentBias[k] = static_cast<float>((r[0] - e->Range[0]) * f + 0.5 / n);
+    const double w = info.ComponentWeights[k];
+    p.ComponentWeight2[k] = static_cast<float>(w * w);
+    if (k > 0)
+    {
+      p.ComponentTables[k - 1] = e->Texture;
+      e->Texture->Activate();
+    }
   }
 }
 

@@ -102,6 +102,17 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
       return false;
     case vtkPreIntegrationComponents::Nothing:
       return false; // every component weight is 0: nothing to draw, as in VTK
+    case vtkPreIntegrationComponents::Mixed:
+      if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+      {
+        vtkErrorWithObjectMacro(self, "Cannot render the array '"
+            << (info.Scalars->GetName() ? info.Scalars->GetName() : "")
+            << "': several visible independent components are mixed in the composite "
+               "blend mode only (not yet in the others); render one component "
+               "(SetVectorMode(COMPONENT)) or the magnitude (SetVectorMode(MAGNITUDE)).");
+        return false;
+      }
+      break;
     default:
       break;
   }
@@ -148,7 +159,13 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   self->EffectiveMaxMemoryInBytes = resident;
   const bool uploaded = this->IsBricked() ||
     (this->Volume.GetTexture() && this->Volume.GetTexture()->GetHandle());
-  if (uploaded && this->UploadedArray == info.Scalars &&
+  // Mixed components: which are the texture's channels (0: one scalar).
+  int channels = 0;
+  for (int k = 0; info.IsMixed() && k < info.Components; ++k)
+  {
+    channels |= 1 << info.ComponentIndices[k];
+  }
+  if (uploaded && this->UploadedArray == info.Scalars && this->UploadedChannels == channels &&
     info.Scalars->GetMTime() <= this->UploadTime.GetMTime() &&
     std::equal(info.TextureSize, info.TextureSize + 3, this->UploadedSize) &&
     this->UploadedPromoted == (self->PromoteEightBitScalars != 0) &&
@@ -164,8 +181,9 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   this->Volume.ReleaseGraphicsResources(win);
   this->Bricks.ReleaseGraphicsResources(win);
   const bool promote = self->PromoteEightBitScalars != 0;
-  const int texelBytes =
-    vtkPreIntegrationVolumeBricks::TexelBytes(info.Scalars->GetDataType(), promote);
+  const int texelBytes = info.IsMixed()
+    ? 2 * info.Components // 16-bit channels (UploadComponents)
+    : vtkPreIntegrationVolumeBricks::TexelBytes(info.Scalars->GetDataType(), promote);
   // No texture larger than the resident budget, where bricks that small can be planned
   // (then streamed); else the plan of the texture budget, drawn over the resident one.
   int bricks = 0;
@@ -182,10 +200,20 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return false;
   }
+  if (info.IsMixed() && bricks > 1)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the volume: several visible independent "
+                                  "components are not mixed in bricks yet, and the volume "
+                                  "needs "
+        << bricks << " (raise SetMaximumGraphicsMemory, or render one component).");
+    return false;
+  }
   this->Bricks.SetResidentBudget(resident);
-  if (bricks == 1 ? !this->Volume.Upload(win, info.Scalars, info.TextureSize, promote, error,
-                      converted)
-                  : !this->Bricks.Upload(win, info.Scalars, promote, error, converted))
+  if (info.IsMixed() ? !this->Volume.UploadComponents(win, info.Scalars, info.TextureSize,
+                         info.ComponentIndices, info.Components, error)
+      : bricks == 1
+      ? !this->Volume.Upload(win, info.Scalars, info.TextureSize, promote, error, converted)
+      : !this->Bricks.Upload(win, info.Scalars, promote, error, converted))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return false;
@@ -197,8 +225,12 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
                          << " are converted to float for rendering.");
   }
   ++self->VolumeUploadCount;
-  this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
+  if (!info.IsMixed()) // (no empty-space skipping for mixed components yet)
+  {
+    this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
+  }
   this->UploadedArray = info.Scalars;
+  this->UploadedChannels = channels;
   std::copy(info.TextureSize, info.TextureSize + 3, this->UploadedSize);
   std::copy(info.Extent, info.Extent + 6, this->UploadedExtent);
   this->UploadedPromoted = self->PromoteEightBitScalars != 0;
@@ -237,6 +269,17 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
   const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
   std::string& error)
 {
+  if (info.IsMixed())
+  {
+    vtkVolumeProperty* prop = info.Property;
+    if (prop->GetShade(0) || vtkPreIntegrationShading::HasEffectiveGradientOpacity(prop))
+    {
+      this->WarnOnce(self, "Shading and gradient opacity are not applied to several visible "
+                           "independent components yet: they are mixed unlit.");
+    }
+    this->Shading.Disable();
+    return true;
+  }
   // A volume in bricks has a gradient texture per brick, not the volume's.
   const bool bricked = this->IsBricked();
   if (!this->Shading.Prepare(self, win, ren, info, frame, this->GetScalarRange(), error, !bricked))

@@ -27,6 +27,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
 #include "vtkPreIntegrationBlendModes.h"
+#include "vtkPreIntegrationComponentTables.h"
 #include "vtkPreIntegrationComponents.h"
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationEmptySpace.h"
@@ -63,6 +64,7 @@ public:
   vtkPreIntegrationBlendModes Blend;      // maximum, minimum, average, additive
   vtkPreIntegrationShading Shading;       // gradient texture, gradient opacity, lights
   vtkPreIntegrationComponents Components; // a multi-component input as one scalar
+  vtkPreIntegrationComponentTables ComponentTables; // mixed components' tables
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release
   vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window
@@ -70,6 +72,7 @@ public:
 
   // What the volume texture holds.
   vtkDataArray* UploadedArray = nullptr;
+  int UploadedChannels = 0; // mixed components: the bit of each channel's component
   int UploadedSize[3] = { 0, 0, 0 };
   int UploadedExtent[6] = { 0, 0, 0, 0, 0, 0 };
   bool UploadedPromoted = false;
@@ -198,6 +201,9 @@ private:
   // The blend modes' scalar range (VTK's normalized scalar) and the passes' parameters.
   double BlendScalarRange[2] = { 0.0, 1.0 };
   const double* BlendRange();
+  // Mixed components: their tables (activated), table coordinates and weights.
+  void SetComponentParameters(
+    const vtkPreIntegrationInputInfo& info, vtkPreIntegrationSlabPasses::Parameters& p);
   void SetBlendParameters(vtkPreIntegratedVolumeMapper* self,
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
     vtkPreIntegrationSlabPasses::Parameters& p);

@@ -46,6 +46,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Accumulation.ReleaseGraphicsResources(w);
   this->Blend.ReleaseGraphicsResources(w);
   this->Tables.ReleaseGraphicsResources(w);
+  this->ComponentTables.ReleaseGraphicsResources(w);
   this->Slabs.Release();
   this->Shading.ReleaseGraphicsResources(w);
   this->EmptySpace.Release();
@@ -66,6 +67,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->Volume.Drop();
   this->Bricks.Drop();
   this->Tables.Drop();
+  this->ComponentTables.Drop();
   this->Depth.Drop();
   this->Accumulation.Drop();
   this->Blend.Drop();
@@ -273,7 +275,8 @@ vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeBrickMemorySize(int i)
 //------------------------------------------------------------------------------
 vtkIdType vtkPreIntegratedVolumeMapper::GetTableTextureMemorySize()
 {
-  return this->Internals->Tables.GetMemorySize();
+  return this->Internals->Tables.GetMemorySize() +
+    this->Internals->ComponentTables.GetMemorySize();
 }
 
 //------------------------------------------------------------------------------

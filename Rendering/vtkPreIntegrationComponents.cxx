@@ -140,10 +140,8 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Choose(int vect
   }
   if (visible == -2)
   {
-    error = "several independent components are visible (ComponentWeight > 0) and mixing "
-            "them is not supported yet; give all but one component the weight 0, or render "
-            "one (SetVectorMode(COMPONENT)) or the magnitude (SetVectorMode(MAGNITUDE))";
-    return Refused;
+    choice.Component = -3;
+    return Mixed;
   }
   choice.Component = visible;
   choice.FunctionSlot = visible;
@@ -176,6 +174,29 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vec
   const Result result =
     Choose(vectorMode, vectorComponent, info.Scalars, info.Property, choice, error);
   this->Rendered = choice.Component;
+  info.Components = 1;
+  if (result == Mixed)
+  {
+    // Each visible component's table is a lone component's (tau / w, w^2 c).
+    this->Release();
+    int k = 0;
+    for (int i = 0; i < info.Scalars->GetNumberOfComponents(); ++i)
+    {
+      const double w = info.Property->GetComponentWeight(i);
+      if (w > 0.0)
+      {
+        Choice c;
+        c.Component = c.FunctionSlot = i;
+        c.Weight = w;
+        this->Views[k].Sync(info.Property, c);
+        info.ComponentIndices[k] = i;
+        info.ComponentWeights[k] = w;
+        ++k;
+      }
+    }
+    info.Components = k;
+    return Mixed;
+  }
   if (result != Render || choice.Component == -1)
   {
     this->Release(); // nothing derived is needed
@@ -184,8 +205,8 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vec
   info.Scalars = this->Derive(info.Scalars, choice.Component);
   if (choice.Component >= 0)
   {
-    this->Sync(info.Property, choice);
-    info.Property = this->Proxy;
+    this->Views[0].Sync(info.Property, choice);
+    info.Property = this->Views[0].Proxy;
   }
   return Render;
 }
@@ -227,7 +248,7 @@ vtkDataArray* vtkPreIntegrationComponents::Derive(vtkDataArray* source, int comp
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegrationComponents::Sync(vtkVolumeProperty* prop, const Choice& choice)
+void vtkPreIntegrationComponents::View::Sync(vtkVolumeProperty* prop, const Choice& choice)
 {
   // Each setter modifies the proxy only on a change: its MTime (the table's, the caches'
   // key) moves when the user's slot does.
@@ -260,7 +281,7 @@ void vtkPreIntegrationComponents::Sync(vtkVolumeProperty* prop, const Choice& ch
 }
 
 //------------------------------------------------------------------------------
-vtkColorTransferFunction* vtkPreIntegrationComponents::ScaledColor(
+vtkColorTransferFunction* vtkPreIntegrationComponents::View::ScaledColor(
   vtkColorTransferFunction* f, double scale)
 {
   if (scale == 1.0)
@@ -319,7 +340,7 @@ vtkColorTransferFunction* vtkPreIntegrationComponents::ScaledColor(
 }
 
 //------------------------------------------------------------------------------
-vtkPiecewiseFunction* vtkPreIntegrationComponents::ScaledGray(
+vtkPiecewiseFunction* vtkPreIntegrationComponents::View::ScaledGray(
   vtkPiecewiseFunction* f, double scale)
 {
   if (scale == 1.0)
@@ -361,6 +382,11 @@ void vtkPreIntegrationComponents::Release()
   this->DerivedSource = nullptr;
   this->DerivedSourceMTime = 0;
   this->DerivedComponent = -1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationComponents::View::Release()
+{
   this->Color = nullptr;
   this->Gray = nullptr;
   this->ScaledSource = nullptr;

@@ -18,9 +18,12 @@
  * - independent components of which exactly one, i, has a weight w > 0: component i with
  *   its own functions, material and gradient opacity, the unit distance u_i w and the
  *   colour w^2 c_i (VTK's mixing of a lone component: extinction tau / w, colour w^2 c).
- * Several visible independent components, dependent components and more than 4 are
- * refused with the reason. Knows no OpenGL; the derived array and the proxy property are
- * the only state, remade only when their sources change.
+ * Several visible independent components are mixed (Mixed): the input is rendered as
+ * it is, each visible component with the proxy property of a lone component
+ * (GetComponentProperty), and the slabs mix them by VTK's rule
+ * (vtkPreIntegrationComponentsFS.glsl). Dependent components and more than 4 are
+ * refused with the reason. Knows no OpenGL; the derived array and the proxy properties
+ * are the only state, remade only when their sources change.
  */
 #ifndef vtkPreIntegrationComponents_h
 #define vtkPreIntegrationComponents_h
@@ -47,7 +50,8 @@ public:
   {
     Render,  // info's scalars and property are what to render
     Nothing, // valid, but no component is visible (every weight 0): draw nothing
-    Refused  // error says why
+    Refused, // error says why
+    Mixed    // several visible independent components: info.Components says which
   };
   /**
    * Replaces info.Scalars and info.Property with what the passes render (unchanged for a
@@ -62,8 +66,12 @@ public:
   static bool IsSupported(
     int vectorMode, int vectorComponent, vtkDataArray* scalars, vtkVolumeProperty* prop);
 
-  /// The component rendered (-1: all of a one-component input, -2: the magnitude).
+  /// The component rendered (-1: all of a one-component input, -2: the magnitude,
+  /// -3: several, mixed).
   int GetRenderedComponent() const { return this->Rendered; }
+  /// After Mixed: the k-th visible component's property (its functions in slot 0, unit
+  /// distance u w, colour w^2 c), for its table.
+  vtkVolumeProperty* GetComponentProperty(int k) { return this->Views[k].Proxy; }
   /// Bytes of the derived one-component array (0 when the input is rendered as it is).
   vtkIdType GetMemorySize() const;
   /// Frees the derived array (the next Resolve remakes it).
@@ -80,22 +88,29 @@ private:
   static Result Choose(int vectorMode, int vectorComponent, vtkDataArray* scalars,
     vtkVolumeProperty* prop, Choice& choice, std::string& error);
   vtkDataArray* Derive(vtkDataArray* source, int component);
-  void Sync(vtkVolumeProperty* prop, const Choice& choice);
-  vtkColorTransferFunction* ScaledColor(vtkColorTransferFunction* f, double scale);
-  vtkPiecewiseFunction* ScaledGray(vtkPiecewiseFunction* f, double scale);
+
+  // One component's proxy property: its slot's functions in slot 0, the w^2-scaled
+  // colour (only while a weight below 1 is rendered).
+  struct View
+  {
+    vtkNew<vtkVolumeProperty> Proxy;
+    vtkSmartPointer<vtkColorTransferFunction> Color;
+    vtkSmartPointer<vtkPiecewiseFunction> Gray;
+    void* ScaledSource = nullptr;
+    vtkMTimeType ScaledSourceMTime = 0;
+    double ScaledBy = 1.0;
+    void Sync(vtkVolumeProperty* prop, const Choice& choice);
+    vtkColorTransferFunction* ScaledColor(vtkColorTransferFunction* f, double scale);
+    vtkPiecewiseFunction* ScaledGray(vtkPiecewiseFunction* f, double scale);
+    void Release();
+  };
 
   vtkSmartPointer<vtkDataArray> Derived;
   vtkDataArray* DerivedSource = nullptr;
   vtkMTimeType DerivedSourceMTime = 0;
   int DerivedComponent = -1;
   int Rendered = -1;
-  vtkNew<vtkVolumeProperty> Proxy;
-  // The w^2-scaled colour (only while a weight below 1 is rendered).
-  vtkSmartPointer<vtkColorTransferFunction> Color;
-  vtkSmartPointer<vtkPiecewiseFunction> Gray;
-  void* ScaledSource = nullptr;
-  vtkMTimeType ScaledSourceMTime = 0;
-  double ScaledBy = 1.0;
+  View Views[4]; // [0]: a lone component's; Mixed: each visible component's
 };
 
 #endif

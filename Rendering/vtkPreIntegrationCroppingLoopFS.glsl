@@ -21,4 +21,6 @@
     tcF = cropF + c0 * cropDir;
     tcB = cropF + c1 * cropDir;
     len = cropLen * (c1 - c0);
+#ifndef COMPONENTS
     float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
+#endif

@@ -29,6 +29,12 @@ struct vtkPreIntegrationInputInfo
   int TextureSize[3] = { 0, 0, 0 };
   vtkVolumeProperty* Property = nullptr;
   int BlendMode = 0; // vtkPreIntegrationBlendModes::Mode
+  // Independent components mixed in the slabs (vtkPreIntegrationComponents::Mixed): how
+  // many are visible (1: one scalar), which, and their weights.
+  int Components = 1;
+  int ComponentIndices[4] = { 0, 1, 2, 3 };
+  double ComponentWeights[4] = { 1.0, 1.0, 1.0, 1.0 };
+  bool IsMixed() const { return this->Components > 1; }
 };
 
 // A vtkMatrix4x4 held by value: copying the frame copies the matrix (a brick's frame is

@@ -68,6 +68,13 @@ public:
    */
   void SetBrick(const vtkPreIntegrationFrame& brick, vtkTextureObject* gradient);
 
+  /** Unlit until the next Prepare (mixed independent components are not shaded yet). */
+  void Disable()
+  {
+    this->Shade = false;
+    this->GradientOpacity = false;
+  }
+
   /** Whether the frame is shaded or has a gradient opacity (after Prepare). */
   bool IsActive() const { return this->Shade || this->GradientOpacity; }
   bool GetShade() const { return this->Shade; }

@@ -227,6 +227,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.Reuse = p.Reuse;
   variant.SamplesPerSlab = p.SamplesPerSlab;
   variant.Nearest = p.Nearest && p.PreIntegrated;
+  variant.Components = p.Components;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
@@ -411,6 +412,17 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
     program->SetUniformi("depthTex", p.DepthTexture->GetTextureUnit());
   }
   program->SetUniform2f("scalarScaleBias", p.ScalarScaleBias);
+  if (p.Components > 1)
+  {
+    static const char* const tables[3] = { "tableTex1", "tableTex2", "tableTex3" };
+    for (int k = 1; k < p.Components; ++k)
+    {
+      program->SetUniformi(tables[k - 1], p.ComponentTables[k - 1]->GetTextureUnit());
+    }
+    program->SetUniform4f("componentScale", p.ComponentScale);
+    program->SetUniform4f("componentBias", p.ComponentBias);
+    program->SetUniform4f("componentWeight2", p.ComponentWeight2);
+  }
   program->SetUniform3f("boxLo", frame.BoxLo);
   program->SetUniform3f("boxHi", frame.BoxHi);
   program->SetUniform2f("viewportOrigin", viewportOrigin);

@@ -85,6 +85,14 @@ public:
     bool CountMarks = false; // one more mask after the slices counts the opaque pixels
     int SamplesPerSlab = 1;
     bool Nearest = false; // nearest interpolation (piecewise-constant slabs)
+    // Independent components mixed (vtkPreIntegrationComponents): how many (1: none),
+    // the tables of the second to fourth (active), the channels' table coordinates and
+    // the weights squared.
+    int Components = 1;
+    vtkTextureObject* ComponentTables[3] = { nullptr, nullptr, nullptr };
+    float ComponentScale[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+    float ComponentBias[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    float ComponentWeight2[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
     vtkPreIntegrationAccumulationBuffer* Accumulation = nullptr; // begun
     // Blend modes other than composite (vtkPreIntegrationBlendModes).
     int BlendMode = 0;

@@ -8,6 +8,8 @@
 #include "vtkPreIntegrationBlendFS.h"
 #include "vtkPreIntegrationBlendSlabFS.h"
 #include "vtkPreIntegrationClipPlanesFS.h"
+#include "vtkPreIntegrationComponentsFS.h"
+#include "vtkPreIntegrationComponentsSlabFS.h"
 #include "vtkPreIntegrationCroppingEndFS.h"
 #include "vtkPreIntegrationCroppingFS.h"
 #include "vtkPreIntegrationCroppingLoopFS.h"
@@ -35,6 +37,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   if (v.Nearest)
   {
     defs << "#define NEAREST\n";
+  }
+  if (v.Components > 1)
+  {
+    defs << "#define COMPONENTS " << v.Components << "\n";
   }
   if (v.EarlyTests && pass == SlicePass)
   {
@@ -125,10 +131,15 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   const bool shaded = v.Shade || v.GradientOpacity;
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Shading::Dec", shaded ? vtkPreIntegrationShadingFS : "");
+  const bool components = v.Components > 1; // (composite, unlit)
   std::string classification = v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "";
   if (shaded && v.PreIntegrated)
   {
     classification += vtkPreIntegrationPreIntegratedShadedFS;
+  }
+  if (components)
+  {
+    classification = vtkPreIntegrationComponentsFS;
   }
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
     blend ? std::string(vtkPreIntegrationBlendFS) : classification);
@@ -144,6 +155,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
     blend ? vtkPreIntegrationBlendSlabFS
+          : components ? vtkPreIntegrationComponentsSlabFS
           : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS
                              : (shaded ? vtkPreIntegrationPostClassificationShadedFS
                                        : vtkPreIntegrationPostClassificationFS)));

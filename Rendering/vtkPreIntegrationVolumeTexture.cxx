@@ -174,38 +174,53 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
     scalars->GetRange(this->Range, 0); // scalar units, before any widening
   }
 
+  this->Prepare(window, format.Internal, GL_RED, format.Type);
+  if (!this->Create(window, dims, 1, data->GetDataType(), data->GetVoidPointer(0), error))
+  {
+    return false;
+  }
+  this->Channels = 1;
+  this->ValueScale = format.Scale;
+  this->ScalarType = converted ? VTK_FLOAT : scalars->GetDataType();
+  this->MemorySize = count * data->GetDataTypeSize();
+  return true;
+}
+
+void vtkPreIntegrationVolumeTexture::Prepare(
+  vtkOpenGLRenderWindow* window, unsigned int internal, unsigned int format, unsigned int type)
+{
   if (!this->Texture)
   {
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
   }
   this->Texture->SetContext(window);
   this->Texture->ResetFormatAndType();
-  this->Texture->SetInternalFormat(format.Internal);
-  this->Texture->SetFormat(GL_RED);
-  this->Texture->SetDataType(format.Type);
+  this->Texture->SetInternalFormat(internal);
+  this->Texture->SetFormat(format);
+  this->Texture->SetDataType(type);
   this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
   this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
   this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+}
 
+bool vtkPreIntegrationVolumeTexture::Create(vtkOpenGLRenderWindow* window, const int dims[3],
+  int channels, int vtkType, void* data, std::string& error)
+{
   // Rows of 8/16-bit data need not be 4-byte aligned.
   vtkOpenGLState* state = window->GetState();
   GLint alignment = 4;
   glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const bool ok = this->Texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1,
-    data->GetDataType(), data->GetVoidPointer(0));
+  const bool ok =
+    this->Texture->Create3DFromRaw(dims[0], dims[1], dims[2], channels, vtkType, data);
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
   if (!ok)
   {
     error = "could not create the 3D texture (out of GPU memory?)";
     this->Texture->ReleaseGraphicsResources(window);
     this->MemorySize = 0;
-    return false;
   }
-  this->ValueScale = format.Scale;
-  this->ScalarType = converted ? VTK_FLOAT : scalars->GetDataType();
-  this->MemorySize = count * data->GetDataTypeSize();
-  return true;
+  return ok;
 }
 
 void vtkPreIntegrationVolumeTexture::Drop()

@@ -11,6 +11,9 @@
  * -32768 as -32767 in R16_SNORM).
  * A texel value v read by texture() is the scalar v * GetValueScale().
  * Non-finite values are refused. The range of the finite scalars is recorded.
+ * UploadComponents (vtkPreIntegrationVolumeTextureComponents.cxx) uploads 2 to 4
+ * components of a multi-component array instead, each normalised to its own range in a
+ * 16-bit channel (independent components mixed in the slabs).
  *
  * Knows nothing of the vtkVolumeProperty nor of how the texture is sampled.
  */
@@ -41,6 +44,19 @@ public:
   bool Upload(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
     bool promote8Bit, std::string& error, bool& converted);
 
+  /**
+   * Uploads the n (2 to 4) components listed of scalars as the n channels of a 16-bit
+   * normalised texture: channel k holds (v - lo_k) / (hi_k - lo_k) of component
+   * components[k], [lo_k, hi_k] its finite range (+-0.5 around a constant one), which
+   * GetComponentRange(k) returns. Non-finite values are refused.
+   */
+  bool UploadComponents(vtkOpenGLRenderWindow* window, vtkDataArray* scalars,
+    const int dims[3], const int* components, int n, std::string& error);
+  /** The range of channel k after UploadComponents. */
+  const double* GetComponentRange(int k) const { return this->ComponentRanges[k]; }
+  /** The channels held: 1, or n after UploadComponents. */
+  int GetNumberOfChannels() const { return this->Channels; }
+
   vtkTextureObject* GetTexture() const { return this->Texture; }
   double GetValueScale() const { return this->ValueScale; }
   const double* GetScalarRange() const { return this->Range; }
@@ -57,7 +73,15 @@ private:
   vtkPreIntegrationVolumeTexture(const vtkPreIntegrationVolumeTexture&) = delete;
   void operator=(const vtkPreIntegrationVolumeTexture&) = delete;
 
+  // The texture object set up for data of GL type and formats (ready to upload).
+  void Prepare(vtkOpenGLRenderWindow* window, unsigned int internal, unsigned int format,
+    unsigned int type);
+  bool Create(vtkOpenGLRenderWindow* window, const int dims[3], int channels, int vtkType,
+    void* data, std::string& error);
+
   vtkSmartPointer<vtkTextureObject> Texture;
+  double ComponentRanges[4][2] = {};
+  int Channels = 1;
   double ValueScale = 1.0;
   double Range[2] = { 0.0, 1.0 };
   int ScalarType = VTK_VOID;

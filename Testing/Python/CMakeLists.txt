@@ -127,8 +127,10 @@ preint_add_python_test(ReferenceShadingEquivalences TestReferenceShadingEquivale
 # supports; the others report their PSNR and check the warnings).
 preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
 # Multi-component scalars (issue 17): a lone independent component, the vector modes,
-# shaded, the inputs refused, the caches; against VTK's ray caster and the reference.
+# shaded, the inputs refused, the caches; several visible components mixed; against VTK's
+# ray caster and the reference.
 preint_add_python_test(MapperComponents TestMapperComponents.py)
+preint_add_python_test(MapperComponentsMixed TestMapperComponentsMixed.py)
 # Label volumes with nearest interpolation: exactly the labels present (issue 17 item 5).
 preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear

@@ -12,8 +12,8 @@ shared/MULTICOMPONENT.md), ours at its defaults:
   is given them copied into slot 2 with one-hot weights, as vtkSmartVolumeMapper does);
 - VectorMode MAGNITUDE (VTK renders vtkImageMagnitude's output);
 then shaded (the headlight, component 1's material) against VTK shaded; and the inputs
-refused (dependent 3 and 4 components, two visible components, VectorComponent beyond
-the components, 5 components) each with its error and nothing drawn, every weight 0
+refused (dependent 3 and 4 components, VectorComponent beyond the components, 5
+components) each with its error and nothing drawn, every weight 0
 (nothing drawn, no error), IsRenderSupported for each, and the caches: an invisible
 slot's change remakes no table, the visible one's does, a data change uploads again.
 """
@@ -248,9 +248,6 @@ def refusals(check, scene, multi, base, data):
     cases.append(("dependent 3 components", multi, dep, {}, "2 or 4 component"))
     cases.append(("dependent 4 components (RGBA)", rgba, dep, {}, "not supported yet"))
     cases.append(("dependent 2 components (LA)", la, dep, {}, "not supported yet"))
-    two = component_property(base, 1.0)
-    two.SetComponentWeight(0, 0.5)
-    cases.append(("two visible components", multi, two, {}, "several independent"))
     cases.append(("VectorComponent 3 of 3", multi, component_property(base, 1.0),
                   {"VectorMode": Mapper.COMPONENT, "VectorComponent": 3}, "VectorComponent is 3"))
     cases.append(("5 components", five, component_property(base, 1.0), {}, "take 1 to 4"))

@@ -506,11 +506,6 @@ def smart_fine(voxel):
 #        warnings expected from our mapper); REFERENCES: a port's own scene for VTK.
 REFERENCES = {"model-transform": lambda cls, settle: model_transform(cls, settle, True)}
 SMART_PORTS = {"independent-vector-mode"}  # VTK's side is vtkSmartVolumeMapper
-# Errors a port's earlier frames are expected to raise: the vector-mode test first renders
-# its cell-data volume with three visible independent components, which VTK mixes and
-# ours refuses until the mixing is built (docs/mapper.md "Components"); its last frame,
-# the one compared, uses only the vector modes.
-EXPECTED_ERRORS = {"independent-vector-mode": "mixing them is not supported yet"}
 PORTS = {
     "model-transform": (model_transform, 1.0, 40.0, ()),
     "rotate-clip": (rotate_clip, 1.0, 35.0, ()),
@@ -578,10 +573,8 @@ def main(argv=None):
         R.save_png(ref, os.path.join(out, "Port_%s_vtk.png" % args.port))
 
     failures = []
-    allowed = EXPECTED_ERRORS.get(args.port)
-    unexpected = [e for e in errors if not (allowed and allowed in e)]
-    if unexpected:
-        failures.append("errors: %s" % unexpected)
+    if errors:
+        failures.append("errors: %s" % errors)
     if np.count_nonzero(ref.astype(int).sum(-1) != ref[0, 0].astype(int).sum()) < 200:
         failures.append("VTK's picture is empty: nothing to compare")
     for text in expected:

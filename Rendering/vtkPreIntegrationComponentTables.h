@@ -1,0 +1,63 @@
+/**
+ * @file    vtkPreIntegrationComponentTables.h
+ * @brief   The tables of mixed independent components (private helper): one
+ *          vtkPreIntegrationTable and its textures per visible component.
+ *
+ * Each visible component's table is built from its proxy property
+ * (vtkPreIntegrationComponents::GetComponentProperty: a lone component's functions,
+ * unit distance u w and colour w^2 c) over its channel's range in the volume texture
+ * (vtkPreIntegrationVolumeTexture::UploadComponents), with the mapper's table's
+ * settings (method, size). The textures are cached per component as for one scalar
+ * (vtkPreIntegrationTableTextures): a change of one component remakes its table only.
+ * Knows no transfer-function math and nothing of the slices that read the textures.
+ */
+#ifndef vtkPreIntegrationComponentTables_h
+#define vtkPreIntegrationComponentTables_h
+
+#include "vtkNew.h"
+#include "vtkPreIntegrationTableTextures.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkPreIntegrationTable;
+class vtkVolumeProperty;
+class vtkWindow;
+
+class vtkPreIntegrationComponentTables
+{
+public:
+  static constexpr int MaximumComponents = 4;
+  vtkPreIntegrationComponentTables();
+  ~vtkPreIntegrationComponentTables();
+
+  /**
+   * The entries of the n visible components (properties[k] over ranges[k]) for mode and
+   * slab length distance, with settings' method and table size; uploads counts the tables
+   * made. False with error on failure. GetEntry(k) returns them until the next call.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* settings, int n,
+    vtkVolumeProperty* const* properties, const double (*ranges)[2], int mode, double distance,
+    int& uploads, std::string& error);
+  const vtkPreIntegrationTableTextures::Entry* GetEntry(int k) const { return this->Last[k]; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+  /** Forgets the textures without a GL call (their window is gone). */
+  void Drop();
+  /** Bytes of the cached table textures. */
+  vtkIdType GetMemorySize() const;
+
+private:
+  vtkPreIntegrationComponentTables(const vtkPreIntegrationComponentTables&) = delete;
+  void operator=(const vtkPreIntegrationComponentTables&) = delete;
+
+  vtkNew<vtkPreIntegrationTable> Tables[MaximumComponents];
+  vtkNew<vtkImageData> Inputs[MaximumComponents]; // two points: the channel's range
+  vtkPreIntegrationTableTextures Textures[MaximumComponents];
+  const vtkPreIntegrationTableTextures::Entry* Last[MaximumComponents] = {};
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationComponentTables.h
