@@ -136,7 +136,8 @@ preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear
                         interpolation-nearest jittering user-shader mip crop-cross
                         crop-inverted-cross crop-24600 crop-fence crop-inverted-fence crop-1
-                        crop-67117057 independent-vector-mode)
+                        crop-67117057 independent-vector-mode two-components-independent
+                        three-components-independent)
   preint_add_python_test(CompatVTKScriptPort-${_port} TestVTKScriptPorts.py ${_port})
 endforeach ()
 

@@ -494,6 +494,60 @@ def independent_vector_mode(cls, settle):
     return win, keep
 
 
+def independent_components(count):
+    """TestGPURayCast{Two,Three}ComponentsIndependent.cxx: 2 (35^3, halves of 1 in each
+    component) or 3 (100^3, three overlapping spheres of 0.33) double independent
+    components, each its own colour ramp (red, green, blue) and opacity ramp (to 0.5 and 0.2),
+    the property's default (nearest) interpolation, SampleDistance 0.9; the first frame."""
+    def build(cls, settle):
+        n = 35 if count == 2 else 100
+        z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float64)
+        if count == 2:
+            left = (x < n // 2).astype(np.float64)
+            field = np.stack([left.ravel(), 1.0 - left.ravel()], axis=1)
+            top, opacity = 1.0, 0.5
+        else:
+            c1, c2 = n // 3, 2 * (n // 3)
+            centres = [(c1, n // 2, n // 2), (c2, n // 2, n // 2), (n // 2, n // 3, n // 2)]
+            field = np.stack([0.33 * (((x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2 <= c1 ** 2)
+                                      .astype(np.float64)).ravel() for cx, cy, cz in centres],
+                             axis=1)
+            top, opacity = 1.0, 0.2
+        image = vtk.vtkImageData()
+        image.SetDimensions(n, n, n)
+        arr = numpy_support.numpy_to_vtk(np.ascontiguousarray(field), deep=1)
+        image.GetPointData().SetScalars(arr)
+        mapper = cls()
+        mapper.SetAutoAdjustSampleDistances(False)
+        mapper.SetSampleDistance(0.9)
+        settle(mapper)
+        mapper.SetInputData(image)
+        prop = vtk.vtkVolumeProperty()
+        prop.IndependentComponentsOn()
+        colours = [(1, 0, 0), (0, 0, 1)] if count == 2 else [(1, 0, 0), (0, 1, 0), (0, 0, 1)]
+        keep = [image, mapper, prop]
+        for i, rgb in enumerate(colours):
+            ctf, otf = vtk.vtkColorTransferFunction(), vtk.vtkPiecewiseFunction()
+            ctf.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
+            ctf.AddRGBPoint(top, *rgb)
+            otf.AddPoint(0.0, 0.0)
+            otf.AddPoint(top, opacity)
+            prop.SetColor(i, ctf)
+            prop.SetScalarOpacity(i, otf)
+            keep += [ctf, otf]
+        volume = vtk.vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(prop)
+        win = offscreen_window(301, 300)
+        ren = vtk.vtkRenderer()
+        win.AddRenderer(ren)
+        ren.AddVolume(volume)
+        ren.ResetCamera()
+        win.Render()
+        return win, keep + [volume, ren]
+    return build
+
+
 def smart_fine(voxel):
     """vtkSmartVolumeMapper at fine sampling (it has no jittering or lock settings)."""
     def settle(m):
@@ -519,6 +573,8 @@ PORTS = {
     # Measured 45.2 dB; VTK stores 3-component double data at 8 bits a component
     # (shared/MULTICOMPONENT.md 2.4), which its component volume shows.
     "independent-vector-mode": (independent_vector_mode, 1.0, 42.0, ()),
+    "two-components-independent": (independent_components(2), 1.0, 40.0, ()),
+    "three-components-independent": (independent_components(3), 1.0, 40.0, ()),
 }
 # Every cropping flag, measured 39.4-48.8 dB once all region masks landed; the limit is the
 # sub-volume's less 2 dB: VTK 9.1 places its cropping planes up to half a voxel off
