@@ -79,7 +79,9 @@ foreach (_shader IN ITEMS
     vtkPreIntegrationShadingFS vtkPreIntegrationPostClassificationShadedFS
     vtkPreIntegrationPreIntegratedShadedFS
     # Independent components mixed in the slabs (vtkPreIntegrationComponents).
-    vtkPreIntegrationComponentsFS vtkPreIntegrationComponentsSlabFS)
+    vtkPreIntegrationComponentsFS vtkPreIntegrationComponentsSlabFS
+    # Dependent components, LA and RGBA (vtkPreIntegrationComponents).
+    vtkPreIntegrationDependentFS)
   vtk_encode_string(
     INPUT         "${_rendering}/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

@@ -17,7 +17,6 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -153,22 +152,11 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->SlabLighting == FrontWeightedLighting &&
     info.BlendMode == vtkPreIntegrationBlendModes::Composite;
   const vtkPreIntegrationTableTextures::Entry* entry = nullptr;
-  if (info.IsMixed())
+  if (info.IsMultiChannel())
   {
-    // One table per visible component (the first is the entry the passes take as theirs).
-    vtkVolumeProperty* props[vtkPreIntegrationComponentTables::MaximumComponents];
-    double ranges[vtkPreIntegrationComponentTables::MaximumComponents][2];
-    for (int k = 0; k < info.Components; ++k)
-    {
-      props[k] = in.Components.GetComponentProperty(k);
-      std::copy(in.Volume.GetComponentRange(k), in.Volume.GetComponentRange(k) + 2, ranges[k]);
-    }
     int uploads = 0;
-    if (in.ComponentTables.Update(win, table, info.Components, props, ranges,
-          this->ClassificationMode, tableDistance, uploads, error))
-    {
-      entry = in.ComponentTables.GetEntry(0);
-    }
+    entry = in.ComponentTables.UpdateFor(win, table, info, in.Components, in.Volume,
+      this->ClassificationMode, tableDistance, uploads, error);
     this->TableUploadCount += uploads;
   }
   else

@@ -83,7 +83,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // shows the extreme scalar whatever its opacity, and an average counts every sample.)
   // (Not mixed components yet: their bricks would be visible where any component is.)
   if (self->SkipEmptySpace && info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
-    !info.IsMixed() &&
+    !info.IsMultiChannel() &&
     this->EmptySpace.GetNumberOfBricks() > 1 && (bricked || this->SupportsBounds()))
   {
     const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
@@ -115,7 +115,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   const bool reuse = !bricked && preIntegrated && self->ReuseBackSamples &&
     frame.ClipPlanes.empty() &&
     info.BlendMode == vtkPreIntegrationBlendModes::Composite && frame.CroppingMask == 0 &&
-    !this->Shading.IsActive() && !info.IsMixed() && this->SupportsFramebufferFetch();
+    !this->Shading.IsActive() && !info.IsMultiChannel() && this->SupportsFramebufferFetch();
   self->LastReusedBackSamples = reuse;
   vtkPreIntegrationSlabPasses::Geometry geometry;
   if (!bricked || skip)
@@ -260,7 +260,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   const double width = table.Range[1] - table.Range[0];
   p.ScalarScaleBias[0] = static_cast<float>(this->GetValueScale() * (n - 1) / (n * width));
   p.ScalarScaleBias[1] = static_cast<float>(-table.Range[0] * (n - 1) / (n * width) + 0.5 / n);
-  if (info.IsMixed())
+  if (info.IsMultiChannel())
   {
     this->SetComponentParameters(info, p);
   }
@@ -499,6 +499,13 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
   {
     p.ComponentTables[k - 1]->Deactivate();
   }
+  for (vtkTextureObject* t : { p.FractionTexture, p.ColorTable })
+  {
+    if (t)
+    {
+      t->Deactivate();
+    }
+  }
   if (p.VolumeTexture)
   {
     p.VolumeTexture->Deactivate();
@@ -511,15 +518,47 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetComponentParameters(
 {
   // Channel k holds u = (v - lo) / (hi - lo) of its component; its table coordinate is
   // ((lo + u (hi - lo)) - R0) (N-1) / (N W) + 0.5 / N over the table's range [R0, R0 + W].
+  auto coordinates = [&](int channel, const vtkPreIntegrationTableTextures::Entry* e)
+  {
+    const double* r = this->Volume.GetComponentRange(channel);
+    const double n = e->Size;
+    const double f = (n - 1) / (n * (e->Range[1] - e->Range[0]));
+    p.ComponentScale[channel] = static_cast<float>((r[1] - r[0]) * f);
+    p.ComponentBias[channel] = static_cast<float>((r[0] - e->Range[0]) * f + 0.5 / n);
+  };
+  p.Dependent = info.Dependent;
+  if (info.Dependent > 0)
+  {
+    // LA: channel 0 the colour table's coordinate, 1 the opacity table's. RGBA: the raw
+    // alpha, clamped, is the opacity table's coordinate over its range (VTK's rule); the
+    // raw colours are the colours.
+    const vtkPreIntegrationTableTextures::Entry* opacity = this->ComponentTables.GetEntry(0);
+    const double n = opacity->Size;
+    if (info.Dependent == 2)
+    {
+      const vtkPreIntegrationTableTextures::Entry* color = this->ComponentTables.GetEntry(1);
+      coordinates(0, color);
+      coordinates(1, opacity);
+      p.ColorTable = color->Texture;
+      p.ColorTable->Activate();
+    }
+    else
+    {
+      p.ComponentScale[3] = static_cast<float>((n - 1) / n);
+      p.ComponentBias[3] = static_cast<float>(0.5 / n);
+    }
+    p.FractionTexture = opacity->FrontTexture; // (pre-integrated)
+    if (p.FractionTexture)
+    {
+      p.FractionTexture->Activate();
+    }
+    return;
+  }
   p.Components = info.Components;
   for (int k = 0; k < info.Components; ++k)
   {
     const vtkPreIntegrationTableTextures::Entry* e = this->ComponentTables.GetEntry(k);
-    const double* r = this->Volume.GetComponentRange(k);
-    const double n = e->Size;
-    const double f = (n - 1) / (n * (e->Range[1] - e->Range[0]));
-    p.ComponentScale[k] = static_cast<float>((r[1] - r[0]) * f);
-    p.ComponentBias[k] = static_cast<float>((r[0] - e->Range[0]) * f + 0.5 / n);
+    coordinates(k, e);
     const double w = info.ComponentWeights[k];
     p.ComponentWeight2[k] = static_cast<float>(w * w);
     if (k > 0)

@@ -166,7 +166,7 @@ void main()
 #ifdef REUSE_BACK_SAMPLES
   // The back scalar (the front one was kept by the slab in front).
   float uR = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
-#elif !defined(COMPONENTS)
+#elif !defined(COMPONENTS) && !defined(DEPENDENT)
   float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
 #endif
 //VTK::PreIntegration::Cropping::Impl

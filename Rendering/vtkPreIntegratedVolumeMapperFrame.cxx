@@ -103,13 +103,16 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     case vtkPreIntegrationComponents::Nothing:
       return false; // every component weight is 0: nothing to draw, as in VTK
     case vtkPreIntegrationComponents::Mixed:
+    case vtkPreIntegrationComponents::Dependent:
       if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
       {
         vtkErrorWithObjectMacro(self, "Cannot render the array '"
-            << (info.Scalars->GetName() ? info.Scalars->GetName() : "")
-            << "': several visible independent components are mixed in the composite "
-               "blend mode only (not yet in the others); render one component "
-               "(SetVectorMode(COMPONENT)) or the magnitude (SetVectorMode(MAGNITUDE)).");
+            << (info.Scalars->GetName() ? info.Scalars->GetName() : "") << "': "
+            << (info.IsMixed() ? "several visible independent components are mixed"
+                               : "dependent components are rendered")
+            << " in the composite blend mode only (not yet in the others); render one "
+               "component (SetVectorMode(COMPONENT)) or the magnitude "
+               "(SetVectorMode(MAGNITUDE)).");
         return false;
       }
       break;
@@ -159,8 +162,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   self->EffectiveMaxMemoryInBytes = resident;
   const bool uploaded = this->IsBricked() ||
     (this->Volume.GetTexture() && this->Volume.GetTexture()->GetHandle());
-  // Mixed components: which are the texture's channels (0: one scalar).
-  int channels = 0;
+  // Mixed components: which are the texture's channels (0: one scalar; dependent: 16 n).
+  int channels = 16 * info.Dependent;
   for (int k = 0; info.IsMixed() && k < info.Components; ++k)
   {
     channels |= 1 << info.ComponentIndices[k];
@@ -181,8 +184,9 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   this->Volume.ReleaseGraphicsResources(win);
   this->Bricks.ReleaseGraphicsResources(win);
   const bool promote = self->PromoteEightBitScalars != 0;
-  const int texelBytes = info.IsMixed()
-    ? 2 * info.Components // 16-bit channels (UploadComponents)
+  const int texelBytes = info.IsMultiChannel()
+    ? vtkPreIntegrationVolumeTexture::ChannelBytes(info.Scalars->GetDataType(),
+        info.Dependent == 4) * std::max(info.Components, info.Dependent)
     : vtkPreIntegrationVolumeBricks::TexelBytes(info.Scalars->GetDataType(), promote);
   // No texture larger than the resident budget, where bricks that small can be planned
   // (then streamed); else the plan of the texture budget, drawn over the resident one.
@@ -200,17 +204,22 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return false;
   }
-  if (info.IsMixed() && bricks > 1)
+  if (info.IsMultiChannel() && bricks > 1)
   {
-    vtkErrorWithObjectMacro(self, "Cannot render the volume: several visible independent "
-                                  "components are not mixed in bricks yet, and the volume "
-                                  "needs "
-        << bricks << " (raise SetMaximumGraphicsMemory, or render one component).");
+    vtkErrorWithObjectMacro(self, "Cannot render the volume: "
+        << (info.IsMixed() ? "several visible independent components are not mixed"
+                           : "dependent components are not rendered")
+        << " in bricks yet, and the volume needs " << bricks
+        << " (raise SetMaximumGraphicsMemory, or render one component).");
     return false;
   }
   this->Bricks.SetResidentBudget(resident);
+  static const int la[2] = { 0, 1 };
   if (info.IsMixed() ? !this->Volume.UploadComponents(win, info.Scalars, info.TextureSize,
                          info.ComponentIndices, info.Components, error)
+      : info.Dependent == 2
+      ? !this->Volume.UploadComponents(win, info.Scalars, info.TextureSize, la, 2, error)
+      : info.Dependent == 4 ? !this->Volume.UploadRGBA(win, info.Scalars, info.TextureSize, error)
       : bricks == 1
       ? !this->Volume.Upload(win, info.Scalars, info.TextureSize, promote, error, converted)
       : !this->Bricks.Upload(win, info.Scalars, promote, error, converted))
@@ -225,7 +234,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
                          << " are converted to float for rendering.");
   }
   ++self->VolumeUploadCount;
-  if (!info.IsMixed()) // (no empty-space skipping for mixed components yet)
+  if (!info.IsMultiChannel()) // (no empty-space skipping for several channels yet)
   {
     this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
   }
@@ -269,13 +278,16 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
   const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
   std::string& error)
 {
-  if (info.IsMixed())
+  if (info.IsMultiChannel())
   {
     vtkVolumeProperty* prop = info.Property;
     if (prop->GetShade(0) || vtkPreIntegrationShading::HasEffectiveGradientOpacity(prop))
     {
-      this->WarnOnce(self, "Shading and gradient opacity are not applied to several visible "
-                           "independent components yet: they are mixed unlit.");
+      this->WarnOnce(self, info.IsMixed()
+          ? "Shading and gradient opacity are not applied to several visible independent "
+            "components yet: they are mixed unlit."
+          : "Shading and gradient opacity are not applied to dependent components yet: they "
+            "are rendered unlit.");
     }
     this->Shading.Disable();
     return true;

@@ -5,10 +5,15 @@
 
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkPreIntegrationComponents.h"
+#include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationVolumeTexture.h"
 #include "vtkPointData.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
+
+#include <algorithm>
 
 vtkPreIntegrationComponentTables::vtkPreIntegrationComponentTables() = default;
 vtkPreIntegrationComponentTables::~vtkPreIntegrationComponentTables() = default;
@@ -16,7 +21,8 @@ vtkPreIntegrationComponentTables::~vtkPreIntegrationComponentTables() = default;
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationComponentTables::Update(vtkOpenGLRenderWindow* window,
   vtkPreIntegrationTable* settings, int n, vtkVolumeProperty* const* properties,
-  const double (*ranges)[2], int mode, double distance, int& uploads, std::string& error)
+  const double (*ranges)[2], const int* modes, const bool* fronts, double distance,
+  int& uploads, std::string& error)
 {
   uploads = 0;
   for (int k = 0; k < n && k < MaximumComponents; ++k)
@@ -47,7 +53,8 @@ bool vtkPreIntegrationComponentTables::Update(vtkOpenGLRenderWindow* window,
     table->SetTableSize(settings->GetTableSize());
     table->UseInputScalarRangeOn();
     bool uploaded = false;
-    this->Last[k] = this->Textures[k].Get(window, table, mode, distance, uploaded, error);
+    this->Last[k] =
+      this->Textures[k].Get(window, table, modes[k], distance, uploaded, error, fronts[k]);
     if (!this->Last[k])
     {
       return false;
@@ -55,6 +62,32 @@ bool vtkPreIntegrationComponentTables::Update(vtkOpenGLRenderWindow* window,
     uploads += uploaded ? 1 : 0;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationComponentTables::UpdateFor(
+  vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* settings,
+  const vtkPreIntegrationInputInfo& info, vtkPreIntegrationComponents& components,
+  const vtkPreIntegrationVolumeTexture& volume, int mode, double distance, int& uploads,
+  std::string& error)
+{
+  vtkVolumeProperty* props[MaximumComponents];
+  double ranges[MaximumComponents][2];
+  int modes[MaximumComponents];
+  bool fronts[MaximumComponents];
+  const int n = info.IsMixed() ? info.Components : (info.Dependent == 2 ? 2 : 1);
+  for (int k = 0; k < n; ++k)
+  {
+    props[k] = components.GetComponentProperty(k);
+    const int channel = info.IsMixed() ? k : (k == 0 ? info.Dependent - 1 : 0);
+    std::copy(volume.GetComponentRange(channel), volume.GetComponentRange(channel) + 2,
+      ranges[k]);
+    modes[k] = info.IsMixed() || k == 0 ? mode : 1; // (LA's colours: post-classification)
+    fronts[k] = !info.IsMixed() && k == 0 && mode == 0;
+  }
+  return this->Update(window, settings, n, props, ranges, modes, fronts, distance, uploads, error)
+    ? this->Last[0]
+    : nullptr;
 }
 
 //------------------------------------------------------------------------------

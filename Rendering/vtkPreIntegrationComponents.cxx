@@ -79,7 +79,11 @@ void CopyIsoValues(vtkContourValues* from, vtkContourValues* to)
 }
 
 //------------------------------------------------------------------------------
-vtkPreIntegrationComponents::vtkPreIntegrationComponents() = default;
+vtkPreIntegrationComponents::vtkPreIntegrationComponents()
+{
+  this->White->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  this->Flat->AddPoint(0.0, 0.5);
+}
 vtkPreIntegrationComponents::~vtkPreIntegrationComponents() = default;
 
 //------------------------------------------------------------------------------
@@ -111,15 +115,9 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Choose(int vect
     {
       error = "if IndependentComponents is Off in the volume property, the data must have "
               "either 2 or 4 component scalars (VTK's rule); this array has 3";
+      return Refused;
     }
-    else
-    {
-      error = "dependent components (IndependentComponents Off: " +
-        std::string(n == 2 ? "LA" : "RGBA") +
-        ") are not supported yet; render one component (SetVectorMode(COMPONENT)) or the "
-        "magnitude (SetVectorMode(MAGNITUDE)), or turn IndependentComponents on";
-    }
-    return Refused;
+    return Dependent; // (vtkSmartVolumeMapper's COMPONENT mode renders them too)
   }
   if (vectorMode == vtkPreIntegratedVolumeMapper::COMPONENT)
   {
@@ -175,6 +173,27 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vec
     Choose(vectorMode, vectorComponent, info.Scalars, info.Property, choice, error);
   this->Rendered = choice.Component;
   info.Components = 1;
+  info.Dependent = 0;
+  if (result == Dependent)
+  {
+    // The opacity: slot 0's function over the last component's range, the last slot's
+    // unit distance (VTK's rule, MULTICOMPONENT.md section 2); LA's colour: slot 0's.
+    this->Release();
+    const int n = info.Scalars->GetNumberOfComponents();
+    Choice opacity;
+    opacity.Component = n - 1;
+    opacity.White = true;
+    this->Views[0].Sync(info.Property, opacity, this);
+    if (n == 2)
+    {
+      Choice color;
+      color.Component = 0;
+      color.Flat = true;
+      this->Views[1].Sync(info.Property, color, this);
+    }
+    info.Dependent = n;
+    return Dependent;
+  }
   if (result == Mixed)
   {
     // Each visible component's table is a lone component's (tau / w, w^2 c).
@@ -188,7 +207,7 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vec
         Choice c;
         c.Component = c.FunctionSlot = i;
         c.Weight = w;
-        this->Views[k].Sync(info.Property, c);
+        this->Views[k].Sync(info.Property, c, this);
         info.ComponentIndices[k] = i;
         info.ComponentWeights[k] = w;
         ++k;
@@ -205,7 +224,7 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vec
   info.Scalars = this->Derive(info.Scalars, choice.Component);
   if (choice.Component >= 0)
   {
-    this->Views[0].Sync(info.Property, choice);
+    this->Views[0].Sync(info.Property, choice, this);
     info.Property = this->Views[0].Proxy;
   }
   return Render;
@@ -248,7 +267,8 @@ vtkDataArray* vtkPreIntegrationComponents::Derive(vtkDataArray* source, int comp
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegrationComponents::View::Sync(vtkVolumeProperty* prop, const Choice& choice)
+void vtkPreIntegrationComponents::View::Sync(
+  vtkVolumeProperty* prop, const Choice& choice, vtkPreIntegrationComponents* owner)
 {
   // Each setter modifies the proxy only on a change: its MTime (the table's, the caches'
   // key) moves when the user's slot does.
@@ -264,8 +284,12 @@ void vtkPreIntegrationComponents::View::Sync(vtkVolumeProperty* prop, const Choi
   p->SetSpecular(0, prop->GetSpecular(m));
   p->SetSpecularPower(0, prop->GetSpecularPower(m));
   p->SetScalarOpacityUnitDistance(0, prop->GetScalarOpacityUnitDistance(m) * w);
-  p->SetScalarOpacity(0, prop->GetScalarOpacity(f));
-  if (prop->GetColorChannels(f) == 1)
+  p->SetScalarOpacity(0, choice.Flat ? owner->Flat.Get() : prop->GetScalarOpacity(f));
+  if (choice.White)
+  {
+    p->SetColor(0, owner->White.Get());
+  }
+  else if (prop->GetColorChannels(f) == 1)
   {
     p->SetColor(0, this->ScaledGray(prop->GetGrayTransferFunction(f), w * w));
   }

@@ -21,8 +21,12 @@
  * Several visible independent components are mixed (Mixed): the input is rendered as
  * it is, each visible component with the proxy property of a lone component
  * (GetComponentProperty), and the slabs mix them by VTK's rule
- * (vtkPreIntegrationComponentsFS.glsl). Dependent components and more than 4 are
- * refused with the reason. Knows no OpenGL; the derived array and the proxy properties
+ * (vtkPreIntegrationComponentsFS.glsl). Dependent components (IndependentComponents
+ * off) with 2 (LA) or 4 (RGBA) components are Dependent: the input is rendered as it is,
+ * with a proxy for the opacity table (slot 0's opacity over the last component's range,
+ * the last slot's unit distance, white) and, for LA, one for the colour table (slot 0's
+ * colour over component 0's range) (vtkPreIntegrationDependentFS.glsl). Dependent 3
+ * components and more than 4 are refused with the reason. Knows no OpenGL; the derived array and the proxy properties
  * are the only state, remade only when their sources change.
  */
 #ifndef vtkPreIntegrationComponents_h
@@ -51,7 +55,8 @@ public:
     Render,  // info's scalars and property are what to render
     Nothing, // valid, but no component is visible (every weight 0): draw nothing
     Refused, // error says why
-    Mixed    // several visible independent components: info.Components says which
+    Mixed,   // several visible independent components: info.Components says which
+    Dependent // dependent LA or RGBA: info.Dependent
   };
   /**
    * Replaces info.Scalars and info.Property with what the passes render (unchanged for a
@@ -70,7 +75,8 @@ public:
   /// -3: several, mixed).
   int GetRenderedComponent() const { return this->Rendered; }
   /// After Mixed: the k-th visible component's property (its functions in slot 0, unit
-  /// distance u w, colour w^2 c), for its table.
+  /// distance u w, colour w^2 c), for its table. After Dependent: 0 the opacity table's,
+  /// 1 the colour table's (LA).
   vtkVolumeProperty* GetComponentProperty(int k) { return this->Views[k].Proxy; }
   /// Bytes of the derived one-component array (0 when the input is rendered as it is).
   vtkIdType GetMemorySize() const;
@@ -84,6 +90,8 @@ private:
     int Component = -1;   // -1: the input as it is; -2: the magnitude
     int FunctionSlot = 0; // the property slot of the colour, opacity, gradient opacity
     double Weight = 1.0;  // unit distance x w, colour x w^2
+    bool White = false;   // the colour white (a dependent opacity table)
+    bool Flat = false;    // the opacity constant (a dependent LA colour table)
   };
   static Result Choose(int vectorMode, int vectorComponent, vtkDataArray* scalars,
     vtkVolumeProperty* prop, Choice& choice, std::string& error);
@@ -99,7 +107,7 @@ private:
     void* ScaledSource = nullptr;
     vtkMTimeType ScaledSourceMTime = 0;
     double ScaledBy = 1.0;
-    void Sync(vtkVolumeProperty* prop, const Choice& choice);
+    void Sync(vtkVolumeProperty* prop, const Choice& choice, vtkPreIntegrationComponents* owner);
     vtkColorTransferFunction* ScaledColor(vtkColorTransferFunction* f, double scale);
     vtkPiecewiseFunction* ScaledGray(vtkPiecewiseFunction* f, double scale);
     void Release();
@@ -111,6 +119,8 @@ private:
   int DerivedComponent = -1;
   int Rendered = -1;
   View Views[4]; // [0]: a lone component's; Mixed: each visible component's
+  vtkNew<vtkColorTransferFunction> White; // the dependent opacity table's colour
+  vtkNew<vtkPiecewiseFunction> Flat;      // the dependent LA colour table's opacity
 };
 
 #endif

@@ -21,6 +21,6 @@
     tcF = cropF + c0 * cropDir;
     tcB = cropF + c1 * cropDir;
     len = cropLen * (c1 - c0);
-#ifndef COMPONENTS
+#if !defined(COMPONENTS) && !defined(DEPENDENT)
     float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
 #endif

@@ -35,6 +35,10 @@ struct vtkPreIntegrationInputInfo
   int ComponentIndices[4] = { 0, 1, 2, 3 };
   double ComponentWeights[4] = { 1.0, 1.0, 1.0, 1.0 };
   bool IsMixed() const { return this->Components > 1; }
+  // Dependent components (vtkPreIntegrationComponents::Dependent): 2 (LA), 4 (RGBA), or 0.
+  int Dependent = 0;
+  // Whether the slabs read several channels (mixed or dependent components).
+  bool IsMultiChannel() const { return this->IsMixed() || this->Dependent > 0; }
 };
 
 // A vtkMatrix4x4 held by value: copying the frame copies the matrix (a brick's frame is

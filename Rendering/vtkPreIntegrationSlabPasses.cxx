@@ -228,6 +228,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.SamplesPerSlab = p.SamplesPerSlab;
   variant.Nearest = p.Nearest && p.PreIntegrated;
   variant.Components = p.Components;
+  variant.Dependent = p.Dependent;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
@@ -422,6 +423,19 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
     program->SetUniform4f("componentScale", p.ComponentScale);
     program->SetUniform4f("componentBias", p.ComponentBias);
     program->SetUniform4f("componentWeight2", p.ComponentWeight2);
+  }
+  if (p.Dependent > 0)
+  {
+    program->SetUniform4f("componentScale", p.ComponentScale);
+    program->SetUniform4f("componentBias", p.ComponentBias);
+    if (p.FractionTexture)
+    {
+      program->SetUniformi("fractionTex", p.FractionTexture->GetTextureUnit());
+    }
+    if (p.ColorTable)
+    {
+      program->SetUniformi("colorTex", p.ColorTable->GetTextureUnit());
+    }
   }
   program->SetUniform3f("boxLo", frame.BoxLo);
   program->SetUniform3f("boxHi", frame.BoxHi);

@@ -93,6 +93,11 @@ public:
     float ComponentScale[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
     float ComponentBias[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
     float ComponentWeight2[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+    // Dependent components (2: LA, 4: RGBA; 0: none): the opacity table's front-weighted
+    // fractions (pre-integrated) and LA's colour table (active).
+    int Dependent = 0;
+    vtkTextureObject* FractionTexture = nullptr;
+    vtkTextureObject* ColorTable = nullptr;
     vtkPreIntegrationAccumulationBuffer* Accumulation = nullptr; // begun
     // Blend modes other than composite (vtkPreIntegrationBlendModes).
     int BlendMode = 0;

@@ -10,6 +10,7 @@
 #include "vtkPreIntegrationClipPlanesFS.h"
 #include "vtkPreIntegrationComponentsFS.h"
 #include "vtkPreIntegrationComponentsSlabFS.h"
+#include "vtkPreIntegrationDependentFS.h"
 #include "vtkPreIntegrationCroppingEndFS.h"
 #include "vtkPreIntegrationCroppingFS.h"
 #include "vtkPreIntegrationCroppingLoopFS.h"
@@ -41,6 +42,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   if (v.Components > 1)
   {
     defs << "#define COMPONENTS " << v.Components << "\n";
+  }
+  if (v.Dependent > 0)
+  {
+    defs << "#define DEPENDENT " << v.Dependent << "\n";
   }
   if (v.EarlyTests && pass == SlicePass)
   {
@@ -141,6 +146,10 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   {
     classification = vtkPreIntegrationComponentsFS;
   }
+  if (v.Dependent > 0)
+  {
+    classification = vtkPreIntegrationDependentFS;
+  }
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
     blend ? std::string(vtkPreIntegrationBlendFS) : classification);
   vtkShaderProgram::Substitute(
@@ -155,7 +164,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
     blend ? vtkPreIntegrationBlendSlabFS
-          : components ? vtkPreIntegrationComponentsSlabFS
+          : components || v.Dependent > 0 ? vtkPreIntegrationComponentsSlabFS
           : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS
                              : (shaded ? vtkPreIntegrationPostClassificationShadedFS
                                        : vtkPreIntegrationPostClassificationFS)));

@@ -52,6 +52,17 @@ public:
    */
   bool UploadComponents(vtkOpenGLRenderWindow* window, vtkDataArray* scalars,
     const int dims[3], const int* components, int n, std::string& error);
+  /**
+   * Uploads 4 dependent components (RGBA) as VTK 9.1's GPU ray caster's shader sees them
+   * (shared/MULTICOMPONENT.md 2.2): unsigned char and short normalised by the type's
+   * maximum (16-bit channels), float as it is, signed 8/16-bit by theirs, the larger types
+   * (int, long, double, ...) normalised per component to their ranges (float channels).
+   * GetComponentRange(k) returns each component's finite range.
+   */
+  bool UploadRGBA(
+    vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3], std::string& error);
+  /** Bytes a channel of UploadComponents (rgba: UploadRGBA) takes for data of vtkType. */
+  static int ChannelBytes(int vtkType, bool rgba);
   /** The range of channel k after UploadComponents. */
   const double* GetComponentRange(int k) const { return this->ComponentRanges[k]; }
   /** The channels held: 1, or n after UploadComponents. */

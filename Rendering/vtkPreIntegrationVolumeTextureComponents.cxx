@@ -1,14 +1,17 @@
 // vtkPreIntegrationVolumeTexture::UploadComponents: 2 to 4 components of a multi-component
 // array as the channels of one 16-bit normalised 3D texture, each over its own range
-// (independent components mixed in the slabs). Knows nothing of the vtkVolumeProperty.
+// (independent components mixed in the slabs); UploadRGBA: dependent RGBA as VTK 9.1's
+// shader sees it. Knows nothing of the vtkVolumeProperty.
 #include "vtkPreIntegrationVolumeTexture.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedShortArray.h"
 #include "vtk_glew.h"
 
@@ -104,5 +107,139 @@ bool vtkPreIntegrationVolumeTexture::UploadComponents(vtkOpenGLRenderWindow* win
   std::copy(this->ComponentRanges[0], this->ComponentRanges[0] + 2, this->Range);
   this->ScalarType = VTK_UNSIGNED_SHORT;
   this->MemorySize = count * n * static_cast<vtkIdType>(sizeof(unsigned short));
+  return true;
+}
+
+namespace
+{
+// VTK 9.1's raw RGBA values (vtkVolumeTexture: GL's normalisation of char and short types,
+// the CPU's per-component normalisation of the larger ones, float as it is).
+struct RawWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* in, const double (*ranges)[2], int vtkType, float* outF,
+    unsigned short* outU, std::atomic<bool>* finite)
+  {
+    const auto values = vtk::DataArrayValueRange<4>(in);
+    double scale[4], lo[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      switch (vtkType)
+      {
+        case VTK_UNSIGNED_CHAR:
+          scale[k] = 257.0; // to 16 bits: the same normalised value
+          lo[k] = 0.0;
+          break;
+        case VTK_SIGNED_CHAR:
+          scale[k] = 1.0 / 127.0;
+          lo[k] = 0.0;
+          break;
+        case VTK_SHORT:
+          scale[k] = 1.0 / 32767.0;
+          lo[k] = 0.0;
+          break;
+        case VTK_UNSIGNED_SHORT:
+        case VTK_FLOAT:
+          scale[k] = 1.0;
+          lo[k] = 0.0;
+          break;
+        default:
+          scale[k] = 1.0 / (ranges[k][1] - ranges[k][0]);
+          lo[k] = ranges[k][0];
+      }
+    }
+    vtkSMPTools::For(0, values.size(),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        bool ok = true;
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          const double v = static_cast<double>(values[i]);
+          ok = ok && std::isfinite(v);
+          const double raw = (v - lo[i % 4]) * scale[i % 4];
+          if (outU)
+          {
+            outU[i] = static_cast<unsigned short>(std::min(std::max(raw, 0.0), 65535.0) + 0.5);
+          }
+          else
+          {
+            outF[i] = static_cast<float>(raw);
+          }
+        }
+        if (!ok)
+        {
+          *finite = false;
+        }
+      });
+  }
+};
+}
+
+int vtkPreIntegrationVolumeTexture::ChannelBytes(int vtkType, bool rgba)
+{
+  if (!rgba)
+  {
+    return 2; // normalised 16-bit
+  }
+  return vtkType == VTK_UNSIGNED_CHAR || vtkType == VTK_UNSIGNED_SHORT ? 2 : 4;
+}
+
+bool vtkPreIntegrationVolumeTexture::UploadRGBA(
+  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3], std::string& error)
+{
+  const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  if (scalars->GetNumberOfComponents() != 4 || scalars->GetNumberOfTuples() != count)
+  {
+    error = "the scalars do not match the texture size";
+    return false;
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    double* r = this->ComponentRanges[k];
+    scalars->GetFiniteRange(r, k);
+    if (!(r[1] > r[0]))
+    {
+      r[0] -= 0.5;
+      r[1] += 0.5;
+    }
+  }
+  const int type = scalars->GetDataType();
+  const bool wide = ChannelBytes(type, true) == 2;
+  vtkSmartPointer<vtkDataArray> data;
+  if (wide)
+  {
+    data = vtkSmartPointer<vtkUnsignedShortArray>::New();
+  }
+  else
+  {
+    data = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  data->SetNumberOfComponents(4);
+  data->SetNumberOfTuples(count);
+  std::atomic<bool> finite(true);
+  float* f = wide ? nullptr : static_cast<float*>(data->GetVoidPointer(0));
+  unsigned short* u = wide ? static_cast<unsigned short*>(data->GetVoidPointer(0)) : nullptr;
+  RawWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker, this->ComponentRanges, type, f, u,
+        &finite))
+  {
+    worker(scalars, this->ComponentRanges, type, f, u, &finite);
+  }
+  if (!finite)
+  {
+    error = "the scalars contain NaN or infinite values (not supported: replace them, "
+            "e.g. with vtkImageMathematics or numpy, before rendering)";
+    return false;
+  }
+  this->Prepare(window, wide ? GL_RGBA16 : GL_RGBA32F, GL_RGBA, wide ? GL_UNSIGNED_SHORT : GL_FLOAT);
+  if (!this->Create(window, dims, 4, data->GetDataType(), data->GetVoidPointer(0), error))
+  {
+    return false;
+  }
+  this->Channels = 4;
+  this->ValueScale = 1.0;
+  std::copy(this->ComponentRanges[3], this->ComponentRanges[3] + 2, this->Range);
+  this->ScalarType = data->GetDataType();
+  this->MemorySize = count * 4 * static_cast<vtkIdType>(data->GetDataTypeSize());
   return true;
 }

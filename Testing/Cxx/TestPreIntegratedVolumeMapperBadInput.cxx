@@ -89,13 +89,14 @@ int TestPreIntegratedVolumeMapperBadInput(int, char*[])
   // An image without scalars.
   Case("no scalars", Image(8, 8, 8, nullptr), true, false, false);
 
-  // Three components.
+  // Five components (VTK's mappers take 1 to 4; 2 to 4 are rendered:
+  // TestMapperComponents*.py).
   {
-    vtkNew<vtkUnsignedCharArray> rgb;
-    rgb->SetNumberOfComponents(3);
-    rgb->SetNumberOfTuples(8 * 8 * 8);
-    rgb->Fill(100);
-    Case("3 components", Image(8, 8, 8, rgb), true, false, false);
+    vtkNew<vtkUnsignedCharArray> five;
+    five->SetNumberOfComponents(5);
+    five->SetNumberOfTuples(8 * 8 * 8);
+    five->Fill(100);
+    Case("5 components", Image(8, 8, 8, five), true, false, false);
   }
 
   // NaN and infinity in float scalars.

@@ -131,6 +131,7 @@ preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
 # ray caster and the reference.
 preint_add_python_test(MapperComponents TestMapperComponents.py)
 preint_add_python_test(MapperComponentsMixed TestMapperComponentsMixed.py)
+preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.py)
 # Label volumes with nearest interpolation: exactly the labels present (issue 17 item 5).
 preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear

@@ -5,7 +5,7 @@ that every public method of those two classes (beyond vtkVolumeMapper's, which o
 inherits) is either provided or in the short list of those deliberately left out
 (NOT_PROVIDED, each with its reason; docs/mapper.md "Compatibility with VTK's mappers"),
 and that each behaves as documented: values round-trip with VTK's defaults and clamps,
-IsRenderSupported is 1 here and 0 for a 3-component volume, the settings that do not
+IsRenderSupported is 1 here and 0 for 3 dependent components, the settings that do not
 apply warn once (never an exception), a shader replacement warns once, a mask input is
 an error and not kept, FinalColorWindow/Level is applied as VTK applies it, and
 LockSampleDistanceToInputSpacing / InteractiveAdjustSampleDistances change the spacing.
@@ -211,9 +211,10 @@ def main():
     rgb.SetDimensions(8, 8, 8)
     rgb.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 3)
     bad = Scene(Mapper(), image=rgb)
+    bad.volume.GetProperty().IndependentComponentsOff()  # dependent: VTK refuses 3 too
     bad_events = Events(bad.mapper)
     check(bad.mapper.IsRenderSupported(scene.window, bad.volume.GetProperty()) == 0,
-          "IsRenderSupported is 0 for a 3-component volume")
+          "IsRenderSupported is 0 for 3 dependent components")
     bad.render()
     check(bad.mapper.GetLastUsedRenderMode() == Mapper.InvalidRenderMode and bad_events.errors,
           "a refused render: an error and LastUsedRenderMode invalid")

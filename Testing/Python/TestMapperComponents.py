@@ -12,8 +12,7 @@ shared/MULTICOMPONENT.md), ours at its defaults:
   is given them copied into slot 2 with one-hot weights, as vtkSmartVolumeMapper does);
 - VectorMode MAGNITUDE (VTK renders vtkImageMagnitude's output);
 then shaded (the headlight, component 1's material) against VTK shaded; and the inputs
-refused (dependent 3 and 4 components, VectorComponent beyond the components, 5
-components) each with its error and nothing drawn, every weight 0
+refused (dependent 3 components, VectorComponent beyond the components, 5 components) each with its error and nothing drawn, every weight 0
 (nothing drawn, no error), IsRenderSupported for each, and the caches: an invisible
 slot's change remakes no table, the visible one's does, a data change uploads again.
 """
@@ -239,15 +238,11 @@ def array_image(template, values, name="channels"):
 
 def refusals(check, scene, multi, base, data):
     """Refused inputs: their error, nothing drawn; every weight 0: nothing, no error."""
-    rgba = array_image(multi, np.concatenate([data, data[:, :1]], axis=1))
-    la = array_image(multi, data[:, :2])
     five = array_image(multi, np.concatenate([data, data[:, :2]], axis=1))
     cases = []
     dep = component_property(base, 1.0)
     dep.IndependentComponentsOff()
     cases.append(("dependent 3 components", multi, dep, {}, "2 or 4 component"))
-    cases.append(("dependent 4 components (RGBA)", rgba, dep, {}, "not supported yet"))
-    cases.append(("dependent 2 components (LA)", la, dep, {}, "not supported yet"))
     cases.append(("VectorComponent 3 of 3", multi, component_property(base, 1.0),
                   {"VectorMode": Mapper.COMPONENT, "VectorComponent": 3}, "VectorComponent is 3"))
     cases.append(("5 components", five, component_property(base, 1.0), {}, "take 1 to 4"))
