@@ -11,6 +11,7 @@
 #include "vtkTextureObject.h"
 #include "vtkContourValues.h"
 #include "vtkImageData.h"
+#include "vtkDataArray.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
@@ -81,15 +82,14 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   this->BrickSubBox = false;
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
   // shows the extreme scalar whatever its opacity, and an average counts every sample.)
-  // (Not mixed components yet: their bricks would be visible where any component is.)
   if (self->SkipEmptySpace && info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
-    !info.IsMultiChannel() &&
     this->EmptySpace.GetNumberOfBricks() > 1 && (bricked || this->SupportsBounds()))
   {
-    const double bin = (table.Range[1] - table.Range[0]) / (table.Size - 1);
+    vtkPreIntegrationEmptySpace::Channel channels[4];
+    const int count = this->SkipChannels(info, table, channels);
     double skipped = 0.0;
-    const vtkPreIntegrationEmptySpace::Result r = this->EmptySpace.Prepare(self,
-      info.Property->GetScalarOpacity(0), bin, info.Extent, frame, skipped, subLo, subHi);
+    const vtkPreIntegrationEmptySpace::Result r = this->EmptySpace.Prepare(
+      self, channels, count, info.Extent, frame, skipped, subLo, subHi);
     self->LastSkippedBrickFraction = skipped;
     if (r == vtkPreIntegrationEmptySpace::Nothing)
     {
@@ -510,6 +510,64 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
   {
     p.VolumeTexture->Deactivate();
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::vtkInternals::SkipChannels(const vtkPreIntegrationInputInfo& info,
+  const vtkPreIntegrationTableTextures::Entry& table, vtkPreIntegrationEmptySpace::Channel* out)
+{
+  // A brick is invisible where every channel's opacity is 0 over its range (widened by a
+  // table bin): one scalar's, the mixed components', a dependent input's opacity channel.
+  auto bin = [](const vtkPreIntegrationTableTextures::Entry* e)
+  { return (e->Range[1] - e->Range[0]) / (e->Size - 1); };
+  if (!info.IsMultiChannel())
+  {
+    out[0].Opacity = info.Property->GetScalarOpacity(0);
+    out[0].Bin = bin(&table);
+    return 1;
+  }
+  const int count = info.IsMixed() ? info.Components : 1;
+  for (int k = 0; k < count; ++k)
+  {
+    out[k].Opacity = this->Components.GetComponentProperty(k)->GetScalarOpacity(0);
+    out[k].Bin = bin(this->ComponentTables.GetEntry(k));
+  }
+  if (info.Dependent == 4)
+  {
+    // RGBA: the opacity at lo + clamp(raw) (hi - lo), raw the texel value of the data
+    // value v (vtkPreIntegrationVolumeTexture::UploadRGBA).
+    const double* r = this->Volume.GetComponentRange(3);
+    const double w = r[1] - r[0];
+    vtkPreIntegrationEmptySpace::Channel& c = out[0];
+    c.Offset = r[0];
+    switch (info.Scalars->GetDataType())
+    {
+      case VTK_UNSIGNED_CHAR:
+        c.Scale = w / 255.0;
+        break;
+      case VTK_UNSIGNED_SHORT:
+        c.Scale = w / 65535.0;
+        break;
+      case VTK_SIGNED_CHAR:
+        c.Scale = w / 127.0;
+        c.Low = 0.0;
+        c.High = 127.0;
+        break;
+      case VTK_SHORT:
+        c.Scale = w / 32767.0;
+        c.Low = 0.0;
+        c.High = 32767.0;
+        break;
+      case VTK_FLOAT:
+        c.Scale = w;
+        c.Low = 0.0;
+        c.High = 1.0;
+        break;
+      default: // normalised per component: the data value itself
+        c.Offset = 0.0;
+    }
+  }
+  return count;
 }
 
 //------------------------------------------------------------------------------

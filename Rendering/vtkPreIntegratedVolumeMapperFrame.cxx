@@ -234,10 +234,12 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
                          << " are converted to float for rendering.");
   }
   ++self->VolumeUploadCount;
-  if (!info.IsMultiChannel()) // (no empty-space skipping for several channels yet)
-  {
-    this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells);
-  }
+  // The empty-space bricks of the components that make the opacity: the visible mixed
+  // ones, a dependent input's last.
+  const int last = info.Dependent - 1;
+  this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells,
+    info.IsMixed() ? info.ComponentIndices : (info.Dependent > 0 ? &last : nullptr),
+    info.IsMixed() ? info.Components : 1);
   this->UploadedArray = info.Scalars;
   this->UploadedChannels = channels;
   std::copy(info.TextureSize, info.TextureSize + 3, this->UploadedSize);

@@ -201,6 +201,10 @@ private:
   // The blend modes' scalar range (VTK's normalized scalar) and the passes' parameters.
   double BlendScalarRange[2] = { 0.0, 1.0 };
   const double* BlendRange();
+  // Empty-space skipping's channels (one scalar's, mixed or dependent components'); their
+  // count.
+  int SkipChannels(const vtkPreIntegrationInputInfo& info,
+    const vtkPreIntegrationTableTextures::Entry& table, vtkPreIntegrationEmptySpace::Channel* out);
   // Mixed components: their tables (activated), table coordinates and weights.
   void SetComponentParameters(
     const vtkPreIntegrationInputInfo& info, vtkPreIntegrationSlabPasses::Parameters& p);

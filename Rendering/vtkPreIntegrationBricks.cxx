@@ -15,9 +15,10 @@ namespace
 constexpr int MaximumBricksPerAxis = 32;
 
 // Min/max over the texel box [lo, hi] (inclusive) of a contiguous array.
+// Min and max of component c of tuples of nc values.
 template <typename T>
-void BoxRange(const T* v, const int size[3], const int lo[3], const int hi[3], double& mn,
-  double& mx)
+void BoxRange(const T* v, int nc, int c, const int size[3], const int lo[3], const int hi[3],
+  double& mn, double& mx)
 {
   T a = std::numeric_limits<T>::max();
   T b = std::numeric_limits<T>::lowest();
@@ -25,11 +26,11 @@ void BoxRange(const T* v, const int size[3], const int lo[3], const int hi[3], d
   {
     for (int y = lo[1]; y <= hi[1]; ++y)
     {
-      const T* row = v + (static_cast<size_t>(z) * size[1] + y) * size[0];
+      const T* row = v + ((static_cast<size_t>(z) * size[1] + y) * size[0]) * nc + c;
       for (int x = lo[0]; x <= hi[0]; ++x)
       {
-        a = std::min(a, row[x]);
-        b = std::max(b, row[x]);
+        a = std::min(a, row[static_cast<size_t>(x) * nc]);
+        b = std::max(b, row[static_cast<size_t>(x) * nc]);
       }
     }
   }
@@ -55,8 +56,16 @@ double MaxOn(vtkPiecewiseFunction* f, double a, double b)
 }
 }
 
-void vtkPreIntegrationBricks::Build(vtkDataArray* scalars, const int size[3], bool cells)
+void vtkPreIntegrationBricks::Build(
+  vtkDataArray* scalars, const int size[3], bool cells, const int* components, int count)
 {
+  static const int first = 0;
+  if (!components)
+  {
+    components = &first;
+    count = 1;
+  }
+  this->Channels = count;
   for (int k = 0; k < 3; ++k)
   {
     const int length = cells ? size[k] : size[k] - 1; // index range [0, length]
@@ -67,8 +76,8 @@ void vtkPreIntegrationBricks::Build(vtkDataArray* scalars, const int size[3], bo
     this->Length[k] = length;
   }
   const int n = this->GetNumberOfBricks();
-  this->Min.assign(n, 0.0);
-  this->Max.assign(n, 0.0);
+  this->Min.assign(static_cast<size_t>(n) * count, 0.0);
+  this->Max.assign(static_cast<size_t>(n) * count, 0.0);
   this->VisibleFlags.assign(n, 1);
   this->NumberOfVisible = n;
   for (int k = 0; k < 3; ++k)
@@ -93,59 +102,74 @@ void vtkPreIntegrationBricks::Build(vtkDataArray* scalars, const int size[3], bo
           lo[k] = std::max(0, b[k] * this->BrickSize[k] - 1);
           hi[k] = std::min(size[k] - 1, (b[k] + 1) * this->BrickSize[k] + 1);
         }
-        double mn = 0.0, mx = 0.0;
-        if (contiguous)
+        const int i = bx + this->Count[0] * (by + this->Count[1] * bz);
+        const int nc = scalars->GetNumberOfComponents();
+        for (int c = 0; c < count; ++c)
         {
-          switch (scalars->GetDataType())
+          double mn = 0.0, mx = 0.0;
+          if (contiguous)
           {
-            vtkTemplateMacro(BoxRange(
-              static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), size, lo, hi, mn, mx));
-            default:
-              mn = -VTK_DOUBLE_MAX;
-              mx = VTK_DOUBLE_MAX;
-          }
-        }
-        else
-        {
-          mn = VTK_DOUBLE_MAX;
-          mx = -VTK_DOUBLE_MAX;
-          for (int z = lo[2]; z <= hi[2]; ++z)
-          {
-            for (int y = lo[1]; y <= hi[1]; ++y)
+            switch (scalars->GetDataType())
             {
-              for (int x = lo[0]; x <= hi[0]; ++x)
+              vtkTemplateMacro(BoxRange(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+                nc, components[c], size, lo, hi, mn, mx));
+              default:
+                mn = -VTK_DOUBLE_MAX;
+                mx = VTK_DOUBLE_MAX;
+            }
+          }
+          else
+          {
+            mn = VTK_DOUBLE_MAX;
+            mx = -VTK_DOUBLE_MAX;
+            for (int z = lo[2]; z <= hi[2]; ++z)
+            {
+              for (int y = lo[1]; y <= hi[1]; ++y)
               {
-                const double v = scalars->GetComponent(
-                  (static_cast<vtkIdType>(z) * size[1] + y) * size[0] + x, 0);
-                mn = std::min(mn, v);
-                mx = std::max(mx, v);
+                for (int x = lo[0]; x <= hi[0]; ++x)
+                {
+                  const double v = scalars->GetComponent(
+                    (static_cast<vtkIdType>(z) * size[1] + y) * size[0] + x, components[c]);
+                  mn = std::min(mn, v);
+                  mx = std::max(mx, v);
+                }
               }
             }
           }
+          this->Min[static_cast<size_t>(i) * count + c] = mn;
+          this->Max[static_cast<size_t>(i) * count + c] = mx;
         }
-        const int i = bx + this->Count[0] * (by + this->Count[1] * bz);
-        this->Min[i] = mn;
-        this->Max[i] = mx;
       }
     }
   }
 }
 
-double vtkPreIntegrationBricks::Classify(vtkPiecewiseFunction* opacity, double binWidth)
+double vtkPreIntegrationBricks::Classify(const Channel* channels, int count)
 {
   const int n = this->GetNumberOfBricks();
-  if (n == 0)
+  if (n == 0 || count != this->Channels)
   {
     return 1.0;
   }
-  if (this->Classified && opacity == this->ClassifiedFunction &&
-    opacity->GetMTime() == this->ClassifiedMTime && binWidth == this->ClassifiedBin)
+  bool same = this->Classified && static_cast<int>(this->ClassifiedChannels.size()) == count;
+  for (int c = 0; same && c < count; ++c)
+  {
+    const Channel& a = channels[c];
+    const Channel& b = this->ClassifiedChannels[c];
+    same = a.Opacity == b.Opacity && a.Opacity->GetMTime() == this->ClassifiedMTimes[c] &&
+      a.Bin == b.Bin && a.Scale == b.Scale && a.Offset == b.Offset && a.Low == b.Low &&
+      a.High == b.High;
+  }
+  if (same)
   {
     return static_cast<double>(this->NumberOfVisible) / n;
   }
-  this->ClassifiedFunction = opacity;
-  this->ClassifiedMTime = opacity->GetMTime();
-  this->ClassifiedBin = binWidth;
+  this->ClassifiedChannels.assign(channels, channels + count);
+  this->ClassifiedMTimes.clear();
+  for (int c = 0; c < count; ++c)
+  {
+    this->ClassifiedMTimes.push_back(channels[c].Opacity->GetMTime());
+  }
   this->Classified = true;
   int visible = 0;
   bool changed = false;
@@ -160,7 +184,16 @@ double vtkPreIntegrationBricks::Classify(vtkPiecewiseFunction* opacity, double b
     {
       for (int x = 0; x < this->Count[0]; ++x, ++i)
       {
-        const char v = MaxOn(opacity, this->Min[i] - binWidth, this->Max[i] + binWidth) > 0.0;
+        char v = 0;
+        for (int c = 0; c < count && !v; ++c)
+        {
+          // (Scale > 0: the ends map to the ends.)
+          const Channel& ch = channels[c];
+          const size_t j = static_cast<size_t>(i) * count + c;
+          const double lo = ch.Offset + ch.Scale * std::min(std::max(this->Min[j], ch.Low), ch.High);
+          const double hi = ch.Offset + ch.Scale * std::min(std::max(this->Max[j], ch.Low), ch.High);
+          v = MaxOn(ch.Opacity, lo - ch.Bin, hi + ch.Bin) > 0.0;
+        }
         changed = changed || v != this->VisibleFlags[i];
         this->VisibleFlags[i] = v;
         visible += v;

@@ -35,19 +35,44 @@ class vtkPreIntegrationBricks
 {
 public:
   /**
-   * Brick min/max of component 0 of scalars, size[3] values (x fastest): point values
-   * (cells false) on the index range [0, n - 1], or cell values on [0, n] (cell c spans
-   * [c, c + 1]), relative to the extent's start. Bricks cut that range at multiples of
-   * the brick size.
+   * Brick min/max of the listed components (nullptr: component 0) of scalars, size[3]
+   * tuples (x fastest): point values (cells false) on the index range [0, n - 1], or cell
+   * values on [0, n] (cell c spans [c, c + 1]), relative to the extent's start. Bricks
+   * cut that range at multiples of the brick size.
    */
-  void Build(vtkDataArray* scalars, const int size[3], bool cells);
+  void Build(vtkDataArray* scalars, const int size[3], bool cells,
+    const int* components = nullptr, int count = 1);
 
   /**
-   * Marks the visible bricks for the opacity function and the table bin width (only when
-   * one of them, or the bricks, changed since the last call); returns the fraction of
-   * bricks that are visible (1 when there are no bricks).
+   * How one built component is classified: its opacity function, evaluated at
+   * Offset + Scale * clamp(v, Low, High) for a data value v (the identity by default),
+   * and the table bin width in the function's units.
    */
-  double Classify(vtkPiecewiseFunction* opacity, double binWidth);
+  struct Channel
+  {
+    vtkPiecewiseFunction* Opacity = nullptr;
+    double Bin = 0.0;
+    double Scale = 1.0;
+    double Offset = 0.0;
+    double Low = -VTK_DOUBLE_MAX;
+    double High = VTK_DOUBLE_MAX;
+  };
+
+  /**
+   * Marks the visible bricks, those where a channel's opacity is not 0 (only when a
+   * function, a setting or the bricks changed since the last call); returns the fraction
+   * of bricks that are visible (1 when there are no bricks). One channel per built
+   * component.
+   */
+  double Classify(const Channel* channels, int count);
+  /** Classify for one component with its function and bin width. */
+  double Classify(vtkPiecewiseFunction* opacity, double binWidth)
+  {
+    Channel c;
+    c.Opacity = opacity;
+    c.Bin = binWidth;
+    return this->Classify(&c, 1);
+  }
 
   /** Whether Classify changed the visible set since the last call of this function. */
   bool TakeChanged()
@@ -87,16 +112,16 @@ private:
   int BrickSize[3] = { 1, 1, 1 };
   int Count[3] = { 0, 0, 0 };
   int Length[3] = { 0, 0, 0 }; // index range [0, Length] per axis
-  std::vector<double> Min, Max;
+  int Channels = 1;
+  std::vector<double> Min, Max; // [brick * Channels + channel]
   std::vector<char> VisibleFlags;
   int NumberOfVisible = 0;
   int VisibleLo[3] = { 0, 0, 0 }; // brick index box of the visible bricks (empty: hi < 0)
   int VisibleHi[3] = { -1, -1, -1 };
   bool Changed = true;
   // What the visible set was classified for.
-  vtkPiecewiseFunction* ClassifiedFunction = nullptr;
-  vtkMTimeType ClassifiedMTime = 0;
-  double ClassifiedBin = -1.0;
+  std::vector<Channel> ClassifiedChannels;
+  std::vector<vtkMTimeType> ClassifiedMTimes;
   bool Classified = false;
 };
 

@@ -66,14 +66,13 @@ size_t vtkPreIntegrationEmptySpace::GetMemorySize() const
 
 //------------------------------------------------------------------------------
 vtkPreIntegrationEmptySpace::Result vtkPreIntegrationEmptySpace::Prepare(vtkObject* owner,
-  vtkPiecewiseFunction* opacity, double bin, const int extent[6],
-  const vtkPreIntegrationFrame& frame, double& skippedFraction, double subLo[3],
-  double subHi[3])
+  const Channel* channels, int count, const int extent[6], const vtkPreIntegrationFrame& frame,
+  double& skippedFraction, double subLo[3], double subHi[3])
 {
   const int e0[3] = { extent[0], extent[2], extent[4] };
   const bool thin[3] = { extent[1] == extent[0], extent[3] == extent[2],
     extent[5] == extent[4] };
-  const double visible = this->Bricks.Classify(opacity, bin);
+  const double visible = this->Bricks.Classify(channels, count);
   double vb[6];
   if (!(visible < 0.85))
   {

@@ -40,10 +40,12 @@ public:
   ~vtkPreIntegrationEmptySpace();
 
   /** The bricks of a new volume texture (see vtkPreIntegrationBricks::Build). */
-  void BuildBricks(vtkDataArray* scalars, const int size[3], bool cells)
+  void BuildBricks(vtkDataArray* scalars, const int size[3], bool cells,
+    const int* components = nullptr, int count = 1)
   {
-    this->Bricks.Build(scalars, size, cells);
+    this->Bricks.Build(scalars, size, cells, components, count);
   }
+  using Channel = vtkPreIntegrationBricks::Channel;
   int GetNumberOfBricks() const { return this->Bricks.GetNumberOfBricks(); }
 
   enum Result
@@ -63,7 +65,17 @@ public:
    */
   Result Prepare(vtkObject* owner, vtkPiecewiseFunction* opacity, double bin,
     const int extent[6], const vtkPreIntegrationFrame& frame, double& skippedFraction,
-    double subLo[3], double subHi[3]);
+    double subLo[3], double subHi[3])
+  {
+    Channel c;
+    c.Opacity = opacity;
+    c.Bin = bin;
+    return this->Prepare(owner, &c, 1, extent, frame, skippedFraction, subLo, subHi);
+  }
+  /** Prepare for the channels of bricks built from several components. */
+  Result Prepare(vtkObject* owner, const Channel* channels, int count, const int extent[6],
+    const vtkPreIntegrationFrame& frame, double& skippedFraction, double subLo[3],
+    double subHi[3]);
 
   /**
    * Draws the bounds into the depth/stencil attachment (bound and cleared): with

@@ -13,7 +13,8 @@ post-classification mode:
 - LA float (colour s, opacity 0.5 s + 20; unit distances 3 (ignored) and 1.5);
 - RGBA unsigned char (alpha 20..200), float (alpha 0.1..0.7) and double (normalised);
 - RGBA with sharp opacity spikes: ours against VTK at its own sampling too (d = 0.5).
-Then what is not done yet: a blend mode other than composite (an error), shading (one
+Then empty-space skipping on the opacity's channel (the raw alpha's mapping included: the
+same picture as without), what is not done yet: a blend mode other than composite (an error), shading (one
 warning, unlit), and the caches (LA: a change of the colour function remakes the colour
 table only).
 """
@@ -131,6 +132,16 @@ def main():
             coarse, _ = R.render_with(R.gpu_raycast_factory(0.5), scene)
             pc = R.psnr(coarse, ref)
             check(pc < LIMIT_SHARP, "%s: VTK at our sample distance (0.5): %.2f dB" % (label, pc))
+
+    for label, scene in (("LA", la_scene()), ("RGBA uchar", rgba_scene("uchar")),
+                         ("RGBA float, sharp", rgba_scene("float", "sharp"))):
+        made = []
+        on, _ = R.render_with(ours(made), scene)
+        skipped = made[0][0].GetLastSkippedBrickFraction()
+        off, _ = R.render_with(ours([], SkipEmptySpace=0), scene)
+        p = R.psnr(on, off)
+        check(skipped > 0.2 and p >= 70.0, "%s: empty-space skipping on the opacity channel: "
+              "%.0f %% skipped, %.2f dB against it off (>= 70)" % (label, 100.0 * skipped, p))
 
     scene = rgba_scene("float")
     made = []

@@ -13,7 +13,8 @@ post-classification:
 - three components, weights (0.8, 1, 0.5);
 - two components with nearest interpolation;
 - two components cut by a clipping plane;
-then the cases that are not mixed yet (a blend mode other than composite: an error, black;
+then empty-space skipping (the bricks where no visible component has opacity: the same
+picture as without), the cases that are not mixed yet (a blend mode other than composite: an error, black;
 shading: one warning, the unshaded picture; a volume needing bricks: an error), and the
 caches (a change of one component's function remakes that component's table only; a
 weight change remakes that component's; new data uploads once).
@@ -142,10 +143,23 @@ def main():
           "clipped: %.2f dB vs VTK d=%.2f (limit %.0f), %d pixels cut away"
           % (p, FINE, LIMITS["clipped"], cut))
 
+    skipping(check, sharp)
     not_yet(check, smooth, multi)
     caches(check, smooth, multi)
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
+
+
+def skipping(check, scene):
+    """Empty-space skipping over every visible component's bricks: the same picture."""
+    made = []
+    on, _ = R.render_with(ours(made), scene)
+    skipped = made[0][0].GetLastSkippedBrickFraction()
+    off, _ = R.render_with(ours([], SkipEmptySpace=0), scene)
+    p = R.psnr(on, off)
+    check(skipped > 0.2 and p >= 70.0,
+          "empty-space skipping: %.0f %% of the bricks skipped, %.2f dB against it off (>= 70)"
+          % (100.0 * skipped, p))
 
 
 def not_yet(check, scene, multi):
