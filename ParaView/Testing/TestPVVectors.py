@@ -11,7 +11,8 @@ corner voxel of component 1 and of the magnitude above the rest (only one piece 
 it). For Magnitude and Component 1, each with the phantom's smooth TF remapped to that
 field's range: serial pvbatch against the float64 reference of the one-component field
 (>= 40 dB, ParaView's camera), mpirun -np N against serial (>= 50 dB), the table's range
-the field's range.
+the field's range. Then an 8-bit RGBA array with "Map Scalars" off (dependent components,
+serial) against VTK's ray caster at fine sampling (>= 45 dB).
 """
 import os
 import sys
@@ -91,3 +92,30 @@ for label, (vector, field) in cases.items():
             % (label, p))
     p = T.psnr(parallel, serial)
     T.check(p >= 50.0, "%s: np%d vs serial %.2f dB (>= 50)" % (label, ranks, p))
+
+# RGBA colour, "Map Scalars" off (dependent components: the data's colour, the opacity
+# function over the alpha channel), serial: against VTK 9.1's ray caster at d = 0.05 on the
+# same camera (the float64 reference has no RGBA). (In parallel the ranks would take their
+# own piece's alpha range, as VTK's mapper does: not reduced yet.)
+t = s / 255.0
+rgba = np.stack([255.0 * t, 255.0 * (1.0 - t), 255.0 * (0.5 + 0.5 * np.sin(6.0 * t)),
+                 20.0 + 180.0 * t], axis=1).astype(np.uint8)
+rgba_image = image_of(rgba, "rgba")
+vti = os.path.join(out, "rgba.vti")
+T.write_volume(rgba_image, vti)
+prop = remapped_smooth(20.0 + 180.0 * 20.0 / 255.0, 20.0 + 180.0 * 200.0 / 255.0)
+prop.IndependentComponentsOff()
+cfg = dict(T.tf_config(prop), volume=vti, array="rgba", size=[160, 160],
+           properties=dict(MapScalars=0), cameras=[dict(azimuth=30, elevation=20, zoom=1.3)])
+cam = T.render(cfg, out, "RGBA-serial")["cameras"][0]
+serial = T.read_png(cam["png"])
+T.check(serial.max() > 60, "RGBA: the serial image is not blank")
+gpu = vtk.vtkGPUVolumeRayCastMapper()
+gpu.SetAutoAdjustSampleDistances(False)
+gpu.SetSampleDistance(0.05)
+gpu.SetUseJittering(False)
+prop.SetScalarOpacityUnitDistance(0, cfg["unit_distance"])  # what ParaView sets
+p = T.psnr(serial, T.reference(rgba_image, prop, cam, mapper=gpu))
+T.check(p >= 45.0, "RGBA, Map Scalars off: pvbatch vs VTK's ray caster at d = 0.05 %.2f dB "
+        "(>= 45)" % p)
+

@@ -149,8 +149,9 @@ def read_png(path):
     return np.ascontiguousarray(a)
 
 
-def reference(image, prop, cam):
-    """The float64 reference of image/prop seen by the camera ParaView read back."""
+def reference(image, prop, cam, mapper=None):
+    """The float64 reference of image/prop seen by the camera ParaView read back (with
+    mapper, a volume mapper of this build's VTK: its rendering instead)."""
     w, h = cam["size"]
     win = vtk.vtkRenderWindow()
     win.SetOffScreenRendering(1)
@@ -168,6 +169,12 @@ def reference(image, prop, cam):
     c.SetClippingRange(cam["clipping_range"])
     volume = vtk.vtkVolume()
     volume.SetProperty(prop)
+    if mapper is not None:
+        mapper.SetInputData(image)
+        volume.SetMapper(mapper)
+        ren.AddVolume(volume)
+        win.Render()
+        return R.grab_rgb(win)
     rgb = R.render_reference(ren, volume=volume, image=image, prop=prop, size=(w, h))
     return R.to_uint8(rgb)
 
