@@ -132,6 +132,7 @@ preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
 preint_add_python_test(MapperComponents TestMapperComponents.py)
 preint_add_python_test(MapperComponentsMixed TestMapperComponentsMixed.py)
 preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.py)
+preint_add_python_test(ChannelsExample TestChannelsExample.py)
 # Label volumes with nearest interpolation: exactly the labels present (issue 17 item 5).
 preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear
