@@ -51,6 +51,7 @@ vtkPreIntegratedVolumeMapper::~vtkPreIntegratedVolumeMapper()
     this->DepthPassContourValues->Delete();
   }
   this->SetTransfer2DYAxisArray(nullptr);
+  this->SetMaskInput(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -116,7 +117,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   };
   in.Bricks.TakeUploadCount(); // (this render's uploads, streamed or not, from here)
   in.Bricks.TakePeakResidentBytes();
-  if (!in.UpdateVolume(this, win, info))
+  if (!in.UpdateVolume(this, win, info) || !in.UpdateMask(this, win, info))
   {
     checkErrors();
     return;

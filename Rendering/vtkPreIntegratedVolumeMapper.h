@@ -626,12 +626,18 @@ public:
   /// RenderToImage's colour image: not supported; an error, and image is emptied.
   virtual void GetColorImage(vtkImageData* image);
 
-  /// Masks are not supported: a mask is refused with an error and not kept (nullptr is
-  /// accepted); the volume renders unmasked.
+  /**
+   * vtkGPUVolumeRayCastMapper's mask: with BinaryMaskType, the volume is invisible where
+   * the mask's value is 0 or below (read with nearest interpolation, as VTK reads it). The
+   * mask must have the volume's size (point or cell data as the volume's scalars);
+   * docs/mapper.md "Masks". Label maps (LabelMapMaskType, the default) are refused with an
+   * error at render time (not yet), as are masks with several components' volumes, with
+   * blend modes other than composite, or on a volume in bricks. nullptr: no mask.
+   */
   void SetMaskInput(vtkImageData* mask);
-  /// Always nullptr (no mask is kept).
-  vtkImageData* GetMaskInput() { return nullptr; }
-  /// The mask type: kept, no effect (no mask can be set).
+  /// The mask input (nullptr: none).
+  vtkGetObjectMacro(MaskInput, vtkImageData);
+  /// The mask type (default LabelMapMaskType, as in VTK).
   vtkSetMacro(MaskType, int);
   /// The mask type set (default LabelMapMaskType, as in VTK).
   vtkGetMacro(MaskType, int);
@@ -750,6 +756,7 @@ protected:
   vtkTypeBool RenderToImage = 0;
   int DepthImageScalarType = VTK_FLOAT;
   vtkTypeBool ClampDepthToBackface = 0;
+  vtkImageData* MaskInput = nullptr;
   int MaskType = LabelMapMaskType;
   float MaskBlendFactor = 1.0f;
   int ColorRangeType = SCALAR;

@@ -188,11 +188,7 @@ void vtkPreIntegratedVolumeMapper::GetColorImage(vtkImageData* image)
 //------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::SetMaskInput(vtkImageData* mask)
 {
-  if (mask)
-  {
-    vtkErrorMacro("Masks are not supported: the mask input is refused and the volume "
-                  "renders unmasked.");
-  }
+  vtkSetObjectBodyMacro(MaskInput, vtkImageData, mask);
 }
 
 //------------------------------------------------------------------------------
@@ -323,7 +319,7 @@ void vtkPreIntegratedVolumeMapper::PrintCompatibility(ostream& os, vtkIndent ind
   os << indent << "RenderToImage: " << this->RenderToImage << " (not supported)\n";
   os << indent << "DepthImageScalarType: " << this->DepthImageScalarType << "\n";
   os << indent << "ClampDepthToBackface: " << this->ClampDepthToBackface << "\n";
-  os << indent << "MaskInput: (none: masks are not supported)\n";
+  os << indent << "MaskInput: " << this->MaskInput << "\n";
   os << indent << "MaskType: " << this->MaskType << "\n";
   os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
   os << indent << "ColorRangeType: " << this->ColorRangeType << "\n";

@@ -115,7 +115,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   const bool reuse = !bricked && preIntegrated && self->ReuseBackSamples &&
     frame.ClipPlanes.empty() &&
     info.BlendMode == vtkPreIntegrationBlendModes::Composite && frame.CroppingMask == 0 &&
-    !this->Shading.IsActive() && !info.IsMultiChannel() && this->SupportsFramebufferFetch();
+    !this->Shading.IsActive() && !info.IsMultiChannel() && !info.Mask &&
+    this->SupportsFramebufferFetch();
   self->LastReusedBackSamples = reuse;
   vtkPreIntegrationSlabPasses::Geometry geometry;
   if (!bricked || skip)
@@ -255,6 +256,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.VolumeTexture = volumeTex;
   p.TableTexture = table.Texture;
   p.DepthTexture = frame.UseDepth ? this->Depth.GetTexture() : nullptr;
+  p.MaskTexture = info.Mask ? this->Mask.GetTexture() : nullptr; // (activated)
   // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
   const double n = table.Size;
   const double width = table.Range[1] - table.Range[0];
@@ -456,6 +458,10 @@ vtkTextureObject* vtkPreIntegratedVolumeMapper::vtkInternals::ActivateTextures(
   {
     this->Depth.GetTexture()->Activate();
   }
+  if (info.Mask)
+  {
+    this->Mask.GetTexture()->Activate();
+  }
   vtkTextureObject* front = nullptr;
   if (this->Shading.IsActive())
   {
@@ -499,7 +505,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
   {
     p.ComponentTables[k - 1]->Deactivate();
   }
-  for (vtkTextureObject* t : { p.FractionTexture, p.ColorTable })
+  for (vtkTextureObject* t : { p.FractionTexture, p.ColorTable, p.MaskTexture })
   {
     if (t)
     {

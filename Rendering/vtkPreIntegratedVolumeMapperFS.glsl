@@ -41,13 +41,21 @@
 // (vtkPreIntegrationClipPlanesFS.glsl) and the exit pass's main
 // (vtkPreIntegrationExitPassFS.glsl); in the blend modes (BLEND_MODE) the blend pieces
 // (vtkPreIntegrationBlend*FS.glsl) instead of the classification; with CROPPING the
-// cropping pieces (vtkPreIntegrationCropping*FS.glsl) around the classification.
+// cropping pieces (vtkPreIntegrationCropping*FS.glsl) around the classification. MASK: a
+// binary mask (maskAt), which the classification pieces apply.
 // This part knows no transfer-function math.
 
 uniform sampler3D volumeTex;
 uniform sampler2D tableTex;    // N x N (front, back) or N x 1: mean colour, -log2(1 - alpha)
 #ifdef OPAQUE_DEPTH
 uniform sampler2D depthTex;    // the opaque geometry's window depth in the viewport
+#endif
+#ifdef MASK
+uniform sampler3D maskTex;     // a binary mask: 1 where set (nearest filtering)
+float maskAt(vec3 tc)
+{
+  return texture(maskTex, tc).r > 0.5 ? 1.0 : 0.0;
+}
 #endif
 uniform vec2 scalarScaleBias;  // table coordinate = texel value * x + y
 uniform vec3 boxLo;            // the box in texture coordinates

@@ -119,6 +119,24 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     default:
       break;
   }
+  if (self->MaskInput)
+  {
+    // Binary masks on one scalar in the composite mode (not yet: label maps, several
+    // channels, the other blend modes; bricks are refused at the upload).
+    const char* why = self->MaskType != vtkPreIntegratedVolumeMapper::BinaryMaskType
+      ? "label-map masks (MaskType LabelMapMaskType) are not supported yet; binary masks "
+        "are (SetMaskTypeToBinary)"
+      : info.IsMultiChannel() ? "masks on several components are not supported yet"
+      : self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND
+      ? "masks are applied in the composite blend mode only (not yet in the others)"
+      : nullptr;
+    if (why)
+    {
+      vtkErrorWithObjectMacro(self, "Cannot render the mask: " << why << ".");
+      return false;
+    }
+    info.Mask = self->MaskInput;
+  }
   vtkPiecewiseFunction* opacity = info.Property->GetScalarOpacity(0);
   if (!opacity || opacity->GetSize() == 0)
   {
@@ -249,13 +267,41 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   this->UploadedMaxBytes = maxBytes;
   this->UploadedResident = resident;
   this->UploadTime.Modified();
+  return this->UpdateRange();
+}
 
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateMask(vtkPreIntegratedVolumeMapper* self,
+  vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info)
+{
+  if (!info.Mask)
+  {
+    this->Mask.ReleaseGraphicsResources(win);
+    return true;
+  }
+  std::string error;
+  if (this->IsBricked())
+  {
+    error = "masks on a volume in bricks are not supported yet (raise "
+            "SetMaximumGraphicsMemory)";
+  }
+  if (!error.empty() || !this->Mask.Update(win, info.Mask, info.Cells, info.TextureSize, error))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the mask: " << error << ".");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateRange()
+{
   // The table filter sees the data's type and range through a two-point image, changed
   // only when they change (new values in the same range keep the tables).
   const double* r = this->GetScalarRange();
   const bool flat = !(r[1] > r[0]);
   const int type = flat      ? VTK_FLOAT
-    : bricks > 1 ? this->Bricks.GetScalarType()
+    : this->IsBricked() ? this->Bricks.GetScalarType()
                  : this->Volume.GetScalarType();
   const double lo = flat ? r[0] - 0.5 : r[0];
   const double hi = flat ? r[1] + 0.5 : r[1];

@@ -32,6 +32,7 @@
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationEmptySpace.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationMask.h"
 #include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlabPasses.h"
 #include "vtkPreIntegrationTable.h"
@@ -65,6 +66,7 @@ public:
   vtkPreIntegrationShading Shading;       // gradient texture, gradient opacity, lights
   vtkPreIntegrationComponents Components; // a multi-component input as one scalar
   vtkPreIntegrationComponentTables ComponentTables; // mixed components' tables
+  vtkPreIntegrationMask Mask;                       // a binary mask input's texture
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release
   vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window
@@ -155,6 +157,11 @@ public:
   bool ValidateInput(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     vtkVolume* vol, vtkPreIntegrationInputInfo& info);
   bool UpdateVolume(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationInputInfo& info);
+  // The table filter's range input after an upload (the volume's type and range).
+  bool UpdateRange();
+  // The mask's texture (released without a mask); false with error.
+  bool UpdateMask(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationInputInfo& info);
   // The shading's set-up (vtkPreIntegrationShading::Prepare), with a gradient texture per
   // brick for a volume in bricks; false with error on failure.

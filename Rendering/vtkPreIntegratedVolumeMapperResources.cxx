@@ -47,6 +47,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Blend.ReleaseGraphicsResources(w);
   this->Tables.ReleaseGraphicsResources(w);
   this->ComponentTables.ReleaseGraphicsResources(w);
+  this->Mask.ReleaseGraphicsResources(w);
   this->Slabs.Release();
   this->Shading.ReleaseGraphicsResources(w);
   this->EmptySpace.Release();
@@ -68,6 +69,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->Bricks.Drop();
   this->Tables.Drop();
   this->ComponentTables.Drop();
+  this->Mask.Drop();
   this->Depth.Drop();
   this->Accumulation.Drop();
   this->Blend.Drop();
@@ -221,7 +223,8 @@ vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
   const vtkIdType buffers =
     static_cast<vtkIdType>(this->Slabs.GetMemorySize() + this->EmptySpace.GetMemorySize());
   return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers +
-    this->Blend.GetMemorySize() + this->Shading.GetTableMemorySize();
+    this->Blend.GetMemorySize() + this->Shading.GetTableMemorySize() +
+    this->Mask.GetMemorySize();
 }
 
 //------------------------------------------------------------------------------

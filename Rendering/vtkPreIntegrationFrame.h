@@ -39,6 +39,8 @@ struct vtkPreIntegrationInputInfo
   int Dependent = 0;
   // Whether the slabs read several channels (mixed or dependent components).
   bool IsMultiChannel() const { return this->IsMixed() || this->Dependent > 0; }
+  // A binary mask input (vtkPreIntegrationMask), validated.
+  vtkImageData* Mask = nullptr;
 };
 
 // A vtkMatrix4x4 held by value: copying the frame copies the matrix (a brick's frame is

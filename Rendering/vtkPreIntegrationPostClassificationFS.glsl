@@ -7,3 +7,6 @@
   vec4 c = texture(tableTex, vec2(uF, 0.5));
   float a = 1.0 - exp2(-len * c.a);
   vec4 src = vec4(c.rgb * a, a);
+#ifdef MASK
+  src *= maskAt(tcF); // VTK skips the sample where the mask is 0
+#endif

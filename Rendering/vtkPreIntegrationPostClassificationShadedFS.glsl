@@ -9,3 +9,6 @@
   float a = (1.0 - exp2(-len * c.a)) * lF.G;
   vec3 rgb = clamp(lF.M * c.rgb + lF.S, 0.0, 1.0);
   vec4 src = vec4(rgb * a, a);
+#ifdef MASK
+  src *= maskAt(tcF); // VTK skips the sample where the mask is 0
+#endif

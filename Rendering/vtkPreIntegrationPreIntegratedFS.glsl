@@ -22,6 +22,27 @@ vec4 lookupSlab(float u0, float u1, float len)
 #endif
 }
 
+#ifdef MASK
+// A (sub-)slab under the binary mask, read with nearest filtering as VTK reads it (so
+// piecewise constant along the ray): all of it, none of it, or the half at the end where
+// the mask is set (the scalar read at the midpoint).
+vec4 maskedSlab(vec3 tc0, vec3 tc1, float u0, float u1, float len)
+{
+  float m0 = maskAt(tc0);
+  float m1 = maskAt(tc1);
+  if (m0 == m1)
+  {
+    return m0 * lookupSlab(u0, u1, len);
+  }
+  float um = texture(volumeTex, 0.5 * (tc0 + tc1)).r * scalarScaleBias.x + scalarScaleBias.y;
+  vec4 a = m0 * lookupSlab(u0, um, 0.5 * len);
+  return a + (1.0 - a.a) * (m1 * lookupSlab(um, u1, 0.5 * len));
+}
+#define SUB_SLAB(tc0, tc1, u0, u1, len) maskedSlab(tc0, tc1, u0, u1, len)
+#else
+#define SUB_SLAB(tc0, tc1, u0, u1, len) lookupSlab(u0, u1, len)
+#endif
+
 // The slab from tcF (scalar uF) to tcB (uB), len table slabs long, as premultiplied
 // RGBA: SAMPLES_PER_SLAB sub-slabs, each looked up in the table (made for slabs of
 // d / SAMPLES_PER_SLAB, so each sub-slab is len of them long), composited front to back.
@@ -38,11 +59,12 @@ vec4 classifySlab(vec3 tcF, vec3 tcB, float uF, float uB, float len)
     float uNext = i == SAMPLES_PER_SLAB
       ? uB
       : texture(volumeTex, tcF + float(i) * subStep).r * scalarScaleBias.x + scalarScaleBias.y;
-    acc += (1.0 - acc.a) * lookupSlab(uPrev, uNext, len);
+    acc += (1.0 - acc.a) *
+      SUB_SLAB(tcF + float(i - 1) * subStep, tcF + float(i) * subStep, uPrev, uNext, len);
     uPrev = uNext;
   }
   return acc;
 #else
-  return lookupSlab(uF, uB, len);
+  return SUB_SLAB(tcF, tcB, uF, uB, len);
 #endif
 }

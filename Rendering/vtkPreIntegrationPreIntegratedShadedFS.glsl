@@ -12,7 +12,9 @@
 // back) coordinates, kept as they are for a slab of another length (the approximation);
 // without it (gradient opacity alone) the front and back weigh 1/2 each. The gradient
 // opacity scales the slab's optical depth by the mean of G at its two ends. With NEAREST
-// (nearest interpolation) a sub-slab is two homogeneous halves, each lit at its end.
+// (nearest interpolation) a sub-slab is two homogeneous halves, each lit at its end. With
+// MASK the mask at each end gates its G (a sub-slab with the mask set at one end only
+// gets half its optical depth: the unshaded pieces split it at the midpoint instead).
 
 #ifdef FRONT_TABLE
 uniform sampler2D frontTex;
@@ -25,6 +27,9 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
   vec3 subStep = (tcB - tcF) / float(SAMPLES_PER_SLAB);
   float uPrev = uF;
   Lit lPrev = shadeAt(tcF, L);
+#ifdef MASK
+  lPrev.G *= maskAt(tcF); // (the mask gates the optical depth at each end)
+#endif
   vec4 acc = vec4(0.0);
   for (int i = 1; i <= SAMPLES_PER_SLAB; ++i)
   {
@@ -33,6 +38,9 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
       ? uB
       : texture(volumeTex, tcNext).r * scalarScaleBias.x + scalarScaleBias.y;
     Lit lNext = shadeAt(tcNext, L);
+#ifdef MASK
+    lNext.G *= maskAt(tcNext);
+#endif
 #ifdef NEAREST
     // Piecewise constant (nearest interpolation): the front half at uPrev lit at the
     // front, the back half at uNext lit at the back (see lookupSlab).

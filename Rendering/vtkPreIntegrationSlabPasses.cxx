@@ -229,6 +229,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.Nearest = p.Nearest && p.PreIntegrated;
   variant.Components = p.Components;
   variant.Dependent = p.Dependent;
+  variant.Mask = p.MaskTexture != nullptr;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
@@ -411,6 +412,10 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   if (frame.UseDepth)
   {
     program->SetUniformi("depthTex", p.DepthTexture->GetTextureUnit());
+  }
+  if (p.MaskTexture)
+  {
+    program->SetUniformi("maskTex", p.MaskTexture->GetTextureUnit());
   }
   program->SetUniform2f("scalarScaleBias", p.ScalarScaleBias);
   if (p.Components > 1)

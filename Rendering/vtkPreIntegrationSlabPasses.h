@@ -71,6 +71,7 @@ public:
     vtkTextureObject* TableTexture = nullptr;  // active
     vtkTextureObject* FrontTexture = nullptr;  // active, shaded pre-integrated only
     vtkTextureObject* DepthTexture = nullptr;  // active, with frame.UseDepth only
+    vtkTextureObject* MaskTexture = nullptr;   // active, with a binary mask only
     float ScalarScaleBias[2] = { 1.0f, 0.0f }; // texel value -> table coordinate
     bool PreIntegrated = true;
     bool Reuse = false;

@@ -47,6 +47,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define DEPENDENT " << v.Dependent << "\n";
   }
+  if (v.Mask)
+  {
+    defs << "#define MASK\n";
+  }
   if (v.EarlyTests && pass == SlicePass)
   {
     defs << "#define EARLY_TESTS\n";

@@ -133,6 +133,8 @@ preint_add_python_test(MapperComponents TestMapperComponents.py)
 preint_add_python_test(MapperComponentsMixed TestMapperComponentsMixed.py)
 preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.py)
 preint_add_python_test(ChannelsExample TestChannelsExample.py)
+# Binary masks (issue 17 item 4): against VTK's ray caster with the same mask.
+preint_add_python_test(MapperMask TestMapperMask.py)
 # Label volumes with nearest interpolation: exactly the labels present (issue 17 item 5).
 preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear

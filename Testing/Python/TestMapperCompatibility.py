@@ -7,7 +7,7 @@ inherits) is either provided or in the short list of those deliberately left out
 and that each behaves as documented: values round-trip with VTK's defaults and clamps,
 IsRenderSupported is 1 here and 0 for 3 dependent components, the settings that do not
 apply warn once (never an exception), a shader replacement warns once, a mask input is
-an error and not kept, FinalColorWindow/Level is applied as VTK applies it, and
+kept and removed, FinalColorWindow/Level is applied as VTK applies it, and
 LockSampleDistanceToInputSpacing / InteractiveAdjustSampleDistances change the spacing.
 """
 import sys
@@ -247,7 +247,7 @@ def main():
     check(not default_events.warnings and not default_events.errors,
           "no warning or error with the default settings")
 
-    # 5. A mask: an error, not kept, the volume still renders.
+    # 5. A mask is kept (as VTK's; rendering with one: TestMapperMask.py); None removes it.
     m4 = Mapper()
     ev4 = Events(m4)
     s4 = Scene(m4)
@@ -255,15 +255,15 @@ def main():
     mask.SetDimensions(32, 32, 32)
     mask.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
     m4.SetMaskInput(mask)
-    check(len(ev4.errors) == 1 and m4.GetMaskInput() is None, "a mask input is an error, not kept")
+    check(not ev4.errors and m4.GetMaskInput() is mask, "a mask input is kept")
     m4.SetMaskInput(None)
-    check(len(ev4.errors) == 1, "SetMaskInput(None) is accepted")
+    check(not ev4.errors and m4.GetMaskInput() is None, "SetMaskInput(None) removes it")
     masked = s4.render()
-    check(np.array_equal(masked, plain), "the volume renders unmasked")
+    check(np.array_equal(masked, plain), "without a mask the volume renders unmasked")
     img = vtk.vtkImageData()
     m4.GetColorImage(img)
     m4.GetDepthImage(img)
-    check(len(ev4.errors) == 3, "GetColorImage / GetDepthImage are errors")
+    check(len(ev4.errors) == 2, "GetColorImage / GetDepthImage are errors")
     s4.window.Finalize()
 
     # 6. FinalColorWindow / Level: as VTK applies them (vs VTK at fine sampling).

@@ -1,0 +1,61 @@
+/**
+ * @file    vtkPreIntegrationMask.h
+ * @brief   vtkPreIntegratedVolumeMapper's mask (private helper): a binary mask input as a
+ *          3D texture, 255 where the mask's value is above 0, 0 elsewhere.
+ *
+ * VTK 9.1's GPU ray caster reads its mask with nearest interpolation at each sample's
+ * texture coordinate and skips the samples where it is 0 or below
+ * (vtkVolumeShaderComposer.h, BinaryMaskImplementation): along a ray the mask is
+ * piecewise constant. The slab shaders read this texture with nearest filtering (MASK).
+ * The mask must have the volume's texture size (its point or cell count per axis, as the
+ * volume is uploaded): VTK stretches another size over the box without a word, which is
+ * never what a user means. Label maps (LabelMapMaskType) are refused: not yet. Knows
+ * nothing of the vtkVolumeProperty nor of how the texture is sampled.
+ */
+#ifndef vtkPreIntegrationMask_h
+#define vtkPreIntegrationMask_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkPreIntegrationMask
+{
+public:
+  vtkPreIntegrationMask();
+  ~vtkPreIntegrationMask();
+
+  /**
+   * Uploads mask's scalars (point or cell data as cells says, one component, size[3]
+   * values) unless they are what is uploaded; false with error when they do not fit.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, vtkImageData* mask, bool cells, const int size[3],
+    std::string& error);
+
+  vtkTextureObject* GetTexture() const { return this->Texture; }
+  /** Bytes of the texture (0 when none). */
+  vtkIdType GetMemorySize() const { return this->MemorySize; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+  /** Forgets the texture without a GL call (its window is gone). */
+  void Drop();
+
+private:
+  vtkPreIntegrationMask(const vtkPreIntegrationMask&) = delete;
+  void operator=(const vtkPreIntegrationMask&) = delete;
+
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkDataArray* Uploaded = nullptr;
+  vtkMTimeType UploadedMTime = 0;
+  vtkIdType MemorySize = 0;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationMask.h

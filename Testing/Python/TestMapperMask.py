@@ -1,0 +1,186 @@
+"""Binary masks (SetMaskInput, SetMaskTypeToBinary; docs/mapper.md "Masks").
+
+The rotated phantom (float copy) with a binary mask (unsigned char: 1 inside a sphere off
+the centre and in one half of the box, 0 elsewhere; so that the mask cuts through visible
+tissue along curved and flat boundaries), against VTK's vtkGPUVolumeRayCastMapper with
+the same mask at sample distance 0.05 (VTK reads the mask with nearest interpolation and
+skips the samples where it is 0), ours at the defaults: pre-integrated, post-classification,
+shaded, cropped, nearest interpolation; the mask changed (uploaded again, another
+picture), removed (the unmasked picture exactly); and what is refused with an error and a
+black picture: a mask of another size, a label-map mask (not yet), a mask with a blend
+mode other than composite, a mask on RGBA data, a mask on a volume in bricks.
+"""
+import sys
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+
+from preintegration import reference as R
+from preintegration import vtkPreIntegratedVolumeMapper as Mapper
+from TestMapperCompatibility import Events
+from TestMapperComponents import lit, with_image
+
+FINE = 0.05
+LIMIT = 45.0
+LIMIT_SHADED = 45.0
+MASK_COST = 2.0
+
+
+def mask_image(image, half_axis=0, radius=0.3):
+    nx, ny, nz = image.GetDimensions()
+    z, y, x = np.mgrid[0:nz, 0:ny, 0:nx].astype(np.float64)
+    c = (0.6 * nx, 0.45 * ny, 0.5 * nz)
+    sphere = (x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2 <= (radius * nx) ** 2
+    half = (x, y, z)[half_axis] < 0.42 * (nx, ny, nz)[half_axis]
+    out = vtk.vtkImageData()
+    out.CopyStructure(image)
+    arr = numpy_support.numpy_to_vtk((sphere | half).astype(np.uint8).ravel(), deep=1)
+    arr.SetName("mask")
+    out.GetPointData().SetScalars(arr)
+    return out
+
+
+def ours(made, mask, **settings):
+    def make():
+        m = Mapper()
+        m.CheckGLErrorsOn()
+        m.SetMaskTypeToBinary()
+        m.SetMaskInput(mask)
+        for k, v in settings.items():
+            getattr(m, "Set" + k)(v)
+        made.append((m, Events(m)))
+        return m
+    return make
+
+
+def vtk_fine(mask, **settings):
+    base = R.gpu_raycast_factory(FINE)
+
+    def make():
+        m = base()
+        m.SetMaskTypeToBinary()
+        m.SetMaskInput(mask)
+        for k, v in settings.items():
+            getattr(m, "Set" + k)(v)
+        return m
+    return make
+
+
+def main():
+    failures = []
+
+    def check(ok, what):
+        print("%s: %s" % ("ok" if ok else "FAILED", what))
+        if not ok:
+            failures.append(what)
+
+    scene = R.standard_scene("rotated", "sharp", size=(128, 128), scalar_type="float32")
+    mask = mask_image(scene.image)
+    crop = dict(Cropping=1, CroppingRegionFlags=vtk.VTK_CROP_SUBVOLUME)
+    unmasked, _ = R.render_with(ours([], None), scene)
+    # Each against VTK with the mask, and the same without the mask: masking costs at
+    # most MASK_COST dB of the mode's own quality on this sharp scene (the mask's
+    # boundaries are where slabs are split).
+    for label, settings in (("pre-integrated", {}),
+                            ("post-classification",
+                             dict(ClassificationMode=Mapper.PostClassification))):
+        ref, _ = R.render_with(vtk_fine(mask), scene)
+        plain_ref, _ = R.render_with(vtk_fine(None), scene)
+        made = []
+        img, _ = R.render_with(ours(made, mask, **settings), scene)
+        plain, _ = R.render_with(ours([], None, **settings), scene)
+        m, ev = made[0]
+        p, p0 = R.psnr(img, ref), R.psnr(plain, plain_ref)
+        gone = lit(unmasked) - lit(img)
+        limit = min(LIMIT, p0) - MASK_COST
+        check(p >= limit and gone > 300 and not ev.errors and m.GetGLErrorCount() == 0,
+              "%s: %.2f dB vs VTK with the mask at d=%.2f (%.2f without a mask; limit %.1f), "
+              "%d pixels masked away" % (label, p, FINE, p0, limit, gone))
+    # Shaded, nearest interpolation, cropped.
+    prop = scene.property
+    R.shade_property(prop)
+    ref, _ = R.render_with(vtk_fine(mask), scene)
+    made = []
+    img, _ = R.render_with(ours(made, mask), scene)
+    p = R.psnr(img, ref)
+    check(p >= LIMIT_SHADED and not made[0][1].errors,
+          "shaded: %.2f dB vs VTK shaded with the mask (limit %.0f)" % (p, LIMIT_SHADED))
+    prop.ShadeOff()
+    prop.SetInterpolationTypeToNearest()
+    ref, _ = R.render_with(vtk_fine(mask), scene)
+    img, _ = R.render_with(ours([], mask), scene)
+    plain_ref, _ = R.render_with(vtk_fine(None), scene)
+    plain, _ = R.render_with(ours([], None), scene)
+    p, p0 = R.psnr(img, ref), R.psnr(plain, plain_ref)
+    check(p >= p0 - MASK_COST, "nearest interpolation: %.2f dB vs VTK (%.2f without a mask; "
+          "limit %.1f)" % (p, p0, p0 - MASK_COST))
+    prop.SetInterpolationTypeToLinear()
+    b = scene.image.GetBounds()
+    planes = [b[0] + 0.2 * (b[1] - b[0]), b[1], b[2], b[2] + 0.8 * (b[3] - b[2]), b[4], b[5]]
+    crop["CroppingRegionPlanes"] = planes
+    ref, _ = R.render_with(vtk_fine(mask, **crop), scene)
+    img, _ = R.render_with(ours([], mask, **crop), scene)
+    p = R.psnr(img, ref)
+    # (38: VTK 9.1 places its cropping planes up to half a voxel off, docs/mapper.md.)
+    check(p >= 38.0, "cropped (sub-volume): %.2f dB vs VTK (limit 38)" % p)
+
+    changes(check, scene, mask, unmasked)
+    refusals(check, scene, mask)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+def changes(check, scene, mask, unmasked):
+    made = []
+    first, _ = R.render_with(ours(made, mask), scene)
+    m = made[0][0]
+    uploads = m.GetVolumeUploadCount()
+    memory = m.GetOtherGraphicsMemorySize()
+    other = mask_image(scene.image, half_axis=1)
+    mask.GetPointData().GetScalars().DeepCopy(other.GetPointData().GetScalars())
+    mask.GetPointData().GetScalars().Modified()
+    scene.window.Render()
+    second = R.grab_rgb(scene.window)
+    check(not np.array_equal(first, second) and m.GetVolumeUploadCount() == uploads,
+          "the mask changed: another picture, the volume not uploaded again")
+    m.SetMaskInput(None)
+    scene.window.Render()
+    check(np.array_equal(R.grab_rgb(scene.window), unmasked) and
+          m.GetOtherGraphicsMemorySize() < memory,
+          "the mask removed: the unmasked picture, its texture released (%d -> %d bytes)"
+          % (memory, m.GetOtherGraphicsMemorySize()))
+
+
+def refusals(check, scene, mask):
+    small = vtk.vtkImageData()
+    small.SetDimensions(16, 16, 16)
+    small.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    s = numpy_support.vtk_to_numpy(scene.image.GetPointData().GetScalars())
+    rgba = vtk.vtkImageData()
+    rgba.CopyStructure(scene.image)
+    arr = numpy_support.numpy_to_vtk(np.stack([s, s, s, s], axis=1).astype(np.float32), deep=1)
+    rgba.GetPointData().SetScalars(arr)
+    dependent = vtk.vtkVolumeProperty()
+    dependent.DeepCopy(scene.property)
+    dependent.IndependentComponentsOff()
+    cases = [("a mask of another size", scene.image, scene.property, small, {}, "not the volume's"),
+             ("a label-map mask", scene.image, scene.property, mask,
+              dict(MaskType=Mapper.LabelMapMaskType), "label-map masks"),
+             ("a mask with maximum intensity", scene.image, scene.property, mask,
+              dict(BlendMode=vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND), "composite blend"),
+             ("a mask on RGBA", rgba, dependent, mask, {}, "several components"),
+             ("a mask in bricks", scene.image, scene.property, mask,
+              dict(MaximumGraphicsMemory=200000), "in bricks")]
+    for label, image, prop, m_in, settings, message in cases:
+        with_image(scene, image, prop)
+        made = []
+        img, _ = R.render_with(ours(made, m_in, **settings), scene)
+        m, ev = made[0]
+        ok = len(ev.errors) >= 1 and message in ev.errors[0] and lit(img) == 0
+        check(ok and m.GetGLErrorCount() == 0, "%s: an error (%s), black" % (
+            label, ev.errors[0].strip().splitlines()[-1][:100] if ev.errors else "none"))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
