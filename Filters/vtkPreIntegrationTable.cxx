@@ -221,7 +221,7 @@ int vtkPreIntegrationTable::RequestData(
   }
 
   vtkPreIntegrationTableInternals::SampledTransferFunction tf;
-  const std::string problem = tf.Build(this->VolumeProperty, range[0], range[1], n);
+  const std::string problem = tf.Build(this->VolumeProperty, range[0], range[1], n, this->TransparencyFloor);
   if (!problem.empty())
   {
     vtkErrorMacro("Invalid volume property: " << problem << ".");
@@ -318,4 +318,5 @@ void vtkPreIntegrationTable::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseInputScalarRange: " << this->UseInputScalarRange << "\n";
   os << indent << "Method: " << this->GetMethodAsString() << "\n";
   os << indent << "ComputeFrontWeighted: " << this->ComputeFrontWeighted << "\n";
+  os << indent << "TransparencyFloor: " << this->TransparencyFloor << "\n";
 }

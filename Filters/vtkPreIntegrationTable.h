@@ -19,7 +19,8 @@
  *
  * The transfer functions are sampled 16 times per table bin and at every one of their
  * nodes (so a spike narrower than a bin still contributes its exact integral), and
- * integrated piece by piece; alpha_u is clamped to 1 - 1e-30.
+ * integrated piece by piece; alpha_u is clamped to 1 - TransparencyFloor (default
+ * 1e-30: an opacity of 1 is an extinction of 69 / ScalarOpacityUnitDistance).
  *
  * Output: vtkImageData of N x N x 1 points, origin (lo, lo, 0), spacing (D, D, 1) with
  * D = (hi - lo) / (N - 1), and a 4-component float point-data array "PreIntegration"
@@ -181,6 +182,20 @@ public:
   vtkBooleanMacro(ComputeFrontWeighted, vtkTypeBool);
   /// The name of the front-weighted table's point-data array: "PreIntegrationFront".
   static const char* GetFrontWeightedArrayName() { return "PreIntegrationFront"; }
+
+  ///@}
+
+  ///@{
+  /**
+   * The clamp of the opacity: alpha_u is taken as at most 1 - TransparencyFloor, so
+   * tau <= -ln(TransparencyFloor) / u and a slab of length d transmits at least
+   * TransparencyFloor^(d / u). Default 1e-30 (tau <= 69 / u: an opacity of 1 is opaque
+   * within 0.17 u to 1e-5); clamped to [1e-30, 1e-2]. vtkPreIntegratedVolumeMapper sets
+   * 1e-7 (tau <= 16.1 / u, the float64 reference's clamp) where a gradient opacity scales
+   * the extinction of its pre-integrated slabs.
+   */
+  vtkSetClampMacro(TransparencyFloor, double, 1e-30, 1e-2);
+  vtkGetMacro(TransparencyFloor, double);
   ///@}
 
   /**
@@ -222,6 +237,7 @@ protected:
   vtkTypeBool UseInputScalarRange = 1;
   int Method = Exact;
   vtkTypeBool ComputeFrontWeighted = 0;
+  double TransparencyFloor = 1e-30;
 
 private:
   vtkPreIntegrationTable(const vtkPreIntegrationTable&) = delete;

@@ -35,8 +35,9 @@ namespace vtkPreIntegrationTableInternals
 /// Breakpoints per table bin of the uniform part of the sampling.
 constexpr int SubSamples = 16;
 
-/// alpha_u is clamped to 1 - AlphaEpsilon so that tau stays finite where alpha_u = 1
+/// The default clamp: alpha_u <= 1 - AlphaEpsilon keeps tau finite where alpha_u = 1
 /// (tau <= 69 / u: a slab of d >= 0.17 u is then opaque to 1e-5, as VTK's correction).
+/// The filter's TransparencyFloor replaces it (the mapper's gradient opacity: 1e-7).
 constexpr double AlphaEpsilon = 1e-30;
 
 /// Returns false to abort the computation.
@@ -56,9 +57,10 @@ struct SampledTransferFunction
   std::vector<double> NodeTau;    // tau at the N table values (the diagonal)
   std::vector<double> NodeColor;  // colour at the N table values, 3 N
 
-  /// Samples component 0 of the property over [lo, hi] for a table of n values. Returns
-  /// an empty string on success, otherwise what is wrong.
-  std::string Build(vtkVolumeProperty* property, double lo, double hi, int n);
+  /// Samples component 0 of the property over [lo, hi] for a table of n values, alpha_u
+  /// clamped to 1 - transparencyFloor. Returns an empty string on success, otherwise what is wrong.
+  std::string Build(
+    vtkVolumeProperty* property, double lo, double hi, int n, double transparencyFloor = AlphaEpsilon);
 
   int GetNumberOfPieces() const { return static_cast<int>(this->PieceDepth.size()); }
 };

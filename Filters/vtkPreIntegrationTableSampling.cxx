@@ -33,11 +33,11 @@ double MeanMinusLog(double y0, double y1)
   return -(f1 - f0) / (y1 - y0);
 }
 
-// 1 - alpha, clamped so that tau stays finite.
-double Transparency(double a)
+// 1 - alpha, clamped to [lowest, 1] so that tau stays finite.
+double Transparency(double a, double lowest)
 {
   a = std::isnan(a) ? 0.0 : a;
-  return std::max(1.0 - std::min(std::max(a, 0.0), 1.0 - AlphaEpsilon), AlphaEpsilon);
+  return std::max(1.0 - std::min(std::max(a, 0.0), 1.0 - lowest), lowest);
 }
 
 // A breakpoint with its values from the left and from the right (equal but at jumps).
@@ -225,7 +225,8 @@ private:
 } // anonymous namespace
 
 //------------------------------------------------------------------------------
-std::string SampledTransferFunction::Build(vtkVolumeProperty* property, double lo, double hi, int n)
+std::string SampledTransferFunction::Build(
+  vtkVolumeProperty* property, double lo, double hi, int n, double transparencyFloor)
 {
   TransferFunctionSampler sampler;
   const std::string problem = sampler.SetProperty(property);
@@ -262,7 +263,9 @@ std::string SampledTransferFunction::Build(vtkVolumeProperty* property, double l
   {
     const Breakpoint& a = points[j];
     const Breakpoint& b = points[j + 1];
-    const double meanTau = MeanMinusLog(Transparency(a.AlphaRight), Transparency(b.AlphaLeft)) / u;
+    const double meanTau = MeanMinusLog(Transparency(a.AlphaRight, transparencyFloor),
+                             Transparency(b.AlphaLeft, transparencyFloor)) /
+      u;
     this->PieceDepth[j] = meanTau * (b.X - a.X) / this->Delta;
     std::copy(a.ColorRight, a.ColorRight + 3, &this->PieceColor[6 * j]);
     std::copy(b.ColorLeft, b.ColorLeft + 3, &this->PieceColor[6 * j + 3]);
@@ -273,7 +276,8 @@ std::string SampledTransferFunction::Build(vtkVolumeProperty* property, double l
   for (int m = 0; m < n; ++m)
   {
     const int g = m * SubSamples;
-    this->NodeTau[m] = (0.0 - std::log(Transparency(sampler.GetGridAlpha(g)))) / u; // +0 if clear
+    const double clear = Transparency(sampler.GetGridAlpha(g), transparencyFloor);
+    this->NodeTau[m] = (0.0 - std::log(clear)) / u; // +0 if clear
     std::copy(sampler.GetGridColor(g), sampler.GetGridColor(g) + 3, &this->NodeColor[3 * m]);
   }
   return std::string();

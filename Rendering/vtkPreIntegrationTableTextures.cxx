@@ -58,7 +58,7 @@ bool vtkPreIntegrationTableTextures::Key::operator==(const Key& o) const
   return this->Property == o.Property && this->PropertyMTime == o.PropertyMTime &&
     this->InputMTime == o.InputMTime && this->Method == o.Method &&
     this->TableSize == o.TableSize && this->UseInputRange == o.UseInputRange &&
-    this->Range[0] == o.Range[0] && this->Range[1] == o.Range[1];
+    this->Range[0] == o.Range[0] && this->Range[1] == o.Range[1] && this->Floor == o.Floor;
 }
 
 vtkPreIntegrationTableTextures::vtkPreIntegrationTableTextures() = default;
@@ -80,6 +80,7 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   key.TableSize = table->GetTableSize();
   key.UseInputRange = table->GetUseInputScalarRange();
   table->GetScalarRange(key.Range);
+  key.Floor = table->GetTransparencyFloor();
   if (!(key == this->CurrentKey))
   {
     this->ReleaseGraphicsResources(window);
@@ -124,7 +125,13 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   e.Range[1] = out->GetOrigin()[0] + out->GetSpacing()[0] * (n - 1);
   // Each entry (C, alpha) of the table is stored as (C / alpha, -log2(1 - alpha)): the
   // slab's mean colour and optical depth. A slab l times as long then has opacity
-  // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment.
+  // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment. The
+  // depth is at most the table's clamp's (alpha_u <= 1 - floor: floor^(d / u) is
+  // transmitted), which a float alpha rounded to 1 (thick slabs) would lose.
+  vtkVolumeProperty* prop = table->GetVolumeProperty();
+  const double unit = prop ? prop->GetScalarOpacityUnitDistance(0) : 1.0;
+  const double maxDepth = -std::log2(table->GetTransparencyFloor()) *
+    distance / (unit > 0.0 ? unit : 1.0);
   const vtkIdType count = mode == 0 ? static_cast<vtkIdType>(n) * n : n;
   std::vector<float> encoded(4 * static_cast<size_t>(count));
   for (vtkIdType i = 0; i < count; ++i)
@@ -139,7 +146,8 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
     out[0] = static_cast<float>(v[0] * mean);
     out[1] = static_cast<float>(v[1] * mean);
     out[2] = static_cast<float>(v[2] * mean);
-    out[3] = static_cast<float>(-std::log2(std::max(1.0 - alpha, 1e-30)));
+    out[3] = static_cast<float>(
+      std::min(-std::log2(std::max(1.0 - alpha, 1e-30)), maxDepth));
   }
   e.Texture = MakeTexture(window, n, mode == 0 ? n : 1, encoded.data());
   if (!e.Texture)

@@ -78,6 +78,7 @@ private:
     int TableSize = 0;
     vtkTypeBool UseInputRange = 0;
     double Range[2] = { 0, 0 };
+    double Floor = 0.0;
     bool operator==(const Key& o) const;
   };
 

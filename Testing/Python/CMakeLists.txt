@@ -82,6 +82,15 @@ preint_add_python_test(MapperDefaults TestMapperDefaults.py)
 preint_add_python_test(PresetQuality-phantom TestPresetQuality.py phantom)
 preint_add_python_test(PresetQuality-prone TestPresetQuality.py prone)
 set_tests_properties(PreIntegrationPython-PresetQuality-prone PROPERTIES SKIP_RETURN_CODE 77)
+# A gradient opacity on a transfer function reaching an opacity of 1, 8-bit data (issue 17
+# part 6): the uint8 phantom always; the micro-CT engine.mha and bonsai.mha when
+# $PREINTEGRATION_DATA_DIR or <repo>/../shared/data has them (else 77).
+foreach (_go_volume IN ITEMS phantom engine bonsai)
+  preint_add_python_test(GradientOpacityOpaque-${_go_volume} TestGradientOpacityOpaque.py
+    ${_go_volume})
+endforeach ()
+set_tests_properties(PreIntegrationPython-GradientOpacityOpaque-engine
+  PreIntegrationPython-GradientOpacityOpaque-bonsai PROPERTIES SKIP_RETURN_CODE 77)
 # Volumes in bricks (issue 12 part 3): a forced brick size on volumes that fit, against
 # one texture (>= 55 dB, every standard scene and more); a 2100 x 64 x 64 volume (beyond
 # GL_MAX_3D_TEXTURE_SIZE) against the reference and another split; bad budgets and sizes,

@@ -6,6 +6,14 @@ opacity ramps a few to a few tens of HU wide. Shading and gradient opacity are l
 (the issue's real-data quality target is unshaded). ``hu_offset`` places them on data
 stored as HU + offset (prone.mha: HU + 1024).
 
+MICRO_CT_PRESETS: gradient-opacity presets for 8-bit micro-CT (engine.mha, bonsai.mha),
+in stored values 0..255. Slicer's presets.xml (as stored for this project) holds no
+micro-CT preset, and every gradientOpacity there is the constant 1 ("4 0 1 255 1"), so
+"uCT-GO" is reproduced, not copied: a CT-Bone-like ramp to an opacity of exactly 1 (as
+Slicer's CT-Soft-Tissue, CT-MIP, MR-MIP), a gradient opacity from 0 at 0 to 1 at 255 in
+Slicer's x range (VTK clamps |g| to a quarter of the data range, so G <= 0.25 on 8-bit
+data), and Slicer's CT shading (ambient 0.1, diffuse 0.9, specular 0.2, power 10).
+
 phantom(): a 64^3 int16 CT-like volume in HU (air, fat, soft tissue, organs, contrast
 vessels, lungs, cortical and trabecular bone), smoothed like a CT's partial volume.
 """
@@ -62,6 +70,43 @@ PRESETS = {
                        [(-2048, 0, 0, 0), (-167.01, 0, 0, 0), (-160, 0.0556356, 0.0556356, 0.0556356),
                         (240, 1, 1, 1), (3661, 1, 1, 1)]),
 }
+
+# name: (opacity [(v, a)], colour [(v, r, g, b)], gradient opacity [(|g|, G)]), 8-bit values.
+MICRO_CT_PRESETS = {
+    "uCT-GO": ([(0, 0), (60, 0), (100, 1), (255, 1)],
+               [(0, 0, 0, 0), (60, 0.729412, 0.254902, 0.301961),
+                (100, 0.905882, 0.815686, 0.552941), (255, 1, 1, 1)],
+               [(0, 0), (255, 1)]),
+}
+MICRO_CT_SHADING = (0.1, 0.9, 0.2, 10.0)  # ambient, diffuse, specular, specular power
+
+
+def micro_ct_property(name, shade=True, gradient_opacity=True):
+    """A vtkVolumeProperty of a MICRO_CT_PRESETS preset (8-bit values)."""
+    opacity, colour, gradient = MICRO_CT_PRESETS[name]
+    prop = vtk.vtkVolumeProperty()
+    otf = vtk.vtkPiecewiseFunction()
+    for v, a in opacity:
+        otf.AddPoint(v, a)
+    ctf = vtk.vtkColorTransferFunction()
+    for v, r, g, b in colour:
+        ctf.AddRGBPoint(v, r, g, b)
+    prop.SetScalarOpacity(otf)
+    prop.SetColor(ctf)
+    if gradient_opacity:
+        gtf = vtk.vtkPiecewiseFunction()
+        for m, a in gradient:
+            gtf.AddPoint(m, a)
+        prop.SetGradientOpacity(gtf)
+    prop.SetInterpolationTypeToLinear()
+    if shade:
+        ka, kd, ks, power = MICRO_CT_SHADING
+        prop.ShadeOn()
+        prop.SetAmbient(ka)
+        prop.SetDiffuse(kd)
+        prop.SetSpecular(ks)
+        prop.SetSpecularPower(power)
+    return prop
 
 
 def preset_property(name, hu_offset=0.0, unit_distance=1.0):
