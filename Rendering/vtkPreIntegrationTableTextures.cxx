@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -125,13 +126,17 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   e.Range[1] = out->GetOrigin()[0] + out->GetSpacing()[0] * (n - 1);
   // Each entry (C, alpha) of the table is stored as (C / alpha, -log2(1 - alpha)): the
   // slab's mean colour and optical depth. A slab l times as long then has opacity
-  // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment. The
-  // depth is at most the table's clamp's (alpha_u <= 1 - floor: floor^(d / u) is
-  // transmitted), which a float alpha rounded to 1 (thick slabs) would lose.
+  // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment. With a
+  // floor above the default (the mapper's gradient opacity) the depth is at most the
+  // clamp's (alpha_u <= 1 - floor: floor^(d / u) is transmitted), which a float alpha
+  // rounded to 1 (thick slabs) would lose; the default keeps its encoding (frames
+  // without a gradient opacity unchanged).
   vtkVolumeProperty* prop = table->GetVolumeProperty();
   const double unit = prop ? prop->GetScalarOpacityUnitDistance(0) : 1.0;
-  const double maxDepth = -std::log2(table->GetTransparencyFloor()) *
-    distance / (unit > 0.0 ? unit : 1.0);
+  const double lowest = table->GetTransparencyFloor();
+  const double maxDepth = lowest > 1e-30
+    ? -std::log2(lowest) * distance / (unit > 0.0 ? unit : 1.0)
+    : std::numeric_limits<double>::infinity();
   const vtkIdType count = mode == 0 ? static_cast<vtkIdType>(n) * n : n;
   std::vector<float> encoded(4 * static_cast<size_t>(count));
   for (vtkIdType i = 0; i < count; ++i)
