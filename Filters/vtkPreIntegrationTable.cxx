@@ -221,7 +221,8 @@ int vtkPreIntegrationTable::RequestData(
   }
 
   vtkPreIntegrationTableInternals::SampledTransferFunction tf;
-  const std::string problem = tf.Build(this->VolumeProperty, range[0], range[1], n, this->TransparencyFloor);
+  const std::string problem =
+    tf.Build(this->VolumeProperty, range[0], range[1], n, this->TransparencyFloor);
   if (!problem.empty())
   {
     vtkErrorMacro("Invalid volume property: " << problem << ".");

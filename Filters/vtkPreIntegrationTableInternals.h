@@ -58,9 +58,10 @@ struct SampledTransferFunction
   std::vector<double> NodeColor;  // colour at the N table values, 3 N
 
   /// Samples component 0 of the property over [lo, hi] for a table of n values, alpha_u
-  /// clamped to 1 - transparencyFloor. Returns an empty string on success, otherwise what is wrong.
-  std::string Build(
-    vtkVolumeProperty* property, double lo, double hi, int n, double transparencyFloor = AlphaEpsilon);
+  /// clamped to 1 - transparencyFloor. Returns an empty string on success, otherwise
+  /// what is wrong.
+  std::string Build(vtkVolumeProperty* property, double lo, double hi, int n,
+    double transparencyFloor = AlphaEpsilon);
 
   int GetNumberOfPieces() const { return static_cast<int>(this->PieceDepth.size()); }
 };

@@ -146,8 +146,8 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // A gradient opacity G scales the pre-integrated slabs' extinction: an opacity of 1 is
   // then 16.1 per unit distance (the reference's clamp), not 69, or G would barely matter
   // there (docs/decisions.md). Post-classification keeps VTK's per-sample rule.
-  table->SetTransparencyFloor(
-    this->ClassificationMode == PreIntegrated && in.Shading.GetGradientOpacity() ? 1e-7 : 1e-30);
+  const bool scaled = this->ClassificationMode == PreIntegrated && in.Shading.GetGradientOpacity();
+  table->SetTransparencyFloor(scaled ? 1e-7 : 1e-30);
   bool uploaded = false;
   // Pre-integrated sub-slabs: the table is made for their length, the sample distance.
   const double tableDistance = frame.SampleDistance;
