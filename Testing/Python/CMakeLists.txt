@@ -150,7 +150,8 @@ foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation
                         interpolation-nearest jittering user-shader mip crop-cross
                         crop-inverted-cross crop-24600 crop-fence crop-inverted-fence crop-1
                         crop-67117057 independent-vector-mode two-components-independent
-                        three-components-independent)
+                        three-components-independent two-components-dependent
+                        composite-binary-mask)
   preint_add_python_test(CompatVTKScriptPort-${_port} TestVTKScriptPorts.py ${_port})
 endforeach ()
 

@@ -548,6 +548,92 @@ def independent_components(count):
     return build
 
 
+def two_components_dependent(cls, settle):
+    """TestGPURayCastTwoComponentsDependent.cxx: a 25^3 float LA volume (steps along x:
+    component 0 = floor(x / 5), 1 = that / 5), colour from component 0 (five colours),
+    opacity from component 1 (a zigzag), IndependentComponentsOff, SampleDistance 0.9."""
+    n = 25
+    z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float64)
+    step = np.floor(x / 5.0).ravel()
+    image = vtk.vtkImageData()
+    image.SetDimensions(n, n, n)
+    arr = numpy_support.numpy_to_vtk(np.stack([step, step / 5.0], axis=1).astype(np.float32),
+                                     deep=1)
+    image.GetPointData().SetScalars(arr)
+    mapper = cls()
+    mapper.SetAutoAdjustSampleDistances(False)
+    mapper.SetSampleDistance(0.9)
+    settle(mapper)
+    mapper.SetInputData(image)
+    ctf, otf = vtk.vtkColorTransferFunction(), vtk.vtkPiecewiseFunction()
+    for v, rgb in ((0, (1, 0, 0)), (1, (1, 1, 0)), (2, (1, 1, 1)), (3, (0, 1, 1)), (4, (0, 0, 1))):
+        ctf.AddRGBPoint(v, *rgb)
+    for v, a in ((0.0, 0.1), (0.2, 1.0), (0.4, 0.1), (0.6, 1.0), (0.8, 0.1)):
+        otf.AddPoint(v, a)
+    prop = vtk.vtkVolumeProperty()
+    prop.IndependentComponentsOff()
+    prop.SetInterpolationTypeToLinear()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    win = offscreen_window(301, 300)
+    ren = vtk.vtkRenderer()
+    win.AddRenderer(ren)
+    ren.AddVolume(volume)
+    ren.ResetCamera()
+    win.Render()
+    return win, [image, mapper, prop, ctf, otf, volume, ren]
+
+
+def composite_binary_mask(cls, settle):
+    """TestGPURayCastCompositeBinaryMask.cxx: VTK's headsq quarter (64 x 64 x 93, 16-bit,
+    spacing 3.2, 3.2, 1.5) replaced by the 16-bit phantom of that size, shaded, the test's
+    transfer functions rescaled to the phantom's range, a binary mask of the half x below
+    the middle, SampleDistance half the smallest spacing."""
+    image = R.phantom_volume((64, 64, 93), dtype="uint16", spacing=(3.2, 3.2, 1.5))
+    nx, ny, nz = image.GetDimensions()
+    mask = vtk.vtkImageData()
+    mask.CopyStructure(image)
+    z, y, x = np.mgrid[0:nz, 0:ny, 0:nx]
+    arr = numpy_support.numpy_to_vtk((255 * (x < nx // 2)).astype(np.uint8).ravel(), deep=1)
+    mask.GetPointData().SetScalars(arr)
+    mapper = cls()
+    mapper.SetInputData(image)
+    mapper.SetMaskTypeToBinary()
+    mapper.SetMaskInput(mask)
+    mapper.SetAutoAdjustSampleDistances(False)
+    mapper.SetSampleDistance(0.75)
+    settle(mapper)
+    k = 1.0  # (the phantom spans 0 .. 4095, as headsq does)
+    ctf, otf = vtk.vtkColorTransferFunction(), vtk.vtkPiecewiseFunction()
+    for v, rgb in ((0, (0.5, 0, 0)), (600, (1, 0.5, 0.5)), (1280, (0.9, 0.2, 0.3)),
+                   (1960, (0.81, 0.27, 0.1)), (4095, (0.5, 0.5, 0.5))):
+        ctf.AddRGBPoint(k * v, *rgb)
+    for v, a in ((70, 0), (599, 0), (600, 0), (1195, 0), (1200, 0.2), (1300, 0.3), (2000, 0.3),
+                 (4095, 1.0)):
+        otf.AddPoint(k * v, a)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    prop.SetInterpolationTypeToLinear()
+    prop.ShadeOn()
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    win = offscreen_window(200, 200)
+    ren = vtk.vtkRenderer()
+    win.AddRenderer(ren)
+    ren.AddVolume(volume)
+    ren.ResetCamera()
+    ren.GetActiveCamera().Azimuth(-40)
+    ren.GetActiveCamera().Elevation(20)
+    ren.ResetCameraClippingRange()
+    win.Render()
+    return win, [image, mask, mapper, prop, ctf, otf, volume, ren]
+
+
 def smart_fine(voxel):
     """vtkSmartVolumeMapper at fine sampling (it has no jittering or lock settings)."""
     def settle(m):
@@ -575,6 +661,8 @@ PORTS = {
     "independent-vector-mode": (independent_vector_mode, 1.0, 42.0, ()),
     "two-components-independent": (independent_components(2), 1.0, 40.0, ()),
     "three-components-independent": (independent_components(3), 1.0, 40.0, ()),
+    "two-components-dependent": (two_components_dependent, 1.0, 40.0, ()),
+    "composite-binary-mask": (composite_binary_mask, 1.5, 38.0, ()),
 }
 # Every cropping flag, measured 39.4-48.8 dB once all region masks landed; the limit is the
 # sub-volume's less 2 dB: VTK 9.1 places its cropping planes up to half a voxel off
