@@ -146,6 +146,9 @@ preint_add_python_test(ChannelsExample TestChannelsExample.py)
 preint_add_python_test(MapperMask TestMapperMask.py)
 # Label volumes with nearest interpolation: exactly the labels present (issue 17 item 5).
 preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
+# Real label atlases (Debian's mricron-data): skipped (77) without them.
+preint_add_python_test(MapperLabelAtlas TestMapperLabelAtlas.py)
+set_tests_properties(PreIntegrationPython-MapperLabelAtlas PROPERTIES SKIP_RETURN_CODE 77)
 foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation-linear
                         interpolation-nearest jittering user-shader mip crop-cross
                         crop-inverted-cross crop-24600 crop-fence crop-inverted-fence crop-1
