@@ -219,6 +219,7 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CheckGLErrors: " << this->CheckGLErrors << "\n";
   os << indent << "PromoteEightBitScalars: " << this->PromoteEightBitScalars << "\n";
   os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
+  os << indent << "SmoothLabels: " << this->SmoothLabels << "\n";
   os << indent << "ReuseBackSamples: " << this->ReuseBackSamples << "\n";
   os << indent << "WorldSliceLattice: " << this->WorldSliceLattice << "\n";
   os << indent << "SamplesPerSlab: " << this->SamplesPerSlab

@@ -188,6 +188,21 @@ public:
   vtkBooleanMacro(SkipEmptySpace, vtkTypeBool);
   /// The fraction of bricks the last render left out (0 when it skipped none).
   double GetLastSkippedBrickFraction() { return this->LastSkippedBrickFraction; }
+
+  /**
+   * Smooth label boundaries (default off), for a label volume rendered directly (an
+   * atlas, a segmentation: one-component integer labels): at each sample the label with
+   * the largest trilinear weight among the 8 voxels around it, so always a label that is
+   * there (as nearest interpolation) but with smooth boundaries between labels instead of
+   * voxel staircases. Slabs are piecewise constant as with nearest interpolation
+   * (docs/mapper.md "Label volumes"). Not with several components, bricks (an error), or
+   * shading (warned once, unlit).
+   */
+  vtkSetMacro(SmoothLabels, vtkTypeBool);
+  /// Whether label boundaries are smooth (default off).
+  vtkGetMacro(SmoothLabels, vtkTypeBool);
+  /// SmoothLabelsOn() / SmoothLabelsOff().
+  vtkBooleanMacro(SmoothLabels, vtkTypeBool);
   ///@}
 
   ///@{
@@ -708,6 +723,7 @@ protected:
   vtkTypeBool CheckGLErrors = 0;
   vtkTypeBool PromoteEightBitScalars = 1;
   vtkTypeBool SkipEmptySpace = 1;
+  vtkTypeBool SmoothLabels = 0;
   vtkTypeBool ReuseBackSamples = 1;
   vtkTypeBool WorldSliceLattice = 0;
   int SamplesPerSlab = 0;

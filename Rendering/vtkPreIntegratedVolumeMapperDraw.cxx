@@ -78,6 +78,12 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // lattice, so the ray bounds apply to them as to one texture, the others get only the
   // sub-box.
   const bool bricked = this->IsBricked();
+  if (bricked && info.SmoothLabels)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render smooth labels in bricks yet (raise "
+                                  "SetMaximumGraphicsMemory, or SmoothLabelsOff).");
+    return;
+  }
   const bool continuous = bricked && this->Bricks.Continuous(frame);
   this->BrickSubBox = false;
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
@@ -288,7 +294,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.SamplesPerSlab = frame.SamplesPerSlab;
   // Nearest interpolation: the scalar along a ray is piecewise constant (the slabs are
   // looked up as two homogeneous halves, never through the values between).
-  p.Nearest = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  p.Nearest = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION ||
+    info.SmoothLabels; // (labels: piecewise constant too)
+  p.SmoothLabels = info.SmoothLabels;
+  std::copy(info.TextureSize, info.TextureSize + 3, p.VolumeSize);
   p.Accumulation = &this->Accumulation;
   p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
   p.FrontTexture = front;

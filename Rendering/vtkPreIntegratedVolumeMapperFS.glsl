@@ -78,6 +78,58 @@ uniform vec3 ownHi;
 uniform vec4 clipPlanes[NUMBER_OF_CLIP_PLANES]; // texture coordinates, kept where >= 0
 #endif
 
+#ifdef SMOOTH_LABELS
+uniform vec3 volumeSize;       // texels per axis (SMOOTH_LABELS)
+
+// The label with the largest trilinear weight among the 8 texels around tc: always a
+// label that is there, and the boundary between two where their weights are equal (a
+// smooth surface, not nearest interpolation's staircase). Texel values are compared
+// exactly (texelFetch, no filtering).
+float smoothLabel(vec3 tc)
+{
+  vec3 p = tc * volumeSize - 0.5;
+  vec3 b = floor(p);
+  vec3 f = p - b;
+  ivec3 hi = ivec3(volumeSize) - 1;
+  float label[8];
+  float weight[8];
+  for (int k = 0; k < 8; ++k)
+  {
+    ivec3 o = ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+    label[k] = texelFetch(volumeTex, clamp(ivec3(b) + o, ivec3(0), hi), 0).r;
+    vec3 w = mix(1.0 - f, f, vec3(o));
+    weight[k] = w.x * w.y * w.z;
+  }
+  float best = label[0];
+  float bestWeight = -1.0;
+  for (int a = 0; a < 8; ++a)
+  {
+    float sum = 0.0;
+    for (int c = 0; c < 8; ++c)
+    {
+      sum += label[c] == label[a] ? weight[c] : 0.0;
+    }
+    if (sum > bestWeight)
+    {
+      bestWeight = sum;
+      best = label[a];
+    }
+  }
+  return best;
+}
+#endif
+
+// The scalar at tc as a table coordinate (SMOOTH_LABELS: the label smoothLabel picks).
+float scalarAt(vec3 tc)
+{
+#ifdef SMOOTH_LABELS
+  return smoothLabel(tc) * scalarScaleBias.x + scalarScaleBias.y;
+#else
+  return texture(volumeTex, tc).r * scalarScaleBias.x + scalarScaleBias.y;
+#endif
+}
+
+
 in vec3 tcFront;
 #ifdef SLICE_PASS
 in vec3 tcBack;
@@ -173,9 +225,9 @@ void main()
 
 #ifdef REUSE_BACK_SAMPLES
   // The back scalar (the front one was kept by the slab in front).
-  float uR = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+  float uR = scalarAt(tcB);
 #elif !defined(COMPONENTS) && !defined(DEPENDENT)
-  float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
+  float uF = scalarAt(tcF);
 #endif
 //VTK::PreIntegration::Cropping::Impl
 //VTK::PreIntegration::Classification::Impl

@@ -137,6 +137,13 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     }
     info.Mask = self->MaskInput;
   }
+  if (self->SmoothLabels && info.IsMultiChannel())
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render smooth labels of several components: labels "
+                                  "are one component (SmoothLabelsOff, or SetVectorMode).");
+    return false;
+  }
+  info.SmoothLabels = self->SmoothLabels != 0;
   vtkPiecewiseFunction* opacity = info.Property->GetScalarOpacity(0);
   if (!opacity || opacity->GetSize() == 0)
   {
@@ -326,12 +333,15 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
   const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
   std::string& error)
 {
-  if (info.IsMultiChannel())
+  if (info.IsMultiChannel() || info.SmoothLabels)
   {
     vtkVolumeProperty* prop = info.Property;
     if (prop->GetShade(0) || vtkPreIntegrationShading::HasEffectiveGradientOpacity(prop))
     {
-      this->WarnOnce(self, info.IsMixed()
+      this->WarnOnce(self, info.SmoothLabels
+          ? "Shading and gradient opacity are not applied to smooth labels yet: they are "
+            "rendered unlit."
+          : info.IsMixed()
           ? "Shading and gradient opacity are not applied to several visible independent "
             "components yet: they are mixed unlit."
           : "Shading and gradient opacity are not applied to dependent components yet: they "

@@ -8,7 +8,7 @@
 // isosurface (SHADE) lights its hits with the headlight of the ray (as the composite mode).
 // Reads tcF, tcB, dir, uF, len; writes src. Knows nothing of the box or clipping.
 #if defined(PREINTEGRATED) || BLEND_MODE == 5
-  float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+  float uB = scalarAt(tcB);
 #else
   float uB = uF;
 #endif
@@ -25,7 +25,7 @@
   {
     float blendNext = i == SAMPLES_PER_SLAB
       ? uB
-      : texture(volumeTex, tcF + float(i) * blendStep).r * scalarScaleBias.x + scalarScaleBias.y;
+      : scalarAt(tcF + float(i) * blendStep);
     vec4 part = blendSlab(blendPrevious, blendNext, len / float(SAMPLES_PER_SLAB),
       tcF + float(i - 1) * blendStep, i == SAMPLES_PER_SLAB ? tcB : tcF + float(i) * blendStep,
       blendHeadlight);

@@ -22,5 +22,5 @@
     tcB = cropF + c1 * cropDir;
     len = cropLen * (c1 - c0);
 #if !defined(COMPONENTS) && !defined(DEPENDENT)
-    float uF = texture(volumeTex, tcF).r * scalarScaleBias.x + scalarScaleBias.y;
+    float uF = scalarAt(tcF);
 #endif

@@ -30,7 +30,7 @@ void main()
   bool inBox = m >= 0.0 && all(greaterThanEqual(tcP, boxLo - boxEpsilon)) &&
     all(lessThanEqual(tcP, boxHi + boxEpsilon));
   float len = inBox ? distance(planeEye, exitEye) / sampleDistance : 0.0;
-  float uF = texture(volumeTex, tcP).r * scalarScaleBias.x + scalarScaleBias.y;
-  float uB = texture(volumeTex, tcX).r * scalarScaleBias.x + scalarScaleBias.y;
+  float uF = scalarAt(tcP);
+  float uB = scalarAt(tcX);
   gl_FragData[0] = classifySlab(tcP, tcX, uF, uB, len);
 }

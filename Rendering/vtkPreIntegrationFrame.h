@@ -41,6 +41,8 @@ struct vtkPreIntegrationInputInfo
   bool IsMultiChannel() const { return this->IsMixed() || this->Dependent > 0; }
   // A binary mask input (vtkPreIntegrationMask), validated.
   vtkImageData* Mask = nullptr;
+  // Smooth label boundaries (vtkPreIntegratedVolumeMapper::SmoothLabels), validated.
+  bool SmoothLabels = false;
 };
 
 // A vtkMatrix4x4 held by value: copying the frame copies the matrix (a brick's frame is

@@ -34,7 +34,7 @@ vec4 maskedSlab(vec3 tc0, vec3 tc1, float u0, float u1, float len)
   {
     return m0 * lookupSlab(u0, u1, len);
   }
-  float um = texture(volumeTex, 0.5 * (tc0 + tc1)).r * scalarScaleBias.x + scalarScaleBias.y;
+  float um = scalarAt(0.5 * (tc0 + tc1));
   vec4 a = m0 * lookupSlab(u0, um, 0.5 * len);
   return a + (1.0 - a.a) * (m1 * lookupSlab(um, u1, 0.5 * len));
 }
@@ -58,7 +58,7 @@ vec4 classifySlab(vec3 tcF, vec3 tcB, float uF, float uB, float len)
   {
     float uNext = i == SAMPLES_PER_SLAB
       ? uB
-      : texture(volumeTex, tcF + float(i) * subStep).r * scalarScaleBias.x + scalarScaleBias.y;
+      : scalarAt(tcF + float(i) * subStep);
     acc += (1.0 - acc.a) *
       SUB_SLAB(tcF + float(i - 1) * subStep, tcF + float(i) * subStep, uPrev, uNext, len);
     uPrev = uNext;

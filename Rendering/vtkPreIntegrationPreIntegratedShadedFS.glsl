@@ -36,7 +36,7 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
     vec3 tcNext = i == SAMPLES_PER_SLAB ? tcB : tcF + float(i) * subStep;
     float uNext = i == SAMPLES_PER_SLAB
       ? uB
-      : texture(volumeTex, tcNext).r * scalarScaleBias.x + scalarScaleBias.y;
+      : scalarAt(tcNext);
     Lit lNext = shadeAt(tcNext, L);
 #ifdef MASK
     lNext.G *= maskAt(tcNext);

@@ -16,7 +16,7 @@
   previousBack = vec4(uB, sliceIndex, 0.0, 0.0);
   len = f < 1.0 ? 0.0 : len; // a cut slab is the exit pass's
 #else
-  float uB = texture(volumeTex, tcB).r * scalarScaleBias.x + scalarScaleBias.y;
+  float uB = scalarAt(tcB);
 #endif
 #ifdef REUSE_ENTRY
   previousBack = vec4(uB, mP - 1.0, 0.0, 0.0); // for slice mP, the first behind the entry

@@ -230,6 +230,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.Components = p.Components;
   variant.Dependent = p.Dependent;
   variant.Mask = p.MaskTexture != nullptr;
+  variant.SmoothLabels = p.SmoothLabels;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
@@ -416,6 +417,12 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   if (p.MaskTexture)
   {
     program->SetUniformi("maskTex", p.MaskTexture->GetTextureUnit());
+  }
+  if (p.SmoothLabels)
+  {
+    const float size[3] = { static_cast<float>(p.VolumeSize[0]),
+      static_cast<float>(p.VolumeSize[1]), static_cast<float>(p.VolumeSize[2]) };
+    program->SetUniform3f("volumeSize", size);
   }
   program->SetUniform2f("scalarScaleBias", p.ScalarScaleBias);
   if (p.Components > 1)

@@ -86,6 +86,8 @@ public:
     bool CountMarks = false; // one more mask after the slices counts the opaque pixels
     int SamplesPerSlab = 1;
     bool Nearest = false; // nearest interpolation (piecewise-constant slabs)
+    bool SmoothLabels = false; // the label of the largest trilinear weight (volumeSize)
+    int VolumeSize[3] = { 1, 1, 1 };
     // Independent components mixed (vtkPreIntegrationComponents): how many (1: none),
     // the tables of the second to fourth (active), the channels' table coordinates and
     // the weights squared.

@@ -51,6 +51,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define MASK\n";
   }
+  if (v.SmoothLabels)
+  {
+    defs << "#define SMOOTH_LABELS\n";
+  }
   if (v.EarlyTests && pass == SlicePass)
   {
     defs << "#define EARLY_TESTS\n";

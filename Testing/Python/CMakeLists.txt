@@ -146,6 +146,7 @@ preint_add_python_test(ChannelsExample TestChannelsExample.py)
 preint_add_python_test(MapperMask TestMapperMask.py)
 # Label volumes with nearest interpolation: exactly the labels present (issue 17 item 5).
 preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
+preint_add_python_test(MapperSmoothLabels TestMapperSmoothLabels.py)
 # Real label atlases (Debian's mricron-data): skipped (77) without them.
 preint_add_python_test(MapperLabelAtlas TestMapperLabelAtlas.py)
 set_tests_properties(PreIntegrationPython-MapperLabelAtlas PROPERTIES SKIP_RETURN_CODE 77)
