@@ -189,15 +189,9 @@ public:
   /// The fraction of bricks the last render left out (0 when it skipped none).
   double GetLastSkippedBrickFraction() { return this->LastSkippedBrickFraction; }
 
-  /**
-   * Smooth label boundaries (default off), for a label volume rendered directly (an
-   * atlas, a segmentation: one-component integer labels): at each sample the label with
-   * the largest trilinear weight among the 8 voxels around it, so always a label that is
-   * there (as nearest interpolation) but with smooth boundaries between labels instead of
-   * voxel staircases. Slabs are piecewise constant as with nearest interpolation
-   * (docs/mapper.md "Label volumes"). Not with several components, bricks (an error), or
-   * shading (warned once, unlit).
-   */
+  /// Smooth label boundaries for a label volume rendered directly (default off): at each
+  /// sample the label of the largest trilinear weight of the 8 voxels around it
+  /// (docs/mapper.md "Label volumes").
   vtkSetMacro(SmoothLabels, vtkTypeBool);
   /// Whether label boundaries are smooth (default off).
   vtkGetMacro(SmoothLabels, vtkTypeBool);
@@ -643,11 +637,8 @@ public:
 
   /**
    * vtkGPUVolumeRayCastMapper's mask: with BinaryMaskType, the volume is invisible where
-   * the mask's value is 0 or below (read with nearest interpolation, as VTK reads it). The
-   * mask must have the volume's size (point or cell data as the volume's scalars);
-   * docs/mapper.md "Masks". Label maps (LabelMapMaskType, the default) are refused with an
-   * error at render time (not yet), as are masks with several components' volumes, with
-   * blend modes other than composite, or on a volume in bricks. nullptr: no mask.
+   * the mask's value is 0 or below, read with nearest interpolation as VTK reads it; of
+   * the volume's size (docs/mapper.md "Masks": label maps are not done yet). nullptr: none.
    */
   void SetMaskInput(vtkImageData* mask);
   /// The mask input (nullptr: none).

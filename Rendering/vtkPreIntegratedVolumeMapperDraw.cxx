@@ -294,9 +294,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.SamplesPerSlab = frame.SamplesPerSlab;
   // Nearest interpolation: the scalar along a ray is piecewise constant (the slabs are
   // looked up as two homogeneous halves, never through the values between).
-  p.Nearest = info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION ||
-    info.SmoothLabels; // (labels: piecewise constant too)
-  p.SmoothLabels = info.SmoothLabels;
+  p.Nearest = p.SmoothLabels = info.SmoothLabels; // (labels: piecewise constant too)
+  p.Nearest = p.Nearest || info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   std::copy(info.TextureSize, info.TextureSize + 3, p.VolumeSize);
   p.Accumulation = &this->Accumulation;
   p.Shading = this->Shading.IsActive() ? &this->Shading : nullptr;
