@@ -126,7 +126,9 @@ def main():
     bad.SetInputData(rgb)
     volume = vtk.vtkVolume()
     volume.SetMapper(bad)
-    volume.SetProperty(smooth_property())
+    dependent = smooth_property()
+    dependent.IndependentComponentsOff()  # 3 dependent components: refused (as by VTK)
+    volume.SetProperty(dependent)
     renderer = vtk.vtkRenderer()
     renderer.AddVolume(volume)
     window = vtk.vtkRenderWindow()
@@ -135,7 +137,7 @@ def main():
     renderer.ResetCamera()
     window.Render()
     window.Finalize()
-    check(len(seen) >= 1, "multi-component input raises an ErrorEvent")
+    check(len(seen) >= 1, "3 dependent components raise an ErrorEvent")
 
     if failures:
         sys.exit("FAILED: " + "; ".join(failures))
