@@ -364,6 +364,11 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
       vtkErrorWithObjectMacro(self, "Could not upload the slice geometry.");
       return -1;
     }
+    if (p.Shading)
+    {
+      // Before MakeResident: streaming may delete the last brick's gradient texture.
+      this->Shading.Deactivate();
+    }
     if (!this->Bricks.MakeResident(win, i, info.Scalars, p.Shading, error))
     {
       vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
@@ -375,7 +380,6 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
     texture->Activate();
     if (p.Shading) // the brick's gradient texture and texture coordinates
     {
-      this->Shading.Deactivate();
       this->Shading.SetBrick(brick, this->Bricks.GetGradientTexture(i));
       this->Shading.Activate();
     }

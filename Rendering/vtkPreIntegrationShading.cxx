@@ -284,21 +284,31 @@ void vtkPreIntegrationShading::Configure(vtkPreIntegrationSlabShaders::Variant& 
 //------------------------------------------------------------------------------
 void vtkPreIntegrationShading::Activate()
 {
-  this->GetGradientTexture()->Activate();
+  this->Deactivate();
+  this->ActiveGradient = this->GetGradientTexture();
+  this->ActiveGradient->Activate();
   if (this->GradientOpacity)
   {
     this->GradientOpacityTexture->Activate();
+    this->ActiveGradientOpacity = true;
   }
 }
 
 //------------------------------------------------------------------------------
 void vtkPreIntegrationShading::Deactivate()
 {
-  if (this->GradientOpacity)
+  // Only what Activate activated, once: a streamed brick's gradient texture may be
+  // deleted after its deactivation (vtkPreIntegrationVolumeBricks::MakeResident).
+  if (this->ActiveGradientOpacity)
   {
     this->GradientOpacityTexture->Deactivate();
+    this->ActiveGradientOpacity = false;
   }
-  this->GetGradientTexture()->Deactivate();
+  if (this->ActiveGradient)
+  {
+    this->ActiveGradient->Deactivate();
+    this->ActiveGradient = nullptr;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -359,6 +369,8 @@ void vtkPreIntegrationShading::ReleaseGraphicsResources(vtkWindow* window)
     this->GradientOpacityTexture->ReleaseGraphicsResources(window);
   }
   this->GradientOpacityProperty = nullptr;
+  this->ActiveGradient = nullptr; // (released textures are inactive)
+  this->ActiveGradientOpacity = false;
 }
 
 //------------------------------------------------------------------------------
@@ -367,4 +379,6 @@ void vtkPreIntegrationShading::Drop()
   this->Gradient.Drop();
   this->GradientOpacityTexture = nullptr;
   this->GradientOpacityProperty = nullptr;
+  this->ActiveGradient = nullptr;
+  this->ActiveGradientOpacity = false;
 }

@@ -75,7 +75,7 @@ public:
 
   /** The shader variant's shading choices. */
   void Configure(vtkPreIntegrationSlabShaders::Variant& v) const;
-  /** Activates the textures / deactivates them. */
+  /** Activates the textures / deactivates those activated (again: nothing). */
   void Activate();
   void Deactivate();
   /** The uniforms of the shading piece (the textures active). */
@@ -104,6 +104,8 @@ private:
 
   vtkPreIntegrationGradientTexture Gradient;
   vtkTextureObject* BrickGradient = nullptr; // SetBrick's, instead of Gradient's
+  vtkTextureObject* ActiveGradient = nullptr; // what Activate activated (until Deactivate)
+  bool ActiveGradientOpacity = false;
   vtkTextureObject* GetGradientTexture() const;
   vtkSmartPointer<vtkTextureObject> GradientOpacityTexture;
   vtkVolumeProperty* GradientOpacityProperty = nullptr;
