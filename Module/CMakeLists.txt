@@ -17,6 +17,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationEmptySpace
   ${_rendering}/vtkPreIntegrationGradientTexture
+  ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading
   ${_rendering}/vtkPreIntegrationSlabPasses
   ${_rendering}/vtkPreIntegrationSlabShaders

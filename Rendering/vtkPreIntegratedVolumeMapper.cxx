@@ -223,6 +223,8 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumGraphicsMemory: " << this->MaximumGraphicsMemory << " (effective "
      << this->EffectiveMaximumGraphicsMemory << ") bytes\n";
   os << indent << "MaximumBrickSize: " << this->MaximumBrickSize << "\n";
+  os << indent << "MaximumShaderPrograms: " << this->Internals->Slabs.GetShaders().GetCapacity()
+     << " (kept: " << this->Internals->Slabs.GetShaders().GetNumberOfPrograms() << ")\n";
   os << indent << "EffectiveMaxMemoryInBytes: " << this->EffectiveMaxMemoryInBytes << "\n";
   os << indent << "LastNumberOfBrickUploads: " << this->LastNumberOfBrickUploads << "\n";
   os << indent << "LastResidentMemory: " << this->LastResidentMemory << "\n";

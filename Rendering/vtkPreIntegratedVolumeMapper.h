@@ -353,6 +353,20 @@ public:
 
   ///@{
   /**
+   * The slab passes' shader programs, one per combination of the settings that change
+   * their code, are kept by the mapper, not the window's shader cache (which keeps every
+   * program until the window is released): at most MaximumShaderPrograms (default 24,
+   * at least 1; llvmpipe: ~2 MB each), the least recently used released beyond it.
+   */
+  void SetMaximumShaderPrograms(int n);
+  int GetMaximumShaderPrograms();
+  /// Programs kept now; how many were compiled (each evicted one compiled again counts).
+  int GetNumberOfShaderPrograms();
+  int GetShaderProgramCompileCount();
+  ///@}
+
+  ///@{
+  /**
    * Volumes of any size. A volume whose texture would exceed GL_MAX_3D_TEXTURE_SIZE texels
    * along an axis (or MaximumBrickSize, when set), or MaximumGraphicsMemory bytes, is cut
    * into bricks, each its own texture with eight ghost layers of texels on its inner sides,

@@ -46,7 +46,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Accumulation.ReleaseGraphicsResources(w);
   this->Blend.ReleaseGraphicsResources(w);
   this->Tables.ReleaseGraphicsResources(w);
-  this->Slabs.Release();
+  this->Slabs.Release(w);
   this->Shading.ReleaseGraphicsResources(w);
   this->EmptySpace.Release();
   this->FramebufferFetch = -1;
@@ -288,6 +288,34 @@ int vtkPreIntegratedVolumeMapper::GetGradientTextureUploadCount()
 {
   return this->Internals->Shading.GetGradientUploadCount() +
     this->Internals->Bricks.GetGradientUploadCount();
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::SetMaximumShaderPrograms(int n)
+{
+  if (std::max(n, 1) != this->Internals->Slabs.GetShaders().GetCapacity())
+  {
+    this->Internals->Slabs.GetShaders().SetCapacity(n); // (released at the next render)
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::GetMaximumShaderPrograms()
+{
+  return this->Internals->Slabs.GetShaders().GetCapacity();
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::GetNumberOfShaderPrograms()
+{
+  return this->Internals->Slabs.GetShaders().GetNumberOfPrograms();
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::GetShaderProgramCompileCount()
+{
+  return this->Internals->Slabs.GetShaders().GetCompileCount();
 }
 
 //------------------------------------------------------------------------------

@@ -44,8 +44,9 @@ void vtkPreIntegrationSlabPasses::NewBuffers()
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegrationSlabPasses::Release()
+void vtkPreIntegrationSlabPasses::Release(vtkWindow* win)
 {
+  this->Shaders.Release(win);
   this->VBO->ReleaseGraphicsResources();
   this->SliceVAO->ReleaseGraphicsResources();
   this->EntryVAO->ReleaseGraphicsResources();
@@ -61,6 +62,7 @@ void vtkPreIntegrationSlabPasses::Drop()
   {
     vtkPreIntegrationAbandon(o);
   }
+  this->Shaders.Drop();
   this->NewBuffers();
 }
 
@@ -266,8 +268,8 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
     state->vtkglDisable(GL_DEPTH_TEST);
     state->vtkglDisable(GL_STENCIL_TEST);
   }
-  vtkShaderProgram* program =
-    win->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  // Our own bounded cache, not the window's (which keeps every variant it compiled).
+  vtkShaderProgram* program = this->Shaders.Ready(win, vs, fs);
   if (!program)
   {
     vtkErrorWithObjectMacro(owner, "Could not compile the volume shaders.");
@@ -276,7 +278,8 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   vtkOpenGLVertexArrayObject* vao = pass == Shaders::SlicePass
     ? this->SliceVAO
     : (pass == Shaders::EntryPass ? this->EntryVAO : this->ExitVAO);
-  vtkShaderProgram*& lastProgram = this->Programs[pass];
+  // (weak: a program evicted and deleted is never taken for a new one at its address)
+  vtkWeakPointer<vtkShaderProgram>& lastProgram = this->Programs[pass];
   if (lastProgram != program)
   {
     vao->ShaderProgramChanged(); // another variant: rebind the attribute

@@ -5,7 +5,8 @@
  *
  * Owns the frame's CPU geometry (the slices, the entry surface and, with back-sample
  * reuse, the exit surface, in one vertex buffer; the slices' plane list), its GL vertex
- * buffer and the three passes' vertex arrays. Draw runs the passes front to back (entry,
+ * buffer, the three passes' vertex arrays and their compiled shader variants (at most a
+ * capacity of them: vtkPreIntegrationShaderPrograms). Draw runs the passes front to back (entry,
  * slices, exit), each with its shader variant (vtkPreIntegrationSlabShaders), its
  * blending and, for bounded slices, the depth/stencil test against the empty-space
  * bounds; with early ray termination, every few slices the accumulation target marks
@@ -18,8 +19,11 @@
 #ifndef vtkPreIntegrationSlabPasses_h
 #define vtkPreIntegrationSlabPasses_h
 
+#include "vtkPreIntegrationShaderPrograms.h"
 #include "vtkPreIntegrationSlabShaders.h"
+#include "vtkShaderProgram.h" // vtkWeakPointer<vtkShaderProgram> compares
 #include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
 
 #include <array>
 #include <vector>
@@ -30,8 +34,8 @@ class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkPreIntegrationAccumulationBuffer;
 class vtkPreIntegrationShading;
-class vtkShaderProgram;
 class vtkTextureObject;
+class vtkWindow;
 struct vtkPreIntegrationFrame;
 
 class vtkPreIntegrationSlabPasses
@@ -109,8 +113,12 @@ public:
   /** Bytes of the uploaded vertex buffer. */
   size_t GetMemorySize() const;
 
-  /** Frees the GL objects (their context is current). */
-  void Release();
+  /** The compiled variants (at most GetShaders().GetCapacity()). */
+  vtkPreIntegrationShaderPrograms& GetShaders() { return this->Shaders; }
+  const vtkPreIntegrationShaderPrograms& GetShaders() const { return this->Shaders; }
+
+  /** Frees the GL objects (win's context is current). */
+  void Release(vtkWindow* win);
   /** Forgets the GL objects without a GL call (see vtkPreIntegrationAbandon). */
   void Drop();
 
@@ -153,7 +161,8 @@ private:
   vtkSmartPointer<vtkOpenGLVertexArrayObject> SliceVAO;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> EntryVAO;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> ExitVAO;
-  vtkShaderProgram* Programs[3] = { nullptr, nullptr, nullptr }; // of the VAOs' set up
+  vtkWeakPointer<vtkShaderProgram> Programs[3]; // of the VAOs' set up
+  vtkPreIntegrationShaderPrograms Shaders;       // the variants compiled, bounded
 };
 
 #endif
