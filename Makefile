@@ -2,6 +2,7 @@
 #   make demo     render the demo picture (installs dependencies, builds first)
 #   make test     install dependencies, build, run every test under Xvfb
 #   make bench    run the benchmarks (not part of the tests)
+#   make soak     the soak benchmark alone (memory under thousands of changing frames)
 #   make docs     HTML API documentation (Doxygen) in build/docs/html (not part of the tests)
 #   make paraview-plugin  the ParaView 5.11 plugin in build/paraview (installs ParaView)
 #   make install PREFIX=/some/prefix  (the plugin too, when it is built)
@@ -19,7 +20,7 @@ export PREINTEGRATION_PV_BUILD := $(abspath $(PVBUILD))
 
 export PYTHONPATH := $(CURDIR)/$(BUILD)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all deps configure build test demo bench docs install clean paraview-plugin
+.PHONY: all deps configure build test demo bench soak docs install clean paraview-plugin
 
 all: build
 
@@ -62,6 +63,11 @@ demo: deps
 bench: deps
 	@$(MAKE) --no-print-directory build
 	$(XVFB) $(PYTHON) Testing/Benchmarks/run.py $(BENCH_ARGS)
+
+# The soak alone (3000 frames of random changes, ~6 min; also part of `make bench`).
+soak: deps
+	@$(MAKE) --no-print-directory build
+	$(XVFB) $(PYTHON) Testing/Benchmarks/run.py --only soak $(BENCH_ARGS)
 
 # Doxygen is not one of scripts/install-deps.sh's packages (the tests do not need it):
 # installed here, only when missing, the same way (apt-get, sudo when not root).

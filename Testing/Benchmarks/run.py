@@ -9,7 +9,8 @@ its section and leaves the others alone.
   Testing/Benchmarks/run.py [--build build] [--only NAME] [--runs 11]
                             [--frames 7] [--rounds 3] [--quick] [--no-write]
 
-NAME: table, mapper, quality, termination, firstframe, slabs (repeatable).
+NAME: table, mapper, quality, termination, firstframe, slabs, bricks, soak (repeatable;
+soak: --soak-frames N, default 3000).
 --quick (the ctest smoke test, label Benchmark): small synthetic scenes, few frames; it
 writes build/bench/RESULTS-quick.md and its plot there, never RESULTS.md or docs/.
 
@@ -72,6 +73,7 @@ def main(argv=None):
     parser.add_argument("--quick", action="store_true",
                         help="smoke test: small scenes, few frames, output under the build")
     parser.add_argument("--no-write", action="store_true", help="print, do not write RESULTS.md")
+    parser.add_argument("--soak-frames", type=int, default=3000, help="frames of the soak part")
     args = parser.parse_args(argv)
     args.machine = machine()
     if args.quick:
