@@ -95,6 +95,9 @@ preint_add_python_test(MapperBricksStreaming TestMapperBricksStreaming.py)
 # Memory bounded under any sequence of changes (issue 19 part 4): 300 frames of random
 # combined changes in one window; the long variant (3000 frames) is `make bench`'s soak.
 preint_add_python_test(MapperSoak TestMapperSoak.py --frames 300 --warmup 100 --every 50)
+# The mapper's slab shader programs: at most MaximumShaderPrograms kept, the evicted ones
+# compiled again when needed, the frames unchanged (capacities 24, 4 and 1).
+preint_add_python_test(MapperShaderPrograms TestMapperShaderPrograms.py)
 # The C++ regression-image scene from Python, against the same baselines, with numeric
 # checks (baseline, CPU slicing emulation, reference).
 foreach (_mode IN ITEMS pre-integrated post-classification)
