@@ -52,7 +52,6 @@ vtkPreIntegrationShaderPrograms::~vtkPreIntegrationShaderPrograms() = default;
 vtkShaderProgram* vtkPreIntegrationShaderPrograms::Ready(
   vtkOpenGLRenderWindow* win, const std::string& vs, const std::string& fs)
 {
-  // (Before anything is bound: releasing a program unbinds whatever is, glUseProgram(0).)
   this->Trim(win, static_cast<size_t>(this->Capacity)); // a lowered capacity
   const size_t hash = SourceHash(vs, fs);
   for (auto it = this->Entries.begin(); it != this->Entries.end(); ++it)
@@ -63,7 +62,7 @@ vtkShaderProgram* vtkPreIntegrationShaderPrograms::Ready(
       return win->GetShaderCache()->ReadyShaderProgram(it->Program);
     }
   }
-  // Room first (see above).
+  // Room first (Trim unbinds the bound program).
   this->Trim(win, static_cast<size_t>(this->Capacity - 1));
   vtkSmartPointer<vtkShaderProgram> program = this->Compile(win, vs, fs);
   if (!program)
@@ -108,9 +107,20 @@ void vtkPreIntegrationShaderPrograms::SetCapacity(int capacity)
 //------------------------------------------------------------------------------
 void vtkPreIntegrationShaderPrograms::Trim(vtkWindow* win, size_t count)
 {
+  if (this->Entries.size() <= count)
+  {
+    return;
+  }
+  // vtkShaderProgram::ReleaseGraphicsResources unbinds whatever program is bound
+  // (glUseProgram(0)): unbound through the cache first, so that it binds the next one
+  // again rather than take it as still bound.
+  vtkOpenGLRenderWindow* glWin = vtkOpenGLRenderWindow::SafeDownCast(win);
+  if (glWin && glWin->GetShaderCache())
+  {
+    glWin->GetShaderCache()->ReleaseCurrentShader();
+  }
   while (this->Entries.size() > count)
   {
-    // (clears the window cache's record of the bound program when it is this one)
     this->Entries.back().Program->ReleaseGraphicsResources(win);
     this->Entries.pop_back();
   }
