@@ -9,6 +9,7 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
+#include "vtkVersionMacros.h"
 
 #include <algorithm>
 #include <functional>
@@ -26,7 +27,12 @@ public:
   unsigned int Declare(std::string& vs, std::string& fs)
   {
     std::string gs;
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0) // (tessellation shaders added)
+    std::string tcs, tes;
+    return this->ReplaceShaderValues(vs, fs, gs, tcs, tes);
+#else
     return this->ReplaceShaderValues(vs, fs, gs);
+#endif
   }
 
 protected:
