@@ -20,6 +20,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationEmptySpace
   ${_rendering}/vtkPreIntegrationGradientTexture
   ${_rendering}/vtkPreIntegrationMask
+  ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading
   ${_rendering}/vtkPreIntegrationSlabPasses
   ${_rendering}/vtkPreIntegrationSlabShaders
