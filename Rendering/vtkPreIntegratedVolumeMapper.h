@@ -361,12 +361,9 @@ public:
   ///@}
 
   ///@{
-  /**
-   * The slab passes' shader programs, one per combination of the settings that change
-   * their code, are kept by the mapper, not the window's shader cache (which keeps every
-   * program until the window is released): at most MaximumShaderPrograms (default 24,
-   * at least 1; llvmpipe: ~2 MB each), the least recently used released beyond it.
-   */
+  /// The slab passes' shader programs (one per combination of the settings in their code)
+  /// are the mapper's: at most MaximumShaderPrograms (default 24, at least 1), the least
+  /// recently used released beyond it (docs/mapper.md "Resources").
   void SetMaximumShaderPrograms(int n);
   int GetMaximumShaderPrograms();
   /// Programs kept now; how many were compiled (each evicted one compiled again counts).
@@ -467,14 +464,11 @@ public:
   enum VectorModeType { DISABLED = -1, MAGNITUDE = 0, COMPONENT = 1 };
 
   /**
-   * 1 when this mapper can render with window and property: an OpenGL render window
-   * with a 3.2 (core) or later context (a window not yet initialised is probed with
-   * vtkOpenGLRenderWindow::SupportsOpenGL, without touching it) and, when an input is
-   * connected, scalars this mapper renders with property and the vector mode (one
-   * component; several, rendered by magnitude, by one component, or independent with one
-   * visible: docs/mapper.md "Components"; the input is updated to know). 0 otherwise. The
-   * property's shading, blend and gradient settings never make it 0: what is not
-   * supported is warned at render time and ignored.
+   * 1 when this mapper can render with window and property: an OpenGL 3.2 (core) or later
+   * context (a window not yet initialised is probed with SupportsOpenGL, untouched) and,
+   * with an input (updated to know), scalars it renders with property and the vector
+   * mode (docs/mapper.md "Components"). 0 otherwise. Shading, blend and gradient settings
+   * never make it 0: what is not supported is warned at render time.
    */
   virtual int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property);
 
@@ -588,15 +582,9 @@ public:
   void SetInterpolationModeToLinear() { this->SetInterpolationMode(VTK_LINEAR_INTERPOLATION); }
   /// SetInterpolationMode(VTK_CUBIC_INTERPOLATION).
   void SetInterpolationModeToCubic() { this->SetInterpolationMode(VTK_CUBIC_INTERPOLATION); }
-  /**
-   * vtkSmartVolumeMapper: how multi-component scalars are rendered. DISABLED (the
-   * default): as they are (independent components, see docs/mapper.md "Components");
-   * MAGNITUDE: |v| of each tuple with the functions of property slot 0; COMPONENT:
-   * component VectorComponent with slot 0's colour, opacity and gradient opacity (as
-   * vtkSmartVolumeMapper, which copies them into that slot, renders it) and that slot's
-   * unit distance and material. One-component scalars render as they are in every mode.
-   * The property is not changed (vtkSmartVolumeMapper changes its weights and slots).
-   */
+  /// vtkSmartVolumeMapper: multi-component scalars as they are (DISABLED, the default),
+  /// by magnitude (MAGNITUDE) or by one component (COMPONENT) as vtkSmartVolumeMapper
+  /// renders them, the property unchanged (docs/mapper.md "Components").
   void SetVectorMode(int mode);
   /// The vector mode set (default DISABLED).
   vtkGetMacro(VectorMode, int);
