@@ -118,6 +118,19 @@ def ours(made, **settings):
     return make
 
 
+def ours_with_events(made, **settings):
+    """A factory of our mapper (GL errors checked, each K=V calling SetK(V)); made receives
+    (mapper, its Events) of each one made."""
+    def make():
+        m = Mapper()
+        m.CheckGLErrorsOn()
+        for k, v in settings.items():
+            getattr(m, "Set" + k)(v)
+        made.append((m, Events(m)))
+        return m
+    return make
+
+
 def lit(img):
     return int((img.max(axis=2) > 4).sum())
 

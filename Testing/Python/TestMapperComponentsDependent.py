@@ -26,8 +26,8 @@ from vtk.util import numpy_support
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper as Mapper
-from TestMapperCompatibility import Events
 from TestMapperComponents import lit, remapped, with_image
+from TestMapperComponents import ours_with_events as ours
 
 FINE = 0.05
 LIMIT = 45.0
@@ -91,17 +91,6 @@ def rgba_scene(kind, tf="smooth"):
     prop.SetScalarOpacity(otf)
     prop.SetScalarOpacityUnitDistance(3, 1.5)
     return with_image(scene, image, prop)
-
-
-def ours(made, **settings):
-    def make():
-        m = Mapper()
-        m.CheckGLErrorsOn()
-        for k, v in settings.items():
-            getattr(m, "Set" + k)(v)
-        made.append((m, Events(m)))
-        return m
-    return make
 
 
 def main():

@@ -26,8 +26,8 @@ import vtk
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper as Mapper
-from TestMapperCompatibility import Events
 from TestMapperComponents import lit, remapped, three_components, with_image
+from TestMapperComponents import ours_with_events as ours
 
 FINE = 0.05
 LIMITS = {"smooth": 50.0, "sharp": 40.0, "three": 45.0, "nearest": 40.0, "clipped": 45.0}
@@ -56,17 +56,6 @@ def mixed_property(base, weights, units=(1.5, 1.0, 1.0)):
         prop.SetComponentWeight(slot, weights[slot])
         prop.SetScalarOpacityUnitDistance(slot, units[slot])
     return prop
-
-
-def ours(made, **settings):
-    def make():
-        m = Mapper()
-        m.CheckGLErrorsOn()
-        for k, v in settings.items():
-            getattr(m, "Set" + k)(v)
-        made.append((m, Events(m)))
-        return m
-    return make
 
 
 def main():

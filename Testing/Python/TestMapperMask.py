@@ -18,8 +18,7 @@ from vtk.util import numpy_support
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper as Mapper
-from TestMapperCompatibility import Events
-from TestMapperComponents import lit, with_image
+from TestMapperComponents import lit, ours_with_events, with_image
 
 FINE = 0.05
 LIMIT = 45.0
@@ -42,16 +41,9 @@ def mask_image(image, half_axis=0, radius=0.3):
 
 
 def ours(made, mask, **settings):
-    def make():
-        m = Mapper()
-        m.CheckGLErrorsOn()
-        m.SetMaskTypeToBinary()
-        m.SetMaskInput(mask)
-        for k, v in settings.items():
-            getattr(m, "Set" + k)(v)
-        made.append((m, Events(m)))
-        return m
-    return make
+    """Our mapper with a binary mask (settings may change its type)."""
+    return ours_with_events(made, **dict(dict(MaskType=Mapper.BinaryMaskType, MaskInput=mask),
+                                         **settings))
 
 
 def vtk_fine(mask, **settings):

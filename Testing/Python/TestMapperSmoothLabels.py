@@ -21,7 +21,7 @@ from vtk.util import numpy_support
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper as Mapper
-from TestMapperCompatibility import Events
+from TestMapperComponents import ours_with_events as ours
 from TestMapperNearestLabels import green, label_property, label_volume
 
 LIMIT_REFERENCE = 40.0
@@ -57,17 +57,6 @@ def sphere_property(step):
     prop.SetColor(ctf)
     prop.SetInterpolationTypeToLinear() if step else prop.SetInterpolationTypeToNearest()
     return prop
-
-
-def ours(made, **settings):
-    def make():
-        m = Mapper()
-        m.CheckGLErrorsOn()
-        for k, v in settings.items():
-            getattr(m, "Set" + k)(v)
-        made.append((m, Events(m)))
-        return m
-    return make
 
 
 def main():

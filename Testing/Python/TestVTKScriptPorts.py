@@ -46,6 +46,20 @@ def offscreen_window(w, h):
     return win
 
 
+def volume_window(mapper, prop, w, h):
+    """A vtkVolume of mapper and prop in a renderer of an offscreen w x h window, the
+    camera reset to it: (window, renderer, volume)."""
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    win = offscreen_window(w, h)
+    ren = vtk.vtkRenderer()
+    win.AddRenderer(ren)
+    ren.AddVolume(volume)
+    ren.ResetCamera()
+    return win, ren, volume
+
+
 def model_transform(cls, settle, on_volume=False):
     """TestGPURayCastModelTransformMatrix.cxx: RTAnalytic data selected as a point field
     array, AutoAdjustSampleDistancesOn, the camera turned by its ModelTransformMatrix.
@@ -369,14 +383,7 @@ def jittering(cls, settle):
     prop.SetScalarOpacity(opacity)
     prop.SetInterpolationTypeToLinear()
     prop.ShadeOff()
-    volume = vtk.vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    win = offscreen_window(160, 160)
-    ren = vtk.vtkRenderer()
-    win.AddRenderer(ren)
-    ren.AddVolume(volume)
-    ren.ResetCamera()
+    win, ren, volume = volume_window(mapper, prop, 160, 160)
     ren.GetActiveCamera().SetPosition(115.539, 5.50485, 89.8544)
     ren.GetActiveCamera().SetFocalPoint(32.0598, 26.5308, 28.0257)
     ren.ResetCameraClippingRange()
@@ -403,14 +410,7 @@ def mip(cls, settle):
     prop.SetColor(ctf)
     prop.SetScalarOpacity(otf)
     prop.SetInterpolationTypeToLinear()
-    volume = vtk.vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    win = offscreen_window(160, 160)
-    ren = vtk.vtkRenderer()
-    win.AddRenderer(ren)
-    ren.AddVolume(volume)
-    ren.ResetCamera()
+    win, ren, volume = volume_window(mapper, prop, 160, 160)
     win.Render()
     return win, [src, mapper, volume, ren]
 
@@ -575,14 +575,7 @@ def two_components_dependent(cls, settle):
     prop.SetInterpolationTypeToLinear()
     prop.SetColor(ctf)
     prop.SetScalarOpacity(otf)
-    volume = vtk.vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    win = offscreen_window(301, 300)
-    ren = vtk.vtkRenderer()
-    win.AddRenderer(ren)
-    ren.AddVolume(volume)
-    ren.ResetCamera()
+    win, ren, volume = volume_window(mapper, prop, 301, 300)
     win.Render()
     return win, [image, mapper, prop, ctf, otf, volume, ren]
 
@@ -619,14 +612,7 @@ def composite_binary_mask(cls, settle):
     prop.SetScalarOpacity(otf)
     prop.SetInterpolationTypeToLinear()
     prop.ShadeOn()
-    volume = vtk.vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    win = offscreen_window(200, 200)
-    ren = vtk.vtkRenderer()
-    win.AddRenderer(ren)
-    ren.AddVolume(volume)
-    ren.ResetCamera()
+    win, ren, volume = volume_window(mapper, prop, 200, 200)
     ren.GetActiveCamera().Azimuth(-40)
     ren.GetActiveCamera().Elevation(20)
     ren.ResetCameraClippingRange()
