@@ -29,11 +29,17 @@ set(_preint_vtk_components
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
   RenderingFreeType RenderingAnnotation InteractionStyle ImagingCore ImagingSources
   ImagingGeneral ImagingColor IOImage IOXML IOLegacy FiltersCore FiltersGeneral FiltersSources
-  TestingCore TestingRendering glew opengl)
+  TestingCore TestingRendering)
 if (PREINTEGRATION_WRAP_PYTHON)
   list(APPEND _preint_vtk_components Python WrappingPythonCore)
 endif ()
-find_package(VTK 9.1 REQUIRED COMPONENTS ${_preint_vtk_components})
+# The OpenGL loader: VTK::glew and VTK::opengl up to 9.3, VTK::glad from 9.4 on (see
+# Rendering/vtkPreIntegrationGL.h); whichever this VTK has (vtk.module's OPTIONAL_DEPENDS).
+find_package(VTK 9.1 REQUIRED COMPONENTS ${_preint_vtk_components}
+  OPTIONAL_COMPONENTS glew opengl glad)
+if (NOT TARGET VTK::glad AND NOT TARGET VTK::glew)
+  message(FATAL_ERROR "PreIntegration: VTK ${VTK_VERSION} has neither VTK::glad nor VTK::glew")
+endif ()
 message(STATUS "PreIntegration: building against VTK ${VTK_VERSION}")
 
 # OpenImageIO backs vtkOIIOImageStackReader (2D image stacks). It is ON by default and a

@@ -45,6 +45,7 @@ set(private_headers
   ${_filters}/vtkPreIntegrationTableInternals.h
   ${_rendering}/vtkPreIntegratedVolumeMapperInternals.h
   ${_rendering}/vtkPreIntegrationAbandon.h
+  ${_rendering}/vtkPreIntegrationGL.h
   ${_rendering}/vtkPreIntegrationFrame.h)
 
 if (PREINTEGRATION_USE_OPENIMAGEIO)

@@ -12,7 +12,7 @@
 #include "vtkContourValues.h"
 #include "vtkImageData.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <algorithm>
 #include <string>

@@ -8,7 +8,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <algorithm>
 #include <string>

@@ -14,7 +14,7 @@
 #include "vtkPreIntegrationTerminationFS.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <algorithm>
 #include <cmath>

@@ -15,7 +15,7 @@
 #include "vtkTextureObject.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <vector>
 

@@ -14,7 +14,7 @@
 #include "vtkPreIntegrationFrame.h"
 #include "vtkShaderProgram.h"
 #include "vtkType.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <algorithm>
 #include <cmath>

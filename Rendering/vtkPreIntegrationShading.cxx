@@ -19,7 +19,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <cmath>
 

@@ -17,7 +17,7 @@
 #include "vtkPreIntegrationSlicer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 #include "vtkPreIntegrationTable.h"
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <algorithm>
 #include <cmath>

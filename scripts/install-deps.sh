@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs, only those missing (idempotent,
-# non-interactive). Uses sudo when not root.
+# non-interactive). Uses sudo when not root. Extra package names given as arguments are
+# added to the list (scripts/build-vtk.sh: libosmesa6-dev python3-dev git).
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri mesa-utils
   python3-numpy python3-scipy python3-matplotlib
   libopenimageio-dev openimageio-tools python3-openimageio
+  "$@"
 )
 
 missing=()

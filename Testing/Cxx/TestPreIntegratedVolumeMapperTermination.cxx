@@ -12,7 +12,7 @@
 
 #include "vtkContourValues.h"
 #include "vtkPlane.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <cstdio>
 #include <functional>
