@@ -42,6 +42,27 @@ if (NOT TARGET VTK::glad AND NOT TARGET VTK::glew)
 endif ()
 message(STATUS "PreIntegration: building against VTK ${VTK_VERSION}")
 
+# This VTK's Python package (VTK_PREFIX_PATH/VTK_PYTHONPATH, from VTK's CMake package), for
+# the tests and preint-render; empty where the interpreter finds it already (Debian's VTK
+# in /usr/lib/python3/dist-packages), a site-packages to add for a VTK built elsewhere
+# (scripts/build-vtk.sh).
+set(PREINTEGRATION_VTK_PYTHONPATH "")
+if (PREINTEGRATION_WRAP_PYTHON AND VTK_PYTHONPATH)
+  set(_preint_vtk_site "${VTK_PYTHONPATH}")
+  if (NOT IS_ABSOLUTE "${_preint_vtk_site}")
+    set(_preint_vtk_site "${VTK_PREFIX_PATH}/${_preint_vtk_site}")
+  endif ()
+  execute_process(
+    COMMAND "${Python3_EXECUTABLE}" -c
+      "import os, sys; print(int(os.path.realpath(sys.argv[1]) in map(os.path.realpath, sys.path)))"
+      "${_preint_vtk_site}"
+    OUTPUT_VARIABLE _preint_vtk_site_known OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if (EXISTS "${_preint_vtk_site}/vtkmodules" AND NOT _preint_vtk_site_known STREQUAL "1")
+    set(PREINTEGRATION_VTK_PYTHONPATH "${_preint_vtk_site}")
+    message(STATUS "PreIntegration: VTK's Python package in ${PREINTEGRATION_VTK_PYTHONPATH}")
+  endif ()
+endif ()
+
 # OpenImageIO backs vtkOIIOImageStackReader (2D image stacks). It is ON by default and a
 # missing OIIO is a configure error, not a silent drop of the reader; configure with
 # -DPREINTEGRATION_USE_OPENIMAGEIO=OFF to build the rest of the module without it.
@@ -84,6 +105,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 # Installed binaries find the module library (and the Python extension finds it
 # from <prefix>/lib/python3/dist-packages/preintegration).
 set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../../${CMAKE_INSTALL_LIBDIR}")
+# ... and VTK's libraries where they are not in a system directory (a VTK built with
+# scripts/build-vtk.sh): without it the installed library would not find them.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 # Baselines are plain PNGs kept in the source tree; ExternalData links them in place.
 set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects" CACHE STRING "")

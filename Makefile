@@ -5,6 +5,8 @@
 #   make docs     HTML API documentation (Doxygen) in build/docs/html (not part of the tests)
 #   make paraview-plugin  the ParaView 5.11 plugin in build/paraview (installs ParaView)
 #   make install PREFIX=/some/prefix  (the plugin too, when it is built)
+#   make vtk-osmesa       build VTK 9.7.0 headless (OSMesa) into the cache (scripts/build-vtk.sh)
+#   make test-vtk-osmesa  the module and every test against it, without X (build-vtk-osmesa/)
 BUILD   ?= build
 PREFIX  ?= /usr/local
 PYTHON  ?= /usr/bin/python3
@@ -19,7 +21,8 @@ export PREINTEGRATION_PV_BUILD := $(abspath $(PVBUILD))
 
 export PYTHONPATH := $(CURDIR)/$(BUILD)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-.PHONY: all deps configure build test demo bench docs install clean paraview-plugin
+.PHONY: all deps configure build test demo bench docs install clean paraview-plugin \
+  vtk-osmesa test-vtk-osmesa
 
 all: build
 
@@ -39,6 +42,23 @@ test: deps
 	@$(MAKE) --no-print-directory build
 	@$(MAKE) --no-print-directory paraview-plugin PV_SETUP_ARGS=--soft
 	cd $(BUILD) && $(XVFB) ctest --output-on-failure -j $(JOBS)
+
+# VTK 9.7.0 without X: OSMesa render windows, Python for $(PYTHON), the modules the project
+# uses (scripts/build-vtk.sh; 1-2 hours on 2 cores the first time, then reused from
+# $${PREINTEGRATION_CACHE:-$$HOME/.cache/preintegration}). VTK_SOURCE_DIR=/path/to/vtk for a
+# local source tree (else it clones tag v9.7.0). Not part of `make test` (CI).
+VTK_OSMESA_BUILD ?= build-vtk-osmesa
+vtk-osmesa:
+	PYTHON=$(PYTHON) scripts/build-vtk.sh
+
+# The module against that VTK in $(VTK_OSMESA_BUILD)/, then the whole ctest suite with no
+# X server at all (DISPLAY unset; no Xvfb).
+test-vtk-osmesa: deps vtk-osmesa
+	cmake -S . -B $(VTK_OSMESA_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DPython3_EXECUTABLE=$(PYTHON) -DVTK_DIR=$$(PYTHON=$(PYTHON) scripts/build-vtk.sh --print-vtk-dir) \
+	  $(CMAKE_ARGS)
+	cmake --build $(VTK_OSMESA_BUILD) -j $(JOBS)
+	cd $(VTK_OSMESA_BUILD) && env -u DISPLAY -u PYTHONPATH ctest --output-on-failure -j $(JOBS)
 
 # ParaView (Debian's paraview, paraview-dev; python3-paraview unpacked, not installed:
 # it conflicts with python3-vtk9) and the plugin, built through ParaView/pv-run.

@@ -3,7 +3,14 @@ add_subdirectory(Cxx)
 if (PREINTEGRATION_WRAP_PYTHON)
   add_subdirectory(Python)
   # The ParaView plugin's tests (ParaView/Testing; skipped where ParaView is not set up).
-  add_subdirectory("${CMAKE_SOURCE_DIR}/ParaView/Testing" "${CMAKE_CURRENT_BINARY_DIR}/ParaView")
+  # The plugin is built against ParaView 5.11's own VTK, not this one: its tests belong to
+  # the build against Debian's VTK 9.1 (make test), not to one against another VTK.
+  if (VTK_VERSION VERSION_LESS 9.2)
+    add_subdirectory("${CMAKE_SOURCE_DIR}/ParaView/Testing" "${CMAKE_CURRENT_BINARY_DIR}/ParaView")
+  else ()
+    message(STATUS "PreIntegration: the ParaView tests are not registered with VTK "
+      "${VTK_VERSION} (the plugin builds against ParaView's VTK; make test runs them)")
+  endif ()
 endif ()
 add_subdirectory(Install)
 

@@ -13,8 +13,9 @@
 # $CACHE/src/vtk-<version>, cloned from VTK_GIT_URL at tag v<version> when missing (needs
 # the network). The source's own version (CMake/vtkVersion.cmake) must match.
 #
-# Usage: scripts/build-vtk.sh            build (or reuse), print VTK_DIR
-#        scripts/build-vtk.sh --print-dir   print the cache directory only (no build)
+# Usage: scripts/build-vtk.sh                  build (or reuse), print VTK_DIR
+#        scripts/build-vtk.sh --print-dir        print the cache directory only (no build)
+#        scripts/build-vtk.sh --print-vtk-dir    print VTK_DIR only (no build)
 # Environment: VTK_VERSION (9.7.0), VTK_SOURCE_DIR, VTK_GIT_URL, PREINTEGRATION_CACHE,
 #              VTK_JOBS (2), VTK_NICE (19), PYTHON (/usr/bin/python3), VTK_SKIP_DEPS=1.
 set -euo pipefail
@@ -75,10 +76,12 @@ hash="$(printf '%s' "$hash_input" | sha1sum | cut -c1-10)"
 dir="$CACHE/vtk-$VTK_VERSION-osmesa-$hash"
 vtk_dir="$dir/install/lib/cmake/vtk-${VTK_VERSION%.*}"
 
-if [ "${1:-}" = "--print-dir" ]; then
-  echo "$dir"
-  exit 0
-fi
+case "${1:-}" in
+  --print-dir) echo "$dir"; exit 0 ;;
+  --print-vtk-dir) echo "$vtk_dir"; exit 0 ;;
+  "") ;;
+  *) echo "usage: $0 [--print-dir | --print-vtk-dir]" >&2; exit 2 ;;
+esac
 
 if [ -f "$dir/BUILD-INFO" ] && [ -f "$vtk_dir/vtk-config.cmake" ]; then
   echo "build-vtk: reusing $dir"

@@ -11,6 +11,8 @@ add_test(NAME PreIntegration-InstallTree
     "-DPYTHON=${Python3_EXECUTABLE}"
     "-DPYTHON_DESTINATION=${PREINTEGRATION_PYTHON_DESTINATION}"
     "-DWITH_PYTHON=${PREINTEGRATION_WRAP_PYTHON}"
+    "-DVTK_DIR=${VTK_DIR}"
+    "-DVTK_PYTHONPATH=${PREINTEGRATION_VTK_PYTHONPATH}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstallTree.cmake")
 set_tests_properties(PreIntegration-InstallTree PROPERTIES
   LABELS "PreIntegration;Install"

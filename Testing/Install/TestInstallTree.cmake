@@ -32,6 +32,14 @@ file(STRINGS "${consumer}/CMakeCache.txt" found REGEX "^PreIntegration_DIR:")
 if (NOT found MATCHES "${prefix}")
   message(FATAL_ERROR "PreIntegration was not found in the prefix: ${found}")
 endif ()
+# ... and it finds the VTK the module was built against by itself (no VTK_DIR given).
+file(STRINGS "${consumer}/CMakeCache.txt" found REGEX "^VTK_DIR:")
+string(REGEX REPLACE "^VTK_DIR:[A-Z]+=" "" found "${found}")
+get_filename_component(found "${found}" REALPATH)
+get_filename_component(want "${VTK_DIR}" REALPATH)
+if (NOT found STREQUAL want)
+  message(FATAL_ERROR "the consumer found VTK in ${found}, not the module's ${want}")
+endif ()
 run("build the consumer" "${CMAKE_COMMAND}" --build "${consumer}")
 run("run the consumer" "${consumer}/PreIntegrationTableExample")
 message("${run_output}")
@@ -47,8 +55,13 @@ if (LDD)
 endif ()
 
 if (WITH_PYTHON)
+  # A VTK outside the interpreter's path (scripts/build-vtk.sh) is added after the prefix.
+  set(vtk_pythonpath "")
+  if (VTK_PYTHONPATH)
+    set(vtk_pythonpath ":${VTK_PYTHONPATH}")
+  endif ()
   run("import the installed Python package" "${CMAKE_COMMAND}" -E env
-    "PYTHONPATH=${prefix}/${PYTHON_DESTINATION}" "${PYTHON}" -c
+    "PYTHONPATH=${prefix}/${PYTHON_DESTINATION}${vtk_pythonpath}" "${PYTHON}" -c
     "import os, sys, vtk, preintegration\nfrom preintegration import vtkPreIntegrationTable\nassert os.path.realpath(preintegration.__file__).startswith(os.path.realpath(sys.argv[1])), preintegration.__file__\nt = vtkPreIntegrationTable()\np = vtk.vtkVolumeProperty()\nt.SetVolumeProperty(p)\nt.Update()\nassert t.GetOutput().GetDimensions() == (256, 256, 1)\nfrom preintegration import reference\nassert os.path.realpath(reference.__file__).startswith(os.path.realpath(sys.argv[1])), reference.__file__\nassert reference.psnr(reference.to_uint8([[[0.5, 0.5, 0.5]]]), [[[0.5, 0.5, 0.5]]]) > 40\nprint('installed package', preintegration.__file__)"
     "${prefix}")
   message("${run_output}")

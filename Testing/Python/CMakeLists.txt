@@ -4,6 +4,12 @@
 set(PREINTEGRATION_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE FILEPATH
   "Python used to run the Python tests")
 
+# With a VTK built elsewhere (scripts/build-vtk.sh) its site-packages follows on PYTHONPATH.
+set(_preint_vtk_pythonpath "")
+if (PREINTEGRATION_VTK_PYTHONPATH)
+  set(_preint_vtk_pythonpath ":${PREINTEGRATION_VTK_PYTHONPATH}")
+endif ()
+
 # preint_add_python_test(<name> <script> [args...]): runs Testing/Python/<script>.
 # Scripts get PREINTEGRATION_BASELINE_DIR and PREINTEGRATION_TEMP_DIR in the environment.
 function (preint_add_python_test name script)
@@ -11,7 +17,7 @@ function (preint_add_python_test name script)
     COMMAND "${PREINTEGRATION_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${script}" ${ARGN}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties("PreIntegrationPython-${name}" PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PREINTEGRATION_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR};PREINTEGRATION_BASELINE_DIR=${CMAKE_SOURCE_DIR}/Testing/Data/Baseline;PREINTEGRATION_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PREINTEGRATION_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}${_preint_vtk_pythonpath};PREINTEGRATION_BASELINE_DIR=${CMAKE_SOURCE_DIR}/Testing/Data/Baseline;PREINTEGRATION_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary"
     LABELS "PreIntegration;Python")
 endfunction ()
 

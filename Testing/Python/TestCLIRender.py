@@ -1,7 +1,8 @@
 """preint-render end to end: a PNG stack written here in (pattern, --range, directory, list
 of files), a PNG out; its content; pre vs post against a finely sampled reference; --compare;
 progress and timing output; the default output name; no X display (runs itself under
-xvfb-run). (The camera options: TestCLICamera.py.)"""
+xvfb-run with an X11 VTK, directly with a headless one). (The camera options:
+TestCLICamera.py.)"""
 import json
 import os
 import shutil
@@ -109,8 +110,27 @@ check(np.array_equal(plain[:, :w], renders[("post", 1)]) and
 C.run_ok([os.path.dirname(pattern)] + common, cwd=work)
 check(os.path.isfile(os.path.join(work, "stack.png")), "no default output stack.png")
 
-# 6. Without an X display, it runs itself under xvfb-run (Debian's VTK needs X).
-if shutil.which("xvfb-run"):
+# 6. Without an X display: with Debian's VTK (X11 only) it runs itself under xvfb-run; with a
+# headless VTK (OSMesa, scripts/build-vtk.sh) it renders directly and never calls xvfb-run
+# (a PATH whose only xvfb-run fails proves it).
+from vtkmodules.vtkRenderingCore import vtkRenderWindow  # noqa: E402
+import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401 (the render window factory)
+
+window_class = vtkRenderWindow().GetClassName()
+if "XOpenGL" not in window_class:
+    fake_bin = os.path.join(work, "fake-bin")
+    os.makedirs(fake_bin, exist_ok=True)
+    with open(os.path.join(fake_bin, "xvfb-run"), "w") as f:
+        f.write("#!/bin/sh\necho 'xvfb-run called' >&2\nexit 99\n")
+    os.chmod(os.path.join(fake_bin, "xvfb-run"), 0o755)
+    env = C.clean_env()
+    env.pop("DISPLAY", None)
+    env["PATH"] = fake_bin + os.pathsep + env.get("PATH", "")
+    r = C.run_ok([pattern, "-o", out("nodisplay.png")] + common, env=env)
+    check("xvfb-run called" not in r.stderr, "%s: xvfb-run was called" % window_class)
+    check(np.array_equal(C.read_png8(out("nodisplay.png")), picture),
+          "the picture without DISPLAY (%s) differs" % window_class)
+elif shutil.which("xvfb-run"):
     env = C.clean_env()
     env.pop("DISPLAY", None)
     r = C.run_ok([pattern, "-o", out("nodisplay.png")] + common, env=env)
