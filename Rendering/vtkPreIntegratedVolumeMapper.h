@@ -43,13 +43,12 @@
  * (SkipEmptySpace) and back-sample reuse (ReuseBackSamples); AutoAdjustSampleDistances
  * for interactive renders; SamplesPerSlab for pre-integrated sub-slabs.
  *
- * Limits: the whole volume is one 3D texture (no bricking of the upload, so its size is
- * bounded by GL_MAX_3D_TEXTURE_SIZE and graphics memory); at most 16384 slices per frame
- * (the spacing is raised beyond, with a warning); at most 6 clipping planes; empty-space
- * bounds need GL_ARB_shader_stencil_export and GL_ARB_shader_image_load_store, back-sample
- * reuse GL_EXT_shader_framebuffer_fetch (each is skipped without them). The GL objects live
- * in one render window at a time: moving the mapper to another window releases them in
- * the first one.
+ * Limits: at most 16384 slices per frame (the spacing is raised beyond, with a warning); at
+ * most 6 clipping planes; empty-space bounds need GL_ARB_shader_stencil_export and
+ * GL_ARB_shader_image_load_store, back-sample reuse GL_EXT_shader_framebuffer_fetch (each
+ * is skipped without them). The GL objects live in one render window at a time: moving
+ * the mapper to another window releases them in the first one. Builds against VTK 9.1
+ * to 9.7 (the API differences are guarded with VTK_VERSION_CHECK).
  *
  * The implementation is split by job into private classes (see
  * vtkPreIntegratedVolumeMapperInternals.h): frame set-up, slicing
@@ -61,6 +60,7 @@
 #define vtkPreIntegratedVolumeMapper_h
 
 #include "vtkPreIntegrationModule.h" // For export macro
+#include "vtkVersionMacros.h"         // For VTK_VERSION_CHECK (RenderModes)
 #include "vtkVolumeMapper.h"
 
 #include <memory> // For std::unique_ptr
@@ -422,20 +422,30 @@ public:
    * method has the same name and signature and does the corresponding thing, or is
    * accepted, kept (Get returns what was set, PrintSelf prints it) and has no effect
    * because it does not apply to slicing; where VTK's picture would change with the
-   * value set, the first render warns once that it is not applied (never silently).
-   * docs/mapper.md, "Compatibility with VTK's mappers", lists every method.
+   * value set, the first render warns once that it is not applied (never silently). The
+   * boolean settings have VTK's On() / Off() forms. docs/mapper.md, "Compatibility with
+   * VTK's mappers", lists every method.
    */
 
-  /// The values of RequestedRenderMode and GetLastUsedRenderMode (vtkSmartVolumeMapper's).
+  /// The values of RequestedRenderMode and GetLastUsedRenderMode: vtkSmartVolumeMapper's,
+  /// which VTK 9.4 renumbered (AnariRenderMode took 4).
   enum RenderModes
   {
     DefaultRenderMode = 0,
     RayCastRenderMode = 1,
     GPURenderMode = 2,
     OSPRayRenderMode = 3,
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+    AnariRenderMode = 4,
+    UndefinedRenderMode = 5,
+    InvalidRenderMode = 6
+#else
     UndefinedRenderMode = 4,
     InvalidRenderMode = 5
+#endif
   };
+  /// The values of LowResMode (vtkSmartVolumeMapper's, VTK 9.3 on).
+  enum LowResModeType { LowResModeDisabled = 0, LowResModeResample = 1 };
   /// The values of MaskType (vtkGPUVolumeRayCastMapper's).
   enum MaskTypes { BinaryMaskType = 0, LabelMapMaskType = 1 };
   /// The values of ColorRangeType and the other range types (vtkGPUVolumeRayCastMapper's).
@@ -453,9 +463,9 @@ public:
    */
   virtual int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property);
 
-  /// vtkSmartVolumeMapper: sets the requested render mode (Default, RayCast, GPU or
-  /// OSPRay; other values are refused with an error). This mapper always renders with
-  /// OpenGL: RayCast and OSPRay are warned once at render time and render as GPU.
+  /// vtkSmartVolumeMapper: sets the requested render mode (Default, RayCast, GPU, OSPRay or,
+  /// VTK 9.4 on, Anari; other values are refused with an error). This mapper always renders
+  /// with OpenGL: RayCast, OSPRay and Anari are warned once at render time, render as GPU.
   void SetRequestedRenderMode(int mode);
   /// Requests DefaultRenderMode.
   void SetRequestedRenderModeToDefault() { this->SetRequestedRenderMode(DefaultRenderMode); }
@@ -465,6 +475,10 @@ public:
   void SetRequestedRenderModeToGPU() { this->SetRequestedRenderMode(GPURenderMode); }
   /// Requests OSPRayRenderMode (OpenGL here, with a warning).
   void SetRequestedRenderModeToOSPRay() { this->SetRequestedRenderMode(OSPRayRenderMode); }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  /// Requests AnariRenderMode (OpenGL here, with a warning).
+  void SetRequestedRenderModeToAnari() { this->SetRequestedRenderMode(AnariRenderMode); }
+#endif
   /// The requested render mode (default DefaultRenderMode).
   vtkGetMacro(RequestedRenderMode, int);
   /// UndefinedRenderMode before the first render, GPURenderMode after a render that
@@ -476,7 +490,6 @@ public:
   vtkSetClampMacro(UseJittering, vtkTypeBool, 0, 1);
   /// Whether jittering was requested (default off, as in VTK).
   vtkGetMacro(UseJittering, vtkTypeBool);
-  /// UseJitteringOn() / UseJitteringOff().
   vtkBooleanMacro(UseJittering, vtkTypeBool);
 
   /// When on, the slice spacing is VTK's spacing-adjusted sample distance
@@ -485,7 +498,6 @@ public:
   vtkSetClampMacro(LockSampleDistanceToInputSpacing, vtkTypeBool, 0, 1);
   /// Whether the spacing follows the input spacing (default off).
   vtkGetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
-  /// LockSampleDistanceToInputSpacingOn() / LockSampleDistanceToInputSpacingOff().
   vtkBooleanMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
 
   /// One ray per ImageSampleDistance pixels in VTK: not applicable, every pixel is drawn.
@@ -546,7 +558,6 @@ public:
   vtkSetClampMacro(InteractiveAdjustSampleDistances, vtkTypeBool, 0, 1);
   /// Whether the interactive adjustment was requested (default off).
   vtkGetMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
-  /// InteractiveAdjustSampleDistancesOn() / InteractiveAdjustSampleDistancesOff().
   vtkBooleanMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
   /// vtkSmartVolumeMapper's resampling filter interpolation (used when it downsamples the
   /// data): kept, no effect (never resampled). Default cubic, as in VTK. The volume
@@ -581,17 +592,22 @@ public:
   vtkSetClampMacro(UseDepthPass, vtkTypeBool, 0, 1);
   /// Whether the depth pass was requested (default off).
   vtkGetMacro(UseDepthPass, vtkTypeBool);
-  /// UseDepthPassOn() / UseDepthPassOff().
   vtkBooleanMacro(UseDepthPass, vtkTypeBool);
-  /// The depth pass's contour values (owned by the mapper; kept, see UseDepthPass).
+  /// The depth pass's contour values (kept, see UseDepthPass; Set keeps the object given).
   vtkContourValues* GetDepthPassContourValues();
+  void SetDepthPassContourValues(vtkContourValues* values);
+
+  /// vtkSmartVolumeMapper's LowResModeResample (VTK 9.3 on; resamples a volume beyond the
+  /// memory budget): not applied, bricks draw it whole. Kept; Resample: a one-time warning.
+  vtkSetClampMacro(LowResMode, int, LowResModeDisabled, LowResModeResample);
+  /// The low-resolution mode set (default LowResModeDisabled).
+  vtkGetMacro(LowResMode, int);
 
   /// VTK renders into images instead of the window when on: not supported. Kept; on: the
   /// volume is still drawn into the window, with a one-time warning.
   vtkSetMacro(RenderToImage, vtkTypeBool);
   /// Whether rendering to images was requested (default off).
   vtkGetMacro(RenderToImage, vtkTypeBool);
-  /// RenderToImageOn() / RenderToImageOff().
   vtkBooleanMacro(RenderToImage, vtkTypeBool);
   /// The depth image's scalar type of RenderToImage: kept, no effect.
   vtkSetMacro(DepthImageScalarType, int);
@@ -613,7 +629,6 @@ public:
   vtkSetMacro(ClampDepthToBackface, vtkTypeBool);
   /// Whether depth clamping was requested (default off).
   vtkGetMacro(ClampDepthToBackface, vtkTypeBool);
-  /// ClampDepthToBackfaceOn() / ClampDepthToBackfaceOff().
   vtkBooleanMacro(ClampDepthToBackface, vtkTypeBool);
   /// RenderToImage's depth image: not supported; an error, and image is emptied.
   virtual void GetDepthImage(vtkImageData* image);
@@ -741,6 +756,7 @@ protected:
   int VectorComponent = 0;
   vtkTypeBool UseDepthPass = 0;
   vtkContourValues* DepthPassContourValues = nullptr;
+  int LowResMode = LowResModeDisabled;
   vtkTypeBool RenderToImage = 0;
   int DepthImageScalarType = VTK_FLOAT;
   vtkTypeBool ClampDepthToBackface = 0;

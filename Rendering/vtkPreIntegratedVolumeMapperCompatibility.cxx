@@ -54,6 +54,10 @@ const char* RenderModeName(int mode)
       return "GPU";
     case vtkPreIntegratedVolumeMapper::OSPRayRenderMode:
       return "OSPRay";
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+    case vtkPreIntegratedVolumeMapper::AnariRenderMode:
+      return "Anari";
+#endif
     case vtkPreIntegratedVolumeMapper::UndefinedRenderMode:
       return "Undefined";
     default:
@@ -104,10 +108,12 @@ int vtkPreIntegratedVolumeMapper::IsRenderSupported(
 //------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::SetRequestedRenderMode(int mode)
 {
-  if (mode < DefaultRenderMode || mode > OSPRayRenderMode)
+  // The requestable modes are those below UndefinedRenderMode (Anari too from VTK 9.4).
+  if (mode < DefaultRenderMode || mode >= UndefinedRenderMode)
   {
-    vtkErrorMacro("Invalid render mode " << mode << ": expected Default (0), RayCast (1), GPU "
-                                          "(2) or OSPRay (3).");
+    vtkErrorMacro("Invalid render mode "
+      << mode << ": expected Default (0), RayCast (1), GPU (2), OSPRay (3)"
+      << (UndefinedRenderMode > 4 ? " or Anari (4)." : "."));
     return;
   }
   if (this->RequestedRenderMode != mode)
@@ -160,6 +166,13 @@ vtkContourValues* vtkPreIntegratedVolumeMapper::GetDepthPassContourValues()
     this->DepthPassContourValues = vtkContourValues::New();
   }
   return this->DepthPassContourValues;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::SetDepthPassContourValues(vtkContourValues* values)
+{
+  // As vtkGPUVolumeRayCastMapper's (VTK 9.6 on, vtkCxxSetObjectMacro): the object is kept.
+  vtkSetObjectBodyMacro(DepthPassContourValues, vtkContourValues, values);
 }
 
 //------------------------------------------------------------------------------
@@ -228,8 +241,8 @@ void vtkPreIntegratedVolumeMapper::WarnAboutCompatibility(
     in.WarnOnce(this, "The volume's vtkShaderProperty has shader replacements or shader code; "
                       "they are not applied (this mapper has its own shaders).");
   }
-  if (this->RequestedRenderMode == RayCastRenderMode ||
-    this->RequestedRenderMode == OSPRayRenderMode)
+  if (this->RequestedRenderMode != DefaultRenderMode &&
+    this->RequestedRenderMode != GPURenderMode)
   {
     in.WarnOnce(this, std::string("RequestedRenderMode ") +
         RenderModeName(this->RequestedRenderMode) +
@@ -274,6 +287,11 @@ void vtkPreIntegratedVolumeMapper::WarnAboutCompatibility(
                       "modes: VTK 9.1 multiplies the ray's colour by the gradient opacity at "
                       "the ray's last sample (its exit from the volume), unrelated to the "
                       "extreme value shown.");
+  }
+  if (this->LowResMode == LowResModeResample)
+  {
+    in.WarnOnce(this, "LowResMode Resample is not applied: the volume is drawn at its full "
+                      "resolution (in bricks beyond the memory budget).");
   }
   if (this->VolumetricScatteringBlending > 0.0f && prop && prop->GetShade(0))
   {
@@ -335,4 +353,5 @@ void vtkPreIntegratedVolumeMapper::PrintCompatibility(ostream& os, vtkIndent ind
      << (this->Transfer2DYAxisArray ? this->Transfer2DYAxisArray : "(none)") << "\n";
   os << indent << "GlobalIlluminationReach: " << this->GlobalIlluminationReach << "\n";
   os << indent << "VolumetricScatteringBlending: " << this->VolumetricScatteringBlending << "\n";
+  os << indent << "LowResMode: " << this->LowResMode << "\n";
 }

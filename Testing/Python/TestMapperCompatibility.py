@@ -126,6 +126,8 @@ def main():
     # (VectorComponent is left uninitialised by vtkSmartVolumeMapper 9.1: ours is 0.)
     same_as_smart = ["RequestedRenderMode", "LastUsedRenderMode", "InterpolationMode",
                      "InteractiveUpdateRate", "VectorMode"]
+    if hasattr(smart, "GetLowResMode"):  # VTK 9.3 on
+        same_as_smart.append("LowResMode")
     for names, ref in ((same_as_gpu, gpu), (same_as_smart, smart)):
         for n in names:
             a, b = getattr(m, "Get" + n)(), getattr(ref, "Get" + n)()
@@ -137,8 +139,9 @@ def main():
     for cls_name, ref in (("GPU", gpu), ("smart", smart)):
         for enum in ("BinaryMaskType", "LabelMapMaskType", "SCALAR", "NATIVE", "DefaultRenderMode",
                      "RayCastRenderMode", "GPURenderMode", "OSPRayRenderMode",
-                     "UndefinedRenderMode", "InvalidRenderMode", "DISABLED", "MAGNITUDE",
-                     "COMPONENT"):
+                     "AnariRenderMode", "UndefinedRenderMode", "InvalidRenderMode",
+                     "DISABLED", "MAGNITUDE", "COMPONENT", "LowResModeDisabled",
+                     "LowResModeResample"):
             if hasattr(ref, enum):
                 check(int(getattr(Mapper, enum)) == int(getattr(ref, enum)),
                       "%s.%s has VTK's value" % (cls_name, enum))
@@ -153,7 +156,8 @@ def main():
               "InteractiveUpdateRate": 5.0, "InteractiveAdjustSampleDistances": 1,
               "InterpolationMode": vtk.VTK_NEAREST_INTERPOLATION, "VectorMode": 1,
               "VectorComponent": 2, "GlobalIlluminationReach": 0.5,
-              "VolumetricScatteringBlending": 1.5, "RequestedRenderMode": 2}
+              "VolumetricScatteringBlending": 1.5, "RequestedRenderMode": 2,
+              "LowResMode": Mapper.LowResModeResample}
     for n, v in values.items():
         m2 = Mapper()
         getattr(m2, "Set" + n)(v)
@@ -171,6 +175,18 @@ def main():
     check(m2.GetDepthPassContourValues() is not None, "GetDepthPassContourValues")
     m2.GetDepthPassContourValues().SetValue(0, 100.0)
     check(m2.GetDepthPassContourValues().GetValue(0) == 100.0, "depth pass values kept")
+    contours = vtk.vtkContourValues()
+    contours.SetValue(0, 42.0)
+    m2.SetDepthPassContourValues(contours)
+    check(m2.GetDepthPassContourValues() is contours and contours.GetReferenceCount() == 2,
+          "SetDepthPassContourValues keeps the object, as VTK's (9.6 on)")
+    m2.SetLowResMode(7)
+    check(m2.GetLowResMode() == Mapper.LowResModeResample, "LowResMode clamped to Resample")
+    if hasattr(smart, "SetRequestedRenderModeToAnari"):  # VTK 9.4 on: the modes renumbered
+        m2.SetRequestedRenderModeToAnari()
+        check(m2.GetRequestedRenderMode() == smart.AnariRenderMode, "SetRequestedRenderModeToAnari")
+    else:
+        check(not hasattr(m2, "SetRequestedRenderModeToAnari"), "no Anari before VTK 9.4")
     for setter, getter, value in (("SetRequestedRenderModeToRayCast", "GetRequestedRenderMode", 1),
                                   ("SetRequestedRenderModeToOSPRay", "GetRequestedRenderMode", 3),
                                   ("SetRequestedRenderModeToGPU", "GetRequestedRenderMode", 2),
@@ -232,12 +248,13 @@ def main():
     m3.SetMaxMemoryInBytes(1024)
     m3.SetReportProgress(False)
     m3.SetPartitions(2, 2, 2)
+    m3.SetLowResMode(Mapper.LowResModeResample)
     s3.volume.GetShaderProperty().AddShaderReplacement(
         vtk.vtkShader.Fragment, "//VTK::Base::Dec", True, "//VTK::Base::Dec\n", False)
     first = s3.render()
     second = s3.render()
     for text in ("UseJittering", "ImageSampleDistance", "UseDepthPass", "RequestedRenderMode",
-                 "NATIVE", "MaxMemoryInBytes", "shader replacements"):
+                 "NATIVE", "MaxMemoryInBytes", "shader replacements", "LowResMode"):
         check(ev3.count(text) == 1, "one warning for %s (%d)" % (text, ev3.count(text)))
     check(not ev3.errors, "no error for settings that do not apply")
     check(np.array_equal(first, second) and np.array_equal(first, plain),
