@@ -1,4 +1,4 @@
-"""Validate the shaded float64 reference against VTK 9.1's vtkGPUVolumeRayCastMapper.
+"""Validate the shaded float64 reference against VTK's vtkGPUVolumeRayCastMapper.
 
 usage: TestReferenceShading.py SCENE TF [--sample-distance D] [--size N] [--n N]
                                [--offset-control] [--save]
@@ -8,15 +8,16 @@ projection, a posed anisotropic volume, a vtkLightKit, positional lights, gradie
 opacity with shading on and off), TF 'sharp' or 'smooth'. VTK renders at sample
 distance D (default 0.05 voxel, must be <= 0.1; no jitter) float32 scalars with
 refined transfer-function tables (as TestReferenceVsGPURayCast.py), and the
-reference with lighting="vtk91" must agree: > 45 dB PSNR (8-bit RGB) on sharp TFs,
-> 60 dB on smooth ones (where the reference and VTK agree to 65-67 dB, so a modelled
-detail that is wrong shows).
+reference with the lighting model of the VTK running (R.vtk_lighting_model(): "vtk91"
+for VTK 9.1, "vtk97" for the Phong formulas of 9.2 on, see shading.py) must agree:
+> 45 dB PSNR (8-bit RGB) on sharp TFs, > 60 dB on smooth ones (where the reference and
+VTK agree to 60-67 dB, so a modelled detail that is wrong shows).
 
 Also checked:
-* headlight scenes: "corrected" and "vtk91" give the same image (the headlight is
-  VTK 9.1's in both);
-* light kit and positional lights: "vtk91" and "corrected" differ by more than the
-  validation bound (the switch is real); their PSNR (the size of VTK 9.1's mistakes)
+* headlight scenes, VTK 9.1: "corrected" and "vtk91" give the same image (the headlight
+  is VTK 9.1's in both); VTK 9.2 on: their PSNR is printed ("vtk97" is Phong);
+* light kit and positional lights: the model and "corrected" differ by more than the
+  validation bound (the switch is real); their PSNR (the size of VTK's mistakes)
   is printed;
 * --offset-control: the reference with 1-voxel gradient offsets instead of VTK's
   n/(n-1) must fall below the bound (run on a small volume, where n/(n-1) matters).
@@ -27,6 +28,7 @@ import sys
 import time
 
 import numpy as np
+from vtkmodules.vtkCommonCore import vtkVersion
 
 import preint_reference as R
 
@@ -55,33 +57,35 @@ def main(argv=None):
     R.refine_vtk_tables(scene.property, (lo, hi))
     vtk_img, ms = R.render_with(R.gpu_raycast_factory(args.sample_distance), scene)
 
+    model = R.vtk_lighting_model()
     t = time.perf_counter()
-    ref91 = R.reference_for(scene, lighting="vtk91")
+    ref_v = R.reference_for(scene, lighting=model)
     t_ref = time.perf_counter() - t
     ref_c = R.reference_for(scene, lighting="corrected")
-    if float(ref91.max()) < 0.1:
+    if float(ref_v.max()) < 0.1:
         sys.exit("the scene is empty: nothing to compare")
-    rows = [{"label": "reference (vtk91) vs VTK", "psnr": R.psnr(vtk_img, ref91),
-             "ssim": R.ssim(vtk_img, ref91), "bound": "> %.0f" % bound},
+    print("VTK %s: lighting model %r" % (vtkVersion.GetVTKVersion(), model))
+    rows = [{"label": "reference (%s) vs VTK" % model, "psnr": R.psnr(vtk_img, ref_v),
+             "ssim": R.ssim(vtk_img, ref_v), "bound": "> %.0f" % bound},
             {"label": "reference (corrected) vs VTK", "psnr": R.psnr(vtk_img, ref_c),
              "ssim": R.ssim(vtk_img, ref_c), "bound": "-"},
-            {"label": "vtk91 vs corrected", "psnr": R.psnr(ref91, ref_c),
-             "ssim": R.ssim(ref91, ref_c), "bound": "-"}]
+            {"label": "%s vs corrected" % model, "psnr": R.psnr(ref_v, ref_c),
+             "ssim": R.ssim(ref_v, ref_c), "bound": "-"}]
     failures = []
     if not rows[0]["psnr"] > bound:
-        failures.append("vtk91 reference vs VTK: %.2f dB <= %.0f" % (rows[0]["psnr"], bound))
+        failures.append("%s reference vs VTK: %.2f dB <= %.0f" % (model, rows[0]["psnr"], bound))
     lights = scene.notes["lights"]
-    if lights == "headlight":
+    if lights == "headlight" and model == "vtk91":
         rows[2]["bound"] = "equal"
-        if not np.array_equal(ref91, ref_c):
+        if not np.array_equal(ref_v, ref_c):
             failures.append("the headlight differs between the two models")
-    else:
+    elif lights != "headlight":
         rows[2]["bound"] = "< %.0f" % bound
         if not rows[2]["psnr"] < bound:
-            failures.append("vtk91 and corrected agree (%.2f dB): the switch does nothing"
-                            % rows[2]["psnr"])
+            failures.append("%s and corrected agree (%.2f dB): the switch does nothing"
+                            % (model, rows[2]["psnr"]))
     if args.offset_control:
-        ref1 = R.reference_for(scene, lighting="vtk91", gradient_offset=1.0)
+        ref1 = R.reference_for(scene, lighting=model, gradient_offset=1.0)
         p1 = R.psnr(vtk_img, ref1)
         rows.append({"label": "control: 1-voxel gradient offsets vs VTK", "psnr": p1,
                      "ssim": R.ssim(vtk_img, ref1), "bound": "<= %.0f" % bound})
@@ -94,7 +98,7 @@ def main(argv=None):
     if args.save:
         out = os.environ.get("PREINTEGRATION_TEMP_DIR", ".")
         os.makedirs(out, exist_ok=True)
-        R.save_png(ref91, os.path.join(out, "ReferenceShaded_%s.png" % scene.name))
+        R.save_png(ref_v, os.path.join(out, "ReferenceShaded_%s.png" % scene.name))
         R.save_png(vtk_img, os.path.join(out, "GPURayCastShaded_%s.png" % scene.name))
     if failures:
         sys.exit("FAILED: " + "; ".join(failures))

@@ -104,7 +104,8 @@ from .scenes import (  # noqa: F401
 from .shaded_scenes import (  # noqa: F401
     SHADE_COEFFICIENTS, SHADED_SCENES, add_light_kit, add_positional_lights,
     phantom_gradient_opacity, shade_property, shaded_scene)
-from .shading import LIGHTING_MODELS, Lighting, light_complexity, renderer_lights  # noqa: F401
+from .shading import (LIGHTING_MODELS, Lighting, light_complexity, renderer_lights,  # noqa: F401
+                      vtk_lighting_model)
 from .transfer import (  # noqa: F401
     DEFAULT_EPSILON, DEFAULT_TF_SAMPLES, TransferTables, _vtk_texture_lookup)
 from .volumes import (  # noqa: F401
@@ -120,7 +121,8 @@ __all__ = [
     "standard_scene", "STANDARD_SCENES", "refine_vtk_tables", "as_scalar_type",
     "geometry_layer",
     "render_with", "reference_for", "quality_rows", "format_table", "save_png",
-    "LIGHTING_MODELS", "Lighting", "light_complexity", "renderer_lights", "vtk_gradient",
+    "LIGHTING_MODELS", "Lighting", "light_complexity", "renderer_lights", "vtk_lighting_model",
+    "vtk_gradient",
     "gradient_offsets", "gradient_magnitude", "effective_gradient_opacity",
     "GradientOpacityTable", "SHADED_SCENES", "SHADE_COEFFICIENTS", "shaded_scene",
     "shade_property", "phantom_gradient_opacity", "add_light_kit", "add_positional_lights",

@@ -17,6 +17,14 @@ Models (``SHADING.md`` section 1; written from its formulas, not from VTK's code
   matrices, the view vector of -g_dataPos, specular assigned instead of summed, the
   ambient term ka * sum(light ambient colours) not multiplied by c, propagation
   directions used as light vectors);
+* ``"vtk97"``: what VTK 9.2 to 9.7 render (the model changed in 9.2; written from 9.7's
+  vtkVolumeShaderComposer.h and validated against its ray caster): Phong, not
+  Blinn-Phong. The headlight takes the gradient as pointing inside, d = n.(-L), and
+  rgb = ka c + kd |d| Cd c + ks max(2 d^2 - 1, 0)^p Cs where lit (|d| two-sided, d > 0
+  one-sided; 2 d^2 - 1 is R.V with V = L); other sets keep 9.1's normal transform and
+  propagation directions but sum the specular of every light, R = 2 (n.L) n - L,
+  R.(p / |p|) (p the sample in eye space, |.| for positional lights when two-sided),
+  only where n.L > 0; ambient ka sum(Ca) without c, as 9.1;
 * ``"corrected"`` (the default): Blinn-Phong in eye space, gradients transformed as
   normals (inverse transpose of the index-to-eye matrix), V towards the eye (+z in
   parallel projection), L towards each light, attenuation and spot cones for
@@ -35,7 +43,16 @@ import vtk
 from .camera import _vtk_mat
 
 #: The lighting models render_reference accepts.
-LIGHTING_MODELS = ("corrected", "vtk91")
+LIGHTING_MODELS = ("corrected", "vtk91", "vtk97")
+
+
+def vtk_lighting_model(version=None):
+    """The model of the ray caster of VTK ``version`` (default: the running VTK), for
+    lighting=: "vtk91" before 9.2, "vtk97" (9.2's formulas, validated on 9.7) since."""
+    if version is None:
+        version = vtk.vtkVersion.GetVTKVersion()
+    major, minor = (int(x) for x in str(version).split(".")[:2])
+    return "vtk91" if (major, minor) < (9, 2) else "vtk97"
 
 
 def renderer_lights(renderer):
@@ -182,11 +199,21 @@ class Lighting:
             return self._headlight(grad, ray_l)
         if self.model == "vtk91":
             return self._vtk91(grad, index)
+        if self.model == "vtk97":
+            return self._vtk97(grad, index)
         return self._corrected(grad, index)
 
     def _headlight(self, grad, ray_l):
         lt = self.lights[0]
         n = _normalize(grad)
+        if self.model == "vtk97":
+            d = -np.einsum("ij,ij->i", n, ray_l)  # the gradient taken as pointing inside
+            nl = np.abs(d) if self.two_sided else d
+            lit = nl > 0
+            rv = np.maximum(2.0 * d * d - 1.0, 0.0)  # R.V, R the reflection of -L, V = L
+            a = self.ka + self.kd * np.where(lit, nl, 0.0)[:, None] * lt["dif"][None, :]
+            s = self.ks * np.where(lit, rv ** self.power, 0.0)[:, None] * lt["spe"][None, :]
+            return a, s
         nl = _dot(n, ray_l, self.two_sided)
         nh = np.maximum(nl, 0.0)  # H = L; one-sided n.H < 0 is pow(negative) in GLSL
         a = self.ka + self.kd * np.maximum(nl, 0.0)[:, None] * lt["dif"][None, :]
@@ -229,6 +256,24 @@ class Lighting:
                 pw = np.where(nh > 0, np.maximum(nh, 0.0) ** self.power, 0.0)
                 spe += (att * pw)[:, None] * lt["spe"][None, :]
                 amb = amb + lt["amb"]
+        return self.kd * dif, self.ka * amb[None, :] + self.ks * spe
+
+    def _vtk97(self, grad, index):
+        m = len(grad)
+        n = _normalize(grad @ self.normal_eye_vtk91.T)  # the same in_textureToEye as 9.1
+        p = self._eye_points(index, 1.0)
+        to_p = _normalize(p)  # -viewDirection
+        amb, dif, spe = np.zeros(3), np.zeros((m, 3)), np.zeros((m, 3))
+        for lt in self.lights:
+            vld, att = self._light_vector_vtk91(lt, p)
+            nl = _dot(n, vld, self.two_sided)
+            lit = nl > 0
+            dif += np.where(lit, np.maximum(att * nl, 0.0), 0.0)[:, None] * lt["dif"][None, :]
+            r = _normalize(2.0 * nl[:, None] * n - vld)
+            rv = _dot(to_p, r, self.two_sided and lt["positional"])
+            pw = np.where(lit & (rv > 0), np.maximum(rv, 0.0) ** self.power, 0.0)
+            spe += (att * pw)[:, None] * lt["spe"][None, :]
+            amb = amb + lt["amb"]
         return self.kd * dif, self.ka * amb[None, :] + self.ks * spe
 
     @staticmethod
