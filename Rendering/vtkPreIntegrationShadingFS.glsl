@@ -11,7 +11,10 @@
 // LIGHT_MODEL 0: no light is on (VTK: rgb 0). 1: the renderer's automatic headlight,
 // exactly as VTK 9.1 (L = H = V = the direction from the ray's box entry point to the
 // camera in dataset coordinates, dotted with the gradient in the index axes, i.e. not
-// turned by the image's direction matrix; |.| of the dots with TWO_SIDED). 2: NUMBER_OF_LIGHTS lights, Blinn-Phong in eye
+// turned by the image's direction matrix; |.| of the dots with TWO_SIDED), Blinn-Phong
+// with H = L; with PHONG_HEADLIGHT (built against VTK 9.2 or later) as VTK 9.2-9.7 instead:
+// the gradient taken as pointing inside (d = -n.L), Phong with R.V = 2 d^2 - 1, specular
+// only where lit. 2: NUMBER_OF_LIGHTS lights, Blinn-Phong in eye
 // space (directional, positional with attenuation, spot cones; V towards the eye, +z in
 // parallel projection; specular where n.L > 0 and n.H > 0, summed; |.| of the dots with
 // TWO_SIDED; ambient ka times the lights' ambient colours). The terms are M = ambient +
@@ -101,11 +104,20 @@ Lit shadeAt(vec3 tc, vec3 headlight)
 #if LIGHT_MODEL == 1
   float gl = length(g);
   vec3 n = gl > 0.0 ? g / gl : vec3(0.0); // index axes, as VTK 9.1's headlight
+#ifdef PHONG_HEADLIGHT
+  float d = -dot(n, headlight);
+  float nL = d;
+#ifdef TWO_SIDED
+  nL = abs(nL);
+#endif
+  float spec = nL > 0.0 ? pow(max(2.0 * d * d - 1.0, 0.0), material.w) : 0.0;
+#else
   float nL = dot(n, headlight);
 #ifdef TWO_SIDED
   nL = abs(nL);
 #endif
   float spec = gl > 0.0 ? pow(max(nL, 0.0), material.w) : 0.0;
+#endif
   l.M += material.y * max(nL, 0.0) * lightDiffuse[0];
   l.S = material.z * spec * lightSpecular[0];
 #elif LIGHT_MODEL == 2

@@ -21,6 +21,7 @@
 #include "vtkPreIntegrationPreIntegratedSlabFS.h"
 #include "vtkPreIntegrationShadingFS.h"
 #include "vtkShaderProgram.h"
+#include "vtkVersionMacros.h"
 
 #include <algorithm>
 #include <sstream>
@@ -85,6 +86,9 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
     {
       defs << "#define TWO_SIDED\n";
     }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+    defs << "#define PHONG_HEADLIGHT\n"; // VTK 9.2 changed its headlight to Phong
+#endif
     if (v.FrontTable && v.PreIntegrated)
     {
       defs << "#define FRONT_TABLE\n";

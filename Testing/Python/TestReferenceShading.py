@@ -14,8 +14,8 @@ for VTK 9.1, "vtk97" for the Phong formulas of 9.2 on, see shading.py) must agre
 VTK agree to 60-67 dB, so a modelled detail that is wrong shows).
 
 Also checked:
-* headlight scenes, VTK 9.1: "corrected" and "vtk91" give the same image (the headlight
-  is VTK 9.1's in both); VTK 9.2 on: their PSNR is printed ("vtk97" is Phong);
+* headlight scenes: "corrected" and the model give the same image (the headlight is the
+  running VTK's in both);
 * light kit and positional lights: the model and "corrected" differ by more than the
   validation bound (the switch is real); their PSNR (the size of VTK's mistakes)
   is printed;
@@ -75,11 +75,11 @@ def main(argv=None):
     if not rows[0]["psnr"] > bound:
         failures.append("%s reference vs VTK: %.2f dB <= %.0f" % (model, rows[0]["psnr"], bound))
     lights = scene.notes["lights"]
-    if lights == "headlight" and model == "vtk91":
+    if lights == "headlight":
         rows[2]["bound"] = "equal"
         if not np.array_equal(ref_v, ref_c):
             failures.append("the headlight differs between the two models")
-    elif lights != "headlight":
+    else:
         rows[2]["bound"] = "< %.0f" % bound
         if not rows[2]["psnr"] < bound:
             failures.append("%s and corrected agree (%.2f dB): the switch does nothing"

@@ -8,10 +8,12 @@ so that the lit colour is clamp(A * c + S, 0, 1) (c the transfer-function colour
 
 Models (``SHADING.md`` section 1; written from its formulas, not from VTK's code):
 
-* the automatic headlight (VTK complexity 1), in both models: in dataset space
-  L = H = V = normalize(camPos_ds - p_entry) per ray (not -DOP in parallel projection),
-  n the normalised gradient in the index axes; rgb = ka c + kd max(n.L, 0) Cd c
-  + ks (n.H)^p Cs; n = 0 gives ka c;
+* the automatic headlight (VTK complexity 1), in "vtk91" and, with VTK 9.1, in
+  "corrected": in dataset space L = H = V = normalize(camPos_ds - p_entry) per ray (not
+  -DOP in parallel projection), n the normalised gradient in the index axes;
+  rgb = ka c + kd max(n.L, 0) Cd c + ks (n.H)^p Cs; n = 0 gives ka c. With VTK 9.2 or
+  later "corrected" takes the headlight of "vtk97" instead: the headlight is always the
+  running VTK's (vtk_lighting_model), as the mapper's is the VTK's it is built against;
 * ``"vtk91"`` for any other set: VTK 9.1's directional (complexity 2) and positional
   (complexity 3) formulas with their mistakes (in_textureToEye built from transposed
   matrices, the view vector of -g_dataPos, specular assigned instead of summed, the
@@ -126,6 +128,8 @@ class Lighting:
         if model not in LIGHTING_MODELS:
             raise ValueError("lighting must be one of %s, not %r" % (LIGHTING_MODELS, model))
         self.model = model
+        # The automatic headlight: the model's own, or for "corrected" the running VTK's.
+        self.headlight_model = vtk_lighting_model() if model == "corrected" else model
         if lights is None:
             lights, _ = renderer_lights(renderer)
         self.complexity = light_complexity(lights)
@@ -206,7 +210,7 @@ class Lighting:
     def _headlight(self, grad, ray_l):
         lt = self.lights[0]
         n = _normalize(grad)
-        if self.model == "vtk97":
+        if self.headlight_model == "vtk97":
             d = -np.einsum("ij,ij->i", n, ray_l)  # the gradient taken as pointing inside
             nl = np.abs(d) if self.two_sided else d
             lit = nl > 0
