@@ -34,7 +34,18 @@ NOT_PROVIDED = {
     "GetColorTexture": "VTK's RenderToImage textures (not supported)",
     "GetDepthTexture": "VTK's RenderToImage textures (not supported)",
     "SetSharedDepthTexture": "VTK's RenderToImage textures (not supported)",
+    "GetPorts": "the active ports of VTK's multi-volume input (one input port only)",
+    "SetPorts": "the active ports of VTK's multi-volume input (one input port only)",
 }
+
+
+def listed(name):
+    """Whether name is in NOT_PROVIDED, or is the snake-case property (VTK 9.4 on) of a
+    method that is: input_count of GetInputCount, ports of GetPorts / SetPorts."""
+    if name in NOT_PROVIDED:
+        return True
+    camel = "".join(w[:1].upper() + w[1:] for w in name.split("_"))
+    return name.islower() and any(p + camel in NOT_PROVIDED for p in ("Get", "Set"))
 
 SIZE = 96
 
@@ -109,7 +120,7 @@ def main():
 
     # 1. The inventory: every method of VTK's mappers exists on ours, or is listed.
     ours = set(dir(Mapper))
-    missing = sorted(n for n in vtk_api() if n not in ours and n not in NOT_PROVIDED)
+    missing = sorted(n for n in vtk_api() if n not in ours and not listed(n))
     check(not missing, "every method of VTK's mappers is provided or listed (missing: %s)"
           % ", ".join(missing))
     check(not [n for n in NOT_PROVIDED if n in ours], "NOT_PROVIDED lists only absent methods")
