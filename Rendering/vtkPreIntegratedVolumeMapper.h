@@ -30,11 +30,11 @@
  * cropping with any cropping region flags, the blend modes composite, maximum, minimum
  * and average intensity, additive and isosurface, by VTK 9.1's rules (docs/mapper.md),
  * shading (ShadeOn, component 0's material, the renderer's lights and TwoSidedLighting:
- * VTK 9.1's headlight exactly, other light sets by Blinn-Phong in eye space) and gradient
- * opacity, in both modes (pre-integrated: interpolated pre-integrated lighting with the
- * front-weighted table); the isosurface blend mode shaded as VTK 9.1's (the hit lit at
- * its gradient). Not supported (warned once and ignored): the slice blend mode (rendered
- * composite).
+ * the headlight exactly as the VTK built against, other light sets by Blinn-Phong in eye
+ * space) and gradient opacity, in both modes (pre-integrated: interpolated pre-integrated
+ * lighting with the front-weighted table); the isosurface blend mode shaded as VTK's (the
+ * hit lit at its gradient). Not supported (warned once and ignored): the slice blend mode
+ * (rendered composite).
  * Refused with an error: no input, no scalars, more than one component, NaN or infinite
  * scalars, dimensions over GL_MAX_3D_TEXTURE_SIZE, OpenGL older than 3.2.
  *
