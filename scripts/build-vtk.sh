@@ -118,11 +118,25 @@ if grep -q 'VTK_OPENGL_HAS_OSMESA' "$src/CMake/vtkOpenGLOptions.cmake"; then
 fi
 
 mkdir -p "$dir/build"
+# One build at a time in a directory (a second run would start a second Ninja there).
+exec 9> "$dir/.lock"
+if ! flock -n 9; then
+  echo "build-vtk: another build-vtk.sh is running in $dir (its log: $dir/build.log)" >&2
+  exit 1
+fi
 echo "build-vtk: VTK $VTK_VERSION from $src"
 echo "build-vtk: $dir (log: $dir/build.log)"
 printf '%s\n' "${options[@]}" > "$dir/OPTIONS"
 
+# The time of every run is added up in build/.elapsed, interrupted runs included.
 start=$(date +%s)
+add_elapsed() {
+  local prev=0
+  [ -f "$dir/build/.elapsed" ] && prev=$(cat "$dir/build/.elapsed")
+  echo $((prev + $(date +%s) - start)) > "$dir/build/.elapsed"
+  start=$(date +%s)
+}
+trap add_elapsed EXIT
 {
   if [ ! -f "$dir/build/build.ninja" ]; then
     nice -n "$NICE" cmake -S "$src" -B "$dir/build" -G Ninja \
@@ -131,13 +145,9 @@ start=$(date +%s)
   nice -n "$NICE" cmake --build "$dir/build" -j "$JOBS"
   nice -n "$NICE" cmake --install "$dir/build"
 } 2>&1 | tee -a "$dir/build.log"
-end=$(date +%s)
-
-# Seconds of earlier, interrupted runs are added (build/.elapsed).
-prev=0
-[ -f "$dir/build/.elapsed" ] && prev=$(cat "$dir/build/.elapsed")
-total=$((prev + end - start))
-echo "$total" > "$dir/build/.elapsed"
+add_elapsed
+trap - EXIT
+total=$(cat "$dir/build/.elapsed")
 
 site="$(cd "$dir/install" && find . -name vtkmodules -type d -path '*-packages/*' | head -1)"
 {
