@@ -44,7 +44,7 @@ test: deps
 	cd $(BUILD) && $(XVFB) ctest --output-on-failure -j $(JOBS)
 
 # VTK 9.7.0 without X: OSMesa render windows, Python for $(PYTHON), the modules the project
-# uses (scripts/build-vtk.sh; 1-2 hours on 2 cores the first time, then reused from
+# uses (scripts/build-vtk.sh; hours on 2 cores the first time, then reused from
 # $${PREINTEGRATION_CACHE:-$$HOME/.cache/preintegration}). VTK_SOURCE_DIR=/path/to/vtk for a
 # local source tree (else it clones tag v9.7.0). Not part of `make test` (CI).
 VTK_OSMESA_BUILD ?= build-vtk-osmesa
