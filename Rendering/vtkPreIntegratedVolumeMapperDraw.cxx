@@ -13,7 +13,7 @@
 #include "vtkImageData.h"
 #include "vtkDataArray.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <algorithm>
 #include <string>

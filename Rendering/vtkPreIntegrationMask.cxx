@@ -9,7 +9,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <vector>
 

@@ -13,7 +13,7 @@
 #include "vtkTextureObject.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedShortArray.h"
-#include "vtk_glew.h"
+#include "vtkPreIntegrationGL.h"
 
 #include <algorithm>
 #include <atomic>
