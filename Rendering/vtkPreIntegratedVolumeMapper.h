@@ -3,58 +3,33 @@
  * @brief   Volume rendering by view-aligned 3D-texture slices with pre-integrated
  *          transfer functions (OpenGL 3.2 core).
  *
- * A drop-in vtkVolumeMapper for vtkImageData with one scalar component: it reads the same
- * vtkVolumeProperty as vtkGPUVolumeRayCastMapper / vtkSmartVolumeMapper (component 0
- * colour and scalar opacity, ScalarOpacityUnitDistance, interpolation type) and renders
- * composite (emission-absorption) volumes.
+ * A drop-in vtkVolumeMapper for vtkImageData: it reads the same vtkVolumeProperty as
+ * vtkGPUVolumeRayCastMapper / vtkSmartVolumeMapper and takes the same scenes
+ * (docs/mapper.md). The scalars are uploaded as a 3D texture in their own type; each frame,
+ * planes perpendicular to the view direction (SamplesPerSlab samples of SampleDistance
+ * apart, automatic by default: 2 samples per voxel) are intersected with the box on the
+ * CPU and drawn front to back. Each fragment is a slab from its slice to the next plane,
+ * shortened at the box, opaque geometry and clipping planes; PreIntegrated mode
+ * classifies it by vtkPreIntegrationTable's 2D table at (front, back scalar),
+ * PostClassification by the opacity-corrected transfer function at the front sample, as
+ * VTK's ray caster does.
  *
- * The scalars are uploaded once as a 3D texture in their own type (uchar, char, ushort,
- * short, float; other types are converted to float with a warning). Each frame, planes
- * perpendicular to the view direction, SamplesPerSlab samples of SampleDistance apart
- * (both automatic by default: 2 samples per voxel, up to 8 per slab), are intersected with the
- * volume's box on the CPU and drawn back to front with premultiplied blending. Each
- * fragment is a slab from its slice to the next plane along the viewing ray, shortened at
- * the volume's boundary, at opaque geometry (the depth buffer is copied to a texture) and
- * at clipping planes. PreIntegrated mode classifies a slab by the 2D table of
- * vtkPreIntegrationTable at (front scalar, back scalar); PostClassification mode looks up
- * the opacity-corrected 1D transfer function (the table's diagonal) at the front scalar,
- * as VTK's ray caster classifies samples. A second pass over the box's camera-facing
- * faces (and the near plane's cross section when the camera is inside) adds the slab in
- * front of the first slice.
+ * Supported: point and cell scalars of 1-4 components (independent components mixed by
+ * VTK 9.1's rule, dependent LA and RGBA, vtkSmartVolumeMapper's vector modes), binary
+ * masks, label volumes (nearest or smooth boundaries), the image's and the vtkVolume's
+ * matrices, perspective and parallel cameras, the camera inside, opaque geometry,
+ * clipping planes (up to 6), cropping regions, the blend modes but slice, shading and
+ * gradient opacity (the headlight as the VTK built against), early ray termination,
+ * empty-space skipping, volumes beyond one texture in bricks (streamed beyond the
+ * resident budget). What is refused or ignored, with an error or one warning, is in
+ * docs/mapper.md "Supported, ignored, refused". Builds against VTK 9.1 to 9.7 (the API
+ * differences guarded with VTK_VERSION_CHECK).
  *
- * Supported: point and cell scalars (ScalarMode / SelectScalarArray as for any volume
- * mapper), origin, spacing, extents not starting at 0, the image's direction matrix, the
- * vtkVolume's matrix, perspective and parallel cameras, the camera inside the volume,
- * opaque geometry, several volumes in one renderer (drawn in the renderer's order: add
- * overlapping volumes back to front), clipping planes (AddClippingPlane, up to 6),
- * cropping with any cropping region flags, the blend modes composite, maximum, minimum
- * and average intensity, additive and isosurface, by VTK 9.1's rules (docs/mapper.md),
- * shading (ShadeOn, component 0's material, the renderer's lights and TwoSidedLighting:
- * the headlight exactly as the VTK built against, other light sets by Blinn-Phong in eye
- * space) and gradient opacity, in both modes (pre-integrated: interpolated pre-integrated
- * lighting with the front-weighted table); the isosurface blend mode shaded as VTK's (the
- * hit lit at its gradient). Not supported (warned once and ignored): the slice blend mode
- * (rendered composite).
- * Refused with an error: no input, no scalars, more than one component, NaN or infinite
- * scalars, dimensions over GL_MAX_3D_TEXTURE_SIZE, OpenGL older than 3.2.
- *
- * Modes: ClassificationMode PreIntegrated (default) or PostClassification; optional
- * per-frame helpers that leave the picture unchanged: empty-space skipping
- * (SkipEmptySpace) and back-sample reuse (ReuseBackSamples); AutoAdjustSampleDistances
- * for interactive renders; SamplesPerSlab for pre-integrated sub-slabs.
- *
- * Limits: at most 16384 slices per frame (the spacing is raised beyond, with a warning); at
- * most 6 clipping planes; empty-space bounds need GL_ARB_shader_stencil_export and
- * GL_ARB_shader_image_load_store, back-sample reuse GL_EXT_shader_framebuffer_fetch (each
- * is skipped without them). The GL objects live in one render window at a time: moving
- * the mapper to another window releases them in the first one. Builds against VTK 9.1
- * to 9.7 (the API differences are guarded with VTK_VERSION_CHECK).
- *
- * The implementation is split by job into private classes (see
- * vtkPreIntegratedVolumeMapperInternals.h): frame set-up, slicing
- * (vtkPreIntegrationSlicer), empty space (vtkPreIntegrationEmptySpace), the slab passes
- * (vtkPreIntegrationSlabPasses, vtkPreIntegrationSlabShaders), the textures and the float
- * target, and the GL resources' lifetime.
+ * The GL objects live in one render window at a time: moving the mapper to another window
+ * releases them in the first. The implementation is split by job into private classes
+ * (vtkPreIntegratedVolumeMapperInternals.h): frame set-up, slicing, components, masks,
+ * empty space, the slab passes and their shaders, the textures, the float target, the GL
+ * resources' lifetime.
  */
 #ifndef vtkPreIntegratedVolumeMapper_h
 #define vtkPreIntegratedVolumeMapper_h
