@@ -64,7 +64,8 @@ if (PREINTEGRATION_USE_OPENIMAGEIO)
     ${_filters}/vtkOIIOImageStackInternals.h)
 endif ()
 
-# The mapper's GLSL, compiled into the library as C strings. The slab passes' fragment
+# The mapper's GLSL (Rendering/shaders/, as VTK's Rendering/VolumeOpenGL2/shaders/),
+# compiled into the library as C strings. The slab passes' fragment
 # shader is a common part (vtkPreIntegratedVolumeMapperFS) and the pieces each variant
 # adds, composed by vtkPreIntegrationSlabShaders when the shader is built.
 foreach (_shader IN ITEMS
@@ -86,7 +87,7 @@ foreach (_shader IN ITEMS
     # Dependent components, LA and RGBA (vtkPreIntegrationComponents).
     vtkPreIntegrationDependentFS)
   vtk_encode_string(
-    INPUT         "${_rendering}/${_shader}.glsl"
+    INPUT         "${_rendering}/shaders/${_shader}.glsl"
     HEADER_OUTPUT _shader_header
     SOURCE_OUTPUT _shader_source)
   list(APPEND sources "${_shader_source}")
