@@ -52,30 +52,31 @@ vec4 componentSlab(sampler2D table, float u0, float u1, float len)
 #endif
 }
 
+// Adds one component's slab (weight squared w2) to the mix's sums.
+void addComponent(sampler2D table, float u0, float u1, float len, float w2, inout vec3 rgb,
+  inout float den, inout float num)
+{
+  vec4 c = componentSlab(table, u0, u1, len);
+  rgb += c.rgb;
+  den += w2 * c.a;
+  num += w2 * c.a * c.a;
+}
+
 // VTK's mix of the visible components' slabs.
 vec4 mixComponents(vec4 u0, vec4 u1, float len)
 {
-  vec4 c = componentSlab(tableTex, u0.x, u1.x, len);
-  vec3 rgb = c.rgb;
-  float den = componentWeight2.x * c.a;
-  float num = den * c.a;
+  vec3 rgb = vec3(0.0);
+  float den = 0.0;
+  float num = 0.0;
+  addComponent(tableTex, u0.x, u1.x, len, componentWeight2.x, rgb, den, num);
 #if COMPONENTS > 1
-  c = componentSlab(tableTex1, u0.y, u1.y, len);
-  rgb += c.rgb;
-  den += componentWeight2.y * c.a;
-  num += componentWeight2.y * c.a * c.a;
+  addComponent(tableTex1, u0.y, u1.y, len, componentWeight2.y, rgb, den, num);
 #endif
 #if COMPONENTS > 2
-  c = componentSlab(tableTex2, u0.z, u1.z, len);
-  rgb += c.rgb;
-  den += componentWeight2.z * c.a;
-  num += componentWeight2.z * c.a * c.a;
+  addComponent(tableTex2, u0.z, u1.z, len, componentWeight2.z, rgb, den, num);
 #endif
 #if COMPONENTS > 3
-  c = componentSlab(tableTex3, u0.w, u1.w, len);
-  rgb += c.rgb;
-  den += componentWeight2.w * c.a;
-  num += componentWeight2.w * c.a * c.a;
+  addComponent(tableTex3, u0.w, u1.w, len, componentWeight2.w, rgb, den, num);
 #endif
   return vec4(rgb, den > 0.0 ? num / den : 0.0);
 }
