@@ -178,3 +178,10 @@ foreach (_case IN ITEMS go-constant-shaded go-constant-unshaded go-ramp-shaded s
                         mip-warning)
   preint_add_python_test(IsoSurfaceLighting-${_case} TestIsoSurfaceLighting.py ${_case})
 endforeach ()
+
+# vtkMultiVolume (issue 18). The multi-volume float64 reference (multivolume_reference.py)
+# against closed forms (one volume = the single-volume reference, homogeneous boxes, a
+# volume split into two ports, its step) and against VTK's own ray caster on the scene.
+foreach (_case IN ITEMS single slabs split step vtk)
+  preint_add_python_test(MultiVolumeReference-${_case} TestMultiVolumeReference.py ${_case})
+endforeach ()
