@@ -106,8 +106,13 @@ class MultiScene:
         return out
 
     def bounds(self):
-        from multivolume_reference import VolumeInput
-        b = np.array([VolumeInput(img, vol).world_bounds() for img, vol in self.inputs()])
+        """The union of the ports' world boxes (inputs with an empty extent left out)."""
+        b = []
+        for img, vol in self.inputs():
+            e = img.GetExtent()
+            if e[1] >= e[0] and e[3] >= e[2] and e[5] >= e[4]:
+                b.append(R._world_bounds(img, vol)[0])
+        b = np.array(b)
         return [b[:, 0].min(), b[:, 1].max(), b[:, 2].min(), b[:, 3].max(),
                 b[:, 4].min(), b[:, 5].max()]
 
@@ -241,3 +246,31 @@ def head_field(dims, top=1200.0):
     a = numpy_support.vtk_to_numpy(ph.GetPointData().GetScalars()).reshape(
         dims[2], dims[1], dims[0]).astype(np.float64)
     return (a * (top / 255.0)).astype(np.float32)
+
+
+def data_dir():
+    """$PREINTEGRATION_DATA_DIR, else <repo>/../shared/data (may not exist)."""
+    import os
+    import pathlib
+    env = os.environ.get("PREINTEGRATION_DATA_DIR")
+    root = pathlib.Path(__file__).resolve().parent.parent.parent
+    return pathlib.Path(env) if env else root.parent / "shared" / "data"
+
+
+class Messages:
+    """Collects a VTK object's ErrorEvent and WarningEvent texts."""
+
+    def __init__(self, *objs):
+        self.errors, self.warnings = [], []
+        for obj in objs:
+            obj.AddObserver("ErrorEvent", self._error)
+            obj.AddObserver("WarningEvent", self._warning)
+
+    def _error(self, obj, event, data=None):
+        self.errors.append(str(data))
+
+    def _warning(self, obj, event, data=None):
+        self.warnings.append(str(data))
+
+    _error.CallDataType = vtk.VTK_STRING
+    _warning.CallDataType = vtk.VTK_STRING
