@@ -9,7 +9,7 @@ its section and leaves the others alone.
   Testing/Benchmarks/run.py [--build build] [--only NAME] [--runs 11]
                             [--frames 7] [--rounds 3] [--quick] [--no-write]
 
-NAME: table, mapper, quality, termination, firstframe, slabs, bricks, soak (repeatable;
+NAME: table, mapper, quality, termination, firstframe, slabs, bricks, multivolume, soak (repeatable;
 soak: --soak-frames N, default 3000).
 --quick (the ctest smoke test, label Benchmark): small synthetic scenes, few frames; it
 writes build/bench/RESULTS-quick.md and its plot there, never RESULTS.md or docs/.

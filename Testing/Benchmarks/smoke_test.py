@@ -42,7 +42,8 @@ def main():
         print(proc.stderr[-4000:])
         fail("run.py --quick exited with %d" % proc.returncode)
     report = (build / "bench" / "RESULTS-quick.md").read_text()
-    for name in ("table", "mapper", "quality", "termination", "firstframe", "slabs", "bricks"):
+    for name in ("table", "mapper", "quality", "termination", "firstframe", "slabs", "bricks",
+                 "multivolume"):
         if "<!-- BEGIN %s -->" % name not in report:
             fail("section %s missing" % name)
     def section(name):
