@@ -25,6 +25,9 @@ composited front to back over black against the exact mixed integral of the same
 scalars: PSNR (8-bit peak) over the rays and the largest error in 8-bit levels.
 
   /usr/bin/python3 Testing/Benchmarks/multivolume_slab_error.py [--slabs 4000] [--rays 1500]
+
+It exits 1 if a slab of `ours` exceeds the bound or its opacity is not exact (ctest
+MultiVolumeSlabBound runs it with --rays 0: the slabs only).
 """
 import argparse
 import sys
@@ -234,7 +237,8 @@ def main(argv=None):
     for pair in PAIRS:
         for L in LENGTHS:
             s = slab_study([tfs[p] for p in pair], L, args.slabs, rng)
-            r = ray_study([tfs[p] for p in pair], L, args.rays, rng)
+            r = (ray_study([tfs[p] for p in pair], L, args.rays, rng) if args.rays else
+                 {k + " " + m: float("nan") for k in RULES for m in ("psnr", "max")})
             ok &= s["within"] and s["ours a"] < 1e-12
             print("| %s + %s | %g | %.3f | %.2e | %.2e | %.2e | %.2e / %.2e | %.1f / %.1f / %.1f "
                   "| %.2f / %.2f / %.2f |" % (

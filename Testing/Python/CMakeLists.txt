@@ -202,3 +202,12 @@ foreach (_scene IN ITEMS overlay parallel inside disjoint channels)
   set_tests_properties(PreIntegrationPython-MultiVolumeQuality-${_scene} PROPERTIES
     SKIP_RETURN_CODE 77)
 endforeach ()
+# Examples/Python/fusion.py (CT + PET overlay, six channels) at a small size.
+preint_add_python_test(FusionExample TestFusionExample.py)
+# The slab-combination rule of vtkMultiVolume slabs (docs/mapper.md "Intersecting volumes"):
+# every random slab's colour error within the proved bound, its opacity exact.
+add_test(NAME PreIntegrationPython-MultiVolumeSlabBound
+  COMMAND "${PREINTEGRATION_PYTHON_EXECUTABLE}"
+    "${CMAKE_SOURCE_DIR}/Testing/Benchmarks/multivolume_slab_error.py" --slabs 400 --rays 0)
+set_tests_properties(PreIntegrationPython-MultiVolumeSlabBound PROPERTIES
+  LABELS "PreIntegration;Python")
