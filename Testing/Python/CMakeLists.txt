@@ -188,11 +188,12 @@ endforeach ()
 # Python ports of VTK 9.1's vtkMultiVolume tests (Overlapping, AddRemove, CellData, Clipping)
 # with our mapper against VTK's ray caster at fine sampling (>= 45 dB), and bad input (a
 # port without data, mismatched component counts, a port without a vtkVolume: an error, no
-# crash); the multi-volume scenes against the reference at 1 and 2 samples per voxel (>= 40
+# crash; a vtkVolume with SetProperty(None): an error or the default property's picture); the multi-volume scenes against the reference at 1 and 2 samples per voxel (>= 40
 # dB sharp, >= 50 smooth). They exit 77 (skipped) while vtkPreIntegratedVolumeMapper is not
 # a vtkGPUVolumeRayCastMapper (vtkMultiVolume not supported yet); celldata also without
 # tooth.mha in $PREINTEGRATION_DATA_DIR or <repo>/../shared/data.
-foreach (_case IN ITEMS overlapping addremove celldata clipping no-data components no-volume)
+foreach (_case IN ITEMS overlapping addremove celldata clipping no-data components no-volume
+                        no-property)
   preint_add_python_test(MultiVolumePorts-${_case} TestMultiVolumePorts.py ${_case})
   set_tests_properties(PreIntegrationPython-MultiVolumePorts-${_case} PROPERTIES
     SKIP_RETURN_CODE 77)

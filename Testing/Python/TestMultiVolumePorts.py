@@ -32,7 +32,10 @@ headsq/quarter, vase_1comp.vti and hncma-atlas.vti; tooth.mha of <repo>/../share
 Bad input (ours only: a clear vtkErrorMacro, no crash, nothing drawn wrong):
   no-data      a port with a vtkVolume and no data (an empty vtkImageData);
   components   ports of 1 and 2 components;
-  no-volume    a port with data and no vtkVolume registered on it.
+  no-volume    a port with data and no vtkVolume registered on it;
+  no-property  a port's vtkVolume with SetProperty(None): vtkVolume makes a default property
+               when asked (VTK's ray caster renders with it), so either a clear error or
+               the picture of VTK's ray caster on the same scene (>= 45 dB).
 While vtkPreIntegratedVolumeMapper is not a vtkGPUVolumeRayCastMapper (vtkMultiVolume not
 supported yet) the cases of ours exit 77 with a message.
 """
@@ -351,6 +354,11 @@ def _bad_scene(size, kind):
         two.AllocateScalars(vtk.VTK_FLOAT, 2)
         two.GetPointData().GetScalars().Fill(100.0)
         ports[1] = (two, _volume(R.phantom_smooth_property(img)))
+    elif kind == "no-property":
+        small = R.phantom_volume((32, 32, 32), dtype="float32", origin=(20.0, 20.0, 20.0))
+        bare = vtk.vtkVolume()
+        bare.SetProperty(None)
+        ports[1] = (small, bare)
     return T.make_multi_scene(ports, size=(size, size), zoom=1.5), ports
 
 
@@ -364,14 +372,18 @@ def run_bad(args):
         mapper.SetInputDataObject(2, ports[0][0])  # data on port 2, no vtkVolume there
     frame, _ = T.render(sc)
     frame2, _ = T.render(sc)  # a second frame: still no crash, same answer
-    good = T.make_multi_scene({0: ports[0]}, size=(args.size, args.size), zoom=1.5)
+    kept = ports if args.case == "no-property" else {0: ports[0]}
+    good = T.make_multi_scene(kept, size=(args.size, args.size), zoom=1.5)
     good_frame, _ = T.render(good, T.vtk_fine_mapper(0.1))
     bg = np.zeros_like(frame)
     ok_frame = R.psnr(frame, good_frame) >= LIMIT or R.psnr(frame, bg) == float("inf")
     print("%s: errors %r; frame vs the good port alone %.2f dB, max level %d"
           % (args.case, msgs.errors, R.psnr(frame, good_frame), int(frame.max())))
     fails = []
-    if not msgs.errors:
+    if args.case == "no-property" and not msgs.errors:
+        if not R.psnr(frame, good_frame) >= LIMIT:
+            fails.append("no error, and not VTK's picture with the default property")
+    elif not msgs.errors:
         fails.append("no error reported")
     elif not any(w in " ".join(msgs.errors).lower() for w in ("port", "input", "component",
                                                              "volume")):
@@ -383,7 +395,7 @@ def run_bad(args):
     return fails
 
 
-BAD = ("no-data", "components", "no-volume")
+BAD = ("no-data", "components", "no-volume", "no-property")
 
 
 def main(argv=None):
