@@ -78,6 +78,7 @@ foreach (_shader IN ITEMS
     vtkPreIntegrationTerminationFS
     # Blend modes and cropping regions (vtkPreIntegrationBlendModes, the CROPPING pieces).
     vtkPreIntegrationBlendFS vtkPreIntegrationBlendSlabFS vtkPreIntegrationBlendResolveFS
+    vtkPreIntegrationBlendComponentsFS vtkPreIntegrationBlendComponentsSlabFS
     vtkPreIntegrationCroppingFS vtkPreIntegrationCroppingLoopFS vtkPreIntegrationCroppingEndFS
     # Shading and gradient opacity (only the shaded variants get them).
     vtkPreIntegrationShadingFS vtkPreIntegrationPostClassificationShadedFS

@@ -215,8 +215,17 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglDisable(GL_CULL_FACE);
   const int blendMode = info.BlendMode;
+  const double* ranges[4] = { this->BlendRange(), nullptr, nullptr, nullptr };
+  for (int k = 0; info.IsMixed() && k < info.Components; ++k)
+  {
+    ranges[k] = this->Volume.GetComponentRange(k); // (channel k's data range)
+  }
   if (blendMode != vtkPreIntegrationBlendModes::Composite &&
-    !this->Blend.Update(win, info.Property, this->BlendRange(), error))
+    !(info.IsMixed()
+        ? this->Blend.UpdateChannels(win, info.Property, blendMode, info.Components,
+            info.ComponentIndices, info.ComponentWeights, ranges, self->AverageIPScalarRange,
+            frame.Distance, error)
+        : this->Blend.Update(win, info.Property, ranges[0], error)))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
@@ -324,7 +333,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
         win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error)
     : (this->Accumulation.Finish(
          win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3]),
-        this->Blend.Resolve(win, this->Accumulation.GetColorTexture(), blendMode, error));
+        info.IsMixed() ? this->Blend.Resolve(win, this->Accumulation.GetColorTexture(),
+                           blendMode, this->Blend.GetChannels().Weights, error)
+                       : this->Blend.Resolve(win, this->Accumulation.GetColorTexture(),
+                           blendMode, error));
   if (!ended)
   {
     vtkErrorWithObjectMacro(self, "Cannot composite the volume: " << error << ".");
@@ -669,6 +681,16 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
   p.BlendMode = info.BlendMode;
   p.BlendTexture = this->Blend.GetTexture();
   p.BlendTexture->Activate();
+  if (info.IsMixed()) // per channel (vtkPreIntegrationBlendModes::UpdateChannels)
+  {
+    const vtkPreIntegrationBlendModes::Channels& c = this->Blend.GetChannels();
+    std::copy(c.Scale, c.Scale + 4, p.ComponentScale);
+    std::copy(c.Bias, c.Bias + 4, p.ComponentBias);
+    std::copy(c.Factor, c.Factor + 4, p.ComponentFactor);
+    std::copy(c.AverageLow, c.AverageLow + 4, p.AverageLow);
+    std::copy(c.AverageHigh, c.AverageHigh + 4, p.AverageHigh);
+    return;
+  }
   const double* avg = self->AverageIPScalarRange;
   p.AverageRange[0] = static_cast<float>((avg[0] - r[0]) / width);
   p.AverageRange[1] = static_cast<float>((avg[1] - r[0]) / width);

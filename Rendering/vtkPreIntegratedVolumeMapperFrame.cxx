@@ -44,6 +44,28 @@ constexpr int MaximumLODLevel = 3;    // interactive spacing up to 2^3 times the
 constexpr long MaximumSlices = 16384; // beyond this the spacing is raised (with a warning)
 constexpr int MaximumAutomaticSamplesPerSlab = 8; // automatic SamplesPerSlab: 8, 4, 2 or 1
 constexpr double MinimumAutomaticSlices = 64.0;   // ... the largest leaving this many slices
+
+// Whether several channels can be rendered in the mapper's blend mode (not composite).
+bool CanBlendComponents(
+  vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info, std::string& why)
+{
+  if (!info.IsMixed())
+  {
+    why = "dependent components are rendered in the composite blend mode only (not yet in "
+          "the others)";
+    return false;
+  }
+  double ranges[4][2];
+  const double* r[4];
+  for (int k = 0; k < info.Components; ++k)
+  {
+    info.Scalars->GetFiniteRange(ranges[k], info.ComponentIndices[k]);
+    r[k] = ranges[k];
+  }
+  return vtkPreIntegrationBlendModes::CanBlendChannels(
+    vtkPreIntegrationBlendModes::FromVTK(self->GetBlendMode()), info.Components,
+    self->GetAverageIPScalarRange(), r, why);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -104,14 +126,12 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
       return false; // every component weight is 0: nothing to draw, as in VTK
     case vtkPreIntegrationComponents::Mixed:
     case vtkPreIntegrationComponents::Dependent:
-      if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+      if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+        !CanBlendComponents(self, info, why))
       {
         vtkErrorWithObjectMacro(self, "Cannot render the array '"
-            << (info.Scalars->GetName() ? info.Scalars->GetName() : "") << "': "
-            << (info.IsMixed() ? "several visible independent components are mixed"
-                               : "dependent components are rendered")
-            << " in the composite blend mode only (not yet in the others); render one "
-               "component (SetVectorMode(COMPONENT)) or the magnitude "
+            << (info.Scalars->GetName() ? info.Scalars->GetName() : "") << "': " << why
+            << "; render one component (SetVectorMode(COMPONENT)) or the magnitude "
                "(SetVectorMode(MAGNITUDE)).");
         return false;
       }

@@ -49,49 +49,60 @@ int vtkPreIntegrationBlendModes::FromVTK(int vtkBlendMode)
 
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationBlendModes::Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* prop,
-  const double range[2], std::string& error)
+  const int* slots, const double* const* ranges, int count, std::string& error)
 {
-  if (this->Texture && this->Texture->GetHandle() && this->Property == prop &&
-    this->PropertyMTime == prop->GetMTime() && this->Range[0] == range[0] &&
-    this->Range[1] == range[1])
+  bool same = this->Texture && this->Texture->GetHandle() && this->Property == prop &&
+    this->PropertyMTime == prop->GetMTime() && this->Count == count;
+  for (int k = 0; same && k < count; ++k)
+  {
+    same = this->Slots[k] == slots[k] && this->Ranges[k][0] == ranges[k][0] &&
+      this->Ranges[k][1] == ranges[k][1];
+  }
+  if (same)
   {
     return true;
   }
-  // Row 0: colour and scalar opacity at s_i = i / (N - 1) of the range, as VTK's ray
-  // caster looks them up (uncorrected: VTK corrects the opacity for composite only).
-  // Row 1: G(s_i), the integral of a(s) s over [0, s_i] (trapezoids in double), and a s.
+  // Per channel k, row 2k: colour and scalar opacity at s_i = i / (N - 1) of the range, as
+  // VTK's ray caster looks them up (uncorrected: VTK corrects the opacity for composite
+  // only). Row 2k + 1: G(s_i), the integral of a(s) s over [0, s_i] (trapezoids in
+  // double), and a s.
   const int n = TextureSize;
+  std::vector<float> texels(8 * static_cast<size_t>(n) * count, 0.0f);
   std::vector<double> opacity(n), rgb(3 * n);
-  prop->GetScalarOpacity(0)->GetTable(range[0], range[1], n, opacity.data());
-  if (prop->GetColorChannels(0) == 1)
+  for (int k = 0; k < count; ++k)
   {
-    std::vector<double> gray(n);
-    prop->GetGrayTransferFunction(0)->GetTable(range[0], range[1], n, gray.data());
+    const int slot = slots[k];
+    const double* range = ranges[k];
+    prop->GetScalarOpacity(slot)->GetTable(range[0], range[1], n, opacity.data());
+    if (prop->GetColorChannels(slot) == 1)
+    {
+      std::vector<double> gray(n);
+      prop->GetGrayTransferFunction(slot)->GetTable(range[0], range[1], n, gray.data());
+      for (int i = 0; i < n; ++i)
+      {
+        rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
+      }
+    }
+    else
+    {
+      prop->GetRGBTransferFunction(slot)->GetTable(range[0], range[1], n, rgb.data());
+    }
+    double integral = 0.0, previous = 0.0;
     for (int i = 0; i < n; ++i)
     {
-      rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
+      const double s = static_cast<double>(i) / (n - 1);
+      const double as = opacity[i] * s;
+      integral += i > 0 ? 0.5 * (previous + as) / (n - 1) : 0.0;
+      previous = as;
+      float* row0 = &texels[4 * static_cast<size_t>((2 * k) * n + i)];
+      float* row1 = &texels[4 * static_cast<size_t>((2 * k + 1) * n + i)];
+      row0[0] = static_cast<float>(rgb[3 * i]);
+      row0[1] = static_cast<float>(rgb[3 * i + 1]);
+      row0[2] = static_cast<float>(rgb[3 * i + 2]);
+      row0[3] = static_cast<float>(opacity[i]);
+      row1[0] = static_cast<float>(integral);
+      row1[1] = static_cast<float>(as);
     }
-  }
-  else
-  {
-    prop->GetRGBTransferFunction(0)->GetTable(range[0], range[1], n, rgb.data());
-  }
-  std::vector<float> texels(8 * static_cast<size_t>(n), 0.0f);
-  double integral = 0.0, previous = 0.0;
-  for (int i = 0; i < n; ++i)
-  {
-    const double s = static_cast<double>(i) / (n - 1);
-    const double as = opacity[i] * s;
-    integral += i > 0 ? 0.5 * (previous + as) / (n - 1) : 0.0;
-    previous = as;
-    float* row0 = &texels[4 * static_cast<size_t>(i)];
-    float* row1 = &texels[4 * static_cast<size_t>(n + i)];
-    row0[0] = static_cast<float>(rgb[3 * i]);
-    row0[1] = static_cast<float>(rgb[3 * i + 1]);
-    row0[2] = static_cast<float>(rgb[3 * i + 2]);
-    row0[3] = static_cast<float>(opacity[i]);
-    row1[0] = static_cast<float>(integral);
-    row1[1] = static_cast<float>(as);
   }
   if (!this->Texture)
   {
@@ -100,12 +111,13 @@ bool vtkPreIntegrationBlendModes::Update(vtkOpenGLRenderWindow* window, vtkVolum
   this->Texture->SetContext(window);
   this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
   this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  // Linear along s; rows are read at their centres (no mixing of two channels' rows).
   this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
   this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   this->Texture->SetInternalFormat(GL_RGBA32F);
   this->Texture->SetFormat(GL_RGBA);
   this->Texture->SetDataType(GL_FLOAT);
-  if (!this->Texture->Create2DFromRaw(n, 2, 4, VTK_FLOAT, texels.data()))
+  if (!this->Texture->Create2DFromRaw(n, 2 * count, 4, VTK_FLOAT, texels.data()))
   {
     error = "could not upload the blend modes' transfer-function texture";
     this->Property = nullptr;
@@ -113,9 +125,77 @@ bool vtkPreIntegrationBlendModes::Update(vtkOpenGLRenderWindow* window, vtkVolum
   }
   this->Property = prop;
   this->PropertyMTime = prop->GetMTime();
-  this->Range[0] = range[0];
-  this->Range[1] = range[1];
+  this->Count = count;
+  for (int k = 0; k < count; ++k)
+  {
+    this->Slots[k] = slots[k];
+    this->Ranges[k][0] = ranges[k][0];
+    this->Ranges[k][1] = ranges[k][1];
+  }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationBlendModes::CanBlendChannels(int mode, int count,
+  const double averageRange[2], const double* const* ranges, std::string& error)
+{
+  if (mode == IsoSurface)
+  {
+    error = "the isosurface blend mode with several visible independent components is not "
+            "supported yet (VTK 9.1 renders the component of the largest weight alone: "
+            "render it with SetVectorMode(COMPONENT))";
+    return false;
+  }
+  for (int k = 0; mode == Average && count > 2 && k < count; ++k)
+  {
+    if (ranges[k][0] < averageRange[0] || ranges[k][1] > averageRange[1])
+    {
+      error = "the average intensity of 3 or 4 visible components is blended with one "
+              "sample count for all of them: AverageIPScalarRange must contain every "
+              "visible component's range (it does for 2 components, and with the default "
+              "range)";
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationBlendModes::ChannelCoordinates(
+  const double dataRange[2], double blendRange[2], float& scale, float& bias)
+{
+  const bool flat = !(dataRange[1] > dataRange[0]);
+  blendRange[0] = flat ? dataRange[0] - 0.5 : dataRange[0];
+  blendRange[1] = flat ? dataRange[1] + 0.5 : dataRange[1];
+  const double width = blendRange[1] - blendRange[0];
+  scale = static_cast<float>((dataRange[1] - dataRange[0]) / width);
+  bias = static_cast<float>((dataRange[0] - blendRange[0]) / width);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationBlendModes::UpdateChannels(vtkOpenGLRenderWindow* window,
+  vtkVolumeProperty* prop, int mode, int count, const int* components, const double* weights,
+  const double* const* dataRanges, const double averageRange[2], double distance,
+  std::string& error)
+{
+  Channels& c = this->ChannelState;
+  c.Count = count;
+  double blendRanges[4][2];
+  const double* ranges[4];
+  for (int k = 0; k < count; ++k)
+  {
+    ChannelCoordinates(dataRanges[k], blendRanges[k], c.Scale[k], c.Bias[k]);
+    ranges[k] = blendRanges[k];
+    const double width = blendRanges[k][1] - blendRanges[k][0];
+    c.AverageLow[k] = static_cast<float>((averageRange[0] - blendRanges[k][0]) / width);
+    c.AverageHigh[k] = static_cast<float>((averageRange[1] - blendRanges[k][0]) / width);
+    c.Weights[k] = static_cast<float>(weights[k]);
+    // VTK's additive mode scales each component's opacity by d / its unit distance.
+    const double unit = prop->GetScalarOpacityUnitDistance(components[k]);
+    c.Factor[k] = static_cast<float>(
+      mode == Additive ? weights[k] * (unit > 0.0 ? distance / unit : distance) : weights[k]);
+  }
+  return this->Update(window, prop, components, ranges, count, error);
 }
 
 //------------------------------------------------------------------------------
@@ -133,15 +213,33 @@ void vtkPreIntegrationBlendModes::SetBlending(vtkOpenGLState* state, int mode)
 bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
   vtkTextureObject* accumulation, int mode, std::string& error)
 {
+  return this->Resolve(window, accumulation, mode, 1, nullptr, error);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
+  vtkTextureObject* accumulation, int mode, const float weights[4], std::string& error)
+{
+  return this->Resolve(window, accumulation, mode, this->Count, weights, error);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
+  vtkTextureObject* accumulation, int mode, int count, const float* weights, std::string& error)
+{
   vtkOpenGLState* state = window->GetState();
   state->vtkglBlendEquation(GL_FUNC_ADD);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[mode];
+  std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[8 * mode + count];
   if (!quad)
   {
     std::string fs = vtkPreIntegrationBlendResolveFS;
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::PreIntegration::Defines", "#define BLEND_MODE " + std::to_string(mode) + "\n");
+    std::string defines = "#define BLEND_MODE " + std::to_string(mode) + "\n";
+    if (count > 1)
+    {
+      defines += "#define COMPONENTS " + std::to_string(count) + "\n";
+    }
+    vtkShaderProgram::Substitute(fs, "//VTK::PreIntegration::Defines", defines);
     quad.reset(new vtkOpenGLQuadHelper(window, nullptr, fs.c_str(), ""));
   }
   if (!quad->Program)
@@ -155,6 +253,10 @@ bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
   quad->Program->SetUniformi("accumulation", accumulation->GetTextureUnit());
   quad->Program->SetUniformi("blendTex", this->Texture->GetTextureUnit());
   quad->Program->SetUniformf("blendTexSize", static_cast<float>(TextureSize));
+  if (count > 1)
+  {
+    quad->Program->SetUniform4f("componentWeight", weights);
+  }
   quad->Render();
   this->Texture->Deactivate();
   accumulation->Deactivate();
@@ -193,5 +295,5 @@ void vtkPreIntegrationBlendModes::Drop()
 //------------------------------------------------------------------------------
 vtkIdType vtkPreIntegrationBlendModes::GetMemorySize() const
 {
-  return this->Texture && this->Texture->GetHandle() ? 2 * TextureSize * 16 : 0;
+  return this->Texture && this->Texture->GetHandle() ? 2 * this->Count * TextureSize * 16 : 0;
 }

@@ -13,6 +13,12 @@
  * texture these modes read (colour and uncorrected scalar opacity, and the running
  * integral of opacity x scalar), the resolve shaders and the blend state of the passes.
  *
+ * Several independent components (the visible ones as the channels of the volume
+ * texture) are blended per channel as VTK 9.1 blends them (its per-component maximum,
+ * minimum, average and sum; vtkPreIntegrationBlendComponentsFS.glsl): the texture then
+ * holds two rows per component (its slot's functions over its range), and the resolve
+ * mixes the channels by the component weights.
+ *
  * Knows nothing of slices, slabs' geometry, the pre-integration table or the composite
  * mode; the accumulation target comes in ready.
  */
@@ -60,7 +66,17 @@ public:
    * [range[0], range[1]] (VTK's normalized scalar 0..1): made or remade when they changed.
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* prop, const double range[2],
-    std::string& error);
+    std::string& error)
+  {
+    const int slot = 0;
+    return this->Update(window, prop, &slot, &range, 1, error);
+  }
+  /**
+   * The same for count (1 to 4) channels: channel k with slot slots[k]'s functions over
+   * ranges[k]; rows 2k and 2k + 1 of the texture.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* prop, const int* slots,
+    const double* const* ranges, int count, std::string& error);
   vtkTextureObject* GetTexture() const { return this->Texture; }
 
   /** Whether mode's target is composited as the composite mode's (no resolve pass). */
@@ -77,6 +93,52 @@ public:
   bool Resolve(vtkOpenGLRenderWindow* window, vtkTextureObject* accumulation, int mode,
     std::string& error);
 
+  /**
+   * Several channels (Update with count > 1): VTK 9.1's rule per channel, mixed with the
+   * component weights (maximum and minimum: sum of w_k (c_k a_k, a_k); average: sum of
+   * w_k times channel k's mean; additive: the weighted sum, made by the slabs).
+   */
+  bool Resolve(vtkOpenGLRenderWindow* window, vtkTextureObject* accumulation, int mode,
+    const float weights[4], std::string& error);
+
+  /**
+   * Whether mode can blend count channels with the average range [lo, hi] (data units)
+   * over the channels' data ranges: the average of 3 or 4 channels keeps one sample
+   * count for all (the target has 4 floats), so every channel's range must lie in it.
+   * Otherwise error says why.
+   */
+  static bool CanBlendChannels(int mode, int count, const double averageRange[2],
+    const double* const* ranges, std::string& error);
+
+  /**
+   * A channel's VTK normalized scalar from its texel value u = (v - lo) / (hi - lo)
+   * over its data range [lo, hi] (flat: +-0.5 around it, as for one component): s =
+   * u scale + bias; blendRange gets the range the texture row spans.
+   */
+  static void ChannelCoordinates(
+    const double dataRange[2], double blendRange[2], float& scale, float& bias);
+
+  /** What the passes and the resolve of several channels take (UpdateChannels). */
+  struct Channels
+  {
+    int Count = 0;
+    float Scale[4] = { 1.0f, 1.0f, 1.0f, 1.0f }; // texel -> normalized scalar s_k
+    float Bias[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    float Factor[4] = { 1.0f, 1.0f, 1.0f, 1.0f }; // additive: w_k d / u_k; else w_k
+    float AverageLow[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; // AverageIPScalarRange as s_k
+    float AverageHigh[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+    float Weights[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; // w_k
+  };
+  /**
+   * Several channels: channel k is component components[k] (its slot's functions, unit
+   * distance and weights[k]) over dataRanges[k]; the texture made for them and the
+   * passes' parameters (GetChannels) for mode, the sample distance and the average range.
+   */
+  bool UpdateChannels(vtkOpenGLRenderWindow* window, vtkVolumeProperty* prop, int mode,
+    int count, const int* components, const double* weights, const double* const* dataRanges,
+    const double averageRange[2], double distance, std::string& error);
+  const Channels& GetChannels() const { return this->ChannelState; }
+
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets everything without a GL call (the window is gone). */
   void Drop();
@@ -89,8 +151,13 @@ private:
   vtkSmartPointer<vtkTextureObject> Texture;
   vtkVolumeProperty* Property = nullptr;
   vtkMTimeType PropertyMTime = 0;
-  double Range[2] = { 0.0, 0.0 };
-  std::map<int, std::unique_ptr<vtkOpenGLQuadHelper>> Quads; // per mode
+  double Ranges[4][2] = {};
+  int Slots[4] = { 0, 0, 0, 0 };
+  int Count = 0; // channels in the texture
+  Channels ChannelState;
+  bool Resolve(vtkOpenGLRenderWindow* window, vtkTextureObject* accumulation, int mode,
+    int count, const float* weights, std::string& error);
+  std::map<int, std::unique_ptr<vtkOpenGLQuadHelper>> Quads; // per mode and channels
 };
 
 #endif

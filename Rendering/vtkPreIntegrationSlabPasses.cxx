@@ -482,8 +482,17 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   {
     program->SetUniformi("blendTex", p.BlendTexture->GetTextureUnit());
     program->SetUniformf("blendTexSize", 4096.0f); // vtkPreIntegrationBlendModes::TextureSize
-    program->SetUniform2f("averageRange", p.AverageRange);
-    program->SetUniformf("additiveScale", p.AdditiveScale);
+    if (p.Components > 1)
+    {
+      program->SetUniform4f("componentFactor", p.ComponentFactor);
+      program->SetUniform4f("averageLow", p.AverageLow);
+      program->SetUniform4f("averageHigh", p.AverageHigh);
+    }
+    else
+    {
+      program->SetUniform2f("averageRange", p.AverageRange);
+      program->SetUniformf("additiveScale", p.AdditiveScale);
+    }
     if (!p.IsoValues.empty())
     {
       program->SetUniform1fv(

@@ -112,6 +112,12 @@ public:
     float AverageRange[2] = { 0.0f, 1.0f };   // normalized scalars
     float AdditiveScale = 1.0f;               // d / ScalarOpacityUnitDistance
     std::vector<float> IsoValues;             // isosurface: normalized, ascending
+    // Several components (Components > 1): each channel's factor (additive w d / u,
+    // average w) and average range as its normalized scalar; ComponentScale / Bias are
+    // then the channels' normalized scalars.
+    float ComponentFactor[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+    float AverageLow[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    float AverageHigh[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
     const vtkPreIntegrationShading* Shading = nullptr; // shaded variants (textures active)
   };
 

@@ -5,6 +5,8 @@
 
 #include "vtkPreIntegratedVolumeMapperFS.h"
 #include "vtkPreIntegratedVolumeMapperVS.h"
+#include "vtkPreIntegrationBlendComponentsFS.h"
+#include "vtkPreIntegrationBlendComponentsSlabFS.h"
 #include "vtkPreIntegrationBlendFS.h"
 #include "vtkPreIntegrationBlendSlabFS.h"
 #include "vtkPreIntegrationClipPlanesFS.h"
@@ -148,7 +150,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   const bool shaded = v.Shade || v.GradientOpacity;
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Shading::Dec", shaded ? vtkPreIntegrationShadingFS : "");
-  const bool components = v.Components > 1; // (composite, unlit)
+  const bool components = v.Components > 1; // (unlit)
   std::string classification = v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "";
   if (shaded && v.PreIntegrated)
   {
@@ -162,8 +164,13 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   {
     classification = vtkPreIntegrationDependentFS;
   }
+  // Several independent components blend per channel (vtkPreIntegrationBlendModes).
+  const char* blendDec =
+    components ? vtkPreIntegrationBlendComponentsFS : vtkPreIntegrationBlendFS;
+  const char* blendImpl =
+    components ? vtkPreIntegrationBlendComponentsSlabFS : vtkPreIntegrationBlendSlabFS;
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
-    blend ? std::string(vtkPreIntegrationBlendFS) : classification);
+    blend ? std::string(blendDec) : classification);
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Cropping::Dec", v.Cropping ? vtkPreIntegrationCroppingFS : "");
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Cropping::Impl",
@@ -175,7 +182,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ClipPlanes::Impl",
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
-    blend ? vtkPreIntegrationBlendSlabFS
+    blend ? blendImpl
           : components || v.Dependent > 0 ? vtkPreIntegrationComponentsSlabFS
           : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS
                              : (shaded ? vtkPreIntegrationPostClassificationShadedFS
