@@ -79,6 +79,7 @@ foreach (_shader IN ITEMS
     # Blend modes and cropping regions (vtkPreIntegrationBlendModes, the CROPPING pieces).
     vtkPreIntegrationBlendFS vtkPreIntegrationBlendSlabFS vtkPreIntegrationBlendResolveFS
     vtkPreIntegrationBlendComponentsFS vtkPreIntegrationBlendComponentsSlabFS
+    vtkPreIntegrationBlendDependentFS
     vtkPreIntegrationCroppingFS vtkPreIntegrationCroppingLoopFS vtkPreIntegrationCroppingEndFS
     # Shading and gradient opacity (only the shaded variants get them).
     vtkPreIntegrationShadingFS vtkPreIntegrationPostClassificationShadedFS

@@ -220,10 +220,14 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   {
     ranges[k] = this->Volume.GetComponentRange(k); // (channel k's data range)
   }
+  const double* avg = self->AverageIPScalarRange;
   if (blendMode != vtkPreIntegrationBlendModes::Composite &&
-    !(info.IsMixed()
-        ? this->Blend.UpdateChannels(win, info.Property, blendMode, info.Components,
-            info.ComponentIndices, info.ComponentWeights, ranges, self->AverageIPScalarRange,
+    !(info.IsMixed() ? this->Blend.UpdateChannels(win, info.Property, blendMode,
+                         info.Components, info.ComponentIndices, info.ComponentWeights, ranges,
+                         avg, frame.Distance, error)
+        : info.Dependent > 0
+        ? this->Blend.UpdateDependent(win, info.Property, blendMode,
+            this->Volume.GetComponentRange(3), this->Volume.GetComponentRange(0), avg,
             frame.Distance, error)
         : this->Blend.Update(win, info.Property, ranges[0], error)))
   {
@@ -232,15 +236,16 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   }
   // The stencil: 255 (no visible brick) where the near bound draws no group, 0 (not
   // terminated) without it.
+  const bool select = vtkPreIntegrationBlendModes::SelectsByDepth(blendMode, info.Dependent > 0);
   if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse,
-        skip || terminate, error, nearBound ? 255 : 0))
+        skip || terminate || select, error, nearBound ? 255 : 0))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
   }
   if (blendMode != vtkPreIntegrationBlendModes::Composite)
   {
-    vtkPreIntegrationBlendModes::SetBlending(state, blendMode);
+    vtkPreIntegrationBlendModes::SetBlending(state, blendMode, info.Dependent > 0);
   }
   if (skip &&
     !this->EmptySpace.DrawBounds(
@@ -333,10 +338,12 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
         win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error)
     : (this->Accumulation.Finish(
          win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3]),
-        info.IsMixed() ? this->Blend.Resolve(win, this->Accumulation.GetColorTexture(),
-                           blendMode, this->Blend.GetChannels().Weights, error)
-                       : this->Blend.Resolve(win, this->Accumulation.GetColorTexture(),
-                           blendMode, error));
+        info.IsMixed()       ? this->Blend.Resolve(win, this->Accumulation.GetColorTexture(),
+                                 blendMode, this->Blend.GetChannels().Weights, error)
+          : info.Dependent > 0 ? this->Blend.ResolveDependent(
+                                   win, this->Accumulation.GetColorTexture(), blendMode, error)
+                               : this->Blend.Resolve(win, this->Accumulation.GetColorTexture(),
+                                   blendMode, error));
   if (!ended)
   {
     vtkErrorWithObjectMacro(self, "Cannot composite the volume: " << error << ".");
@@ -681,7 +688,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
   p.BlendMode = info.BlendMode;
   p.BlendTexture = this->Blend.GetTexture();
   p.BlendTexture->Activate();
-  if (info.IsMixed()) // per channel (vtkPreIntegrationBlendModes::UpdateChannels)
+  p.SelectByDepth = vtkPreIntegrationBlendModes::SelectsByDepth(p.BlendMode, info.Dependent > 0);
+  if (info.IsMultiChannel()) // per channel (vtkPreIntegrationBlendModes::UpdateChannels)
   {
     const vtkPreIntegrationBlendModes::Channels& c = this->Blend.GetChannels();
     std::copy(c.Scale, c.Scale + 4, p.ComponentScale);

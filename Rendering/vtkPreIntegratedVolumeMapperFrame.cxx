@@ -49,11 +49,16 @@ constexpr double MinimumAutomaticSlices = 64.0;   // ... the largest leaving thi
 bool CanBlendComponents(
   vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info, std::string& why)
 {
-  if (!info.IsMixed())
+  const int mode = vtkPreIntegrationBlendModes::FromVTK(self->GetBlendMode());
+  if (info.Dependent == 2 || (info.Dependent > 0 && mode == vtkPreIntegrationBlendModes::IsoSurface))
   {
-    why = "dependent components are rendered in the composite blend mode only (not yet in "
-          "the others)";
+    why = "dependent components (LA; RGBA in the isosurface mode) are rendered in the "
+          "composite blend mode only (not yet in the others)";
     return false;
+  }
+  if (info.Dependent > 0)
+  {
+    return true; // RGBA: maximum, minimum, average, additive
   }
   double ranges[4][2];
   const double* r[4];
@@ -63,8 +68,7 @@ bool CanBlendComponents(
     r[k] = ranges[k];
   }
   return vtkPreIntegrationBlendModes::CanBlendChannels(
-    vtkPreIntegrationBlendModes::FromVTK(self->GetBlendMode()), info.Components,
-    self->GetAverageIPScalarRange(), r, why);
+    mode, info.Components, self->GetAverageIPScalarRange(), r, why);
 }
 }
 

@@ -65,7 +65,7 @@ bool vtkPreIntegrationBlendModes::Update(vtkOpenGLRenderWindow* window, vtkVolum
   // Per channel k, row 2k: colour and scalar opacity at s_i = i / (N - 1) of the range, as
   // VTK's ray caster looks them up (uncorrected: VTK corrects the opacity for composite
   // only). Row 2k + 1: G(s_i), the integral of a(s) s over [0, s_i] (trapezoids in
-  // double), and a s.
+  // double), a s, the integral of a over [0, s_i] and a.
   const int n = TextureSize;
   std::vector<float> texels(8 * static_cast<size_t>(n) * count, 0.0f);
   std::vector<double> opacity(n), rgb(3 * n);
@@ -87,12 +87,13 @@ bool vtkPreIntegrationBlendModes::Update(vtkOpenGLRenderWindow* window, vtkVolum
     {
       prop->GetRGBTransferFunction(slot)->GetTable(range[0], range[1], n, rgb.data());
     }
-    double integral = 0.0, previous = 0.0;
+    double integral = 0.0, previous = 0.0, area = 0.0;
     for (int i = 0; i < n; ++i)
     {
       const double s = static_cast<double>(i) / (n - 1);
       const double as = opacity[i] * s;
       integral += i > 0 ? 0.5 * (previous + as) / (n - 1) : 0.0;
+      area += i > 0 ? 0.5 * (opacity[i - 1] + opacity[i]) / (n - 1) : 0.0;
       previous = as;
       float* row0 = &texels[4 * static_cast<size_t>((2 * k) * n + i)];
       float* row1 = &texels[4 * static_cast<size_t>((2 * k + 1) * n + i)];
@@ -102,6 +103,8 @@ bool vtkPreIntegrationBlendModes::Update(vtkOpenGLRenderWindow* window, vtkVolum
       row0[3] = static_cast<float>(opacity[i]);
       row1[0] = static_cast<float>(integral);
       row1[1] = static_cast<float>(as);
+      row1[2] = static_cast<float>(area); // the integral of a over [0, s_i]
+      row1[3] = static_cast<float>(opacity[i]);
     }
   }
   if (!this->Texture)
@@ -199,11 +202,41 @@ bool vtkPreIntegrationBlendModes::UpdateChannels(vtkOpenGLRenderWindow* window,
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegrationBlendModes::SetBlending(vtkOpenGLState* state, int mode)
+bool vtkPreIntegrationBlendModes::UpdateDependent(vtkOpenGLRenderWindow* window,
+  vtkVolumeProperty* prop, int mode, const double alphaRange[2], const double redRange[2],
+  const double averageRange[2], double distance, std::string& error)
+{
+  // One row pair: slot 0's functions over component 3's range, looked up at the clamped
+  // raw alpha; the red channel's intensity over component 0's range (VTK 9.1).
+  Channels& c = this->ChannelState;
+  c = Channels();
+  c.Count = 1;
+  c.Weights[0] = 1.0f;
+  double alpha[2], red[2];
+  float unusedScale, unusedBias;
+  ChannelCoordinates(alphaRange, alpha, unusedScale, unusedBias);
+  ChannelCoordinates(redRange, red, unusedScale, unusedBias);
+  c.AverageLow[0] = static_cast<float>((averageRange[0] - red[0]) / (red[1] - red[0]));
+  c.AverageHigh[0] = static_cast<float>((averageRange[1] - red[0]) / (red[1] - red[0]));
+  const double unit = prop->GetScalarOpacityUnitDistance(3);
+  c.Factor[0] =
+    static_cast<float>(mode == Additive ? (unit > 0.0 ? distance / unit : distance) : 1.0);
+  const int slot = 0;
+  const double* ranges[1] = { alpha };
+  return this->Update(window, prop, &slot, ranges, 1, error);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationBlendModes::SetBlending(vtkOpenGLState* state, int mode, bool dependent)
 {
   if (mode == IsoSurface)
   {
     return; // the composite mode's premultiplied "over", set by the caller
+  }
+  if (dependent && (mode == Maximum || mode == Minimum))
+  {
+    state->vtkglDisable(GL_BLEND); // the depth test selects (SelectsByDepth)
+    return;
   }
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
   state->vtkglBlendEquation(mode == Maximum || mode == Minimum ? GL_MAX : GL_FUNC_ADD);
@@ -224,13 +257,21 @@ bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
 }
 
 //------------------------------------------------------------------------------
+bool vtkPreIntegrationBlendModes::ResolveDependent(vtkOpenGLRenderWindow* window,
+  vtkTextureObject* accumulation, int mode, std::string& error)
+{
+  return this->Resolve(window, accumulation, mode, -4, nullptr, error);
+}
+
+//------------------------------------------------------------------------------
 bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
   vtkTextureObject* accumulation, int mode, int count, const float* weights, std::string& error)
 {
   vtkOpenGLState* state = window->GetState();
   state->vtkglBlendEquation(GL_FUNC_ADD);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[8 * mode + count];
+  // (count -4: dependent RGBA)
+  std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[16 * mode + count + 4];
   if (!quad)
   {
     std::string fs = vtkPreIntegrationBlendResolveFS;
@@ -238,6 +279,10 @@ bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
     if (count > 1)
     {
       defines += "#define COMPONENTS " + std::to_string(count) + "\n";
+    }
+    if (count < 0)
+    {
+      defines += "#define DEPENDENT 4\n";
     }
     vtkShaderProgram::Substitute(fs, "//VTK::PreIntegration::Defines", defines);
     quad.reset(new vtkOpenGLQuadHelper(window, nullptr, fs.c_str(), ""));

@@ -82,8 +82,11 @@ public:
   /** Whether mode's target is composited as the composite mode's (no resolve pass). */
   static bool IsComposited(int mode) { return mode == Composite || mode == IsoSurface; }
 
-  /** Sets the passes' blending for mode (the caller restores the blend function). */
-  static void SetBlending(vtkOpenGLState* state, int mode);
+  /**
+   * Sets the passes' blending for mode (the caller restores the blend function and
+   * enables blending again); dependent RGBA's maximum and minimum blend nothing.
+   */
+  static void SetBlending(vtkOpenGLState* state, int mode, bool dependent = false);
 
   /**
    * Resolves accumulation (the viewport's float target, its framebuffer unbound) for mode
@@ -138,6 +141,22 @@ public:
     int count, const int* components, const double* weights, const double* const* dataRanges,
     const double averageRange[2], double distance, std::string& error);
   const Channels& GetChannels() const { return this->ChannelState; }
+
+  /**
+   * Dependent RGBA (VTK 9.1's rules): slot 0's functions over component 3's range
+   * alphaRange (at the clamped raw alpha), the red channel's intensity over component
+   * 0's range redRange for the average range, the additive factor d / u_3.
+   */
+  bool UpdateDependent(vtkOpenGLRenderWindow* window, vtkVolumeProperty* prop, int mode,
+    const double alphaRange[2], const double redRange[2], const double averageRange[2],
+    double distance, std::string& error);
+  /** Dependent RGBA's maximum and minimum keep one whole sample: the depth test selects. */
+  static bool SelectsByDepth(int mode, bool dependent)
+  {
+    return dependent && (mode == Maximum || mode == Minimum);
+  }
+  bool ResolveDependent(vtkOpenGLRenderWindow* window, vtkTextureObject* accumulation, int mode,
+    std::string& error);
 
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets everything without a GL call (the window is gone). */

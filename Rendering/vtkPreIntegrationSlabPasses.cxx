@@ -273,6 +273,12 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
     state->vtkglDisable(GL_DEPTH_TEST);
     state->vtkglDisable(GL_STENCIL_TEST);
   }
+  if (p.SelectByDepth) // (no bounds, no termination in the blend modes)
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LESS);
+    state->vtkglDepthMask(GL_TRUE);
+  }
   // Our own bounded cache, not the window's (which keeps every variant it compiled).
   vtkShaderProgram* program = this->Shaders.Ready(win, vs, fs);
   if (!program)
@@ -482,7 +488,7 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   {
     program->SetUniformi("blendTex", p.BlendTexture->GetTextureUnit());
     program->SetUniformf("blendTexSize", 4096.0f); // vtkPreIntegrationBlendModes::TextureSize
-    if (p.Components > 1)
+    if (p.Components > 1 || p.Dependent > 0)
     {
       program->SetUniform4f("componentFactor", p.ComponentFactor);
       program->SetUniform4f("averageLow", p.AverageLow);

@@ -118,6 +118,7 @@ public:
     float ComponentFactor[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
     float AverageLow[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
     float AverageHigh[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+    bool SelectByDepth = false; // the depth test GL_LESS keeps a sample (dependent MIP)
     const vtkPreIntegrationShading* Shading = nullptr; // shaded variants (textures active)
   };
 

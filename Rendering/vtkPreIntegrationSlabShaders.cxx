@@ -7,6 +7,7 @@
 #include "vtkPreIntegratedVolumeMapperVS.h"
 #include "vtkPreIntegrationBlendComponentsFS.h"
 #include "vtkPreIntegrationBlendComponentsSlabFS.h"
+#include "vtkPreIntegrationBlendDependentFS.h"
 #include "vtkPreIntegrationBlendFS.h"
 #include "vtkPreIntegrationBlendSlabFS.h"
 #include "vtkPreIntegrationClipPlanesFS.h"
@@ -164,11 +165,13 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   {
     classification = vtkPreIntegrationDependentFS;
   }
-  // Several independent components blend per channel (vtkPreIntegrationBlendModes).
-  const char* blendDec =
-    components ? vtkPreIntegrationBlendComponentsFS : vtkPreIntegrationBlendFS;
-  const char* blendImpl =
-    components ? vtkPreIntegrationBlendComponentsSlabFS : vtkPreIntegrationBlendSlabFS;
+  // Several independent components blend per channel, dependent RGBA by its alpha
+  // (vtkPreIntegrationBlendModes).
+  const char* blendDec = components ? vtkPreIntegrationBlendComponentsFS
+    : v.Dependent > 0               ? vtkPreIntegrationBlendDependentFS
+                                    : vtkPreIntegrationBlendFS;
+  const char* blendImpl = components || v.Dependent > 0 ? vtkPreIntegrationBlendComponentsSlabFS
+                                                        : vtkPreIntegrationBlendSlabFS;
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
     blend ? std::string(blendDec) : classification);
   vtkShaderProgram::Substitute(

@@ -232,6 +232,11 @@ void main()
 //VTK::PreIntegration::Cropping::Impl
 //VTK::PreIntegration::Classification::Impl
 //VTK::PreIntegration::Cropping::End
+#if defined(DEPENDENT) && defined(BLEND_MODE) && BLEND_MODE <= 2
+  // The depth test GL_LESS keeps the largest key, the first drawn on ties (front to
+  // back): VTK's first extreme sample (vtkPreIntegrationBlendDependentFS.glsl).
+  gl_FragDepth = src.a > 0.5 ? 1.0 - 0.5 * src.a : 1.0;
+#endif
 #if defined(REUSE_BACK_SAMPLES) || defined(REUSE_ENTRY)
   accumulated += (1.0 - accumulated.a) * src;
 #else

@@ -1,6 +1,7 @@
 // Blend-mode piece of vtkPreIntegratedVolumeMapper's fragment shader for several visible
 // independent components (declarations; BLEND_MODE 1 maximum, 2 minimum, 3 average,
-// 4 additive intensity; COMPONENTS = 2..4 channels of volumeTex): blendChannels, what one
+// 4 additive intensity; COMPONENTS = 2..4 channels of volumeTex): channelsAt,
+// blendCombine and blendChannels, what one
 // slab adds to the float target per channel, by VTK 9.1's per-component rules
 // (vtkVolumeShaderComposer.h: l_maxValue[i], l_minValue[i], l_avgValue[i] with
 // l_numSamples[i], l_sumValue[i]). Channel k's scalar s_k is VTK's normalized scalar of
@@ -102,4 +103,10 @@ vec4 blendChannels(vec4 sF, vec4 sB, float len)
   return vec4(len * sum, 1.0, 0.0, 0.0);
 #endif
 #endif
+}
+
+// Two parts of a slab (maximum and minimum: the encoded extremes per channel).
+vec4 blendCombine(vec4 front, vec4 back)
+{
+  return max(front, back);
 }

@@ -1,6 +1,8 @@
 // Blend-mode piece of the slice and entry passes' main() in vtkPreIntegratedVolumeMapper's
-// fragment shader for several visible independent components (BLEND_MODE > 0,
-// COMPONENTS): the slab's contribution src = blendChannels(...) from the channels at tcF
+// fragment shader for several visible independent components or dependent RGBA
+// (BLEND_MODE > 0, COMPONENTS or DEPENDENT: channelsAt, blendChannels and blendCombine
+// from vtkPreIntegrationBlend{Components,Dependent}FS.glsl): the slab's contribution src
+// = blendChannels(...) from the channels at tcF
 // and, pre-integrated, at tcB (post-classification: the front sample over the whole slab,
 // as VTK's ray caster takes one sample per step). Pre-integrated with SAMPLES_PER_SLAB > 1
 // the slab is that many sub-slabs, combined by the mode's operation. Reads tcF, tcB, len;
@@ -20,7 +22,7 @@
     vec4 blendNext = i == SAMPLES_PER_SLAB ? blendBack : channelsAt(tcF + float(i) * blendStep);
     vec4 part = blendChannels(blendPrevious, blendNext, len / float(SAMPLES_PER_SLAB));
 #if BLEND_MODE <= 2
-    src = max(src, part);
+    src = blendCombine(src, part);
 #else
     src += part;
 #endif

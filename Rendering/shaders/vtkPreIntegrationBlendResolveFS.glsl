@@ -12,6 +12,8 @@
 // channel's extreme (not clamped here: the framebuffer clamps, as VTK's); average sums
 // w_k times each channel's mean (2 channels; 3 and 4 come weighted, with one count), an
 // opaque grey clamped to [0, 1]; additive as for one (the slabs weighted it).
+// DEPENDENT (RGBA, vtkPreIntegrationBlendDependentFS.glsl): maximum and minimum the
+// selected sample's clamped colour and opacity; average and additive as for one.
 // Knows nothing of slices.
 
 in vec2 texCoord; // texel centres at the viewport's pixel centres
@@ -27,7 +29,22 @@ uniform vec4 componentWeight; // w_k
 void main()
 {
   vec4 v = texture(accumulation, texCoord);
-#if defined(COMPONENTS) && BLEND_MODE <= 2
+#if defined(DEPENDENT) && BLEND_MODE <= 2
+  // Dependent RGBA: the selected sample (rgb, key); colour the clamped rgb, opacity
+  // slot 0's function at the alpha.
+  if (v.a < 0.5)
+  {
+    discard;
+  }
+#if BLEND_MODE == 1
+  float s = v.a - 1.0;
+#else
+  float s = 2.0 - v.a;
+#endif
+  float u = clamp(s, 0.0, 1.0) * (blendTexSize - 1.0) / blendTexSize + 0.5 / blendTexSize;
+  float a = texture(blendTex, vec2(u, 0.25)).a;
+  gl_FragData[0] = vec4(clamp(v.rgb, 0.0, 1.0) * a, a);
+#elif defined(COMPONENTS) && BLEND_MODE <= 2
   if (v.r < 0.5)
   {
     discard;

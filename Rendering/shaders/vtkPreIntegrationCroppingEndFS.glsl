@@ -5,6 +5,8 @@
 // classification.
 #if !defined(BLEND_MODE) || BLEND_MODE == 5
     cropTotal += (1.0 - cropTotal.a) * src;
+#elif BLEND_MODE <= 2 && defined(DEPENDENT)
+    cropTotal = src.a > cropTotal.a ? src : cropTotal; // the front one on ties
 #elif BLEND_MODE <= 2
     cropTotal = max(cropTotal, src);
 #else

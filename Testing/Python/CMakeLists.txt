@@ -153,6 +153,12 @@ preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
 preint_add_python_test(MapperComponents TestMapperComponents.py)
 preint_add_python_test(MapperComponentsMixed TestMapperComponentsMixed.py)
 preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.py)
+# The blend modes other than composite with several components (issue 17 item 1): ports
+# of VTK 9.1's multi-component blend tests, independent components, the refusals.
+foreach (_port IN ITEMS FourComponentsMIP FourComponentsMinIP FourComponentsAverage
+    FourComponentsAdditive ThreeComponentsAdditive Independent Errors)
+  preint_add_python_test(VTKComponentPorts-${_port} TestVTKComponentPorts.py ${_port})
+endforeach ()
 preint_add_python_test(ChannelsExample TestChannelsExample.py)
 # Binary masks (issue 17 item 4): against VTK's ray caster with the same mask.
 preint_add_python_test(MapperMask TestMapperMask.py)

@@ -1,0 +1,92 @@
+// Blend-mode piece of vtkPreIntegratedVolumeMapper's fragment shader for dependent RGBA
+// components (declarations; BLEND_MODE 1 maximum, 2 minimum, 3 average, 4 additive
+// intensity; DEPENDENT 4): channelsAt, blendChannels and blendCombine (the interface of
+// vtkPreIntegrationBlendComponentsSlabFS.glsl) by VTK 9.1's rules for dependent
+// components (vtkVolumeShaderComposer.h, the non-independent branches), on the texel
+// values VTK's shader sees (raw RGBA: vtkPreIntegrationDependentFS.glsl):
+//   1, 2: the sample of the largest (smallest) raw alpha, the first one along the ray
+//         on ties, kept whole: (r, g, b, key) with key 1 + alpha (2 - alpha); the slabs
+//         are drawn with the depth test GL_LESS on depth 1 - key / 2 (the depth
+//         attachment selects it, front to back); the resolve classifies it: colour the
+//         clamped rgb, opacity slot 0's function of the alpha over component 3's range;
+//   3: over the part of the slab whose red channel's intensity (component 0's range) is
+//      in AverageIPScalarRange: (integral of a(alpha) red, its length, -, -);
+//   4: ((d / u_3) integral of a(alpha) red, 1, -, -), a the uncorrected opacity.
+// On a linear slab alpha and red are linear: the integral of a(alpha(t)) red(t) is
+// exact from the running integrals of a and a x (blendTex row 1, .b and .r).
+// Knows nothing of how the slab was found, of the box or of clipping.
+uniform sampler2D blendTex;   // N x 2 (vtkPreIntegrationBlendModes)
+uniform float blendTexSize;   // N
+uniform vec4 componentFactor; // .x: additive d / u_3, else 1
+uniform vec4 averageLow;      // .x: AverageIPScalarRange as the red channel's texel value
+uniform vec4 averageHigh;
+
+float blendCoord(float s)
+{
+  return clamp(s, 0.0, 1.0) * (blendTexSize - 1.0) / blendTexSize + 0.5 / blendTexSize;
+}
+
+vec4 channelsAt(vec3 tc)
+{
+  return texture(volumeTex, tc);
+}
+
+// The integral over t in [0, 1] of a(alpha(t)) red(t), both linear from (aF, rF) to
+// (aB, rB).
+float opacityRed(float aF, float aB, float rF, float rB)
+{
+  float da = clamp(aB, 0.0, 1.0) - clamp(aF, 0.0, 1.0);
+  if (abs(da) < 1e-3)
+  {
+    float a = texture(blendTex, vec2(blendCoord(0.5 * (aF + aB)), 0.75)).a;
+    return a * 0.5 * (rF + rB);
+  }
+  vec4 f = texture(blendTex, vec2(blendCoord(aF), 0.75));
+  vec4 b = texture(blendTex, vec2(blendCoord(aB), 0.75));
+  float mean = (b.b - f.b) / da;                                      // of a
+  float moment = ((b.r - f.r) / da - clamp(aF, 0.0, 1.0) * mean) / da; // of t a
+  return rF * mean + (rB - rF) * moment;
+}
+
+vec4 blendChannels(vec4 vF, vec4 vB, float len)
+{
+  if (!(len > 0.0))
+  {
+    return vec4(0.0);
+  }
+#if BLEND_MODE == 1
+  vec4 v = vB.a > vF.a ? vB : vF;
+  return vec4(v.rgb, 1.0 + clamp(v.a, 0.0, 1.0));
+#elif BLEND_MODE == 2
+  vec4 v = vB.a < vF.a ? vB : vF;
+  return vec4(v.rgb, 2.0 - clamp(v.a, 0.0, 1.0));
+#elif BLEND_MODE == 3
+  float dr = vB.r - vF.r;
+  float t0 = 0.0;
+  float t1 = 0.0;
+  if (abs(dr) < 1e-7)
+  {
+    t1 = (vF.r >= averageLow.x && vF.r <= averageHigh.x) ? 1.0 : 0.0;
+  }
+  else
+  {
+    float ta = (averageLow.x - vF.r) / dr;
+    float tb = (averageHigh.x - vF.r) / dr;
+    t0 = max(min(ta, tb), 0.0);
+    t1 = min(max(ta, tb), 1.0);
+  }
+  float frac = max(t1 - t0, 0.0);
+  vec4 v0 = mix(vF, vB, t0);
+  vec4 v1 = mix(vF, vB, t1);
+  float sum = frac > 0.0 ? frac * opacityRed(v0.a, v1.a, v0.r, v1.r) : 0.0;
+  return vec4(len * sum, len * frac, 0.0, 0.0);
+#else
+  return vec4(len * componentFactor.x * opacityRed(vF.a, vB.a, vF.r, vB.r), 1.0, 0.0, 0.0);
+#endif
+}
+
+// Two parts of a slab, front then back: the larger key, the front one on ties (1, 2).
+vec4 blendCombine(vec4 front, vec4 back)
+{
+  return back.a > front.a ? back : front;
+}

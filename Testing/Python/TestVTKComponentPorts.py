@@ -1,0 +1,389 @@
+"""Blend modes with several components: ports of VTK 9.1's multi-component blend tests.
+
+usage: TestVTKComponentPorts.py PORT [--save DIR]
+
+Ports (Rendering/Volume/Testing/Cxx at v9.1.0, with vtkPreIntegratedVolumeMapper swapped
+in; VTK's vase_4comp.vti is not here, so the four-component ports render a synthetic
+8-bit RGBA "vase" of the same kind: a smooth colour field, the alpha a blob, so that
+each ray's extreme alpha is at one place):
+- FourComponentsMIP, ...MinIP (the data 255 - v, as the test's vtkImageShiftScale),
+  ...Average (AverageIPScalarRange 20..300), ...Additive: dependent RGBA
+  (IndependentComponentsOff), the test's opacity functions, ShadeOn (VTK does not shade
+  these modes; neither do we);
+- ThreeComponentsAdditive: the test's three double spheres, independent components, its
+  colour and opacity functions and sample distance 0.9.
+Each is rendered with the script's own calls, then at our defaults and at one sample
+per voxel, against VTK's vtkGPUVolumeRayCastMapper at sample distance 0.05 voxel on the
+same scene (>= 45 dB), and compared with its regression image
+(Testing/Data/Baseline/TestVTKComponentPorts-PORT.png).
+- Independent: four independent float components of the posed phantom (docs/mapper.md
+  "Blend modes and cropping"): maximum, minimum, average, additive against VTK at
+  d = 0.1 voxel; the minimum against VTK's maximum of the mirrored scene (-v, the
+  functions mirrored), since VTK 9.1's own minimum of independent components takes a
+  maximum and adds alpha squared to blue (docs/decisions.md; checked here: VTK's
+  "minimum" is our maximum in red and green, not in blue); two components with a partial
+  AverageIPScalarRange; a clipping plane (VTK at d = 0.02 there).
+- Errors: the cases refused (an error, nothing drawn, no GL error).
+"""
+import os
+import sys
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+
+from preintegration import reference as R
+from preintegration import vtkPreIntegratedVolumeMapper as Mapper
+from TestMapperComponents import Events, lit, remapped, with_image
+
+FINE = 0.05
+LIMIT = 45.0
+DEFAULTS = Mapper()
+V = vtk.vtkVolumeMapper
+
+
+def vase(n=64, red_floor=25.0):
+    """An 8-bit RGBA volume: colour fields over the box, alpha a blob (20..255)."""
+    g = (np.arange(n) + 0.5) / n
+    z, y, x = np.meshgrid(g, g, g, indexing="ij")
+    blob = np.exp(-(((x - 0.55) ** 2 + (y - 0.45) ** 2) / 0.06 + (z - 0.5) ** 2 / 0.1))
+    rgba = np.stack([red_floor + (255.0 - red_floor) * x, 255.0 * (0.3 + 0.7 * z) * (1.0 - 0.5 * y),
+                     160.0 + 90.0 * np.cos(6.0 * x) * y, 20.0 + 235.0 * blob], axis=-1)
+    img = vtk.vtkImageData()
+    img.SetDimensions(n, n, n)
+    arr = numpy_support.numpy_to_vtk(
+        np.ascontiguousarray(np.clip(np.rint(rgba), 0, 255).reshape(-1, 4).astype(np.uint8)),
+        deep=1)
+    arr.SetName("vase")
+    img.GetPointData().SetScalars(arr)
+    return img
+
+
+def three_spheres():
+    """TestGPURayCastThreeComponentsAdditive's 100^3 double data."""
+    n = 100
+    z, y, x = np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij")
+    c1, c2, c3 = (n // 3, n // 2, n // 2), (2 * (n // 3), n // 2, n // 2), (n // 2, n // 3, n // 2)
+    radius = n // 3
+    comps = [np.where((x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2 > radius ** 2, 0.0, 0.33)
+             for c in (c1, c2, c3)]
+    img = vtk.vtkImageData()
+    img.SetDimensions(n, n, n)
+    arr = numpy_support.numpy_to_vtk(np.ascontiguousarray(np.stack(comps, -1).reshape(-1, 3)),
+                                     deep=1)
+    img.GetPointData().SetScalars(arr)
+    return img
+
+
+def four_component_port(mode, points, average=None, invert=False):
+    def build(mapper):
+        data = vase()
+        if invert:
+            shift = vtk.vtkImageShiftScale()
+            shift.SetShift(-255)
+            shift.SetScale(-1)
+            shift.SetInputData(data)
+            shift.Update()
+            data = shift.GetOutput()
+        mapper.SetBlendMode(mode)
+        if average:
+            mapper.SetAverageIPScalarRange(*average)
+        mapper.SetInputData(data)
+        prop = vtk.vtkVolumeProperty()
+        prop.IndependentComponentsOff()
+        prop.SetInterpolationType(vtk.VTK_LINEAR_INTERPOLATION)
+        prop.SetShade(1)
+        f = vtk.vtkPiecewiseFunction()
+        for x, a in points:
+            f.AddPoint(x, a)
+        prop.SetScalarOpacity(f)
+        return prop, (0.1, 0.4, 0.2)
+    return build
+
+
+def three_components_additive(mapper):
+    mapper.AutoAdjustSampleDistancesOff()
+    mapper.SetSampleDistance(0.9)
+    mapper.SetInputData(three_spheres())
+    mapper.SetBlendModeToAdditive()
+    prop = vtk.vtkVolumeProperty()
+    prop.IndependentComponentsOn()
+    for k, (rgb, a) in enumerate((((1, 0, 0), 0.005), ((0, 1, 0), 0.02), ((0, 0, 1), 0.01))):
+        ctf = vtk.vtkColorTransferFunction()
+        ctf.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
+        ctf.AddRGBPoint(1.0, *rgb)
+        pf = vtk.vtkPiecewiseFunction()
+        pf.AddPoint(0.0, 0.0)
+        pf.AddPoint(1.0, a)
+        prop.SetColor(k, ctf)
+        prop.SetScalarOpacity(k, pf)
+    return prop, (0.0, 0.0, 0.0)
+
+
+PORTS = {
+    "FourComponentsMIP": four_component_port(V.MAXIMUM_INTENSITY_BLEND, ((0, 0.0), (255, 1.0))),
+    "FourComponentsMinIP": four_component_port(V.MINIMUM_INTENSITY_BLEND, ((0, 1.0), (255, 0.0)),
+                                               invert=True),
+    "FourComponentsAverage": four_component_port(V.AVERAGE_INTENSITY_BLEND,
+                                                 ((0, 0.0), (255, 1.0)), average=(20, 300)),
+    "FourComponentsAdditive": four_component_port(V.ADDITIVE_BLEND, ((0, 0.0), (255, 0.1))),
+    "ThreeComponentsAdditive": three_components_additive,
+}
+
+
+def render_port(build, mapper, settle=None):
+    """The port's scene with mapper (settle(mapper) after the script's calls): (rgb, window)."""
+    prop, background = build(mapper)
+    if settle:
+        settle(mapper)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    win = vtk.vtkRenderWindow()
+    win.SetSize(301, 300)
+    win.SetMultiSamples(0)
+    ren = vtk.vtkRenderer()
+    ren.SetBackground(*background)
+    win.AddRenderer(ren)
+    ren.AddVolume(volume)
+    ren.ResetCamera()
+    ren.GetActiveCamera().Elevation(30.0)  # (a view across the volume's axes)
+    ren.GetActiveCamera().Azimuth(20.0)
+    ren.ResetCameraClippingRange()
+    win.Render()
+    return R.grab_rgb(win), win
+
+
+def vtk_fine(m):
+    m.SetAutoAdjustSampleDistances(False)
+    m.SetLockSampleDistanceToInputSpacing(False)
+    m.SetUseJittering(False)
+    m.SetImageSampleDistance(1.0)
+    m.SetSampleDistance(FINE)
+
+
+def run_port(name, check, save):
+    build = PORTS[name]
+    ref, _ = render_port(build, vtk.vtkGPUVolumeRayCastMapper(), vtk_fine)
+    cases = (("the script's calls", None),
+             ("our defaults", lambda m: (m.SetAutoAdjustSampleDistances(
+                 DEFAULTS.GetAutoAdjustSampleDistances()),
+                 m.SetSampleDistance(DEFAULTS.GetSampleDistance()))),
+             ("one sample per voxel", lambda m: m.SetSampleDistance(1.0)),
+             ("post-classification", lambda m: m.SetClassificationMode(Mapper.PostClassification)))
+    for label, settle in cases:
+        m = Mapper()
+        m.CheckGLErrorsOn()
+        ev = Events(m)
+        img, win = render_port(build, m, settle)
+        p = R.psnr(img, ref)
+        check(p >= LIMIT and not ev.errors and m.GetGLErrorCount() == 0 and lit(img) > 1000,
+              "%s, %s: %.2f dB vs VTK d=%.2f (limit %.0f), lit %d"
+              % (name, label, p, FINE, LIMIT, lit(img)))
+        if settle is None:
+            regression(name, win, img, check, save)
+
+
+def regression(name, win, img, check, save):
+    baseline_dir = os.environ.get("PREINTEGRATION_BASELINE_DIR", os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline"))
+    baseline = os.path.join(baseline_dir, "TestVTKComponentPorts-%s.png" % name)
+    if save:
+        R.save_png(img, os.path.join(save, os.path.basename(baseline)))
+        return
+    testing = vtk.vtkTesting()
+    for a in ("-V", baseline, "-T", os.environ.get("PREINTEGRATION_TEMP_DIR", ".")):
+        testing.AddArgument(a)
+    testing.SetRenderWindow(win)
+    check(os.path.exists(baseline) and testing.RegressionTest(0.15) == vtk.vtkTesting.PASSED,
+          "%s: the regression image %s" % (name, os.path.basename(baseline)))
+
+
+def four_independent(image):
+    """The phantom's scalars s as four components: 255 - s, s, 0.5 s + 20, 100 + 3 z."""
+    s = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).astype(np.float32)
+    n = image.GetDimensions()
+    z = np.repeat(np.arange(n[2]), n[0] * n[1]).astype(np.float32)
+    out = vtk.vtkImageData()
+    out.CopyStructure(image)
+    arr = numpy_support.numpy_to_vtk(
+        np.ascontiguousarray(np.stack([255.0 - s, s, 0.5 * s + 20.0, 100.0 + 3.0 * z], 1)), deep=1)
+    arr.SetName("channels")
+    out.GetPointData().SetScalars(arr)
+    return out
+
+
+def independent_property(image, weights):
+    prop = vtk.vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    prop.IndependentComponentsOn()
+    colours = ((1, 0.2, 0.1), (0.1, 1, 0.2), (0.2, 0.3, 1), (0.9, 0.9, 0.2))
+    for k in range(4):
+        lo, hi = image.GetPointData().GetScalars().GetRange(k)
+        o = vtk.vtkPiecewiseFunction()
+        o.AddPoint(lo, 0.0)
+        o.AddPoint(lo + 0.6 * (hi - lo), 0.3)
+        o.AddPoint(hi, 0.8)
+        c = vtk.vtkColorTransferFunction()
+        c.AddRGBPoint(lo, 0.1, 0.1, 0.1)
+        c.AddRGBPoint(hi, *colours[k])
+        prop.SetScalarOpacity(k, o)
+        prop.SetColor(k, c)
+        prop.SetComponentWeight(k, weights[k])
+        prop.SetScalarOpacityUnitDistance(k, 1.0 + 0.5 * k)
+    return prop
+
+
+def mirrored(scene):
+    """The scene with -v and every slot's functions mirrored (VTK's maximum of it is the
+    minimum of the original)."""
+    out = vtk.vtkImageData()
+    out.CopyStructure(scene.image)
+    v = numpy_support.vtk_to_numpy(scene.image.GetPointData().GetScalars())
+    out.GetPointData().SetScalars(numpy_support.numpy_to_vtk(np.ascontiguousarray(-v), deep=1))
+    prop = vtk.vtkVolumeProperty()
+    prop.SetInterpolationTypeToLinear()
+    prop.IndependentComponentsOn()
+    for k in range(4):
+        o, c = remapped(scene.property, -1.0, 0.0, slot=k)
+        prop.SetScalarOpacity(k, o)
+        prop.SetColor(k, c)
+        prop.SetComponentWeight(k, scene.property.GetComponentWeight(k))
+    return out, prop
+
+
+def vtk_at(d, mode, **settings):
+    f = R.gpu_raycast_factory(d)
+
+    def make():
+        m = f()
+        m.SetBlendMode(mode)
+        for k, v in settings.items():
+            getattr(m, "Set" + k)(v)
+        return m
+    return make
+
+
+def ours(made, mode, **settings):
+    def make():
+        m = Mapper()
+        m.CheckGLErrorsOn()
+        m.SetBlendMode(mode)
+        for k, v in settings.items():
+            getattr(m, "Set" + k)(v)
+        made.append((m, Events(m)))
+        return m
+    return make
+
+
+def compare(check, label, scene, ref, mode, **settings):
+    for cm, name in ((Mapper.PreIntegrated, "pre"), (Mapper.PostClassification, "post")):
+        made = []
+        img, _ = R.render_with(ours(made, mode, ClassificationMode=cm, **settings), scene)
+        m, ev = made[0]
+        p = R.psnr(img, ref)
+        check(p >= LIMIT and lit(img) > 1000 and not ev.errors and m.GetGLErrorCount() == 0,
+              "%s, %s: %.2f dB (limit %.0f), lit %d" % (label, name, p, LIMIT, lit(img)))
+
+
+def independent(check, save):
+    scene = R.standard_scene("rotated", "smooth", size=(128, 128), scalar_type="float32")
+    image = four_independent(scene.image)
+    with_image(scene, image, independent_property(image, (1.0, 0.6, 0.8, 0.5)))
+    for label, mode in (("maximum", V.MAXIMUM_INTENSITY_BLEND),
+                        ("average", V.AVERAGE_INTENSITY_BLEND), ("additive", V.ADDITIVE_BLEND)):
+        ref, _ = R.render_with(vtk_at(0.1, mode), scene)
+        compare(check, "4 independent, %s vs VTK d=0.1" % label, scene, ref, mode)
+    # Minimum: VTK 9.1's is a maximum with alpha squared added to blue.
+    vtk_minimum, _ = R.render_with(vtk_at(0.1, V.MINIMUM_INTENSITY_BLEND), scene)
+    our_maximum, _ = R.render_with(ours([], V.MAXIMUM_INTENSITY_BLEND), scene)
+    rg = R.psnr(vtk_minimum[..., :2], our_maximum[..., :2])
+    blue = R.psnr(vtk_minimum[..., 2:], our_maximum[..., 2:])
+    check(rg >= LIMIT and blue < 20.0, "VTK 9.1's minimum of independent components is a "
+          "maximum (red, green: %.2f dB against our maximum) with more blue (%.2f dB)" % (rg, blue))
+    image_m, prop_m = mirrored(scene)
+    with_image(scene, image_m, prop_m)
+    ref, _ = R.render_with(vtk_at(0.1, V.MAXIMUM_INTENSITY_BLEND), scene)
+    with_image(scene, image, independent_property(image, (1.0, 0.6, 0.8, 0.5)))
+    compare(check, "4 independent, minimum vs VTK's maximum of the mirrored scene", scene, ref,
+            V.MINIMUM_INTENSITY_BLEND)
+    # Two components (per-component sample counts), a partial average range.
+    with_image(scene, image, independent_property(image, (1.0, 0.6, 0.0, 0.0)))
+    ref, _ = R.render_with(vtk_at(0.1, V.AVERAGE_INTENSITY_BLEND, AverageIPScalarRange=(60, 200)),
+                           scene)
+    compare(check, "2 independent, average over 60..200", scene, ref, V.AVERAGE_INTENSITY_BLEND,
+            AverageIPScalarRange=(60.0, 200.0))
+    # A clipping plane through the centre.
+    with_image(scene, image, independent_property(image, (1.0, 0.6, 0.8, 0.5)))
+    plane = vtk.vtkPlane()
+    b = image.GetBounds()
+    centre = scene.volume.GetMatrix().MultiplyPoint(
+        [0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]), 1.0])
+    plane.SetOrigin(*centre[:3])
+    plane.SetNormal(0.6, 0.3, 0.74)
+    # (VTK at d = 0.02: at 0.1 its rays miss clipped stretches shorter than a step, whose
+    # maximum shows in ours: 7 pixels at 0.1, 1 at 0.02.)
+    ref, _ = R.render_with(vtk_at(0.02, V.MAXIMUM_INTENSITY_BLEND, ClippingPlanes=planes(plane)),
+                           scene)
+    compare(check, "4 independent, maximum, clipped, vs VTK d=0.02", scene, ref,
+            V.MAXIMUM_INTENSITY_BLEND,
+            ClippingPlanes=planes(plane))
+
+
+def planes(plane):
+    c = vtk.vtkPlaneCollection()
+    c.AddItem(plane)
+    return c
+
+
+def errors(check, save):
+    scene = R.standard_scene("rotated", "smooth", size=(128, 128), scalar_type="float32")
+    image = four_independent(scene.image)
+    prop = independent_property(image, (1.0, 0.6, 0.8, 0.5))
+    with_image(scene, image, prop)
+    prop.GetIsoSurfaceValues().SetValue(0, 100.0)
+    for label, mode, settings, text in (
+            ("isosurface, 4 independent", V.ISOSURFACE_BLEND, {}, "isosurface blend mode"),
+            ("average of 4 over a partial range", V.AVERAGE_INTENSITY_BLEND,
+             {"AverageIPScalarRange": (60.0, 200.0)}, "AverageIPScalarRange must contain")):
+        made = []
+        img, _ = R.render_with(ours(made, mode, **settings), scene)
+        m, ev = made[0]
+        check(len(ev.errors) == 1 and text in ev.errors[0] and lit(img) == 0
+              and m.GetGLErrorCount() == 0, "%s: an error, nothing drawn" % label)
+    # Then good input renders again.
+    made = []
+    img, _ = R.render_with(ours(made, V.MAXIMUM_INTENSITY_BLEND), scene)
+    check(lit(img) > 1000 and not made[0][1].errors, "after the errors, maximum renders")
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    save = None
+    if "--save" in argv:
+        save = argv[argv.index("--save") + 1]
+        os.makedirs(save, exist_ok=True)
+    port = argv[0] if argv else ""
+    failures = []
+
+    def check(ok, what):
+        print("%s: %s" % ("ok" if ok else "FAILED", what))
+        sys.stdout.flush()
+        if not ok:
+            failures.append(what)
+
+    if port in PORTS:
+        run_port(port, check, save)
+    elif port == "Independent":
+        independent(check, save)
+    elif port == "Errors":
+        errors(check, save)
+    else:
+        sys.exit("usage: TestVTKComponentPorts.py {%s} [--save DIR]"
+                 % ",".join(list(PORTS) + ["Independent", "Errors"]))
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
