@@ -57,6 +57,39 @@ private:
   vtkOpenGLState* State;
   GLint Values[7] = { 0, 0, 0, 0, 0, 0, 0 };
 };
+
+// The blend modes' texture for what info renders: one scalar over range, several
+// independent channels (each over its data range), or dependent RGBA.
+bool UpdateBlend(vtkPreIntegrationBlendModes& blend, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationVolumeTexture& volume,
+  const double* range, const double* averageRange, double distance, std::string& error)
+{
+  if (info.Dependent > 0)
+  {
+    return blend.UpdateDependent(win, info.Property, info.BlendMode,
+      volume.GetComponentRange(3), volume.GetComponentRange(0), averageRange, distance, error);
+  }
+  if (!info.IsMixed())
+  {
+    return blend.Update(win, info.Property, range, error);
+  }
+  const double* ranges[4] = { nullptr, nullptr, nullptr, nullptr };
+  for (int k = 0; k < info.Components; ++k)
+  {
+    ranges[k] = volume.GetComponentRange(k); // (channel k's data range)
+  }
+  return blend.UpdateChannels(win, info.Property, info.BlendMode, info.Components,
+    info.ComponentIndices, info.ComponentWeights, ranges, averageRange, distance, error);
+}
+
+bool ResolveBlend(vtkPreIntegrationBlendModes& blend, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationInputInfo& info, vtkTextureObject* accumulation, std::string& error)
+{
+  return info.IsMixed() ? blend.Resolve(
+                            win, accumulation, info.BlendMode, blend.GetChannels().Weights, error)
+    : info.Dependent > 0 ? blend.ResolveDependent(win, accumulation, info.BlendMode, error)
+                         : blend.Resolve(win, accumulation, info.BlendMode, error);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -215,21 +248,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglDisable(GL_CULL_FACE);
   const int blendMode = info.BlendMode;
-  const double* ranges[4] = { this->BlendRange(), nullptr, nullptr, nullptr };
-  for (int k = 0; info.IsMixed() && k < info.Components; ++k)
-  {
-    ranges[k] = this->Volume.GetComponentRange(k); // (channel k's data range)
-  }
-  const double* avg = self->AverageIPScalarRange;
   if (blendMode != vtkPreIntegrationBlendModes::Composite &&
-    !(info.IsMixed() ? this->Blend.UpdateChannels(win, info.Property, blendMode,
-                         info.Components, info.ComponentIndices, info.ComponentWeights, ranges,
-                         avg, frame.Distance, error)
-        : info.Dependent > 0
-        ? this->Blend.UpdateDependent(win, info.Property, blendMode,
-            this->Volume.GetComponentRange(3), this->Volume.GetComponentRange(0), avg,
-            frame.Distance, error)
-        : this->Blend.Update(win, info.Property, ranges[0], error)))
+    !UpdateBlend(this->Blend, win, info, this->Volume, this->BlendRange(),
+      self->GetAverageIPScalarRange(), frame.Distance, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
@@ -243,10 +264,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
   }
-  if (blendMode != vtkPreIntegrationBlendModes::Composite)
-  {
-    vtkPreIntegrationBlendModes::SetBlending(state, blendMode, info.Dependent > 0);
-  }
+  vtkPreIntegrationBlendModes::SetBlending(state, blendMode, info.Dependent > 0);
   if (skip &&
     !this->EmptySpace.DrawBounds(
       self, win, frame, this->Slabs.GetPlanes(), geometry.ZTop, nearBound, farBound))
@@ -338,12 +356,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
         win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error)
     : (this->Accumulation.Finish(
          win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3]),
-        info.IsMixed()       ? this->Blend.Resolve(win, this->Accumulation.GetColorTexture(),
-                                 blendMode, this->Blend.GetChannels().Weights, error)
-          : info.Dependent > 0 ? this->Blend.ResolveDependent(
-                                   win, this->Accumulation.GetColorTexture(), blendMode, error)
-                               : this->Blend.Resolve(win, this->Accumulation.GetColorTexture(),
-                                   blendMode, error));
+        ResolveBlend(this->Blend, win, info, this->Accumulation.GetColorTexture(), error));
   if (!ended)
   {
     vtkErrorWithObjectMacro(self, "Cannot composite the volume: " << error << ".");

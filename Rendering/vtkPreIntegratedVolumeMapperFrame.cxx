@@ -120,7 +120,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
   info.Property = vol->GetProperty();
   // Multi-component scalars and the vector modes: one scalar and one property slot.
   std::string why;
-  switch (this->Components.Resolve(self->VectorMode, self->VectorComponent, info, why))
+  switch (this->Components.Resolve(self->VectorMode, self->VectorComponent, info, why,
+    std::max(vtkPreIntegrationBlendModes::FromVTK(self->BlendMode), 0)))
   {
     case vtkPreIntegrationComponents::Refused:
       vtkErrorWithObjectMacro(self, "Cannot render the array '"

@@ -142,13 +142,6 @@ bool vtkPreIntegrationBlendModes::Update(vtkOpenGLRenderWindow* window, vtkVolum
 bool vtkPreIntegrationBlendModes::CanBlendChannels(int mode, int count,
   const double averageRange[2], const double* const* ranges, std::string& error)
 {
-  if (mode == IsoSurface)
-  {
-    error = "the isosurface blend mode with several visible independent components is not "
-            "supported yet (VTK 9.1 renders the component of the largest weight alone: "
-            "render it with SetVectorMode(COMPONENT))";
-    return false;
-  }
   for (int k = 0; mode == Average && count > 2 && k < count; ++k)
   {
     if (ranges[k][0] < averageRange[0] || ranges[k][1] > averageRange[1])
@@ -229,7 +222,7 @@ bool vtkPreIntegrationBlendModes::UpdateDependent(vtkOpenGLRenderWindow* window,
 //------------------------------------------------------------------------------
 void vtkPreIntegrationBlendModes::SetBlending(vtkOpenGLState* state, int mode, bool dependent)
 {
-  if (mode == IsoSurface)
+  if (mode == IsoSurface || mode == Composite)
   {
     return; // the composite mode's premultiplied "over", set by the caller
   }

@@ -84,7 +84,8 @@ public:
 
   /**
    * Sets the passes' blending for mode (the caller restores the blend function and
-   * enables blending again); dependent RGBA's maximum and minimum blend nothing.
+   * enables blending again); dependent RGBA's maximum and minimum blend nothing; the
+   * composite and isosurface modes keep the caller's "over".
    */
   static void SetBlending(vtkOpenGLState* state, int mode, bool dependent = false);
 
@@ -106,7 +107,8 @@ public:
 
   /**
    * Whether mode can blend count channels with the average range [lo, hi] (data units)
-   * over the channels' data ranges: the average of 3 or 4 channels keeps one sample
+   * over the channels' data ranges (the isosurface of several components is one
+   * component's: vtkPreIntegrationComponents): the average of 3 or 4 channels keeps one sample
    * count for all (the target has 4 floats), so every channel's range must lie in it.
    * Otherwise error says why.
    */

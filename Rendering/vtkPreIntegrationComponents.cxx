@@ -166,11 +166,32 @@ bool vtkPreIntegrationComponents::IsSupported(
 
 //------------------------------------------------------------------------------
 vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vectorMode,
-  int vectorComponent, vtkPreIntegrationInputInfo& info, std::string& error)
+  int vectorComponent, vtkPreIntegrationInputInfo& info, std::string& error, int blendMode)
 {
   Choice choice;
-  const Result result =
-    Choose(vectorMode, vectorComponent, info.Scalars, info.Property, choice, error);
+  Result result = Choose(vectorMode, vectorComponent, info.Scalars, info.Property, choice, error);
+  // VTK 9.1's isosurface of independent components: the component of the largest weight
+  // (the first on ties) alone, unweighted. (Its iso-values are normalized over component
+  // 0's range there; here they are the component's own values: docs/decisions.md.)
+  const int isoSurface = 5; // vtkPreIntegrationBlendModes::IsoSurface
+  if (result == Mixed && blendMode == isoSurface)
+  {
+    int best = 0;
+    for (int i = 1; i < info.Scalars->GetNumberOfComponents(); ++i)
+    {
+      best = info.Property->GetComponentWeight(i) > info.Property->GetComponentWeight(best)
+        ? i
+        : best;
+    }
+    choice.Component = choice.FunctionSlot = best;
+    result = Render;
+  }
+  // In the other blend modes VTK 9.1 weighs a component's opacity linearly.
+  if (result == Render && choice.Component >= 0 && blendMode > 0)
+  {
+    choice.OpacityScale = blendMode == isoSurface ? 1.0 : choice.Weight;
+    choice.Weight = 1.0;
+  }
   this->Rendered = choice.Component;
   info.Components = 1;
   info.Dependent = 0;
@@ -284,7 +305,9 @@ void vtkPreIntegrationComponents::View::Sync(
   p->SetSpecular(0, prop->GetSpecular(m));
   p->SetSpecularPower(0, prop->GetSpecularPower(m));
   p->SetScalarOpacityUnitDistance(0, prop->GetScalarOpacityUnitDistance(m) * w);
-  p->SetScalarOpacity(0, choice.Flat ? owner->Flat.Get() : prop->GetScalarOpacity(f));
+  p->SetScalarOpacity(0,
+    choice.Flat ? owner->Flat.Get()
+                : this->ScaledOpacity(prop->GetScalarOpacity(f), choice.OpacityScale));
   if (choice.White)
   {
     p->SetColor(0, owner->White.Get());
@@ -394,6 +417,34 @@ vtkPiecewiseFunction* vtkPreIntegrationComponents::View::ScaledGray(
 }
 
 //------------------------------------------------------------------------------
+vtkPiecewiseFunction* vtkPreIntegrationComponents::View::ScaledOpacity(
+  vtkPiecewiseFunction* f, double scale)
+{
+  if (scale == 1.0)
+  {
+    this->Opacity = nullptr;
+    return f;
+  }
+  if (!this->Opacity || this->OpacitySource != f || this->OpacitySourceMTime != f->GetMTime() ||
+    this->OpacityBy != scale)
+  {
+    this->Opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    this->Opacity->DeepCopy(f); // (linear between the nodes: scaling them is exact)
+    double node[4];
+    for (int i = 0; i < this->Opacity->GetSize(); ++i)
+    {
+      this->Opacity->GetNodeValue(i, node);
+      node[1] *= scale;
+      this->Opacity->SetNodeValue(i, node);
+    }
+    this->OpacitySource = f;
+    this->OpacitySourceMTime = f->GetMTime();
+    this->OpacityBy = scale;
+  }
+  return this->Opacity;
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkPreIntegrationComponents::GetMemorySize() const
 {
   return this->Derived ? static_cast<vtkIdType>(this->Derived->GetActualMemorySize()) * 1024 : 0;
@@ -411,6 +462,8 @@ void vtkPreIntegrationComponents::Release()
 //------------------------------------------------------------------------------
 void vtkPreIntegrationComponents::View::Release()
 {
+  this->Opacity = nullptr;
+  this->OpacitySource = nullptr;
   this->Color = nullptr;
   this->Gray = nullptr;
   this->ScaledSource = nullptr;

@@ -60,10 +60,14 @@ public:
   };
   /**
    * Replaces info.Scalars and info.Property with what the passes render (unchanged for a
-   * one-component input without a vector mode to apply).
+   * one-component input without a vector mode to apply). In blendMode (a
+   * vtkPreIntegrationBlendModes mode) other than composite a lone component's weight w
+   * scales its opacity (VTK 9.1's maximum, minimum, average and sum are weighted
+   * linearly), not its unit distance and colour; in the isosurface mode several visible
+   * components render the one of the largest weight alone (VTK 9.1), unweighted.
    */
   Result Resolve(int vectorMode, int vectorComponent, vtkPreIntegrationInputInfo& info,
-    std::string& error);
+    std::string& error, int blendMode = 0);
   /**
    * Whether Resolve would render scalars with this property (IsRenderSupported): no
    * array is made.
@@ -92,6 +96,7 @@ private:
     double Weight = 1.0;  // unit distance x w, colour x w^2
     bool White = false;   // the colour white (a dependent opacity table)
     bool Flat = false;    // the opacity constant (a dependent LA colour table)
+    double OpacityScale = 1.0; // the opacity x this (a lone component in a blend mode)
   };
   static Result Choose(int vectorMode, int vectorComponent, vtkDataArray* scalars,
     vtkVolumeProperty* prop, Choice& choice, std::string& error);
@@ -110,6 +115,11 @@ private:
     void Sync(vtkVolumeProperty* prop, const Choice& choice, vtkPreIntegrationComponents* owner);
     vtkColorTransferFunction* ScaledColor(vtkColorTransferFunction* f, double scale);
     vtkPiecewiseFunction* ScaledGray(vtkPiecewiseFunction* f, double scale);
+    vtkSmartPointer<vtkPiecewiseFunction> Opacity; // OpacityScale's copy
+    void* OpacitySource = nullptr;
+    vtkMTimeType OpacitySourceMTime = 0;
+    double OpacityBy = 1.0;
+    vtkPiecewiseFunction* ScaledOpacity(vtkPiecewiseFunction* f, double scale);
     void Release();
   };
 

@@ -14,7 +14,8 @@ post-classification:
 - two components with nearest interpolation;
 - two components cut by a clipping plane;
 then empty-space skipping (the bricks where no visible component has opacity: the same
-picture as without), the cases that are not mixed yet (the isosurface blend mode: an error, black;
+picture as without), the cases that are not mixed yet (the average of three components over a partial
+AverageIPScalarRange: an error, black;
 shading: one warning, the unshaded picture; a volume needing bricks: an error), and the
 caches (a change of one component's function remakes that component's table only; a
 weight change remakes that component's; new data uploads once).
@@ -156,13 +157,15 @@ def not_yet(check, scene, multi):
     prop = mixed_property(base, (1.0, 0.6, 0.0))
     with_image(scene, multi, prop)
     made = []
-    # (The other blend modes: TestVTKComponentPorts.py.)
-    prop.GetIsoSurfaceValues().SetValue(0, 100.0)
-    img, _ = R.render_with(ours(made, BlendMode=vtk.vtkVolumeMapper.ISOSURFACE_BLEND), scene)
+    # (The blend modes: TestVTKComponentPorts.py; here the one refused.)
+    with_image(scene, multi, mixed_property(base, (0.8, 1.0, 0.5)))
+    img, _ = R.render_with(ours(made, BlendMode=vtk.vtkVolumeMapper.AVERAGE_INTENSITY_BLEND,
+                                AverageIPScalarRange=(60.0, 200.0)), scene)
     m, ev = made[0]
-    check(len(ev.errors) == 1 and "isosurface blend mode with several" in ev.errors[0] and
+    check(len(ev.errors) == 1 and "AverageIPScalarRange must contain" in ev.errors[0] and
           lit(img) == 0 and m.GetGLErrorCount() == 0,
-          "isosurface with mixed components: an error, black")
+          "the average of three components over a partial range: an error, black")
+    with_image(scene, multi, prop)
     unshaded, _ = R.render_with(ours([]), scene)
     prop.SetShade(0, 1)
     made = []

@@ -22,8 +22,10 @@ same scene (>= 45 dB), and compared with its regression image
   functions mirrored), since VTK 9.1's own minimum of independent components takes a
   maximum and adds alpha squared to blue (docs/decisions.md; checked here: VTK's
   "minimum" is our maximum in red and green, not in blue); two components with a partial
-  AverageIPScalarRange; a clipping plane (VTK at d = 0.02 there).
-- Errors: the cases refused (an error, nothing drawn, no GL error).
+  AverageIPScalarRange; a clipping plane (VTK at d = 0.02 there); the isosurface (VTK
+  9.1: the component of the largest weight alone); a lone visible component of weight
+  0.6 (VTK weighs its opacity linearly in these modes).
+- Errors: the cases refused (an error, nothing drawn, no GL error), then good input.
 """
 import os
 import sys
@@ -276,14 +278,14 @@ def ours(made, mode, **settings):
     return make
 
 
-def compare(check, label, scene, ref, mode, **settings):
+def compare(check, label, scene, ref, mode, limit=LIMIT, **settings):
     for cm, name in ((Mapper.PreIntegrated, "pre"), (Mapper.PostClassification, "post")):
         made = []
         img, _ = R.render_with(ours(made, mode, ClassificationMode=cm, **settings), scene)
         m, ev = made[0]
         p = R.psnr(img, ref)
-        check(p >= LIMIT and lit(img) > 1000 and not ev.errors and m.GetGLErrorCount() == 0,
-              "%s, %s: %.2f dB (limit %.0f), lit %d" % (label, name, p, LIMIT, lit(img)))
+        check(p >= limit and lit(img) > 1000 and not ev.errors and m.GetGLErrorCount() == 0,
+              "%s, %s: %.2f dB (limit %.0f), lit %d" % (label, name, p, limit, lit(img)))
 
 
 def independent(check, save):
@@ -307,6 +309,20 @@ def independent(check, save):
     with_image(scene, image, independent_property(image, (1.0, 0.6, 0.8, 0.5)))
     compare(check, "4 independent, minimum vs VTK's maximum of the mirrored scene", scene, ref,
             V.MINIMUM_INTENSITY_BLEND)
+    # Isosurface: VTK 9.1 renders the component of the largest weight alone (here 0,
+    # unweighted).
+    prop = independent_property(image, (1.0, 0.6, 0.8, 0.5))
+    prop.GetIsoSurfaceValues().SetValue(0, 130.0)
+    prop.GetIsoSurfaceValues().SetValue(1, 190.0)
+    with_image(scene, image, prop)
+    ref, _ = R.render_with(vtk_at(0.1, V.ISOSURFACE_BLEND), scene)
+    compare(check, "4 independent, isosurface (component 0 alone) vs VTK d=0.1", scene, ref,
+            V.ISOSURFACE_BLEND)
+    # A lone visible component of weight 0.6: its opacity weighted linearly in the modes.
+    with_image(scene, image, independent_property(image, (0.0, 0.6, 0.0, 0.0)))
+    for label, mode in (("maximum", V.MAXIMUM_INTENSITY_BLEND), ("additive", V.ADDITIVE_BLEND)):
+        ref, _ = R.render_with(vtk_at(0.1, mode), scene)
+        compare(check, "lone component, w = 0.6, %s vs VTK d=0.1" % label, scene, ref, mode)
     # Two components (per-component sample counts), a partial average range.
     with_image(scene, image, independent_property(image, (1.0, 0.6, 0.0, 0.0)))
     ref, _ = R.render_with(vtk_at(0.1, V.AVERAGE_INTENSITY_BLEND, AverageIPScalarRange=(60, 200)),
@@ -342,12 +358,15 @@ def errors(check, save):
     prop = independent_property(image, (1.0, 0.6, 0.8, 0.5))
     with_image(scene, image, prop)
     prop.GetIsoSurfaceValues().SetValue(0, 100.0)
-    for label, mode, settings, text in (
-            ("isosurface, 4 independent", V.ISOSURFACE_BLEND, {}, "isosurface blend mode"),
-            ("average of 4 over a partial range", V.AVERAGE_INTENSITY_BLEND,
-             {"AverageIPScalarRange": (60.0, 200.0)}, "AverageIPScalarRange must contain")):
+    rgba = dependent_scene(scene, 4)
+    la = dependent_scene(scene, 2)
+    for label, sc, mode, settings, text in (
+            ("average of 4 over a partial range", scene, V.AVERAGE_INTENSITY_BLEND,
+             {"AverageIPScalarRange": (60.0, 200.0)}, "AverageIPScalarRange must contain"),
+            ("dependent RGBA, isosurface", rgba, V.ISOSURFACE_BLEND, {}, "RGBA in the isosurface"),
+            ("dependent LA, maximum", la, V.MAXIMUM_INTENSITY_BLEND, {}, "dependent components (LA")):
         made = []
-        img, _ = R.render_with(ours(made, mode, **settings), scene)
+        img, _ = R.render_with(ours(made, mode, **settings), sc)
         m, ev = made[0]
         check(len(ev.errors) == 1 and text in ev.errors[0] and lit(img) == 0
               and m.GetGLErrorCount() == 0, "%s: an error, nothing drawn" % label)
@@ -355,6 +374,21 @@ def errors(check, save):
     made = []
     img, _ = R.render_with(ours(made, V.MAXIMUM_INTENSITY_BLEND), scene)
     check(lit(img) > 1000 and not made[0][1].errors, "after the errors, maximum renders")
+
+
+def dependent_scene(scene, n):
+    """The phantom's first n of the four components, dependent (IndependentComponentsOff)."""
+    sc = R.standard_scene("rotated", "smooth", size=(128, 128), scalar_type="float32")
+    v = numpy_support.vtk_to_numpy(scene.image.GetPointData().GetScalars())[:, :n]
+    image = vtk.vtkImageData()
+    image.CopyStructure(scene.image)
+    image.GetPointData().SetScalars(numpy_support.numpy_to_vtk(np.ascontiguousarray(v), deep=1))
+    prop = vtk.vtkVolumeProperty()
+    prop.IndependentComponentsOff()
+    prop.SetScalarOpacity(scene.property.GetScalarOpacity(0))
+    prop.SetColor(scene.property.GetRGBTransferFunction(0))
+    prop.GetIsoSurfaceValues().SetValue(0, 100.0)
+    return with_image(sc, image, prop)
 
 
 def main(argv=None):
