@@ -24,7 +24,8 @@ same scene (>= 45 dB), and compared with its regression image
   "minimum" is our maximum in red and green, not in blue); two components with a partial
   AverageIPScalarRange; a clipping plane (VTK at d = 0.02 there); the isosurface (VTK
   9.1: the component of the largest weight alone); a lone visible component of weight
-  0.6 (VTK weighs its opacity linearly in these modes).
+  0.6 (VTK weighs its opacity linearly in these modes); fence cropping (against the sum of
+  the four lone components' cropped maxima, and VTK with its planes moved, printed).
 - Errors: the cases refused (an error, nothing drawn, no GL error), then good input.
 """
 import os
@@ -344,6 +345,53 @@ def independent(check, save):
     compare(check, "4 independent, maximum, clipped, vs VTK d=0.02", scene, ref,
             V.MAXIMUM_INTENSITY_BLEND,
             ClippingPlanes=planes(plane))
+    cropping(check, scene, image)
+
+
+def cropping(check, scene, image):
+    """Cropping (VTK_CROP_FENCE) of the 4 independent components' maximum. Its picture is
+    the sum of the components' own maxima (w_k (c_k a_k, a_k) each, over black): checked
+    against the sum of four lone-component renders (the one-component cropping path,
+    tested against VTK by the C++ cropping tests), limit 45 dB. Against VTK (printed only):
+    VTK 9.1 places its planes up to half a voxel off (docs/mapper.md "Cropping"), so its
+    planes are given where that puts them at ours, and at d = 0.02 its rays still miss
+    stretches at the regions' corners that ours show (2 pixels: 44.5 dB)."""
+    b, o, sp, n = image.GetBounds(), image.GetOrigin(), image.GetSpacing(), image.GetDimensions()
+    ours_planes, vtk_planes = [], []
+    for k in range(3):
+        for f in (0.3, 0.65):
+            p = b[2 * k] + f * (b[2 * k + 1] - b[2 * k])
+            t = ((p - o[k]) / sp[k] + 0.5) / n[k]
+            ours_planes.append(p)
+            vtk_planes.append(b[2 * k] + t * (b[2 * k + 1] - b[2 * k]))
+    crop = dict(Cropping=1, CroppingRegionFlags=int(vtk.VTK_CROP_FENCE),
+                CroppingRegionPlanes=ours_planes)
+    weights = (1.0, 0.6, 0.8, 0.5)
+    total = np.zeros(scene.window.GetSize()[::-1] + (3,))
+    for k in range(4):
+        with_image(scene, image, independent_property(image, [w if i == k else 0.0
+                                                              for i, w in enumerate(weights)]))
+        lone, _ = R.render_with(ours([], V.MAXIMUM_INTENSITY_BLEND, **crop), scene)
+        total += lone
+    summed = np.clip(total, 0, 255).astype(np.uint8)
+    with_image(scene, image, independent_property(image, weights))
+    for cm, name in ((Mapper.PreIntegrated, "pre"), (Mapper.PostClassification, "post")):
+        made = []
+        img, _ = R.render_with(ours(made, V.MAXIMUM_INTENSITY_BLEND, ClassificationMode=cm,
+                                    **crop), scene)
+        p = R.psnr(img, summed)
+        ref = None
+        if name == "pre":
+            ref, _ = R.render_with(vtk_at(0.02, V.MAXIMUM_INTENSITY_BLEND, Cropping=1,
+                                          CroppingRegionFlags=int(vtk.VTK_CROP_FENCE),
+                                          CroppingRegionPlanes=vtk_planes), scene)
+            print("   (fence cropping, maximum, against VTK d=0.02, planes moved: %.2f dB)"
+                  % R.psnr(img, ref))
+        check(p >= LIMIT and lit(img) > 1000 and not made[0][1].errors and
+              (name == "post" or R.psnr(img, ref) > 40.0),
+              "4 independent, maximum, fence cropping, %s: %.2f dB against the sum of the "
+              "4 lone components' cropped maxima (limit %.0f), lit %d"
+              % (name, p, LIMIT, lit(img)))
 
 
 def planes(plane):
