@@ -412,7 +412,12 @@ def errors(check, save):
             ("average of 4 over a partial range", scene, V.AVERAGE_INTENSITY_BLEND,
              {"AverageIPScalarRange": (60.0, 200.0)}, "AverageIPScalarRange must contain"),
             ("dependent RGBA, isosurface", rgba, V.ISOSURFACE_BLEND, {}, "RGBA in the isosurface"),
-            ("dependent LA, maximum", la, V.MAXIMUM_INTENSITY_BLEND, {}, "dependent components (LA")):
+            ("dependent LA, maximum", la, V.MAXIMUM_INTENSITY_BLEND, {}, "dependent components (LA"),
+            # (budgets below the channels' texture, 2 MiB or more: they would need bricks)
+            ("4 independent, maximum, in bricks", scene, V.MAXIMUM_INTENSITY_BLEND,
+             {"MaximumGraphicsMemory": 1000000}, "not mixed in bricks"),
+            ("dependent RGBA, minimum, in bricks", rgba, V.MINIMUM_INTENSITY_BLEND,
+             {"MaximumGraphicsMemory": 1000000}, "not rendered in bricks")):
         made = []
         img, _ = R.render_with(ours(made, mode, **settings), sc)
         m, ev = made[0]
