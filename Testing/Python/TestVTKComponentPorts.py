@@ -25,7 +25,8 @@ same scene (>= 45 dB), and compared with its regression image
   AverageIPScalarRange; a clipping plane (VTK at d = 0.02 there); the isosurface (VTK
   9.1: the component of the largest weight alone); a lone visible component of weight
   0.6 (VTK weighs its opacity linearly in these modes); fence cropping (against the sum of
-  the four lone components' cropped maxima, and VTK with its planes moved, printed).
+  the four lone components' cropped maxima, and VTK with its planes moved, printed);
+  changes of a colour, a weight and the mode on one mapper (each frame a new mapper's).
 - Errors: the cases refused (an error, nothing drawn, no GL error), then good input.
 """
 import os
@@ -346,6 +347,32 @@ def independent(check, save):
             V.MAXIMUM_INTENSITY_BLEND,
             ClippingPlanes=planes(plane))
     cropping(check, scene, image)
+    changes(check, scene, image)
+
+
+def changes(check, scene, image):
+    """The same mapper after a change of one slot's colour, of a weight and of the blend
+    mode: each frame as a new mapper's (the modes' texture and channels remade)."""
+    prop = independent_property(image, (1.0, 0.6, 0.8, 0.5))
+    with_image(scene, image, prop)
+    made = []
+    first, _ = R.render_with(ours(made, V.MAXIMUM_INTENSITY_BLEND), scene)
+    m = made[0][0]
+    steps = (("slot 2's colour", lambda: prop.GetRGBTransferFunction(2).AddRGBPoint(
+                 60.0, 1.0, 0.0, 1.0)),
+             ("weight 1", lambda: prop.SetComponentWeight(1, 0.2)),
+             ("additive", lambda: m.SetBlendMode(V.ADDITIVE_BLEND)),
+             ("weight 3 to 0", lambda: prop.SetComponentWeight(3, 0.0)))
+    previous = first
+    for label, change in steps:
+        change()
+        scene.window.Render()
+        again = R.grab_rgb(scene.window)
+        fresh, _ = R.render_with(ours([], m.GetBlendMode()), scene)
+        scene.volume.SetMapper(m)
+        check(np.array_equal(again, fresh) and not np.array_equal(again, previous),
+              "after a change of %s: the picture changed and is a new mapper's" % label)
+        previous = again
 
 
 def cropping(check, scene, image):
