@@ -66,8 +66,9 @@ bool UpdateBlend(vtkPreIntegrationBlendModes& blend, vtkOpenGLRenderWindow* win,
 {
   if (info.Dependent > 0)
   {
-    return blend.UpdateDependent(win, info.Property, info.BlendMode,
-      volume.GetComponentRange(3), volume.GetComponentRange(0), averageRange, distance, error);
+    return blend.UpdateDependent(win, info.Property, info.BlendMode, info.Dependent,
+      volume.GetComponentRange(info.Dependent - 1), volume.GetComponentRange(0), averageRange,
+      distance, error);
   }
   if (!info.IsMixed())
   {
@@ -87,7 +88,8 @@ bool ResolveBlend(vtkPreIntegrationBlendModes& blend, vtkOpenGLRenderWindow* win
 {
   return info.IsMixed() ? blend.Resolve(
                             win, accumulation, info.BlendMode, blend.GetChannels().Weights, error)
-    : info.Dependent > 0 ? blend.ResolveDependent(win, accumulation, info.BlendMode, error)
+    : info.Dependent > 0
+    ? blend.ResolveDependent(win, accumulation, info.BlendMode, info.Dependent, error)
                          : blend.Resolve(win, accumulation, info.BlendMode, error);
 }
 }

@@ -50,15 +50,10 @@ bool CanBlendComponents(
   vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info, std::string& why)
 {
   const int mode = vtkPreIntegrationBlendModes::FromVTK(self->GetBlendMode());
-  if (info.Dependent == 2 || (info.Dependent > 0 && mode == vtkPreIntegrationBlendModes::IsoSurface))
-  {
-    why = "dependent components (LA; RGBA in the isosurface mode) are rendered in the "
-          "composite blend mode only (not yet in the others)";
-    return false;
-  }
   if (info.Dependent > 0)
   {
-    return true; // RGBA: maximum, minimum, average, additive
+    why = "dependent components are not rendered in the isosurface blend mode yet";
+    return mode != vtkPreIntegrationBlendModes::IsoSurface; // (the others: LA and RGBA)
   }
   double ranges[4][2];
   const double* r[4];

@@ -196,14 +196,16 @@ bool vtkPreIntegrationBlendModes::UpdateChannels(vtkOpenGLRenderWindow* window,
 
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationBlendModes::UpdateDependent(vtkOpenGLRenderWindow* window,
-  vtkVolumeProperty* prop, int mode, const double alphaRange[2], const double redRange[2],
-  const double averageRange[2], double distance, std::string& error)
+  vtkVolumeProperty* prop, int mode, int components, const double alphaRange[2],
+  const double redRange[2], const double averageRange[2], double distance, std::string& error)
 {
-  // One row pair: slot 0's functions over component 3's range, looked up at the clamped
-  // raw alpha; the red channel's intensity over component 0's range (VTK 9.1).
+  // Row pair 0: slot 0's functions over the last component's range, looked up at the
+  // clamped raw alpha (RGBA) or component 1's normalized value (LA); the red channel's
+  // (LA: component 0's) intensity over component 0's range (VTK 9.1). LA: row pair 1,
+  // slot 0's colour over component 0's range.
   Channels& c = this->ChannelState;
   c = Channels();
-  c.Count = 1;
+  c.Count = components == 2 ? 2 : 1;
   c.Weights[0] = 1.0f;
   double alpha[2], red[2];
   float unusedScale, unusedBias;
@@ -211,12 +213,12 @@ bool vtkPreIntegrationBlendModes::UpdateDependent(vtkOpenGLRenderWindow* window,
   ChannelCoordinates(redRange, red, unusedScale, unusedBias);
   c.AverageLow[0] = static_cast<float>((averageRange[0] - red[0]) / (red[1] - red[0]));
   c.AverageHigh[0] = static_cast<float>((averageRange[1] - red[0]) / (red[1] - red[0]));
-  const double unit = prop->GetScalarOpacityUnitDistance(3);
+  const double unit = prop->GetScalarOpacityUnitDistance(components - 1);
   c.Factor[0] =
     static_cast<float>(mode == Additive ? (unit > 0.0 ? distance / unit : distance) : 1.0);
-  const int slot = 0;
-  const double* ranges[1] = { alpha };
-  return this->Update(window, prop, &slot, ranges, 1, error);
+  const int slots[2] = { 0, 0 };
+  const double* ranges[2] = { alpha, red };
+  return this->Update(window, prop, slots, ranges, c.Count, error);
 }
 
 //------------------------------------------------------------------------------
@@ -251,9 +253,9 @@ bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
 
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationBlendModes::ResolveDependent(vtkOpenGLRenderWindow* window,
-  vtkTextureObject* accumulation, int mode, std::string& error)
+  vtkTextureObject* accumulation, int mode, int components, std::string& error)
 {
-  return this->Resolve(window, accumulation, mode, -4, nullptr, error);
+  return this->Resolve(window, accumulation, mode, -components, nullptr, error);
 }
 
 //------------------------------------------------------------------------------
@@ -263,7 +265,7 @@ bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
   vtkOpenGLState* state = window->GetState();
   state->vtkglBlendEquation(GL_FUNC_ADD);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  // (count -4: dependent RGBA)
+  // (count -4: dependent RGBA, -2: LA)
   std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[16 * mode + count + 4];
   if (!quad)
   {
@@ -275,7 +277,7 @@ bool vtkPreIntegrationBlendModes::Resolve(vtkOpenGLRenderWindow* window,
     }
     if (count < 0)
     {
-      defines += "#define DEPENDENT 4\n";
+      defines += "#define DEPENDENT " + std::to_string(-count) + "\n";
     }
     vtkShaderProgram::Substitute(fs, "//VTK::PreIntegration::Defines", defines);
     quad.reset(new vtkOpenGLQuadHelper(window, nullptr, fs.c_str(), ""));

@@ -145,20 +145,22 @@ public:
   const Channels& GetChannels() const { return this->ChannelState; }
 
   /**
-   * Dependent RGBA (VTK 9.1's rules): slot 0's functions over component 3's range
-   * alphaRange (at the clamped raw alpha), the red channel's intensity over component
-   * 0's range redRange for the average range, the additive factor d / u_3.
+   * Dependent RGBA or LA (components 4 or 2; VTK 9.1's rules): slot 0's functions over
+   * the last component's range alphaRange (at RGBA's clamped raw alpha, LA's normalized
+   * component 1), the red channel's (LA: component 0's) intensity over component 0's
+   * range redRange for the average range, the additive factor d / u_last; LA's colour:
+   * slot 0's over redRange (the second row pair).
    */
   bool UpdateDependent(vtkOpenGLRenderWindow* window, vtkVolumeProperty* prop, int mode,
-    const double alphaRange[2], const double redRange[2], const double averageRange[2],
-    double distance, std::string& error);
+    int components, const double alphaRange[2], const double redRange[2],
+    const double averageRange[2], double distance, std::string& error);
   /** Dependent RGBA's maximum and minimum keep one whole sample: the depth test selects. */
   static bool SelectsByDepth(int mode, bool dependent)
   {
     return dependent && (mode == Maximum || mode == Minimum);
   }
   bool ResolveDependent(vtkOpenGLRenderWindow* window, vtkTextureObject* accumulation, int mode,
-    std::string& error);
+    int components, std::string& error);
 
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets everything without a GL call (the window is gone). */

@@ -1,6 +1,6 @@
-// Blend-mode piece of vtkPreIntegratedVolumeMapper's fragment shader for dependent RGBA
-// components (declarations; BLEND_MODE 1 maximum, 2 minimum, 3 average, 4 additive
-// intensity; DEPENDENT 4): channelsAt, blendChannels and blendCombine (the interface of
+// Blend-mode piece of vtkPreIntegratedVolumeMapper's fragment shader for dependent RGBA or
+// LA components (declarations; BLEND_MODE 1 maximum, 2 minimum, 3 average, 4 additive
+// intensity; DEPENDENT 4 or 2): channelsAt, blendChannels and blendCombine (the interface of
 // vtkPreIntegrationBlendComponentsSlabFS.glsl) by VTK 9.1's rules for dependent
 // components (vtkVolumeShaderComposer.h, the non-independent branches), on the texel
 // values VTK's shader sees (raw RGBA: vtkPreIntegrationDependentFS.glsl):
@@ -14,8 +14,13 @@
 //   4: ((d / u_3) integral of a(alpha) red, 1, -, -), a the uncorrected opacity.
 // On a linear slab alpha and red are linear: the integral of a(alpha(t)) red(t) is
 // exact from the running integrals of a and a x (blendTex row 1, .b and .r).
+// LA (DEPENDENT 2): "alpha" is component 1 and "red" component 0, each normalized over
+// its range (VTK's scalar.y and scalar.x); the colour of the selected sample slot 0's
+// colour of component 0 (blendTex row 2). VTK 9.1's maximum and minimum of LA compare
+// the texture's fourth channel, which RG has not (each ray keeps its first sample: a
+// defect, docs/decisions.md); ours select by component 1 as RGBA's by its alpha.
 // Knows nothing of how the slab was found, of the box or of clipping.
-uniform sampler2D blendTex;   // N x 2 (vtkPreIntegrationBlendModes)
+uniform sampler2D blendTex;   // N x 2 (LA: N x 4; vtkPreIntegrationBlendModes)
 uniform float blendTexSize;   // N
 uniform vec4 componentFactor; // .x: additive d / u_3, else 1
 uniform vec4 averageLow;      // .x: AverageIPScalarRange as the red channel's texel value
@@ -26,9 +31,30 @@ float blendCoord(float s)
   return clamp(s, 0.0, 1.0) * (blendTexSize - 1.0) / blendTexSize + 0.5 / blendTexSize;
 }
 
+#if DEPENDENT == 2
+const float blendRows = 4.0;
+#else
+const float blendRows = 2.0;
+#endif
+
 vec4 channelsAt(vec3 tc)
 {
+#if DEPENDENT == 2
+  vec4 v = texture(volumeTex, tc);
+  return vec4(v.x, v.x, v.x, v.y);
+#else
   return texture(volumeTex, tc);
+#endif
+}
+
+// The selected sample's colour (RGBA: its own; LA: slot 0's colour of component 0).
+vec3 colorOf(vec4 v)
+{
+#if DEPENDENT == 2
+  return texture(blendTex, vec2(blendCoord(v.r), 2.5 / blendRows)).rgb;
+#else
+  return v.rgb;
+#endif
 }
 
 // The integral over t in [0, 1] of a(alpha(t)) red(t), both linear from (aF, rF) to
@@ -38,11 +64,11 @@ float opacityRed(float aF, float aB, float rF, float rB)
   float da = clamp(aB, 0.0, 1.0) - clamp(aF, 0.0, 1.0);
   if (abs(da) < 1e-3)
   {
-    float a = texture(blendTex, vec2(blendCoord(0.5 * (aF + aB)), 0.75)).a;
+    float a = texture(blendTex, vec2(blendCoord(0.5 * (aF + aB)), 1.5 / blendRows)).a;
     return a * 0.5 * (rF + rB);
   }
-  vec4 f = texture(blendTex, vec2(blendCoord(aF), 0.75));
-  vec4 b = texture(blendTex, vec2(blendCoord(aB), 0.75));
+  vec4 f = texture(blendTex, vec2(blendCoord(aF), 1.5 / blendRows));
+  vec4 b = texture(blendTex, vec2(blendCoord(aB), 1.5 / blendRows));
   float mean = (b.b - f.b) / da;                                      // of a
   float moment = ((b.r - f.r) / da - clamp(aF, 0.0, 1.0) * mean) / da; // of t a
   return rF * mean + (rB - rF) * moment;
@@ -56,10 +82,10 @@ vec4 blendChannels(vec4 vF, vec4 vB, float len)
   }
 #if BLEND_MODE == 1
   vec4 v = vB.a > vF.a ? vB : vF;
-  return vec4(v.rgb, 1.0 + clamp(v.a, 0.0, 1.0));
+  return vec4(colorOf(v), 1.0 + clamp(v.a, 0.0, 1.0));
 #elif BLEND_MODE == 2
   vec4 v = vB.a < vF.a ? vB : vF;
-  return vec4(v.rgb, 2.0 - clamp(v.a, 0.0, 1.0));
+  return vec4(colorOf(v), 2.0 - clamp(v.a, 0.0, 1.0));
 #elif BLEND_MODE == 3
   float dr = vB.r - vF.r;
   float t0 = 0.0;

@@ -12,7 +12,7 @@
 // channel's extreme (not clamped here: the framebuffer clamps, as VTK's); average sums
 // w_k times each channel's mean (2 channels; 3 and 4 come weighted, with one count), an
 // opaque grey clamped to [0, 1]; additive as for one (the slabs weighted it).
-// DEPENDENT (RGBA, vtkPreIntegrationBlendDependentFS.glsl): maximum and minimum the
+// DEPENDENT (RGBA or LA, vtkPreIntegrationBlendDependentFS.glsl): maximum and minimum the
 // selected sample's clamped colour and opacity; average and additive as for one.
 // Knows nothing of slices.
 
@@ -42,7 +42,7 @@ void main()
   float s = 2.0 - v.a;
 #endif
   float u = clamp(s, 0.0, 1.0) * (blendTexSize - 1.0) / blendTexSize + 0.5 / blendTexSize;
-  float a = texture(blendTex, vec2(u, 0.25)).a;
+  float a = texture(blendTex, vec2(u, DEPENDENT == 2 ? 0.125 : 0.25)).a; // (row 0)
   gl_FragData[0] = vec4(clamp(v.rgb, 0.0, 1.0) * a, a);
 #elif defined(COMPONENTS) && BLEND_MODE <= 2
   if (v.r < 0.5)

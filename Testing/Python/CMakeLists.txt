@@ -156,7 +156,7 @@ preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.p
 # The blend modes other than composite with several components (issue 17 item 1): ports
 # of VTK 9.1's multi-component blend tests, independent components, the refusals.
 foreach (_port IN ITEMS FourComponentsMIP FourComponentsMinIP FourComponentsAverage
-    FourComponentsAdditive ThreeComponentsAdditive Independent Errors)
+    FourComponentsAdditive ThreeComponentsAdditive Independent DependentLA Errors)
   preint_add_python_test(VTKComponentPorts-${_port} TestVTKComponentPorts.py ${_port})
 endforeach ()
 preint_add_python_test(ChannelsExample TestChannelsExample.py)

@@ -132,13 +132,12 @@ def main():
         check(skipped > 0.2 and p >= 70.0, "%s: empty-space skipping on the opacity channel: "
               "%.0f %% skipped, %.2f dB against it off (>= 70)" % (label, 100.0 * skipped, p))
 
-    # (RGBA in the other blend modes: TestVTKComponentPorts.py; LA not yet.)
+    # (The other blend modes: TestVTKComponentPorts.py; the isosurface not yet.)
     made = []
-    img, _ = R.render_with(ours(made, BlendMode=vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND),
-                           la_scene())
+    img, _ = R.render_with(ours(made, BlendMode=vtk.vtkVolumeMapper.ISOSURFACE_BLEND), la_scene())
     m, ev = made[0]
-    check(len(ev.errors) == 1 and "composite blend mode only" in ev.errors[0] and lit(img) == 0,
-          "maximum intensity with dependent LA components: an error, black")
+    check(len(ev.errors) == 1 and "isosurface blend mode" in ev.errors[0] and lit(img) == 0,
+          "the isosurface with dependent LA components: an error, black")
     scene = rgba_scene("float")
     unlit, _ = R.render_with(ours([]), scene)
     scene.property.ShadeOn()

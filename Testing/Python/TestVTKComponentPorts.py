@@ -438,8 +438,8 @@ def errors(check, save):
     for label, sc, mode, settings, text in (
             ("average of 4 over a partial range", scene, V.AVERAGE_INTENSITY_BLEND,
              {"AverageIPScalarRange": (60.0, 200.0)}, "AverageIPScalarRange must contain"),
-            ("dependent RGBA, isosurface", rgba, V.ISOSURFACE_BLEND, {}, "RGBA in the isosurface"),
-            ("dependent LA, maximum", la, V.MAXIMUM_INTENSITY_BLEND, {}, "dependent components (LA"),
+            ("dependent RGBA, isosurface", rgba, V.ISOSURFACE_BLEND, {}, "isosurface blend mode"),
+            ("dependent LA, isosurface", la, V.ISOSURFACE_BLEND, {}, "isosurface blend mode"),
             # (budgets below the channels' texture, 2 MiB or more: they would need bricks)
             ("4 independent, maximum, in bricks", scene, V.MAXIMUM_INTENSITY_BLEND,
              {"MaximumGraphicsMemory": 1000000}, "not mixed in bricks"),
@@ -454,6 +454,66 @@ def errors(check, save):
     made = []
     img, _ = R.render_with(ours(made, V.MAXIMUM_INTENSITY_BLEND), scene)
     check(lit(img) > 1000 and not made[0][1].errors, "after the errors, maximum renders")
+
+
+def dependent_la(check, save):
+    """Dependent LA (TestMapperComponentsDependent's scene: colour slot 0's of component 0,
+    opacity slot 0's of component 1): average and additive against VTK d = 0.1 (its rule:
+    a(s_1) s_0); maximum and minimum against VTK's RGBA of the same colours and opacity
+    channel (rgb = the colour function at each voxel, alpha = component 1 normalized),
+    since VTK 9.1's LA maximum and minimum keep each ray's first sample (docs/decisions.md)."""
+    from TestMapperComponentsDependent import la_scene
+    scene = la_scene()
+    for label, mode, settings in (("average", V.AVERAGE_INTENSITY_BLEND, {}),
+                                  ("average over 40..200", V.AVERAGE_INTENSITY_BLEND,
+                                   {"AverageIPScalarRange": (40.0, 200.0)}),
+                                  ("additive", V.ADDITIVE_BLEND, {})):
+        ref, _ = R.render_with(vtk_at(0.1, mode, **settings), scene)
+        compare(check, "LA, %s vs VTK d=0.1" % label, scene, ref, mode, **settings)
+    for label, mode in (("maximum", V.MAXIMUM_INTENSITY_BLEND),
+                        ("minimum", V.MINIMUM_INTENSITY_BLEND)):
+        # (the minimum: component 1 and its opacity mirrored, lo + hi - v, as VTK's MinIP
+        # test mirrors its data: the minimum is inside, not the background's)
+        la_image, la_prop, rgba, rgba_prop = la_and_rgba(scene, mode == V.MINIMUM_INTENSITY_BLEND)
+        with_image(scene, rgba, rgba_prop)
+        ref, _ = R.render_with(vtk_at(0.1, mode), scene)
+        with_image(scene, la_image, la_prop)
+        compare(check, "LA, %s vs VTK's RGBA of it, d=0.1" % label, scene, ref, mode)
+        own, _ = R.render_with(vtk_at(0.1, mode), scene)
+        check(lit(own) < 0.1 * lit(ref), "VTK 9.1's own LA %s is not that: %d pixels lit "
+              "against %d (its rays keep their first sample, in the transparent background)"
+              % (label, lit(own), lit(ref)))
+
+
+def la_and_rgba(scene, mirror):
+    """scene's LA image and property (component 1 and the opacity mirrored with mirror),
+    and an RGBA image and property of the same colours and opacity."""
+    from TestMapperComponentsDependent import la_scene
+    base = la_scene()
+    v = numpy_support.vtk_to_numpy(base.image.GetPointData().GetScalars()).astype(np.float64)
+    lo, hi = v[:, 1].min(), v[:, 1].max()
+    prop = base.property
+    if mirror:
+        v[:, 1] = lo + hi - v[:, 1]
+        otf, _ = remapped(prop, -1.0, lo + hi)
+        prop.SetScalarOpacity(otf)
+    la = vtk.vtkImageData()
+    la.CopyStructure(base.image)
+    la.GetPointData().SetScalars(
+        numpy_support.numpy_to_vtk(np.ascontiguousarray(v.astype(np.float32)), deep=1))
+    ctf = prop.GetRGBTransferFunction(0)
+    rgb = np.array([ctf.GetColor(x) for x in v[:, 0]])
+    rgba = vtk.vtkImageData()
+    rgba.CopyStructure(base.image)
+    rgba.GetPointData().SetScalars(numpy_support.numpy_to_vtk(np.ascontiguousarray(
+        np.concatenate([rgb, ((v[:, 1] - lo) / (hi - lo))[:, None]], 1).astype(np.float32)),
+        deep=1))
+    rgba_prop = vtk.vtkVolumeProperty()
+    rgba_prop.IndependentComponentsOff()
+    rgba_prop.SetInterpolationTypeToLinear()
+    otf, _ = remapped(prop, 1.0 / (hi - lo), -lo / (hi - lo))
+    rgba_prop.SetScalarOpacity(otf)
+    return la, prop, rgba, rgba_prop
 
 
 def dependent_scene(scene, n):
@@ -490,11 +550,13 @@ def main(argv=None):
         run_port(port, check, save)
     elif port == "Independent":
         independent(check, save)
+    elif port == "DependentLA":
+        dependent_la(check, save)
     elif port == "Errors":
         errors(check, save)
     else:
         sys.exit("usage: TestVTKComponentPorts.py {%s} [--save DIR]"
-                 % ",".join(list(PORTS) + ["Independent", "Errors"]))
+                 % ",".join(list(PORTS) + ["Independent", "DependentLA", "Errors"]))
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
 
