@@ -1,6 +1,6 @@
 """Blend modes with several components: ports of VTK 9.1's multi-component blend tests.
 
-usage: TestVTKComponentPorts.py PORT [--save DIR]
+usage: TestVTKComponentPorts.py PORT [--save DIR]   (--save: write the ports' pictures)
 
 Ports (Rendering/Volume/Testing/Cxx at v9.1.0, with vtkPreIntegratedVolumeMapper swapped
 in; VTK's vase_4comp.vti is not here, so the four-component ports render a synthetic
@@ -27,6 +27,10 @@ same scene (>= 45 dB), and compared with its regression image
   0.6 (VTK weighs its opacity linearly in these modes); fence cropping (against the sum of
   the four lone components' cropped maxima, and VTK with its planes moved, printed);
   changes of a colour, a weight and the mode on one mapper (each frame a new mapper's).
+- DependentLA: two dependent components: average and additive against VTK (its rule);
+  maximum and minimum against VTK's RGBA of the same colours and opacity channel, since
+  VTK 9.1's own LA maximum and minimum keep each ray's first sample (checked: its picture
+  is almost empty).
 - Errors: the cases refused (an error, nothing drawn, no GL error), then good input.
 """
 import os
