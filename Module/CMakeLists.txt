@@ -85,7 +85,9 @@ foreach (_shader IN ITEMS
     # Independent components mixed in the slabs (vtkPreIntegrationComponents).
     vtkPreIntegrationComponentsFS vtkPreIntegrationComponentsSlabFS
     # Dependent components, LA and RGBA (vtkPreIntegrationComponents).
-    vtkPreIntegrationDependentFS)
+    vtkPreIntegrationDependentFS
+    # Several channels lit, each with its gradient and material (vtkPreIntegrationShading).
+    vtkPreIntegrationComponentsShadedFS vtkPreIntegrationDependentShadedFS)
   vtk_encode_string(
     INPUT         "${_rendering}/shaders/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

@@ -479,7 +479,8 @@ vtkTextureObject* vtkPreIntegratedVolumeMapper::vtkInternals::ActivateTextures(
   {
     this->Shading.Activate();
     // A cached entry keeps its front table when the lighting weights change.
-    front = this->Shading.GetShade() &&
+    // (Several channels weigh their ends 1/2 each, or by the dependent colours' fractions.)
+    front = this->Shading.GetShade() && !info.IsMultiChannel() &&
         self->GetSlabLighting() == vtkPreIntegratedVolumeMapper::FrontWeightedLighting
       ? table.FrontTexture.Get()
       : nullptr;

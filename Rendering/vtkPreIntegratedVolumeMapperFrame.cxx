@@ -333,22 +333,30 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
   const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
   std::string& error)
 {
-  if (info.IsMultiChannel() || info.SmoothLabels)
+  if (info.SmoothLabels)
   {
     vtkVolumeProperty* prop = info.Property;
     if (prop->GetShade(0) || vtkPreIntegrationShading::HasEffectiveGradientOpacity(prop))
     {
-      this->WarnOnce(self, info.SmoothLabels
-          ? "Shading and gradient opacity are not applied to smooth labels yet: they are "
-            "rendered unlit."
-          : info.IsMixed()
-          ? "Shading and gradient opacity are not applied to several visible independent "
-            "components yet: they are mixed unlit."
-          : "Shading and gradient opacity are not applied to dependent components yet: they "
-            "are rendered unlit.");
+      this->WarnOnce(self,
+        "Shading and gradient opacity are not applied to smooth labels yet: they are "
+        "rendered unlit.");
     }
     this->Shading.Disable();
     return true;
+  }
+  if (info.IsMultiChannel())
+  {
+    // Each channel's gradient, material and gradient opacity (the components unit's rules).
+    double ranges[4][2];
+    for (int k = 0; k < std::max(info.Components, info.Dependent); ++k)
+    {
+      const double* r = this->Volume.GetComponentRange(k);
+      std::copy(r, r + 2, ranges[k]);
+    }
+    vtkPreIntegrationShadingChannel channels[4];
+    const int n = this->Components.GetShadingChannels(info, ranges, channels);
+    return this->Shading.Prepare(self, win, ren, info, frame, channels, n, error);
   }
   // A volume in bricks has a gradient texture per brick, not the volume's.
   const bool bricked = this->IsBricked();

@@ -51,6 +51,7 @@ bool vtkPreIntegrationComponentTables::Update(vtkOpenGLRenderWindow* window,
     }
     table->SetMethod(settings->GetMethod());
     table->SetTableSize(settings->GetTableSize());
+    table->SetTransparencyFloor(settings->GetTransparencyFloor()); // (gradient opacity)
     table->UseInputScalarRangeOn();
     bool uploaded = false;
     this->Last[k] =

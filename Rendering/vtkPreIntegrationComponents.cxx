@@ -231,6 +231,61 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vec
 }
 
 //------------------------------------------------------------------------------
+int vtkPreIntegrationComponents::GetShadingChannels(const vtkPreIntegrationInputInfo& info,
+  const double (*ranges)[2], vtkPreIntegrationShadingChannel* out)
+{
+  if (info.IsMixed())
+  {
+    // Channel k is the k-th visible component; its proxy has its material and its own
+    // gradient opacity in slot 0.
+    for (int k = 0; k < info.Components; ++k)
+    {
+      vtkPreIntegrationShadingChannel& c = out[k];
+      c.Component = info.ComponentIndices[k];
+      std::copy(ranges[k], ranges[k] + 2, c.GradientRange);
+      std::copy(ranges[k], ranges[k] + 2, c.OpacityRange);
+      c.Property = this->Views[k].Proxy;
+    }
+    return info.Components;
+  }
+  const int last = info.Dependent - 1;
+  vtkPreIntegrationShadingChannel& c = out[0];
+  c.Component = 0;
+  c.Property = info.Property;
+  std::copy(ranges[last], ranges[last] + 2, c.OpacityRange);
+  std::copy(ranges[0], ranges[0] + 2, c.GradientRange);
+  if (info.Dependent == 4)
+  {
+    // VTK differentiates the raw texel values and divides by a quarter: data units per
+    // raw unit (vtkPreIntegrationVolumeTexture::UploadRGBA's normalisation).
+    double unit = ranges[0][1] - ranges[0][0];
+    switch (info.Scalars->GetDataType())
+    {
+      case VTK_UNSIGNED_CHAR:
+        unit = 255.0;
+        break;
+      case VTK_SIGNED_CHAR:
+        unit = 127.0;
+        break;
+      case VTK_SHORT:
+        unit = 32767.0;
+        break;
+      case VTK_UNSIGNED_SHORT:
+        unit = 65535.0;
+        break;
+      case VTK_FLOAT:
+        unit = 1.0;
+        break;
+      default:
+        break;
+    }
+    c.GradientRange[0] = 0.0;
+    c.GradientRange[1] = unit;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 vtkDataArray* vtkPreIntegrationComponents::Derive(vtkDataArray* source, int component)
 {
   if (this->Derived && this->DerivedSource == source &&

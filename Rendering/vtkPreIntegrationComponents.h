@@ -44,6 +44,16 @@ class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 struct vtkPreIntegrationInputInfo;
 
+/// What lights one channel of a multi-channel input (vtkPreIntegrationShading): whose
+/// gradient, in which units, with which material and gradient opacity.
+struct vtkPreIntegrationShadingChannel
+{
+  int Component = 0; // the component of the input's scalars whose gradient it is
+  double GradientRange[2] = { 0.0, 1.0 }; // the gradient in units of a quarter of its width
+  vtkVolumeProperty* Property = nullptr;  // slot 0: the material and gradient opacity
+  double OpacityRange[2] = { 0.0, 1.0 };  // the gradient opacity over a quarter of its width
+};
+
 class vtkPreIntegrationComponents
 {
 public:
@@ -78,6 +88,19 @@ public:
   /// distance u w, colour w^2 c), for its table. After Dependent: 0 the opacity table's,
   /// 1 the colour table's (LA).
   vtkVolumeProperty* GetComponentProperty(int k) { return this->Views[k].Proxy; }
+  /**
+   * After Mixed or Dependent: what lights each channel, by VTK 9.1's rules
+   * (shared/MULTICOMPONENT.md 1.3, 2.1, 2.2). Mixed: each visible component its own
+   * gradient over its own range, its own material and gradient opacity (the component's
+   * own, not VTK's product: docs/decisions.md), one channel per visible component.
+   * Dependent: one channel, component 0's gradient (VTK's, not the one its header names),
+   * slot 0's material and gradient opacity, the opacity over the last component's range;
+   * LA's gradient over component 0's range, RGBA's in VTK's raw units (GL's
+   * normalisation of the type; the larger types per component). ranges[k]: the range of
+   * the volume texture's channel k. Returns the number of channels.
+   */
+  int GetShadingChannels(const vtkPreIntegrationInputInfo& info, const double (*ranges)[2],
+    vtkPreIntegrationShadingChannel* out);
   /// Bytes of the derived one-component array (0 when the input is rendered as it is).
   vtkIdType GetMemorySize() const;
   /// Frees the derived array (the next Resolve remakes it).

@@ -50,22 +50,22 @@ void Differences(const float* v, const vtkIdType n[3], const double factor[3], f
 
 bool vtkPreIntegrationGradientTexture::Update(vtkOpenGLRenderWindow* window,
   vtkDataArray* scalars, const int dims[3], const double spacing[3], const double range[2],
-  std::string& error)
+  std::string& error, int component)
 {
   if (this->Texture && this->Texture->GetHandle() && this->Array == scalars &&
-    scalars->GetMTime() <= this->UploadTime.GetMTime() &&
+    this->Component == component && scalars->GetMTime() <= this->UploadTime.GetMTime() &&
     std::equal(dims, dims + 3, this->Dims) && std::equal(spacing, spacing + 3, this->Spacing) &&
     range[0] == this->Range[0] && range[1] == this->Range[1])
   {
     return true;
   }
   const int whole[6] = { 0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1 };
-  return this->UpdateBlock(window, scalars, dims, whole, spacing, range, error);
+  return this->UpdateBlock(window, scalars, dims, whole, spacing, range, error, component);
 }
 
 bool vtkPreIntegrationGradientTexture::UpdateBlock(vtkOpenGLRenderWindow* window,
   vtkDataArray* scalars, const int dims[3], const int texels[6], const double spacing[3],
-  const double range[2], std::string& error)
+  const double range[2], std::string& error, int component)
 {
   const vtkIdType nx = dims[0], ny = dims[1], nz = dims[2];
   if (scalars->GetNumberOfTuples() != nx * ny * nz)
@@ -91,7 +91,7 @@ bool vtkPreIntegrationGradientTexture::UpdateBlock(vtkOpenGLRenderWindow* window
   if (whole && !plainFloat)
   {
     copy->SetNumberOfTuples(nx * ny * nz);
-    copy->CopyComponent(0, scalars, 0);
+    copy->CopyComponent(0, scalars, component);
     all = copy->GetPointer(0);
   }
   std::vector<float> v(whole ? 0 : static_cast<size_t>(n[0] * n[1] * n[2]));
@@ -103,7 +103,8 @@ bool vtkPreIntegrationGradientTexture::UpdateBlock(vtkOpenGLRenderWindow* window
       const vtkIdType from = ((lo[2] + z) * ny + lo[1] + y) * nx + lo[0];
       for (vtkIdType x = 0; x < n[0]; ++x, ++at)
       {
-        v[at] = all ? all[from + x] : static_cast<float>(scalars->GetComponent(from + x, 0));
+        v[at] =
+          all ? all[from + x] : static_cast<float>(scalars->GetComponent(from + x, component));
       }
     }
   }
@@ -163,6 +164,7 @@ bool vtkPreIntegrationGradientTexture::UpdateBlock(vtkOpenGLRenderWindow* window
     return false;
   }
   this->Array = scalars;
+  this->Component = component;
   std::copy(dims, dims + 3, this->Dims);
   std::copy(spacing, spacing + 3, this->Spacing);
   this->Range[0] = range[0];

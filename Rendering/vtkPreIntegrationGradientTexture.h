@@ -36,13 +36,14 @@ public:
   ~vtkPreIntegrationGradientTexture();
 
   /**
-   * Computes and uploads the gradient of component 0 of scalars (dims[0] * dims[1] *
-   * dims[2] tuples, x fastest; spacing per axis; range the finite scalar range), unless
-   * the same array, unchanged, with the same dims, spacing and range is uploaded already.
-   * False with error on failure.
+   * Computes and uploads the gradient of component `component` of scalars (dims[0] *
+   * dims[1] * dims[2] tuples, x fastest; spacing per axis; range: the gradient is stored
+   * in units of a quarter of its width, the finite range of that component for VTK's
+   * rule), unless the same array and component, unchanged, with the same dims, spacing
+   * and range is uploaded already. False with error on failure.
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
-    const double spacing[3], const double range[2], std::string& error);
+    const double spacing[3], const double range[2], std::string& error, int component = 0);
   /**
    * The same gradient for the texels [texels[0], texels[1]] x ... only (a brick of a
    * volume in bricks, vtkPreIntegrationVolumeBricks): each texel's difference is the whole
@@ -50,7 +51,8 @@ public:
    * computed and uploaded.
    */
   bool UpdateBlock(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
-    const int texels[6], const double spacing[3], const double range[2], std::string& error);
+    const int texels[6], const double spacing[3], const double range[2], std::string& error,
+    int component = 0);
 
   vtkTextureObject* GetTexture() const { return this->Texture; }
   /** The stored gradient times Scale is in scalar units per average voxel edge. */
@@ -70,6 +72,7 @@ private:
 
   vtkSmartPointer<vtkTextureObject> Texture;
   vtkDataArray* Array = nullptr; // what the texture holds
+  int Component = 0;             // of Array
   int Dims[3] = { 0, 0, 0 };
   double Spacing[3] = { 0, 0, 0 };
   double Range[2] = { 0, 0 };

@@ -21,6 +21,7 @@
 #include "vtkVolumeProperty.h"
 #include "vtkPreIntegrationGL.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -69,7 +70,22 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   vtkRenderer* ren, const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
   const double dataRange[2], std::string& error, bool gradient)
 {
+  vtkPreIntegrationShadingChannel scalar;
+  scalar.Component = 0;
+  scalar.Property = info.Property;
+  std::copy(dataRange, dataRange + 2, scalar.GradientRange);
+  std::copy(dataRange, dataRange + 2, scalar.OpacityRange);
+  return this->Prepare(owner, win, ren, info, frame, &scalar, 1, error, gradient);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  vtkRenderer* ren, const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+  const vtkPreIntegrationShadingChannel* channels, int n, std::string& error, bool gradient)
+{
   vtkVolumeProperty* prop = info.Property;
+  n = std::max(1, std::min(n, 4));
+  this->Channels = n;
   this->BrickGradient = nullptr;
   // Which blend modes are lit is decided here, once: the composite mode and the
   // isosurface's hits are shaded and weighted by the gradient opacity (as VTK 9.1's); the
@@ -78,20 +94,34 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   // WarnAboutCompatibility).
   const bool lit = info.BlendMode == vtkPreIntegrationBlendModes::Composite ||
     info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface;
+  // Shade(0) shades every channel (VTK's rule); a channel's gradient opacity is its own.
   this->Shade = lit && prop->GetShade(0) != 0;
-  this->GradientOpacity = lit && HasEffectiveGradientOpacity(prop);
+  this->GradientOpacity = false;
+  for (int k = 0; k < n; ++k)
+  {
+    this->GradientOpacity =
+      this->GradientOpacity || (lit && HasEffectiveGradientOpacity(channels[k].Property));
+  }
   if (!this->IsActive())
   {
     return true;
   }
   double spacing[3];
   info.Image->GetSpacing(spacing);
-  if (gradient &&
-    !this->Gradient.Update(win, info.Scalars, info.TextureSize, spacing, dataRange, error))
+  for (int k = 0; gradient && k < n; ++k)
   {
-    return false;
+    vtkPreIntegrationGradientTexture& g = k == 0 ? this->Gradient : this->ChannelGradients[k - 1];
+    if (!g.Update(win, info.Scalars, info.TextureSize, spacing, channels[k].GradientRange, error,
+          channels[k].Component))
+    {
+      return false;
+    }
   }
-  if (this->GradientOpacity && !this->UpdateGradientOpacity(win, prop, dataRange, error))
+  for (int k = n; k < 4; ++k)
+  {
+    this->ChannelGradients[k - 1].ReleaseGraphicsResources(win); // (no longer a channel)
+  }
+  if (this->GradientOpacity && !this->UpdateGradientOpacity(win, channels, error))
   {
     return false;
   }
@@ -120,10 +150,17 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
     this->CameraDataset[r] = static_cast<float>(eyeToDataset->GetElement(r, 3));
   }
 
-  this->Material[0] = static_cast<float>(prop->GetAmbient(0));
-  this->Material[1] = static_cast<float>(prop->GetDiffuse(0));
-  this->Material[2] = static_cast<float>(prop->GetSpecular(0));
-  this->Material[3] = static_cast<float>(prop->GetSpecularPower(0));
+  for (int k = 0; k < n; ++k)
+  {
+    vtkVolumeProperty* m = channels[k].Property;
+    float* to = this->ChannelMaterials + 4 * k;
+    to[0] = static_cast<float>(m->GetAmbient(0));
+    to[1] = static_cast<float>(m->GetDiffuse(0));
+    to[2] = static_cast<float>(m->GetSpecular(0));
+    to[3] = static_cast<float>(m->GetSpecularPower(0));
+    this->ChannelRows[k] = (k + 0.5f) / n;
+  }
+  std::copy(this->ChannelMaterials, this->ChannelMaterials + 4, this->Material);
   this->TwoSided = ren->GetTwoSidedLighting() != 0;
   double worldToEye[16];
   vtkMatrix4x4::DeepCopy(worldToEye, ren->GetActiveCamera()->GetModelViewTransformMatrix());
@@ -231,20 +268,35 @@ void vtkPreIntegrationShading::CollectLights(
 
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationShading::UpdateGradientOpacity(vtkOpenGLRenderWindow* win,
-  vtkVolumeProperty* prop, const double dataRange[2], std::string& error)
+  const vtkPreIntegrationShadingChannel* channels, std::string& error)
 {
-  vtkPiecewiseFunction* f = prop->GetStoredGradientOpacity(0);
-  const double width = dataRange[1] - dataRange[0];
-  const double top = 0.25 * (width > 0.0 ? width : 4.0);
-  const vtkMTimeType mtime = std::max(f->GetMTime(), prop->GetMTime());
+  const int n = this->Channels;
+  std::vector<GradientOpacityRow> rows;
+  for (int k = 0; k < n; ++k)
+  {
+    vtkVolumeProperty* prop = channels[k].Property;
+    const double* range = channels[k].OpacityRange;
+    const double width = range[1] - range[0];
+    const double top = 0.25 * (width > 0.0 ? width : 4.0);
+    const bool has = HasEffectiveGradientOpacity(prop);
+    vtkPiecewiseFunction* f = has ? prop->GetStoredGradientOpacity(0) : nullptr;
+    rows.push_back({ has ? prop : nullptr, f ? std::max(f->GetMTime(), prop->GetMTime()) : 0,
+      has ? top : 0.0 });
+  }
   if (this->GradientOpacityTexture && this->GradientOpacityTexture->GetHandle() &&
-    this->GradientOpacityProperty == prop && this->GradientOpacityMTime == mtime &&
-    this->GradientOpacityRange == top)
+    rows == this->GradientOpacityRows)
   {
     return true;
   }
-  std::vector<float> values(GradientOpacityTableSize);
-  f->GetTable(0.0, top, GradientOpacityTableSize, values.data());
+  std::vector<float> values(static_cast<size_t>(GradientOpacityTableSize) * n, 1.0f);
+  for (int k = 0; k < n; ++k)
+  {
+    if (rows[k].Property)
+    {
+      channels[k].Property->GetStoredGradientOpacity(0)->GetTable(0.0, rows[k].Top,
+        GradientOpacityTableSize, values.data() + static_cast<size_t>(k) * GradientOpacityTableSize);
+    }
+  }
   if (!this->GradientOpacityTexture)
   {
     this->GradientOpacityTexture = vtkSmartPointer<vtkTextureObject>::New();
@@ -259,15 +311,14 @@ bool vtkPreIntegrationShading::UpdateGradientOpacity(vtkOpenGLRenderWindow* win,
   t->SetInternalFormat(GL_R32F);
   t->SetFormat(GL_RED);
   t->SetDataType(GL_FLOAT);
-  if (!t->Create2DFromRaw(GradientOpacityTableSize, 1, 1, VTK_FLOAT, values.data()))
+  if (!t->Create2DFromRaw(GradientOpacityTableSize, n, 1, VTK_FLOAT, values.data()))
   {
     error = "could not create the gradient opacity texture";
     t->ReleaseGraphicsResources(win);
+    this->GradientOpacityRows.clear();
     return false;
   }
-  this->GradientOpacityProperty = prop;
-  this->GradientOpacityMTime = mtime;
-  this->GradientOpacityRange = top;
+  this->GradientOpacityRows = rows;
   return true;
 }
 
@@ -287,6 +338,11 @@ void vtkPreIntegrationShading::Activate()
   this->Deactivate();
   this->ActiveGradient = this->GetGradientTexture();
   this->ActiveGradient->Activate();
+  for (int k = 1; k < this->Channels; ++k)
+  {
+    this->ChannelGradients[k - 1].GetTexture()->Activate();
+  }
+  this->ActiveChannels = this->Channels - 1;
   if (this->GradientOpacity)
   {
     this->GradientOpacityTexture->Activate();
@@ -309,6 +365,11 @@ void vtkPreIntegrationShading::Deactivate()
     this->ActiveGradient->Deactivate();
     this->ActiveGradient = nullptr;
   }
+  for (int k = 0; k < this->ActiveChannels; ++k)
+  {
+    this->ChannelGradients[k].GetTexture()->Deactivate();
+  }
+  this->ActiveChannels = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -322,6 +383,21 @@ void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
   program->SetUniformMatrix4x4(
     "textureToDataset", const_cast<float*>(this->TextureToDataset));
   program->SetUniform3f("cameraDataset", this->CameraDataset);
+  if (this->Channels > 1)
+  {
+    // Mixed components (vtkPreIntegrationComponentsShadedFS.glsl).
+    static const char* const names[3] = { "gradientTex1", "gradientTex2", "gradientTex3" };
+    for (int k = 1; k < this->Channels; ++k)
+    {
+      program->SetUniformi(
+        names[k - 1], this->ChannelGradients[k - 1].GetTexture()->GetTextureUnit());
+    }
+    program->SetUniform4f("componentGradientOpacityRow", this->ChannelRows);
+    if (this->Shade)
+    {
+      program->SetUniform4fv("componentMaterial", this->Channels, this->ChannelMaterials);
+    }
+  }
   if (this->GradientOpacity)
   {
     const float n = GradientOpacityTableSize;
@@ -356,20 +432,47 @@ void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
 vtkIdType vtkPreIntegrationShading::GetTableMemorySize() const
 {
   return this->GradientOpacityTexture && this->GradientOpacityTexture->GetHandle()
-    ? 4 * GradientOpacityTableSize
+    ? 4 * GradientOpacityTableSize * static_cast<vtkIdType>(this->GradientOpacityRows.size())
     : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegrationShading::GetGradientMemorySize() const
+{
+  vtkIdType bytes = this->Gradient.GetMemorySize();
+  for (const auto& g : this->ChannelGradients)
+  {
+    bytes += g.GetMemorySize();
+  }
+  return bytes;
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegrationShading::GetGradientUploadCount() const
+{
+  int count = this->Gradient.GetUploadCount();
+  for (const auto& g : this->ChannelGradients)
+  {
+    count += g.GetUploadCount();
+  }
+  return count;
 }
 
 //------------------------------------------------------------------------------
 void vtkPreIntegrationShading::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Gradient.ReleaseGraphicsResources(window);
+  for (auto& g : this->ChannelGradients)
+  {
+    g.ReleaseGraphicsResources(window);
+  }
   if (this->GradientOpacityTexture)
   {
     this->GradientOpacityTexture->ReleaseGraphicsResources(window);
   }
-  this->GradientOpacityProperty = nullptr;
+  this->GradientOpacityRows.clear();
   this->ActiveGradient = nullptr; // (released textures are inactive)
+  this->ActiveChannels = 0;
   this->ActiveGradientOpacity = false;
 }
 
@@ -377,8 +480,13 @@ void vtkPreIntegrationShading::ReleaseGraphicsResources(vtkWindow* window)
 void vtkPreIntegrationShading::Drop()
 {
   this->Gradient.Drop();
+  for (auto& g : this->ChannelGradients)
+  {
+    g.Drop();
+  }
   this->GradientOpacityTexture = nullptr;
-  this->GradientOpacityProperty = nullptr;
+  this->GradientOpacityRows.clear();
   this->ActiveGradient = nullptr;
+  this->ActiveChannels = 0;
   this->ActiveGradientOpacity = false;
 }

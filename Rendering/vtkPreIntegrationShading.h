@@ -12,6 +12,10 @@
  * own formulas, model 1), any other set (up to MaximumLights, Blinn-Phong in eye space,
  * model 2, as the reference's "corrected" model; VTK 9.1's own formulas for such sets
  * have mistakes, not reproduced).
+ * Several channels (mixed independent components, dependent LA / RGBA; the channels'
+ * rules are vtkPreIntegrationComponents::GetShadingChannels'): a gradient texture per
+ * channel (its component's), a material per channel and a gradient opacity table with a
+ * row per channel (ones where a channel has none).
  * Configure puts the choices in a shader variant, SetUniforms sets the program's uniforms.
  *
  * Knows nothing of the slices, the table textures or the window's lifetime.
@@ -21,6 +25,7 @@
 
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPreIntegrationComponents.h"
 #include "vtkPreIntegrationGradientTexture.h"
 #include "vtkPreIntegrationSlabShaders.h"
 #include "vtkSmartPointer.h"
@@ -63,12 +68,21 @@ public:
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
     const double dataRange[2], std::string& error, bool gradient = true);
   /**
+   * The same for n channels (1 to 4; channels[0] is the one a single scalar has):
+   * shading by info.Property's Shade(0), each channel's gradient, material and gradient
+   * opacity as channels[k] says.
+   */
+  bool Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
+    const vtkPreIntegrationShadingChannel* channels, int n, std::string& error,
+    bool gradient = true);
+  /**
    * A volume in bricks (Prepare without gradient): the brick's frame (its texture
    * coordinates) and gradient texture for the passes that follow; nullptr: the volume's.
    */
   void SetBrick(const vtkPreIntegrationFrame& brick, vtkTextureObject* gradient);
 
-  /** Unlit until the next Prepare (mixed independent components are not shaded yet). */
+  /** Unlit until the next Prepare (smooth labels are not shaded yet). */
   void Disable()
   {
     this->Shade = false;
@@ -89,10 +103,12 @@ public:
   void SetUniforms(vtkShaderProgram* program) const;
 
   /** Bytes of the gradient texture; of the gradient opacity texture. */
-  vtkIdType GetGradientMemorySize() const { return this->Gradient.GetMemorySize(); }
+  vtkIdType GetGradientMemorySize() const;
   vtkIdType GetTableMemorySize() const;
-  /** How many times the gradient was computed and uploaded. */
-  int GetGradientUploadCount() const { return this->Gradient.GetUploadCount(); }
+  /** How many times a gradient was computed and uploaded. */
+  int GetGradientUploadCount() const;
+  /** The channels lit by the last Prepare (1 for one scalar). */
+  int GetNumberOfChannels() const { return this->Channels; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
   void Drop();
@@ -101,23 +117,37 @@ private:
   vtkPreIntegrationShading(const vtkPreIntegrationShading&) = delete;
   void operator=(const vtkPreIntegrationShading&) = delete;
 
-  // The gradient opacity texture, remade when the function or the range changes.
-  bool UpdateGradientOpacity(vtkOpenGLRenderWindow* win, vtkVolumeProperty* property,
-    const double dataRange[2], std::string& error);
+  // The gradient opacity texture, a row per channel (G of its property's slot 0 over a
+  // quarter of its OpacityRange, or ones), remade when a function or a range changes.
+  bool UpdateGradientOpacity(vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationShadingChannel* channels, std::string& error);
   // TextureToEye and TextureToDataset for frame's texture coordinates (EyeToDataset set).
   void SetTextureFrame(const vtkPreIntegrationFrame& frame);
   // The renderer's lights in eye space (worldToEye: row-major 4x4).
   void CollectLights(vtkObject* owner, vtkRenderer* ren, const double worldToEye[16]);
 
-  vtkPreIntegrationGradientTexture Gradient;
+  vtkPreIntegrationGradientTexture Gradient; // channel 0's (the scalar's)
+  vtkPreIntegrationGradientTexture ChannelGradients[3]; // channels 1 to 3
+  int Channels = 1;
+  float ChannelMaterials[16]; // ka, kd, ks, power per channel
+  float ChannelRows[4];       // each channel's row of the gradient opacity texture
   vtkTextureObject* BrickGradient = nullptr; // SetBrick's, instead of Gradient's
   vtkTextureObject* ActiveGradient = nullptr; // what Activate activated (until Deactivate)
+  int ActiveChannels = 0;                      // ChannelGradients activated
   bool ActiveGradientOpacity = false;
   vtkTextureObject* GetGradientTexture() const;
   vtkSmartPointer<vtkTextureObject> GradientOpacityTexture;
-  vtkVolumeProperty* GradientOpacityProperty = nullptr;
-  vtkMTimeType GradientOpacityMTime = 0;
-  double GradientOpacityRange = 0.0;
+  struct GradientOpacityRow // what a row of the texture was made from
+  {
+    vtkVolumeProperty* Property;
+    vtkMTimeType MTime;
+    double Top;
+    bool operator==(const GradientOpacityRow& o) const
+    {
+      return this->Property == o.Property && this->MTime == o.MTime && this->Top == o.Top;
+    }
+  };
+  std::vector<GradientOpacityRow> GradientOpacityRows; // (empty: no texture to reuse)
 
   bool Shade = false;
   bool GradientOpacity = false;

@@ -9,8 +9,10 @@
 #include "vtkPreIntegrationBlendSlabFS.h"
 #include "vtkPreIntegrationClipPlanesFS.h"
 #include "vtkPreIntegrationComponentsFS.h"
+#include "vtkPreIntegrationComponentsShadedFS.h"
 #include "vtkPreIntegrationComponentsSlabFS.h"
 #include "vtkPreIntegrationDependentFS.h"
+#include "vtkPreIntegrationDependentShadedFS.h"
 #include "vtkPreIntegrationCroppingEndFS.h"
 #include "vtkPreIntegrationCroppingFS.h"
 #include "vtkPreIntegrationCroppingLoopFS.h"
@@ -148,7 +150,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   const bool shaded = v.Shade || v.GradientOpacity;
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Shading::Dec", shaded ? vtkPreIntegrationShadingFS : "");
-  const bool components = v.Components > 1; // (composite, unlit)
+  const bool components = v.Components > 1; // (composite)
   std::string classification = v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "";
   if (shaded && v.PreIntegrated)
   {
@@ -156,11 +158,13 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   }
   if (components)
   {
-    classification = vtkPreIntegrationComponentsFS;
+    classification = std::string(vtkPreIntegrationComponentsFS) +
+      (shaded ? vtkPreIntegrationComponentsShadedFS : "");
   }
   if (v.Dependent > 0)
   {
-    classification = vtkPreIntegrationDependentFS;
+    classification = std::string(vtkPreIntegrationDependentFS) +
+      (shaded ? vtkPreIntegrationDependentShadedFS : "");
   }
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
     blend ? std::string(vtkPreIntegrationBlendFS) : classification);

@@ -35,7 +35,7 @@ uniform sampler2D gradientOpacityTex; // G over [0, 1] (units of a quarter data 
 uniform vec2 gradientOpacityScaleBias;
 #endif
 #ifdef SHADE
-uniform vec4 material; // ka, kd, ks, specular power
+uniform vec4 material; // ka, kd, ks, specular power (one component; several: their own)
 #if LIGHT_MODEL > 0
 uniform vec3 lightDiffuse[NUMBER_OF_LIGHTS];  // colour x intensity
 uniform vec3 lightSpecular[NUMBER_OF_LIGHTS];
@@ -87,19 +87,22 @@ vec3 headlightDirection(vec3 tcF, vec3 dir)
 #endif
 }
 
-Lit shadeAt(vec3 tc, vec3 headlight)
+// The lighting terms at tc of a sample whose gradient is g (a gradient texture's value),
+// lit with mat (ka, kd, ks, power), its gradient opacity in row goRow (the texture's
+// y coordinate) of the gradient opacity table: one component's (shadeAt), or each of
+// several channels' (vtkPreIntegrationComponentsShadedFS.glsl).
+Lit shadeGradient(vec3 tc, vec3 g, vec4 mat, float goRow, vec3 headlight)
 {
   Lit l;
-  vec3 g = texture(gradientTex, tc).xyz;
 #ifdef GRADIENT_OPACITY
   float gw = min(length(g), 1.0);
   l.G = texture(gradientOpacityTex, vec2(gw * gradientOpacityScaleBias.x +
-    gradientOpacityScaleBias.y, 0.5)).r;
+    gradientOpacityScaleBias.y, goRow)).r;
 #else
   l.G = 1.0;
 #endif
 #ifdef SHADE
-  l.M = vec3(material.x);
+  l.M = vec3(mat.x);
   l.S = vec3(0.0);
 #if LIGHT_MODEL == 1
   float gl = length(g);
@@ -110,16 +113,16 @@ Lit shadeAt(vec3 tc, vec3 headlight)
 #ifdef TWO_SIDED
   nL = abs(nL);
 #endif
-  float spec = nL > 0.0 ? pow(max(2.0 * d * d - 1.0, 0.0), material.w) : 0.0;
+  float spec = nL > 0.0 ? pow(max(2.0 * d * d - 1.0, 0.0), mat.w) : 0.0;
 #else
   float nL = dot(n, headlight);
 #ifdef TWO_SIDED
   nL = abs(nL);
 #endif
-  float spec = gl > 0.0 ? pow(max(nL, 0.0), material.w) : 0.0;
+  float spec = gl > 0.0 ? pow(max(nL, 0.0), mat.w) : 0.0;
 #endif
-  l.M += material.y * max(nL, 0.0) * lightDiffuse[0];
-  l.S = material.z * spec * lightSpecular[0];
+  l.M += mat.y * max(nL, 0.0) * lightDiffuse[0];
+  l.S = mat.z * spec * lightSpecular[0];
 #elif LIGHT_MODEL == 2
   vec3 ge = gradientToEye * g;
   float gl = length(ge);
@@ -157,11 +160,11 @@ Lit shadeAt(vec3 tc, vec3 headlight)
     if (nL > 0.0)
     {
       dif += att * nL * lightDiffuse[i];
-      spe += nH > 0.0 ? att * pow(nH, material.w) * lightSpecular[i] : vec3(0.0);
+      spe += nH > 0.0 ? att * pow(nH, mat.w) * lightSpecular[i] : vec3(0.0);
     }
   }
-  l.M = material.x * lightAmbient + material.y * dif;
-  l.S = material.z * spe;
+  l.M = mat.x * lightAmbient + mat.y * dif;
+  l.S = mat.z * spe;
 #else
   l.M = vec3(0.0); // no light on: VTK draws black
 #endif
@@ -170,4 +173,14 @@ Lit shadeAt(vec3 tc, vec3 headlight)
   l.S = vec3(0.0);
 #endif
   return l;
+}
+
+// The lighting terms at tc of the scalar (the gradient texture gradientTex, material).
+Lit shadeAt(vec3 tc, vec3 headlight)
+{
+#ifdef SHADE
+  return shadeGradient(tc, texture(gradientTex, tc).xyz, material, 0.5, headlight);
+#else
+  return shadeGradient(tc, texture(gradientTex, tc).xyz, vec4(0.0), 0.5, headlight);
+#endif
 }
