@@ -360,7 +360,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
   }
   // A volume in bricks has a gradient texture per brick, not the volume's.
   const bool bricked = this->IsBricked();
-  if (!this->Shading.Prepare(self, win, ren, info, frame, this->GetScalarRange(), error, !bricked))
+  if (!this->Shading.Prepare(self, win, ren, info, frame, this->GetScalarRange(), error, !bricked,
+        this->Components.GetColorScale()))
   {
     return false;
   }

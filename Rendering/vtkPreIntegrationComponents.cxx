@@ -172,6 +172,7 @@ vtkPreIntegrationComponents::Result vtkPreIntegrationComponents::Resolve(int vec
   const Result result =
     Choose(vectorMode, vectorComponent, info.Scalars, info.Property, choice, error);
   this->Rendered = choice.Component;
+  this->ColorScale = result == Render ? choice.Weight * choice.Weight : 1.0;
   info.Components = 1;
   info.Dependent = 0;
   if (result == Dependent)
@@ -336,7 +337,9 @@ void vtkPreIntegrationComponents::View::Sync(
   p->SetShade(0, prop->GetShade(0)); // Shade(0) shades every component (VTK's rule)
   p->SetAmbient(0, prop->GetAmbient(m));
   p->SetDiffuse(0, prop->GetDiffuse(m));
-  p->SetSpecular(0, prop->GetSpecular(m));
+  // The specular term is added to the colour (w^2 c here): VTK weighs a lone component's
+  // lit sample by w a = w^2 alpha (alpha = the extinction tau / w's), specular included.
+  p->SetSpecular(0, prop->GetSpecular(m) * w * w);
   p->SetSpecularPower(0, prop->GetSpecularPower(m));
   p->SetScalarOpacityUnitDistance(0, prop->GetScalarOpacityUnitDistance(m) * w);
   p->SetScalarOpacity(0, choice.Flat ? owner->Flat.Get() : prop->GetScalarOpacity(f));

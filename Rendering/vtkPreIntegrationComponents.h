@@ -52,6 +52,7 @@ struct vtkPreIntegrationShadingChannel
   double GradientRange[2] = { 0.0, 1.0 }; // the gradient in units of a quarter of its width
   vtkVolumeProperty* Property = nullptr;  // slot 0: the material and gradient opacity
   double OpacityRange[2] = { 0.0, 1.0 };  // the gradient opacity over a quarter of its width
+  double ColorScale = 1.0; // its table's colour scale (a lone component's w^2): the lit bound
 };
 
 class vtkPreIntegrationComponents
@@ -84,6 +85,9 @@ public:
   /// The component rendered (-1: all of a one-component input, -2: the magnitude,
   /// -3: several, mixed).
   int GetRenderedComponent() const { return this->Rendered; }
+  /// The rendered scalar's colour scale (a lone component of weight w: w^2, else 1): VTK
+  /// bounds its lit colour by it (shared/MULTICOMPONENT.md 1.2).
+  double GetColorScale() const { return this->ColorScale; }
   /// After Mixed: the k-th visible component's property (its functions in slot 0, unit
   /// distance u w, colour w^2 c), for its table. After Dependent: 0 the opacity table's,
   /// 1 the colour table's (LA).
@@ -141,6 +145,7 @@ private:
   vtkMTimeType DerivedSourceMTime = 0;
   int DerivedComponent = -1;
   int Rendered = -1;
+  double ColorScale = 1.0;
   View Views[4]; // [0]: a lone component's; Mixed: each visible component's
   vtkNew<vtkColorTransferFunction> White; // the dependent opacity table's colour
   vtkNew<vtkPiecewiseFunction> Flat;      // the dependent LA colour table's opacity

@@ -68,9 +68,10 @@ bool vtkPreIntegrationShading::HasEffectiveGradientOpacity(vtkVolumeProperty* pr
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win,
   vtkRenderer* ren, const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
-  const double dataRange[2], std::string& error, bool gradient)
+  const double dataRange[2], std::string& error, bool gradient, double colorScale)
 {
   vtkPreIntegrationShadingChannel scalar;
+  scalar.ColorScale = colorScale;
   scalar.Component = 0;
   scalar.Property = info.Property;
   std::copy(dataRange, dataRange + 2, scalar.GradientRange);
@@ -96,6 +97,9 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
     info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface;
   // Shade(0) shades every channel (VTK's rule); a channel's gradient opacity is its own.
   this->Shade = lit && prop->GetShade(0) != 0;
+  // Nearest interpolation: VTK differentiates nearest texel values, so the gradient is the
+  // texel's own central difference (the texture read unfiltered), not interpolated.
+  this->NearestGradient = prop->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   this->GradientOpacity = false;
   for (int k = 0; k < n; ++k)
   {
@@ -161,6 +165,7 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
     this->ChannelRows[k] = (k + 0.5f) / n;
   }
   std::copy(this->ChannelMaterials, this->ChannelMaterials + 4, this->Material);
+  this->LitClamp = static_cast<float>(channels[0].ColorScale);
   this->TwoSided = ren->GetTwoSidedLighting() != 0;
   double worldToEye[16];
   vtkMatrix4x4::DeepCopy(worldToEye, ren->GetActiveCamera()->GetModelViewTransformMatrix());
@@ -337,10 +342,13 @@ void vtkPreIntegrationShading::Activate()
 {
   this->Deactivate();
   this->ActiveGradient = this->GetGradientTexture();
-  this->ActiveGradient->Activate();
-  for (int k = 1; k < this->Channels; ++k)
+  const int filter = this->NearestGradient ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
+  for (int k = 0; k < this->Channels; ++k)
   {
-    this->ChannelGradients[k - 1].GetTexture()->Activate();
+    vtkTextureObject* t = k == 0 ? this->ActiveGradient : this->ChannelGradients[k - 1].GetTexture();
+    t->SetMinificationFilter(filter); // (sent when it is bound)
+    t->SetMagnificationFilter(filter);
+    t->Activate();
   }
   this->ActiveChannels = this->Channels - 1;
   if (this->GradientOpacity)
@@ -383,6 +391,7 @@ void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
   program->SetUniformMatrix4x4(
     "textureToDataset", const_cast<float*>(this->TextureToDataset));
   program->SetUniform3f("cameraDataset", this->CameraDataset);
+  program->SetUniformf("litClamp", this->LitClamp);
   if (this->Channels > 1)
   {
     // Mixed components (vtkPreIntegrationComponentsShadedFS.glsl).

@@ -66,7 +66,8 @@ public:
    */
   bool Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
-    const double dataRange[2], std::string& error, bool gradient = true);
+    const double dataRange[2], std::string& error, bool gradient = true,
+    double colorScale = 1.0);
   /**
    * The same for n channels (1 to 4; channels[0] is the one a single scalar has):
    * shading by info.Property's Shade(0), each channel's gradient, material and gradient
@@ -150,11 +151,13 @@ private:
   std::vector<GradientOpacityRow> GradientOpacityRows; // (empty: no texture to reuse)
 
   bool Shade = false;
+  bool NearestGradient = false; // nearest interpolation: the gradient texture unfiltered
   bool GradientOpacity = false;
   bool TwoSided = true;
   int LightModel = 0;
   int NumberOfLights = 0;
   float Material[4] = { 0, 0, 0, 1 };
+  float LitClamp = 1.0f; // channel 0's ColorScale
   float GradientToEye[9];
   float TextureToEye[16];
   float EntryZMax = 0.0f; // the frame's ZCut

@@ -12,9 +12,9 @@
 // table; a component without one has a row of ones). Each component's sub-slab is lit as
 // one scalar's (vtkPreIntegrationPreIntegratedShadedFS.glsl, the ends weighted 1/2 each;
 // the gradient opacity scales its optical depth by the mean of G at the ends), with the
-// weight folded in as in its table: the table's colour is w^2 c, so the specular term is
-// scaled by w^2 and the lit colour clamped to w^2 alpha (VTK clamps each sample's lit
-// colour to 1 before it weighs it by w a). The lit slabs are then mixed as the unlit ones
+// weight folded in as in its table: the table's colour is w^2 c and the material's
+// specular coefficient w^2 ks (vtkPreIntegrationComponents), and the lit colour is clamped
+// to w^2 alpha (VTK clamps each sample's lit colour to 1 before it weighs it by w a). The lit slabs are then mixed as the unlit ones
 // (A = sum w^2 a^2 / sum w^2 a, rgb = sum C). Post-classification: the front sample's,
 // the gradient opacity after the opacity correction (as VTK).
 
@@ -64,19 +64,19 @@ vec4 componentSlabShaded(sampler2D table, float u0, float u1, float len, float w
   vec4 t1 = texture(table, vec2(u1, u1));
   float a0 = 1.0 - exp2(-0.5 * len * f.G * t0.a);
   float a1 = 1.0 - exp2(-0.5 * len * b.G * t1.a);
-  vec3 K0 = f.M * t0.rgb * a0 + w2 * f.S * a0;
-  vec3 K1 = b.M * t1.rgb * a1 + w2 * b.S * a1;
+  vec3 K0 = (f.M * t0.rgb + f.S) * a0;
+  vec3 K1 = (b.M * t1.rgb + b.S) * a1;
   return vec4(clamp(K0, 0.0, w2 * a0), a0) + (1.0 - a0) * vec4(clamp(K1, 0.0, w2 * a1), a1);
 #elif defined(PREINTEGRATED)
   vec4 t = texture(table, vec2(u0, u1));
   float ta = 1.0 - exp2(-len * 0.5 * (f.G + b.G) * t.a);
   vec3 C = t.rgb * ta;
-  vec3 K = 0.5 * ((f.M + b.M) * C + w2 * (f.S + b.S) * ta);
+  vec3 K = 0.5 * ((f.M + b.M) * C + (f.S + b.S) * ta);
   return vec4(clamp(K, 0.0, w2 * ta), ta);
 #else
   vec4 t = texture(table, vec2(u0, 0.5));
   float a = (1.0 - exp2(-len * t.a)) * f.G;
-  return vec4(clamp(f.M * t.rgb + w2 * f.S, 0.0, w2) * a, a);
+  return vec4(clamp(f.M * t.rgb + f.S, 0.0, w2) * a, a);
 #endif
 }
 

@@ -2,12 +2,12 @@
 // vtkPreIntegratedVolumeMapper's fragment shader (PostClassification mode with SHADE or
 // GRADIENT_OPACITY): as VTK's ray caster per sample, the opacity-corrected 1D transfer
 // function at the front scalar, times the gradient opacity (after the correction), the
-// colour lit at the front sample and clamped to [0, 1]. Reads tcF, dir, uF and len;
+// colour lit at the front sample and clamped to [0, litClamp] (1; a lone component: w^2). Reads tcF, dir, uF and len;
 // writes src. Needs the shading piece (shadeAt); knows nothing of the box or clipping.
   vec4 c = texture(tableTex, vec2(uF, 0.5));
   Lit lF = shadeAt(tcF, headlightDirection(tcF, dir));
   float a = (1.0 - exp2(-len * c.a)) * lF.G;
-  vec3 rgb = clamp(lF.M * c.rgb + lF.S, 0.0, 1.0);
+  vec3 rgb = clamp(lF.M * c.rgb + lF.S, 0.0, litClamp);
   vec4 src = vec4(rgb * a, a);
 #ifdef MASK
   src *= maskAt(tcF); // VTK skips the sample where the mask is 0

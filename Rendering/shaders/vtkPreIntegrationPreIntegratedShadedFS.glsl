@@ -6,7 +6,7 @@
 //
 // Per (sub-)slab, the lighting terms at its front (Mf, Sf) and back (Mb, Sb) are weighted
 // by the front-weighted part of the slab's colour and opacity (Cf, Af):
-//   K = Mf Cf + Mb (C - Cf) + Sf Af + Sb (alpha - Af), clamped to K <= alpha,
+//   K = Mf Cf + Mb (C - Cf) + Sf Af + Sb (alpha - Af), clamped to K <= litClamp alpha,
 // the lighting taken as linear along the slab. With FRONT_TABLE, frontTex holds the
 // front-weighted table as fractions (Cf / C per channel, Af / alpha) at the same (front,
 // back) coordinates, kept as they are for a slab of another length (the approximation);
@@ -50,8 +50,8 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
     float a1 = 1.0 - exp2(-0.5 * len * lNext.G * t1.a);
     vec3 K0 = lPrev.M * t0.rgb * a0 + lPrev.S * a0;
     vec3 K1 = lNext.M * t1.rgb * a1 + lNext.S * a1;
-    acc += (1.0 - acc.a) * vec4(clamp(K0, 0.0, a0), a0);
-    acc += (1.0 - acc.a) * vec4(clamp(K1, 0.0, a1), a1);
+    acc += (1.0 - acc.a) * vec4(clamp(K0, 0.0, litClamp * a0), a0);
+    acc += (1.0 - acc.a) * vec4(clamp(K1, 0.0, litClamp * a1), a1);
 #else
     vec4 t = texture(tableTex, vec2(uPrev, uNext));
     float ta = 1.0 - exp2(-len * 0.5 * (lPrev.G + lNext.G) * t.a);
@@ -64,7 +64,7 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
     vec3 Cf = fraction.rgb * C;
     float Af = fraction.a * ta;
     vec3 K = lPrev.M * Cf + lNext.M * (C - Cf) + lPrev.S * Af + lNext.S * (ta - Af);
-    acc += (1.0 - acc.a) * vec4(clamp(K, 0.0, ta), ta);
+    acc += (1.0 - acc.a) * vec4(clamp(K, 0.0, litClamp * ta), ta);
 #endif
     uPrev = uNext;
     lPrev = lNext;

@@ -30,6 +30,7 @@ uniform vec3 cameraDataset; // the camera in that frame
 #ifndef PERSPECTIVE
 uniform float entryZMax; // eye z just behind the near plane: rays enter there at the latest
 #endif
+uniform float litClamp; // the lit colour's bound: 1 (a lone component of weight w: w^2)
 #ifdef GRADIENT_OPACITY
 uniform sampler2D gradientOpacityTex; // G over [0, 1] (units of a quarter data range), N x 1
 uniform vec2 gradientOpacityScaleBias;

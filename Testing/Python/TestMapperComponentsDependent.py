@@ -14,8 +14,9 @@ post-classification mode:
 - RGBA unsigned char (alpha 20..200), float (alpha 0.1..0.7) and double (normalised);
 - RGBA with sharp opacity spikes: ours against VTK at its own sampling too (d = 0.5).
 Then empty-space skipping on the opacity's channel (the raw alpha's mapping included: the
-same picture as without), what is not done yet: a blend mode other than composite (an error), shading (one
-warning, unlit), and the caches (LA: a change of the colour function remakes the colour
+same picture as without), what is not done yet: a blend mode other than composite (an error);
+shading lights the slabs (no warning, another picture: against VTK in
+TestMapperComponentsShaded.py), and the caches (LA: a change of the colour function remakes the colour
 table only).
 """
 import sys
@@ -144,8 +145,8 @@ def main():
     img, _ = R.render_with(ours(made), scene)
     scene.window.Render()
     m, ev = made[0]
-    warned = sum("not applied to dependent" in w for w in ev.warnings)
-    check(warned == 1 and np.array_equal(img, unlit), "shaded RGBA: one warning, unlit")
+    check(not ev.warnings and not ev.errors and R.psnr(img, unlit) < 30.0 and lit(img) > 500,
+          "shaded RGBA: no warning, lit (%.2f dB from the unlit picture)" % R.psnr(img, unlit))
     scene.property.ShadeOff()
 
     scene = la_scene()

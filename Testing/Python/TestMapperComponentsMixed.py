@@ -14,8 +14,9 @@ post-classification:
 - two components with nearest interpolation;
 - two components cut by a clipping plane;
 then empty-space skipping (the bricks where no visible component has opacity: the same
-picture as without), the cases that are not mixed yet (a blend mode other than composite: an error, black;
-shading: one warning, the unshaded picture; a volume needing bricks: an error), and the
+picture as without), the cases that are not mixed yet (a blend mode other than composite: an error, black; a
+volume needing bricks: an error), shading (no warning, another picture: against VTK in
+TestMapperComponentsShaded.py), and the
 caches (a change of one component's function remakes that component's table only; a
 weight change remakes that component's; new data uploads once).
 """
@@ -167,9 +168,9 @@ def not_yet(check, scene, multi):
     img, _ = R.render_with(ours(made), scene)
     scene.window.Render()
     m, ev = made[0]
-    warned = sum("not applied to several visible" in w for w in ev.warnings)
-    check(warned == 1 and np.array_equal(img, unshaded) and not ev.errors,
-          "shaded mixed components: one warning, the unshaded picture")
+    check(not ev.warnings and not ev.errors and R.psnr(img, unshaded) < 30.0 and lit(img) > 500,
+          "shaded mixed components: no warning, lit (%.2f dB from the unshaded picture)"
+          % R.psnr(img, unshaded))
     prop.SetShade(0, 0)
     made = []
     # (Budgets below the volume's 2 x 16-bit texture: it would need bricks.)
