@@ -171,6 +171,17 @@ foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation
                         composite-binary-mask)
   preint_add_python_test(CompatVTKScriptPort-${_port} TestVTKScriptPorts.py ${_port})
 endforeach ()
+# VTK 9.1's shaded and gradient-opacity multi-component tests (issue 17), each also with
+# linear interpolation.
+foreach (_port IN ITEMS four-components-dependent-gradient two-components-gradient
+                        two-components-dependent-gradient
+                        independent-components-light-parameters
+                        dependent-components-light-parameters)
+  foreach (_variant IN ITEMS "" "-linear")
+    preint_add_python_test(CompatVTKShadedComponentPort-${_port}${_variant}
+      TestVTKShadedComponentPorts.py ${_port}${_variant})
+  endforeach ()
+endforeach ()
 
 # Isosurface mode with gradient opacity (VTK 9.1 multiplies each hit's opacity by it) and
 # with scene lights, against VTK's ray caster; maximum intensity with a gradient opacity
