@@ -28,7 +28,7 @@ from TestMapperCompatibility import Events
 
 FINE = 0.05
 LIMIT_VTK = 45.0  # ours at the defaults vs VTK at d = 0.05
-LIMIT_VTK_SHADED = 40.0
+LIMIT_VTK_SHADED = 55.0  # 66.0 measured (41.6 before the lone specular was scaled by w^2)
 LIMIT_REFERENCE = 45.0
 
 
