@@ -61,8 +61,9 @@ public:
 
   /**
    * Reads the frame's shading set-up and makes the textures it needs; dataRange is the
-   * finite scalar range of the data. False with error on failure. Warnings (too many
-   * lights) go to owner.
+   * finite scalar range of the data; colorScale the scale of the colour in its table (a
+   * lone component's w^2), which bounds the lit colour. False with error on failure.
+   * Warnings (too many lights) go to owner.
    */
   bool Prepare(vtkObject* owner, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
     const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
