@@ -18,8 +18,9 @@ ours at the defaults, pre-integrated and post-classification:
   and a directional scene light): a mixed input whose second component is visible but
   transparent is the lone first component, lit the same (against the one-component path);
 then the resources (a gradient texture per visible channel, 6 bytes a voxel each, made once;
-a material or gradient opacity change uploads no gradient, new data does), no warning, and
-the regression image (TestMapperComponentsShaded.png: the shaded mixed scene).
+a material or gradient opacity change uploads no gradient, new data does), no warning, bad
+input (shaded dependent 3 components: VTK's error, black; an empty gradient opacity
+function: none), and the regression image (TestMapperComponentsShaded.png: the shaded mixed scene).
 """
 import os
 import sys
@@ -132,6 +133,7 @@ def main():
     # 4. Every light kind, through the mixed path.
     light_kinds(check, base, multi)
     resources(check, base, multi)
+    bad_input(check, base, multi)
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
 
@@ -250,6 +252,29 @@ def resources(check, base, multi):
           % m.GetGradientTextureMemorySize())
     check(not ev.warnings and not ev.errors and m.GetGLErrorCount() == 0,
           "no warning, no error (%s %s)" % (ev.warnings, ev.errors))
+
+
+def bad_input(check, base, multi):
+    """Shaded three dependent components: VTK's error, nothing drawn; an empty gradient
+    opacity function on a mixed component: no gradient opacity (the same frame)."""
+    scene = R.standard_scene("rotated", "smooth", size=(128, 128), scalar_type="float32")
+    prop = mixed_property(base, (1.0, 0.6, 0.0))
+    prop.SetShade(0, 1)
+    prop.IndependentComponentsOff()
+    with_image(scene, multi, prop)
+    made = []
+    img, _ = R.render_with(ours(made), scene)
+    m, ev = made[0]
+    check(len(ev.errors) == 1 and "2 or 4 component" in ev.errors[0] and lit(img) == 0 and
+          m.GetGLErrorCount() == 0, "shaded dependent 3 components: VTK's error, black")
+    prop.IndependentComponentsOn()
+    plain, _ = R.render_with(ours([]), scene)
+    prop.SetGradientOpacity(1, vtk.vtkPiecewiseFunction())
+    made = []
+    img, _ = R.render_with(ours(made), scene)
+    m, ev = made[0]
+    check(np.array_equal(img, plain) and not ev.errors and m.GetGLErrorCount() == 0,
+          "an empty gradient opacity function: none applied, the same frame")
 
 
 def regression(check, scene, img):
