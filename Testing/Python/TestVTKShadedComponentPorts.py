@@ -298,7 +298,7 @@ NEAREST_LIMITS = {
     "four-components-dependent-gradient": (41.0, 41.0),     # 42.63 / 42.63
     "two-components-gradient": (26.5, 26.5),                # 28.43 / 28.43
     "two-components-dependent-gradient": (33.5, 33.5),      # 35.14 / 35.14
-    "independent-components-light-parameters": (45.0, 45.0),  # 46.78 / 49.73 (d 0.05)
+    "independent-components-light-parameters": (45.0, 45.0),  # 46.67 / 49.73 (VTK d 0.1)
     "dependent-components-light-parameters": (42.5, 42.5),  # 44.11 / 44.11
 }
 for _name in list(PORTS):
