@@ -12,8 +12,10 @@
 #include "vtkPreIntegrationBlendSlabFS.h"
 #include "vtkPreIntegrationClipPlanesFS.h"
 #include "vtkPreIntegrationComponentsFS.h"
+#include "vtkPreIntegrationComponentsShadedFS.h"
 #include "vtkPreIntegrationComponentsSlabFS.h"
 #include "vtkPreIntegrationDependentFS.h"
+#include "vtkPreIntegrationDependentShadedFS.h"
 #include "vtkPreIntegrationCroppingEndFS.h"
 #include "vtkPreIntegrationCroppingFS.h"
 #include "vtkPreIntegrationCroppingLoopFS.h"
@@ -151,7 +153,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   const bool shaded = v.Shade || v.GradientOpacity;
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Shading::Dec", shaded ? vtkPreIntegrationShadingFS : "");
-  const bool components = v.Components > 1; // (unlit)
+  const bool components = v.Components > 1;
   std::string classification = v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "";
   if (shaded && v.PreIntegrated)
   {
@@ -159,11 +161,13 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   }
   if (components)
   {
-    classification = vtkPreIntegrationComponentsFS;
+    classification = std::string(vtkPreIntegrationComponentsFS) +
+      (shaded ? vtkPreIntegrationComponentsShadedFS : "");
   }
   if (v.Dependent > 0)
   {
-    classification = vtkPreIntegrationDependentFS;
+    classification = std::string(vtkPreIntegrationDependentFS) +
+      (shaded ? vtkPreIntegrationDependentShadedFS : "");
   }
   // Several independent components blend per channel, dependent RGBA by its alpha
   // (vtkPreIntegrationBlendModes).

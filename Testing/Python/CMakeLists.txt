@@ -159,6 +159,7 @@ foreach (_port IN ITEMS FourComponentsMIP FourComponentsMinIP FourComponentsAver
     FourComponentsAdditive ThreeComponentsAdditive Independent DependentLA Errors)
   preint_add_python_test(VTKComponentPorts-${_port} TestVTKComponentPorts.py ${_port})
 endforeach ()
+preint_add_python_test(MapperComponentsShaded TestMapperComponentsShaded.py)
 preint_add_python_test(ChannelsExample TestChannelsExample.py)
 # Binary masks (issue 17 item 4): against VTK's ray caster with the same mask.
 preint_add_python_test(MapperMask TestMapperMask.py)
@@ -175,6 +176,17 @@ foreach (_port IN ITEMS model-transform rotate-clip crop-subvolume interpolation
                         three-components-independent two-components-dependent
                         composite-binary-mask)
   preint_add_python_test(CompatVTKScriptPort-${_port} TestVTKScriptPorts.py ${_port})
+endforeach ()
+# VTK 9.1's shaded and gradient-opacity multi-component tests (issue 17), each also with
+# linear interpolation.
+foreach (_port IN ITEMS four-components-dependent-gradient two-components-gradient
+                        two-components-dependent-gradient
+                        independent-components-light-parameters
+                        dependent-components-light-parameters)
+  foreach (_variant IN ITEMS "" "-linear")
+    preint_add_python_test(CompatVTKShadedComponentPort-${_port}${_variant}
+      TestVTKShadedComponentPorts.py ${_port}${_variant})
+  endforeach ()
 endforeach ()
 
 # Isosurface mode with gradient opacity (VTK 9.1 multiplies each hit's opacity by it) and
