@@ -19,6 +19,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationDepthCopy
   ${_rendering}/vtkPreIntegrationEmptySpace
   ${_rendering}/vtkPreIntegrationGradientTexture
+  ${_rendering}/vtkPreIntegrationLabelMap
   ${_rendering}/vtkPreIntegrationMask
   ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading

@@ -156,7 +156,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // lighting by the front-weighted table; the isosurface's hits need none.
   const bool front = this->ClassificationMode == PreIntegrated && in.Shading.GetShade() &&
     this->SlabLighting == FrontWeightedLighting &&
-    info.BlendMode == vtkPreIntegrationBlendModes::Composite;
+    info.BlendMode == vtkPreIntegrationBlendModes::Composite && !info.LabelMap;
   const vtkPreIntegrationTableTextures::Entry* entry = nullptr;
   if (info.IsMultiChannel())
   {
@@ -171,7 +171,14 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       front);
     this->TableUploadCount += uploaded ? 1 : 0;
   }
-  if (!entry)
+  // A label map: every label's table over the main table's range (layer 0 the main's).
+  int labelUploads = 0;
+  in.LabelTables = entry && info.LabelMap
+    ? in.LabelMap.Update(win, table, this->ClassificationMode, tableDistance, entry->Range,
+        entry->Size, labelUploads, error)
+    : nullptr;
+  this->TableUploadCount += labelUploads;
+  if (!entry || (info.LabelMap && !in.LabelTables))
   {
     vtkErrorMacro("Cannot classify the volume: " << error << ".");
     return;

@@ -629,8 +629,8 @@ public:
 
   /**
    * vtkGPUVolumeRayCastMapper's mask: with BinaryMaskType, the volume is invisible where
-   * the mask's value is 0 or below, read with nearest interpolation as VTK reads it; of
-   * the volume's size (docs/mapper.md "Masks": label maps are not done yet). nullptr: none.
+   * the mask's value is 0 or below; LabelMapMaskType, each label's vtkVolumeProperty
+   * functions; read nearest, as VTK reads it; the volume's size (docs/mapper.md "Masks").
    */
   void SetMaskInput(vtkImageData* mask);
   /// The mask input (nullptr: none).

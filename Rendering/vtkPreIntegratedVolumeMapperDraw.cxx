@@ -88,7 +88,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   this->BrickSubBox = false;
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
   // shows the extreme scalar whatever its opacity, and an average counts every sample.)
+  // (Not with a label map: the bricks are classified by the main functions.)
   if (self->SkipEmptySpace && info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
+    !info.LabelMap &&
     this->EmptySpace.GetNumberOfBricks() > 1 && (bricked || this->SupportsBounds()))
   {
     vtkPreIntegrationEmptySpace::Channel channels[4];
@@ -263,9 +265,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.TableTexture = table.Texture;
   p.DepthTexture = frame.UseDepth ? this->Depth.GetTexture() : nullptr;
   p.MaskTexture = info.Mask ? this->Mask.GetTexture() : nullptr; // (activated)
+  p.LabelTables = info.LabelMap ? this->LabelTables : nullptr;  // (activated)
   // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
-  const double n = table.Size;
-  const double width = table.Range[1] - table.Range[0];
+  const double n = table.Size, width = table.Range[1] - table.Range[0];
   p.ScalarScaleBias[0] = static_cast<float>(this->GetValueScale() * (n - 1) / (n * width));
   p.ScalarScaleBias[1] = static_cast<float>(-table.Range[0] * (n - 1) / (n * width) + 0.5 / n);
   if (info.IsMultiChannel())
@@ -474,6 +476,10 @@ vtkTextureObject* vtkPreIntegratedVolumeMapper::vtkInternals::ActivateTextures(
   {
     this->Mask.GetTexture()->Activate();
   }
+  if (info.LabelMap)
+  {
+    this->LabelTables->Activate();
+  }
   vtkTextureObject* front = nullptr;
   if (this->Shading.IsActive())
   {
@@ -517,7 +523,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
   {
     p.ComponentTables[k - 1]->Deactivate();
   }
-  for (vtkTextureObject* t : { p.FractionTexture, p.ColorTable, p.MaskTexture })
+  for (vtkTextureObject* t : { p.FractionTexture, p.ColorTable, p.MaskTexture, p.LabelTables })
   {
     if (t)
     {

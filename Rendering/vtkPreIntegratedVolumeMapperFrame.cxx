@@ -119,23 +119,9 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
     default:
       break;
   }
-  if (self->MaskInput)
+  if (!this->ValidateMask(self, vol, info))
   {
-    // Binary masks on one scalar in the composite mode (not yet: label maps, several
-    // channels, the other blend modes; bricks are refused at the upload).
-    const char* why = self->MaskType != vtkPreIntegratedVolumeMapper::BinaryMaskType
-      ? "label-map masks (MaskType LabelMapMaskType) are not supported yet; binary masks "
-        "are (SetMaskTypeToBinary)"
-      : info.IsMultiChannel() ? "masks on several components are not supported yet"
-      : self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND
-      ? "masks are applied in the composite blend mode only (not yet in the others)"
-      : nullptr;
-    if (why)
-    {
-      vtkErrorWithObjectMacro(self, "Cannot render the mask: " << why << ".");
-      return false;
-    }
-    info.Mask = self->MaskInput;
+    return false;
   }
   if (self->SmoothLabels && info.IsMultiChannel())
   {
@@ -278,9 +264,55 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
 }
 
 //------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateMask(
+  vtkPreIntegratedVolumeMapper* self, vtkVolume* vol, vtkPreIntegrationInputInfo& info)
+{
+  // A label map with MaskBlendFactor 0 is ignored, as VTK ignores it (the main functions
+  // everywhere).
+  const bool labels = self->MaskType != vtkPreIntegratedVolumeMapper::BinaryMaskType;
+  if (!self->MaskInput || (labels && self->MaskBlendFactor <= 0.0f))
+  {
+    return true;
+  }
+  // Masks on one scalar: binary in the composite, maximum and minimum modes, label maps in
+  // the composite mode (not yet: several channels, the other modes; bricks are refused
+  // at the upload).
+  const int mode = self->BlendMode;
+  const bool binaryMode = mode == vtkVolumeMapper::COMPOSITE_BLEND ||
+    mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+    mode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
+  std::string why = info.IsMultiChannel() ? "masks on several components are not supported yet"
+    : labels && mode != vtkVolumeMapper::COMPOSITE_BLEND
+    ? "label-map masks are applied in the composite blend mode only (not yet in the others)"
+    : !labels && !binaryMode
+    ? "binary masks are applied in the composite, maximum and minimum intensity blend modes "
+      "only (not yet in the others)"
+    : labels && self->SmoothLabels ? "label-map masks with SmoothLabelsOn are not supported yet"
+    : "";
+  if (why.empty() && labels &&
+    this->LabelMap.Prepare(vol->GetProperty(), info.Property, self->MaskBlendFactor, why) &&
+    this->LabelMap.HasGradientOpacity())
+  {
+    why = "label gradient opacities (SetLabelGradientOpacity) are not supported yet";
+  }
+  if (!why.empty())
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the mask: " << why << ".");
+    return false;
+  }
+  info.Mask = self->MaskInput;
+  info.LabelMap = labels;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateMask(vtkPreIntegratedVolumeMapper* self,
   vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info)
 {
+  if (!info.LabelMap)
+  {
+    this->LabelMap.ReleaseGraphicsResources(win);
+  }
   if (!info.Mask)
   {
     this->Mask.ReleaseGraphicsResources(win);
@@ -292,7 +324,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateMask(vtkPreIntegratedVolu
     error = "masks on a volume in bricks are not supported yet (raise "
             "SetMaximumGraphicsMemory)";
   }
-  if (!error.empty() || !this->Mask.Update(win, info.Mask, info.Cells, info.TextureSize, error))
+  if (!error.empty() || !this->Mask.Update(win, info.Mask, info.Cells, info.TextureSize,
+                          info.LabelMap ? &this->LabelMap.GetLayers() : nullptr, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the mask: " << error << ".");
     return false;

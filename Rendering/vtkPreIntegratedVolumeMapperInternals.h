@@ -32,6 +32,7 @@
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationEmptySpace.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationLabelMap.h"
 #include "vtkPreIntegrationMask.h"
 #include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlabPasses.h"
@@ -66,7 +67,9 @@ public:
   vtkPreIntegrationShading Shading;       // gradient texture, gradient opacity, lights
   vtkPreIntegrationComponents Components; // a multi-component input as one scalar
   vtkPreIntegrationComponentTables ComponentTables; // mixed components' tables
-  vtkPreIntegrationMask Mask;                       // a binary mask input's texture
+  vtkPreIntegrationMask Mask;                       // a mask input's texture
+  vtkPreIntegrationLabelMap LabelMap; // a label map's tables (LabelTables: this frame's)
+  vtkTextureObject* LabelTables = nullptr;
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release
   vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window
@@ -161,6 +164,9 @@ public:
   // The table filter's range input after an upload (the volume's type and range).
   bool UpdateRange();
   // The mask's texture (released without a mask); false with error.
+  // The mask's rules (an error where it cannot be applied); info.Mask, info.LabelMap.
+  bool ValidateMask(
+    vtkPreIntegratedVolumeMapper* self, vtkVolume* vol, vtkPreIntegrationInputInfo& info);
   bool UpdateMask(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationInputInfo& info);
   // The shading's set-up (vtkPreIntegrationShading::Prepare), with a gradient texture per

@@ -48,6 +48,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Tables.ReleaseGraphicsResources(w);
   this->ComponentTables.ReleaseGraphicsResources(w);
   this->Mask.ReleaseGraphicsResources(w);
+  this->LabelMap.ReleaseGraphicsResources(w);
   this->Slabs.Release(w);
   this->Shading.ReleaseGraphicsResources(w);
   this->EmptySpace.Release();
@@ -70,6 +71,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->Tables.Drop();
   this->ComponentTables.Drop();
   this->Mask.Drop();
+  this->LabelMap.Drop();
   this->Depth.Drop();
   this->Accumulation.Drop();
   this->Blend.Drop();
@@ -224,7 +226,7 @@ vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
     static_cast<vtkIdType>(this->Slabs.GetMemorySize() + this->EmptySpace.GetMemorySize());
   return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers +
     this->Blend.GetMemorySize() + this->Shading.GetTableMemorySize() +
-    this->Mask.GetMemorySize();
+    this->Mask.GetMemorySize() + this->LabelMap.GetMemorySize();
 }
 
 //------------------------------------------------------------------------------

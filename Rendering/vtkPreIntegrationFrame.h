@@ -39,8 +39,10 @@ struct vtkPreIntegrationInputInfo
   int Dependent = 0;
   // Whether the slabs read several channels (mixed or dependent components).
   bool IsMultiChannel() const { return this->IsMixed() || this->Dependent > 0; }
-  // A binary mask input (vtkPreIntegrationMask), validated.
+  // A mask input (vtkPreIntegrationMask), validated: binary, or a label map
+  // (vtkPreIntegrationLabelMap) with LabelMap.
   vtkImageData* Mask = nullptr;
+  bool LabelMap = false;
   // Smooth label boundaries (vtkPreIntegratedVolumeMapper::SmoothLabels), validated.
   bool SmoothLabels = false;
 };

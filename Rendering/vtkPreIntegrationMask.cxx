@@ -1,5 +1,5 @@
 // vtkPreIntegrationMask: a binary mask as an R8 3D texture (255 where the mask is above 0),
-// uploaded when the mask changes. Knows nothing of the vtkVolumeProperty nor of the shaders.
+// or a label map as each voxel's layer of the label tables, uploaded when it changes. Knows nothing of the vtkVolumeProperty nor of the shaders.
 #include "vtkPreIntegrationMask.h"
 
 #include "vtkCellData.h"
@@ -11,13 +11,14 @@
 #include "vtkTextureObject.h"
 #include "vtkPreIntegrationGL.h"
 
+#include <cmath>
 #include <vector>
 
 vtkPreIntegrationMask::vtkPreIntegrationMask() = default;
 vtkPreIntegrationMask::~vtkPreIntegrationMask() = default;
 
 bool vtkPreIntegrationMask::Update(vtkOpenGLRenderWindow* window, vtkImageData* mask, bool cells,
-  const int size[3], std::string& error)
+  const int size[3], const std::map<int, int>* layers, std::string& error)
 {
   vtkDataArray* scalars =
     cells ? mask->GetCellData()->GetScalars() : mask->GetPointData()->GetScalars();
@@ -43,15 +44,29 @@ bool vtkPreIntegrationMask::Update(vtkOpenGLRenderWindow* window, vtkImageData* 
     }
   }
   if (this->Texture && this->Texture->GetHandle() && this->Uploaded == scalars &&
-    this->UploadedMTime == scalars->GetMTime())
+    this->UploadedMTime == scalars->GetMTime() && this->UploadedLabels == (layers != nullptr) &&
+    (!layers || *layers == this->UploadedLayers))
   {
     return true;
   }
   const vtkIdType count = static_cast<vtkIdType>(size[0]) * size[1] * size[2];
   std::vector<unsigned char> texels(static_cast<size_t>(count));
-  for (vtkIdType i = 0; i < count; ++i)
+  if (!layers)
   {
-    texels[i] = scalars->GetComponent(i, 0) > 0.0 ? 255 : 0; // VTK: skipped where <= 0
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      texels[i] = scalars->GetComponent(i, 0) > 0.0 ? 255 : 0; // VTK: skipped where <= 0
+    }
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const double v = std::floor(scalars->GetComponent(i, 0) + 0.5);
+      const auto it = v >= 1.0 && v < 2147483647.0 ? layers->find(static_cast<int>(v))
+                                                   : layers->end();
+      texels[i] = it != layers->end() ? static_cast<unsigned char>(it->second) : 0;
+    }
   }
   if (!this->Texture)
   {
@@ -82,6 +97,8 @@ bool vtkPreIntegrationMask::Update(vtkOpenGLRenderWindow* window, vtkImageData* 
   }
   this->Uploaded = scalars;
   this->UploadedMTime = scalars->GetMTime();
+  this->UploadedLabels = layers != nullptr;
+  this->UploadedLayers = layers ? *layers : std::map<int, int>();
   this->MemorySize = count;
   return true;
 }

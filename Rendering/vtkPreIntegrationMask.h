@@ -9,7 +9,9 @@
  * piecewise constant. The slab shaders read this texture with nearest filtering (MASK).
  * The mask must have the volume's texture size (its point or cell count per axis, as the
  * volume is uploaded): VTK stretches another size over the box without a word, which is
- * never what a user means. Label maps (LabelMapMaskType) are refused: not yet. Knows
+ * never what a user means. A label map (LabelMapMaskType) is uploaded as each voxel's
+ * layer of the label tables (vtkPreIntegrationLabelMap: the layer of its value, 0 for a
+ * value without functions of its own), so the shader reads the layer directly. Knows
  * nothing of the vtkVolumeProperty nor of how the texture is sampled.
  */
 #ifndef vtkPreIntegrationMask_h
@@ -18,6 +20,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <map>
 #include <string>
 
 class vtkDataArray;
@@ -35,9 +38,11 @@ public:
   /**
    * Uploads mask's scalars (point or cell data as cells says, one component, size[3]
    * values) unless they are what is uploaded; false with error when they do not fit.
+   * layers: nullptr for a binary mask (255 where above 0), else the label map's layer
+   * of each label value (the value rounded; others 0).
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkImageData* mask, bool cells, const int size[3],
-    std::string& error);
+    const std::map<int, int>* layers, std::string& error);
 
   vtkTextureObject* GetTexture() const { return this->Texture; }
   /** Bytes of the texture (0 when none). */
@@ -54,6 +59,8 @@ private:
   vtkSmartPointer<vtkTextureObject> Texture;
   vtkDataArray* Uploaded = nullptr;
   vtkMTimeType UploadedMTime = 0;
+  bool UploadedLabels = false;
+  std::map<int, int> UploadedLayers;
   vtkIdType MemorySize = 0;
 };
 

@@ -232,6 +232,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.Components = p.Components;
   variant.Dependent = p.Dependent;
   variant.Mask = p.MaskTexture != nullptr;
+  variant.LabelMap = p.LabelTables != nullptr;
   variant.SmoothLabels = p.SmoothLabels;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
@@ -420,6 +421,10 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   if (p.MaskTexture)
   {
     program->SetUniformi("maskTex", p.MaskTexture->GetTextureUnit());
+  }
+  if (p.LabelTables)
+  {
+    program->SetUniformi("labelTableTex", p.LabelTables->GetTextureUnit());
   }
   if (p.SmoothLabels)
   {

@@ -75,7 +75,8 @@ public:
     vtkTextureObject* TableTexture = nullptr;  // active
     vtkTextureObject* FrontTexture = nullptr;  // active, shaded pre-integrated only
     vtkTextureObject* DepthTexture = nullptr;  // active, with frame.UseDepth only
-    vtkTextureObject* MaskTexture = nullptr;   // active, with a binary mask only
+    vtkTextureObject* MaskTexture = nullptr;   // active, with a mask only
+    vtkTextureObject* LabelTables = nullptr;   // active, with a label map (its layers)
     float ScalarScaleBias[2] = { 1.0f, 0.0f }; // texel value -> table coordinate
     bool PreIntegrated = true;
     bool Reuse = false;

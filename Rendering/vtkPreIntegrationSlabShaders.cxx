@@ -52,6 +52,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define MASK\n";
   }
+  if (v.LabelMap)
+  {
+    defs << "#define LABEL_MAP\n";
+  }
   if (v.SmoothLabels)
   {
     defs << "#define SMOOTH_LABELS\n";

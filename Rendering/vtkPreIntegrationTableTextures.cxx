@@ -102,58 +102,16 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   }
 
   table->SetComputeFrontWeighted(front);
-  table->SetSampleDistance(distance);
-  table->Update();
-  vtkImageData* out = table->GetOutput();
-  vtkFloatArray* values =
-    out ? vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars()) : nullptr;
-  int dims[3] = { 0, 0, 0 };
-  if (out)
+  Entry e;
+  std::vector<float> encoded;
+  if (!vtkPreIntegrationTableTextures::Encode(table, mode, distance, encoded, e, error))
   {
-    out->GetDimensions(dims);
-  }
-  if (!values || values->GetNumberOfComponents() != 4 || dims[0] < 2 || dims[0] != dims[1])
-  {
-    error = "the pre-integration table could not be computed";
     return nullptr;
   }
-  const int n = dims[0];
-  Entry e;
-  e.Mode = mode;
-  e.Distance = distance;
-  e.Size = n;
-  e.Range[0] = out->GetOrigin()[0];
-  e.Range[1] = out->GetOrigin()[0] + out->GetSpacing()[0] * (n - 1);
-  // Each entry (C, alpha) of the table is stored as (C / alpha, -log2(1 - alpha)): the
-  // slab's mean colour and optical depth. A slab l times as long then has opacity
-  // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment. With a
-  // floor above the default (the mapper's gradient opacity) the depth is at most the
-  // clamp's (alpha_u <= 1 - floor: floor^(d / u) is transmitted), which a float alpha
-  // rounded to 1 (thick slabs) would lose; the default keeps its encoding (frames
-  // without a gradient opacity unchanged).
-  vtkVolumeProperty* prop = table->GetVolumeProperty();
-  const double unit = prop ? prop->GetScalarOpacityUnitDistance(0) : 1.0;
-  const double lowest = table->GetTransparencyFloor();
-  const double maxDepth = lowest > 1e-30
-    ? -std::log2(lowest) * distance / (unit > 0.0 ? unit : 1.0)
-    : std::numeric_limits<double>::infinity();
+  const int n = e.Size;
   const vtkIdType count = mode == 0 ? static_cast<vtkIdType>(n) * n : n;
-  std::vector<float> encoded(4 * static_cast<size_t>(count));
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    // Post-classification uses the diagonal: slabs of constant scalar, VTK's
-    // opacity-corrected transfer function.
-    const vtkIdType src = mode == 0 ? i : i * n + i;
-    const float* v = values->GetPointer(4 * src);
-    const double alpha = std::min(std::max(static_cast<double>(v[3]), 0.0), 1.0);
-    const double mean = alpha > 0.0 ? 1.0 / alpha : 0.0;
-    float* out = encoded.data() + 4 * i;
-    out[0] = static_cast<float>(v[0] * mean);
-    out[1] = static_cast<float>(v[1] * mean);
-    out[2] = static_cast<float>(v[2] * mean);
-    out[3] = static_cast<float>(
-      std::min(-std::log2(std::max(1.0 - alpha, 1e-30)), maxDepth));
-  }
+  vtkImageData* out = table->GetOutput();
+  vtkFloatArray* values = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
   e.Texture = MakeTexture(window, n, mode == 0 ? n : 1, encoded.data());
   if (!e.Texture)
   {
@@ -192,6 +150,62 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   }
   this->Entries.push_back(e);
   return &this->Entries.back();
+}
+
+bool vtkPreIntegrationTableTextures::Encode(vtkPreIntegrationTable* table, int mode,
+  double distance, std::vector<float>& encoded, Entry& e, std::string& error)
+{
+  table->SetSampleDistance(distance);
+  table->Update();
+  vtkImageData* out = table->GetOutput();
+  vtkFloatArray* values =
+    out ? vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars()) : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (out)
+  {
+    out->GetDimensions(dims);
+  }
+  if (!values || values->GetNumberOfComponents() != 4 || dims[0] < 2 || dims[0] != dims[1])
+  {
+    error = "the pre-integration table could not be computed";
+    return false;
+  }
+  const int n = dims[0];
+  e.Mode = mode;
+  e.Distance = distance;
+  e.Size = n;
+  e.Range[0] = out->GetOrigin()[0];
+  e.Range[1] = out->GetOrigin()[0] + out->GetSpacing()[0] * (n - 1);
+  // Each entry (C, alpha) of the table is stored as (C / alpha, -log2(1 - alpha)): the
+  // slab's mean colour and optical depth. A slab l times as long then has opacity
+  // 1 - exp2(-l depth) and colour (C / alpha) times that: one exp2 per fragment. With a
+  // floor above the default (the mapper's gradient opacity) the depth is at most the
+  // clamp's (alpha_u <= 1 - floor: floor^(d / u) is transmitted), which a float alpha
+  // rounded to 1 (thick slabs) would lose; the default keeps its encoding (frames
+  // without a gradient opacity unchanged).
+  vtkVolumeProperty* prop = table->GetVolumeProperty();
+  const double unit = prop ? prop->GetScalarOpacityUnitDistance(0) : 1.0;
+  const double lowest = table->GetTransparencyFloor();
+  const double maxDepth = lowest > 1e-30
+    ? -std::log2(lowest) * distance / (unit > 0.0 ? unit : 1.0)
+    : std::numeric_limits<double>::infinity();
+  const vtkIdType count = mode == 0 ? static_cast<vtkIdType>(n) * n : n;
+  encoded.resize(4 * static_cast<size_t>(count));
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    // Post-classification uses the diagonal: slabs of constant scalar, VTK's
+    // opacity-corrected transfer function.
+    const vtkIdType src = mode == 0 ? i : i * n + i;
+    const float* v = values->GetPointer(4 * src);
+    const double alpha = std::min(std::max(static_cast<double>(v[3]), 0.0), 1.0);
+    const double mean = alpha > 0.0 ? 1.0 / alpha : 0.0;
+    float* o = encoded.data() + 4 * i;
+    o[0] = static_cast<float>(v[0] * mean);
+    o[1] = static_cast<float>(v[1] * mean);
+    o[2] = static_cast<float>(v[2] * mean);
+    o[3] = static_cast<float>(std::min(-std::log2(std::max(1.0 - alpha, 1e-30)), maxDepth));
+  }
+  return true;
 }
 
 vtkIdType vtkPreIntegrationTableTextures::GetMemorySize() const

@@ -58,6 +58,15 @@ public:
   const Entry* Get(vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* table, int mode,
     double distance, bool& uploaded, std::string& error, bool front = false);
 
+  /**
+   * Computes table (input and property set by the caller) for mode and slab length
+   * distance and encodes it as the textures hold it (mean colour, optical depth: N x N
+   * RGBA, or the diagonal N x 1 for post-classification) into encoded; e gets mode,
+   * distance, size and range (no texture). False with error on failure.
+   */
+  static bool Encode(vtkPreIntegrationTable* table, int mode, double distance,
+    std::vector<float>& encoded, Entry& e, std::string& error);
+
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets the textures without a GL call (their window is gone). */
   void Drop() { this->Entries.clear(); }

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Channels: a 3-channel microscopy-like volume and an RGBA colour volume.
+"""Channels: a 3-channel microscopy-like volume, an RGBA colour volume, a CT with a label map.
 
 Top row: a synthetic "cells" volume generated in code, three float channels as a
 fluorescence microscope records them (nuclei, cell membranes, a spotted protein), each
@@ -12,6 +12,11 @@ Bottom row: the same cells as a float RGBA colour volume (IndependentComponentsO
 data's colour, opacity a ramp of the alpha channel), the same three renderings: a smooth
 function, where VTK's sampling converges too; thin iso-shells of the alpha seen edge-on
 are where both need finer slabs (the scalar is not linear along a grazing ray).
+Third row: a CT-like phantom (16-bit) with a label map (SetMaskTypeToLabelMap): an organ,
+the bone of one side and a lesion each with their own colour and opacity
+(vtkVolumeProperty::SetLabelColor, SetLabelScalarOpacity), the unlabelled voxels with a
+soft-tissue function; VTK's side gets the label opacities corrected for its step (VTK
+9.1 applies them uncorrected per sample; ours per ScalarOpacityUnitDistance).
 
     PYTHONPATH=build/python /usr/bin/python3 Examples/Python/channels.py --output channels.png
 
@@ -102,6 +107,67 @@ def rgba_property():
     return prop
 
 
+def labelmap_scene(n=96):
+    """(CT-like image 0..4095, its label map, a function making the property: labels 1
+    organ, 2 the bone of the x < centre side, 3 a lesion sphere; step: VTK's sample
+    distance, whose label opacities are then corrected for it)."""
+    image = R.phantom_volume((n, n, n), dtype="uint16")
+    s = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(n, n, n)
+    z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float32) / (n - 1)
+    levels = R.PHANTOM_LEVELS
+    organ = np.abs(s / 4095.0 - levels["organ"]) < 0.06
+    bone = (s / 4095.0 > 0.7) & (x < 0.5)
+    lesion = (x - 0.62) ** 2 + (y - 0.45) ** 2 + (z - 0.5) ** 2 < 0.1 ** 2
+    labels = np.where(lesion, 3, np.where(bone, 2, np.where(organ, 1, 0))).astype(np.uint8)
+    mask = vtk.vtkImageData()
+    mask.CopyStructure(image)
+    mask.GetPointData().SetScalars(numpy_support.numpy_to_vtk(labels.ravel(), deep=1))
+
+    def make_property(step=None):
+        prop = vtk.vtkVolumeProperty()
+        prop.SetInterpolationTypeToLinear()
+        functions = [  # (opacity points, colour): soft tissue, organ, bone, lesion
+            (((0, 0.0), (1200, 0.0), (1700, 0.012), (4095, 0.02)), (0.75, 0.7, 0.65)),
+            (((0, 0.0), (2000, 0.0), (2300, 0.08), (4095, 0.1)), (0.85, 0.25, 0.2)),
+            (((0, 0.0), (2800, 0.0), (3400, 0.6), (4095, 0.8)), (1.0, 0.97, 0.85)),
+            (((0, 0.0), (1000, 0.3), (4095, 0.3)), (1.0, 0.85, 0.1))]
+        for k, (points, rgb) in enumerate(functions):
+            otf, ctf = vtk.vtkPiecewiseFunction(), vtk.vtkColorTransferFunction()
+            for v, a in points:
+                a = a if step is None or k == 0 else 1.0 - (1.0 - a) ** step
+                otf.AddPoint(v, a)
+            ctf.AddRGBPoint(0, *[0.6 * c for c in rgb])
+            ctf.AddRGBPoint(4095, *rgb)
+            if k == 0:
+                prop.SetScalarOpacity(otf)
+                prop.SetColor(ctf)
+            else:
+                prop.SetLabelScalarOpacity(k, otf)
+                prop.SetLabelColor(k, ctf)
+        return prop
+    return image, mask, make_property
+
+
+def labelmap_renderings(size, n):
+    """(ours, VTK at d = 0.5, VTK at d = 0.05) of the CT with its label map."""
+    image, mask, make_property = labelmap_scene(n)
+    frames = []
+    for factory, step in ((vtkPreIntegratedVolumeMapper, None),
+                          (R.gpu_raycast_factory(0.5), 0.5),
+                          (R.gpu_raycast_factory(FINE), FINE)):
+        scene = R.make_scene(image, make_property(step), (size, size), azimuth=30,
+                             elevation=20, zoom=1.4)
+
+        def make(factory=factory):
+            m = factory()
+            m.SetMaskTypeToLabelMap()
+            m.SetMaskInput(mask)
+            return m
+        frames.append(R.render_with(make, scene)[0])
+        scene.window.Finalize()
+    return frames
+
+
 def renderings(image, prop, size):
     """(ours at the defaults, VTK at d = 0.5, VTK at d = 0.05) frames of one scene."""
     scene = R.make_scene(image, prop, (size, size), azimuth=30, elevation=20, zoom=1.6)
@@ -117,8 +183,10 @@ def run(output="channels.png", size=256, n=96, log=print):
     rows = [("3 channels", image_of(channels, n, np.float32), channel_property()),
             ("RGBA", image_of(rgba_volume(channels), n, np.float32), rgba_property())]
     pictures, psnrs = [], {}
+    rows.append(("CT, label map", None, None))
     for name, image, prop in rows:
-        ours, same, fine = renderings(image, prop, size)
+        ours, same, fine = (renderings(image, prop, size) if image is not None
+                            else labelmap_renderings(size, n))
         p_ours, p_same = R.psnr(ours, fine), R.psnr(same, fine)
         psnrs[name] = (p_ours, p_same)
         log("%s: ours %.2f dB, VTK at the same sampling %.2f dB (against VTK at d = %g)"
@@ -128,7 +196,8 @@ def run(output="channels.png", size=256, n=96, log=print):
                   [name + ": VTK, d = %g" % FINE, "reference"]]
         pictures.append(demo.compose([ours, same, fine], labels, 13)[0])
     gap = np.full((demo.GAP, pictures[0].shape[1], 3), 96, np.uint8)
-    R.save_png(np.concatenate([pictures[0], gap, pictures[1]], axis=0), output)
+    R.save_png(np.concatenate([pictures[0], gap, pictures[1], gap, pictures[2]], axis=0),
+               output)
     log("wrote %s" % output)
     return psnrs
 

@@ -42,7 +42,9 @@
 // (vtkPreIntegrationExitPassFS.glsl); in the blend modes (BLEND_MODE) the blend pieces
 // (vtkPreIntegrationBlend*FS.glsl) instead of the classification; with CROPPING the
 // cropping pieces (vtkPreIntegrationCropping*FS.glsl) around the classification. MASK: a
-// binary mask (maskAt), which the classification pieces apply.
+// binary mask (maskAt), which the classification pieces apply; with LABEL_MAP a label map
+// (labelAt: the voxel's layer of labelTableTex, the tables of its label, 0 unlabelled),
+// the table read (TABLE) from layer tableLayer.
 // This part knows no transfer-function math.
 
 uniform sampler3D volumeTex;
@@ -52,10 +54,62 @@ uniform sampler2D depthTex;    // the opaque geometry's window depth in the view
 #endif
 #ifdef MASK
 uniform sampler3D maskTex;     // a binary mask: 1 where set (nearest filtering)
+#ifdef LABEL_MAP
+uniform sampler3D labelTableTex; // layer k: the table of the voxels of layer k
+float tableLayer = 0.0;        // the layer TABLE reads
+float labelLayers()
+{
+  return float(textureSize(labelTableTex, 0).z);
+}
+float labelAt(vec3 tc)         // (the mask holds layer / 255)
+{
+  return floor(texture(maskTex, tc).r * 255.0 + 0.5);
+}
+#define TABLE(uv) texture(labelTableTex, vec3(uv, (tableLayer + 0.5) / labelLayers()))
+// The fraction of the way from tc0 (label l0) to tc1 where the label first changes: the
+// mask is read with nearest filtering, so at a texel boundary, and a (sub-)slab of at most
+// a voxel crosses at most one per axis; each candidate is tested in the middle of the
+// part after it.
+float labelChange(vec3 tc0, vec3 tc1, float l0)
+{
+  vec3 size = vec3(textureSize(maskTex, 0));
+  vec3 p0 = tc0 * size;
+  vec3 d = (tc1 - tc0) * size;
+  vec3 i0 = floor(p0);
+  vec3 i1 = floor(p0 + d);
+  vec3 t = vec3(2.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    t[k] = i0[k] != i1[k] ? clamp((i0[k] + (d[k] > 0.0 ? 1.0 : 0.0) - p0[k]) / d[k], 0.0, 1.0)
+                          : 2.0;
+  }
+  float a = min(t.x, min(t.y, t.z));
+  float c = max(t.x, max(t.y, t.z));
+  float b = t.x + t.y + t.z - a - c;
+  c = c > 1.5 ? 1.0 : c;
+  b = b > 1.5 ? 1.0 : b;
+  if (a > 1.5)
+  {
+    return 0.5; // (no boundary found: the midpoint)
+  }
+  if (labelAt(mix(tc0, tc1, 0.5 * (a + b))) != l0 || b >= 1.0)
+  {
+    return a;
+  }
+  return labelAt(mix(tc0, tc1, 0.5 * (b + c))) != l0 || c >= 1.0 ? b : c;
+}
+// VTK applies the main gradient opacity to the unlabelled voxels only.
+#define MASK_G(tc, G) (labelAt(tc) > 0.5 ? 1.0 : (G))
+#else
 float maskAt(vec3 tc)
 {
   return texture(maskTex, tc).r > 0.5 ? 1.0 : 0.0;
 }
+#define MASK_G(tc, G) ((G) * maskAt(tc))
+#endif
+#endif
+#ifndef TABLE
+#define TABLE(uv) texture(tableTex, uv)
 #endif
 uniform vec2 scalarScaleBias;  // table coordinate = texel value * x + y
 uniform vec3 boxLo;            // the box in texture coordinates

@@ -40,6 +40,26 @@ vec4 blendSlab(float sF, float sB, float len, vec3 tc0, vec3 tc1, vec3 headlight
   {
     return vec4(0.0); // behind opaque geometry, or cut to nothing
   }
+#if BLEND_MODE <= 2 && defined(MASK)
+  // A binary mask (nearest, as VTK's, which skips the samples where it is 0): the slab
+  // where it is set, the half at that end where it is set at one end only.
+  float m0 = maskAt(tc0);
+#ifdef PREINTEGRATED
+  float m1 = maskAt(tc1);
+#else
+  float m1 = m0; // (one sample per slab: the front one)
+#endif
+  if (m0 + m1 < 0.5)
+  {
+    return vec4(0.0); // no sample
+  }
+  if (m0 != m1)
+  {
+    float sm = scalarAt(0.5 * (tc0 + tc1));
+    sF = m0 > 0.5 ? sF : sm;
+    sB = m0 > 0.5 ? sm : sB;
+  }
+#endif
 #if BLEND_MODE == 1
   // (1 + s: 0 is left for "no sample")
   return vec4(1.0 + clamp(max(sF, sB), 0.0, 1.0), 0.0, 0.0, 0.0);

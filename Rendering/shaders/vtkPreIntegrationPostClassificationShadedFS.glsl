@@ -4,11 +4,17 @@
 // function at the front scalar, times the gradient opacity (after the correction), the
 // colour lit at the front sample and clamped to [0, 1]. Reads tcF, dir, uF and len;
 // writes src. Needs the shading piece (shadeAt); knows nothing of the box or clipping.
-  vec4 c = texture(tableTex, vec2(uF, 0.5));
+#ifdef LABEL_MAP
+  tableLayer = labelAt(tcF); // the sample's label's transfer function
+#endif
+  vec4 c = TABLE(vec2(uF, 0.5));
   Lit lF = shadeAt(tcF, headlightDirection(tcF, dir));
+#ifdef LABEL_MAP
+  lF.G = MASK_G(tcF, lF.G);
+#endif
   float a = (1.0 - exp2(-len * c.a)) * lF.G;
   vec3 rgb = clamp(lF.M * c.rgb + lF.S, 0.0, 1.0);
   vec4 src = vec4(rgb * a, a);
-#ifdef MASK
+#if defined(MASK) && !defined(LABEL_MAP)
   src *= maskAt(tcF); // VTK skips the sample where the mask is 0
 #endif

@@ -10,19 +10,52 @@
 vec4 lookupSlab(float u0, float u1, float len)
 {
 #ifdef NEAREST
-  vec4 t0 = texture(tableTex, vec2(u0, u0));
-  vec4 t1 = texture(tableTex, vec2(u1, u1));
+  vec4 t0 = TABLE(vec2(u0, u0));
+  vec4 t1 = TABLE(vec2(u1, u1));
   float a0 = 1.0 - exp2(-0.5 * len * t0.a);
   float a1 = 1.0 - exp2(-0.5 * len * t1.a);
   return vec4(t0.rgb * a0, a0) + (1.0 - a0) * vec4(t1.rgb * a1, a1);
 #else
-  vec4 t = texture(tableTex, vec2(u0, u1));
+  vec4 t = TABLE(vec2(u0, u1));
   float a = 1.0 - exp2(-len * t.a);
   return vec4(t.rgb * a, a);
 #endif
 }
 
-#ifdef MASK
+#ifdef LABEL_MAP
+// A (sub-)slab under a label map, read with nearest filtering as VTK reads it: each part
+// with its label's table (layer); where the label changes, split where it changes (the
+// texel boundary, labelChange; the scalar read there; with NEAREST the scalar changes
+// there too).
+vec4 labelSlab(vec3 tc0, vec3 tc1, float u0, float u1, float len)
+{
+  float l0 = labelAt(tc0);
+  float l1 = labelAt(tc1);
+#ifdef NEAREST
+  // (the scalar changes where the label does, at the texel boundary)
+  float t = l0 == l1 ? 0.5 : labelChange(tc0, tc1, l0);
+  tableLayer = l0;
+  vec4 t0 = TABLE(vec2(u0, u0));
+  tableLayer = l1;
+  vec4 t1 = TABLE(vec2(u1, u1));
+  float a0 = 1.0 - exp2(-t * len * t0.a);
+  float a1 = 1.0 - exp2(-(1.0 - t) * len * t1.a);
+  return vec4(t0.rgb * a0, a0) + (1.0 - a0) * vec4(t1.rgb * a1, a1);
+#else
+  tableLayer = l0;
+  if (l0 == l1)
+  {
+    return lookupSlab(u0, u1, len);
+  }
+  float t = labelChange(tc0, tc1, l0);
+  float um = scalarAt(mix(tc0, tc1, t));
+  vec4 a = lookupSlab(u0, um, t * len);
+  tableLayer = l1;
+  return a + (1.0 - a.a) * lookupSlab(um, u1, (1.0 - t) * len);
+#endif
+}
+#define SUB_SLAB(tc0, tc1, u0, u1, len) labelSlab(tc0, tc1, u0, u1, len)
+#elif defined(MASK)
 // A (sub-)slab under the binary mask, read with nearest filtering as VTK reads it (so
 // piecewise constant along the ray): all of it, none of it, or the half at the end where
 // the mask is set (the scalar read at the midpoint).

@@ -15,6 +15,9 @@
 // (nearest interpolation) a sub-slab is two homogeneous halves, each lit at its end. With
 // MASK the mask at each end gates its G (a sub-slab with the mask set at one end only
 // gets half its optical depth: the unshaded pieces split it at the midpoint instead).
+// With LABEL_MAP each sub-slab reads its label's table; where the label changes, the
+// parts before and after the change (labelChange) each with their label's table, lit at
+// their end.
 
 #ifdef FRONT_TABLE
 uniform sampler2D frontTex;
@@ -28,7 +31,7 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
   float uPrev = uF;
   Lit lPrev = shadeAt(tcF, L);
 #ifdef MASK
-  lPrev.G *= maskAt(tcF); // (the mask gates the optical depth at each end)
+  lPrev.G = MASK_G(tcF, lPrev.G); // (the mask gates the optical depth at each end)
 #endif
   vec4 acc = vec4(0.0);
   for (int i = 1; i <= SAMPLES_PER_SLAB; ++i)
@@ -39,13 +42,50 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
       : scalarAt(tcNext);
     Lit lNext = shadeAt(tcNext, L);
 #ifdef MASK
-    lNext.G *= maskAt(tcNext);
+    lNext.G = MASK_G(tcNext, lNext.G);
+#endif
+#ifdef LABEL_MAP
+    vec3 tcPrev = tcF + float(i - 1) * subStep;
+    float l0 = labelAt(tcPrev);
+    float l1 = labelAt(tcNext);
+    tableLayer = l0;
+#ifdef NEAREST
+    bool halves = true;
+#else
+    bool halves = l0 != l1;
+#endif
+    if (halves)
+    {
+      // Two homogeneous halves (NEAREST), or two halves split where the label changes.
+#ifdef NEAREST
+      vec2 c0 = vec2(uPrev, uPrev);
+      vec2 c1 = vec2(uNext, uNext);
+      float tm = l0 == l1 ? 0.5 : labelChange(tcPrev, tcNext, l0);
+#else
+      float tm = labelChange(tcPrev, tcNext, l0);
+      float um = scalarAt(mix(tcPrev, tcNext, tm));
+      vec2 c0 = vec2(uPrev, um);
+      vec2 c1 = vec2(um, uNext);
+#endif
+      vec4 t0 = TABLE(c0);
+      tableLayer = l1;
+      vec4 t1 = TABLE(c1);
+      float a0 = 1.0 - exp2(-tm * len * lPrev.G * t0.a);
+      float a1 = 1.0 - exp2(-(1.0 - tm) * len * lNext.G * t1.a);
+      vec3 K0 = lPrev.M * t0.rgb * a0 + lPrev.S * a0;
+      vec3 K1 = lNext.M * t1.rgb * a1 + lNext.S * a1;
+      acc += (1.0 - acc.a) * vec4(clamp(K0, 0.0, a0), a0);
+      acc += (1.0 - acc.a) * vec4(clamp(K1, 0.0, a1), a1);
+      uPrev = uNext;
+      lPrev = lNext;
+      continue;
+    }
 #endif
 #ifdef NEAREST
     // Piecewise constant (nearest interpolation): the front half at uPrev lit at the
     // front, the back half at uNext lit at the back (see lookupSlab).
-    vec4 t0 = texture(tableTex, vec2(uPrev, uPrev));
-    vec4 t1 = texture(tableTex, vec2(uNext, uNext));
+    vec4 t0 = TABLE(vec2(uPrev, uPrev));
+    vec4 t1 = TABLE(vec2(uNext, uNext));
     float a0 = 1.0 - exp2(-0.5 * len * lPrev.G * t0.a);
     float a1 = 1.0 - exp2(-0.5 * len * lNext.G * t1.a);
     vec3 K0 = lPrev.M * t0.rgb * a0 + lPrev.S * a0;
@@ -53,7 +93,7 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
     acc += (1.0 - acc.a) * vec4(clamp(K0, 0.0, a0), a0);
     acc += (1.0 - acc.a) * vec4(clamp(K1, 0.0, a1), a1);
 #else
-    vec4 t = texture(tableTex, vec2(uPrev, uNext));
+    vec4 t = TABLE(vec2(uPrev, uNext));
     float ta = 1.0 - exp2(-len * 0.5 * (lPrev.G + lNext.G) * t.a);
     vec3 C = t.rgb * ta;
 #ifdef FRONT_TABLE

@@ -156,6 +156,14 @@ preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.p
 preint_add_python_test(ChannelsExample TestChannelsExample.py)
 # Binary masks (issue 17 item 4): against VTK's ray caster with the same mask.
 preint_add_python_test(MapperMask TestMapperMask.py)
+# Label-map masks in every mode, against VTK's ray caster; MaskBlendFactor; the caches.
+preint_add_python_test(MapperLabelMap TestMapperLabelMap.py)
+# VTK 9.1's mask tests (label maps, MaskBlendFactor, MIP with a binary mask) with our
+# mapper, against VTK's ray caster; the bad inputs refused.
+foreach (_port IN ITEMS composite-mask composite-mask-blend mip-binary-mask label-map
+                        label-map-1label refusals)
+  preint_add_python_test(VTKMaskPort-${_port} TestVTKMaskPorts.py ${_port})
+endforeach ()
 # Label volumes with nearest interpolation: exactly the labels present (issue 17 item 5).
 preint_add_python_test(MapperNearestLabels TestMapperNearestLabels.py)
 preint_add_python_test(MapperSmoothLabels TestMapperSmoothLabels.py)

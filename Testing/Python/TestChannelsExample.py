@@ -1,7 +1,7 @@
 """Examples/Python/channels.py at a small size: it runs, writes its picture, and the
 3-channel row shows what the example claims (ours at the defaults well above VTK's ray
 caster at the same sampling, both against VTK at 1/20 voxel); the RGBA row renders close
-to the converged picture."""
+to the converged picture, and so does the CT with a label map."""
 import os
 import sys
 
@@ -17,9 +17,11 @@ def main():
     psnrs = channels.run(out, size=128, n=64)
     ours, same = psnrs["3 channels"]
     rgba, _ = psnrs["RGBA"]
-    ok = os.path.getsize(out) > 10000 and ours >= same + 10.0 and ours >= 42.0 and rgba >= 42.0
-    print("%s: 3 channels ours %.2f dB vs VTK at the same sampling %.2f; RGBA %.2f; %s"
-          % ("ok" if ok else "FAILED", ours, same, rgba, out))
+    labels, _ = psnrs["CT, label map"]
+    ok = (os.path.getsize(out) > 10000 and ours >= same + 10.0 and ours >= 42.0 and
+          rgba >= 42.0 and labels >= 42.0)
+    print("%s: 3 channels ours %.2f dB vs VTK at the same sampling %.2f; RGBA %.2f; CT with "
+          "a label map %.2f; %s" % ("ok" if ok else "FAILED", ours, same, rgba, labels, out))
     return 0 if ok else 1
 
 

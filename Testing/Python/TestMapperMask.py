@@ -7,8 +7,9 @@ the same mask at sample distance 0.05 (VTK reads the mask with nearest interpola
 skips the samples where it is 0), ours at the defaults: pre-integrated, post-classification,
 shaded, cropped, nearest interpolation; the mask changed (uploaded again, another
 picture), removed (the unmasked picture exactly); and what is refused with an error and a
-black picture: a mask of another size, a label-map mask (not yet), a mask with a blend
-mode other than composite, a mask on RGBA data, a mask on a volume in bricks.
+black picture: a mask of another size, a label-map mask with a blend mode other than
+composite, a binary mask with one other than composite, maximum and minimum (label maps and
+MIP: TestVTKMaskPorts.py), a mask on RGBA data, a mask on a volume in bricks.
 """
 import sys
 
@@ -157,10 +158,12 @@ def refusals(check, scene, mask):
     dependent.DeepCopy(scene.property)
     dependent.IndependentComponentsOff()
     cases = [("a mask of another size", scene.image, scene.property, small, {}, "not the volume's"),
-             ("a label-map mask", scene.image, scene.property, mask,
-              dict(MaskType=Mapper.LabelMapMaskType), "label-map masks"),
-             ("a mask with maximum intensity", scene.image, scene.property, mask,
-              dict(BlendMode=vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND), "composite blend"),
+             ("a label-map mask with maximum intensity", scene.image, scene.property, mask,
+              dict(MaskType=Mapper.LabelMapMaskType,
+                   BlendMode=vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND), "composite blend"),
+             ("a binary mask with average intensity", scene.image, scene.property, mask,
+              dict(BlendMode=vtk.vtkVolumeMapper.AVERAGE_INTENSITY_BLEND),
+              "maximum and minimum"),
              ("a mask on RGBA", rgba, dependent, mask, {}, "several components"),
              ("a mask in bricks", scene.image, scene.property, mask,
               dict(MaximumGraphicsMemory=200000), "in bricks")]

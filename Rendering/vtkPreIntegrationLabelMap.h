@@ -1,0 +1,96 @@
+/**
+ * @file    vtkPreIntegrationLabelMap.h
+ * @brief   vtkPreIntegratedVolumeMapper's label-map mask (private helper): one
+ *          pre-integration table per label with functions of its own, as the layers of
+ *          one 3D texture, layer 0 the unlabelled voxels' (the main functions).
+ *
+ * VTK 9.1's GPU ray caster with MaskType LabelMapMaskType (vtkVolumeShaderComposer.h,
+ * CompositeMaskImplementation; vtkOpenGLVolumeMaskTransferFunction2D.cxx) reads the mask
+ * with nearest interpolation; where it is 0 the sample has the main functions, where it is
+ * label k > 0 label k's colour and scalar opacity (vtkVolumeProperty::SetLabelColor,
+ * SetLabelScalarOpacity; a label without one of them takes the main one), and with
+ * MaskBlendFactor f < 1 the sample is (1 - f) main + f label (colour and opacity, not
+ * premultiplied); f = 0 ignores the mask. Here each label with functions of its own gets
+ * a proxy property with those functions and the main unit distance (the label's opacity
+ * is taken per ScalarOpacityUnitDistance, as every other opacity: VTK 9.1 applies it
+ * uncorrected per sample, so its picture changes with the sample distance); with f < 1
+ * the colour (1 - f) c_main + f c_label and the extinctions blended as VTK's blend of the
+ * samples' opacities tends to for short steps, functions of the scalar that are
+ * pre-integrated exactly;
+ * and its table; the mask texture holds each voxel's layer (vtkPreIntegrationMask), so
+ * any label value works. At most MaximumLabels labels. Knows no transfer-function math
+ * (the table filter has it) and nothing of the slices.
+ */
+#ifndef vtkPreIntegrationLabelMap_h
+#define vtkPreIntegrationLabelMap_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+class vtkOpenGLRenderWindow;
+class vtkPreIntegrationTable;
+class vtkTextureObject;
+class vtkVolumeProperty;
+class vtkWindow;
+
+class vtkPreIntegrationLabelMap
+{
+public:
+  /** Labels with functions of their own (VTK has no limit but the texture height). */
+  static constexpr int MaximumLabels = 63;
+
+  vtkPreIntegrationLabelMap();
+  ~vtkPreIntegrationLabelMap();
+
+  /**
+   * Reads labels' functions (their property, main's functions for the unlabelled voxels
+   * and the labels' missing ones, blend = MaskBlendFactor): the layer of each label. False
+   * with error for a label function without points, a label below 1, or more than
+   * MaximumLabels labels.
+   */
+  bool Prepare(vtkVolumeProperty* labels, vtkVolumeProperty* main, double blend,
+    std::string& error);
+  /** Label value -> layer (1, 2, ...; a value not listed is layer 0), after Prepare. */
+  const std::map<int, int>& GetLayers() const { return this->Layers; }
+  /** Layers with the unlabelled one (1 + labels). */
+  int GetNumberOfLayers() const { return 1 + static_cast<int>(this->Layers.size()); }
+
+  /**
+   * The N x N x layers texture (N x 1 x layers in post-classification, mode 1) of the
+   * tables for slab length distance with settings' method, size and transparency floor,
+   * over range with n entries a side (the main table's); cached. uploads counts the
+   * tables computed. nullptr with error.
+   */
+  vtkTextureObject* Update(vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* settings,
+    int mode, double distance, const double range[2], int n, int& uploads,
+    std::string& error);
+
+  /** Whether a label has a gradient opacity of its own (not rendered yet). */
+  bool HasGradientOpacity() const { return this->GradientOpacities; }
+
+  /** Bytes of the textures. */
+  vtkIdType GetMemorySize() const;
+  void ReleaseGraphicsResources(vtkWindow* window);
+  /** Forgets the textures without a GL call (their window is gone). */
+  void Drop();
+
+private:
+  vtkPreIntegrationLabelMap(const vtkPreIntegrationLabelMap&) = delete;
+  void operator=(const vtkPreIntegrationLabelMap&) = delete;
+  struct Layer;
+  struct Entry;
+
+  std::map<int, int> Layers;
+  std::vector<Layer*> Tables;   // layer 0 first
+  std::vector<vtkMTimeType> Key; // what the proxies were made from
+  std::vector<Entry*> Entries;  // textures per (mode, distance)
+  bool GradientOpacities = false;
+  int Generation = 0; // of Key
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationLabelMap.h

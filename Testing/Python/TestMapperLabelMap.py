@@ -1,0 +1,124 @@
+"""Label-map masks (SetMaskTypeToLabelMap; docs/mapper.md "Masks") in every mode.
+
+The scene of TestGPURayCastCompositeMask (TestVTKMaskPorts.py: the phantom, a grid
+checkerboard of labels 1 and 2 with their own colours), ours at the defaults against
+VTK's ray caster at 0.05 voxel with the label opacities corrected for its step (see
+TestVTKMaskPorts.py), in post-classification, with nearest interpolation, shaded,
+cropped, clipped, with MaskBlendFactor 0.5: each at least LIMIT dB, or where the mode's
+own agreement without the mask is below LIMIT + MASK_COST, within MASK_COST dB of it; MaskBlendFactor 0 renders the unmasked
+picture exactly; a label function changed remakes the tables (another picture), an
+unchanged frame remakes none; the mask removed releases the label tables; bricks refused.
+"""
+import sys
+
+import numpy as np
+import vtk
+
+from preintegration import reference as R
+from preintegration import vtkPreIntegratedVolumeMapper as Mapper
+import TestVTKMaskPorts as P
+
+LIMIT = 45.0
+MASK_COST = 2.0
+
+
+def render(cls, settings, masked, modify=None):
+    voxel = 1.0
+    build = P.composite_mask(None)
+    settle = P.vtk_fine(voxel) if cls is not Mapper else (lambda m: None)
+    win, ren, m, prop, keep = build(cls, settle)
+    events = P.Events(m)
+    if cls is Mapper:
+        m.CheckGLErrorsOn()
+    for k, v in settings.items():
+        if k == "Clip":
+            plane = vtk.vtkPlane()
+            plane.SetOrigin(*m.GetInput().GetCenter())
+            plane.SetNormal(0.3, 1.0, 0.2)
+            m.AddClippingPlane(plane)
+            keep.append(plane)
+        elif k in ("Shade", "InterpolationType"):
+            getattr(prop, "Set" + k)(v)
+        elif hasattr(m, "Set" + k):  # (VTK's has no ClassificationMode: per sample)
+            getattr(m, "Set" + k)(v)
+    if not masked:
+        m.SetMaskInput(None)
+    elif cls is not Mapper:
+        keep.append(P.vtk_labels_corrected(prop, m.GetSampleDistance()))
+    if modify:
+        modify(m, prop)
+    win.Render()
+    return R.grab_rgb(win), (win, m, prop, keep, events)
+
+
+def main():
+    failures = []
+
+    def check(ok, what):
+        print("%s: %s" % ("ok" if ok else "FAILED", what))
+        if not ok:
+            failures.append(what)
+
+    b = R.phantom_volume((64, 64, 80)).GetBounds()
+    crop = [b[0] + 0.2 * (b[1] - b[0]), b[1], b[2], b[2] + 0.8 * (b[3] - b[2]), b[4], b[5]]
+    modes = (("pre-integrated", {}),
+             ("post-classification", dict(ClassificationMode=Mapper.PostClassification)),
+             ("nearest interpolation", dict(InterpolationType=vtk.VTK_NEAREST_INTERPOLATION)),
+             ("shaded", dict(Shade=1)),
+             ("cropped", dict(Cropping=1, CroppingRegionFlags=vtk.VTK_CROP_SUBVOLUME,
+                              CroppingRegionPlanes=crop)),
+             ("clipped", dict(Clip=1)),
+             ("MaskBlendFactor 0.5", dict(MaskBlendFactor=0.5)))
+    for label, settings in modes:
+        ours, st = render(Mapper, settings, True)
+        ref, _ = render(vtk.vtkGPUVolumeRayCastMapper, settings, True)
+        plain, _ = render(Mapper, settings, False)
+        plain_ref, _ = render(vtk.vtkGPUVolumeRayCastMapper, settings, False)
+        p, p0 = R.psnr(ours, ref), R.psnr(plain, plain_ref)
+        limit = min(LIMIT, p0 - MASK_COST)
+        if label == "cropped":
+            # As TestMapperMask: VTK 9.1 places its cropping planes up to half a voxel off
+            # (docs/mapper.md); the differences lie along the planes only, where the label
+            # grid's lines make them larger than without the mask.
+            limit = 38.0
+        m, events = st[1], st[4]
+        changed = int(np.count_nonzero(np.abs(ours.astype(int) - plain).sum(-1) > 30))
+        check(p >= limit and changed > 2000 and not events.errors and m.GetGLErrorCount() == 0,
+              "%s: %.2f dB vs VTK with the label map (%.2f without; limit %.1f), %d pixels "
+              "differ from the unmasked picture" % (label, p, p0, limit, changed))
+
+    zero, st = render(Mapper, dict(MaskBlendFactor=0.0), True)
+    plain, _ = render(Mapper, {}, False)
+    check(np.array_equal(zero, plain) and not st[4].errors,
+          "MaskBlendFactor 0: the unmasked picture exactly (as VTK: the mask ignored)")
+
+    first, (win, m, prop, keep, events) = render(Mapper, {}, True)
+    tables = m.GetTableUploadCount()
+    memory = m.GetOtherGraphicsMemorySize()
+    win.Render()
+    same = R.grab_rgb(win)
+    check(m.GetTableUploadCount() == tables and np.array_equal(same, first),
+          "an unchanged frame remakes no table (%d tables made)" % tables)
+    prop.GetLabelColor(2).AddRGBPoint(200.0, 0.0, 0.0, 1.0)
+    win.Render()
+    second = R.grab_rgb(win)
+    check(m.GetTableUploadCount() > tables and not np.array_equal(first, second),
+          "label 2's colour changed: its tables remade (%d -> %d), another picture" % (
+              tables, m.GetTableUploadCount()))
+    m.SetMaskInput(None)
+    win.Render()
+    check(m.GetOtherGraphicsMemorySize() < memory,
+          "the mask removed: the mask and label tables released (%d -> %d bytes)" % (
+              memory, m.GetOtherGraphicsMemorySize()))
+
+    img, st = render(Mapper, dict(MaximumGraphicsMemory=200000), True)
+    errs = st[4].errors
+    check(len(errs) >= 1 and "in bricks" in errs[0] and P.lit(img, img[0, 0].astype(int)) == 0,
+          "a label map on a volume in bricks: an error (%s), nothing drawn" % (
+              errs[0].strip().splitlines()[-1][:100] if errs else "none"))
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
