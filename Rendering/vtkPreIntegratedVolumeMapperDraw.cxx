@@ -88,9 +88,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   this->BrickSubBox = false;
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
   // shows the extreme scalar whatever its opacity, and an average counts every sample.)
-  // (Not with a label map: the bricks are classified by the main functions.)
   if (self->SkipEmptySpace && info.BlendMode == vtkPreIntegrationBlendModes::Composite &&
-    !info.LabelMap &&
     this->EmptySpace.GetNumberOfBricks() > 1 && (bricked || this->SupportsBounds()))
   {
     vtkPreIntegrationEmptySpace::Channel channels[4];
@@ -546,7 +544,9 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::SkipChannels(const vtkPreIntegra
   { return (e->Range[1] - e->Range[0]) / (e->Size - 1); };
   if (!info.IsMultiChannel())
   {
-    out[0].Opacity = info.Property->GetScalarOpacity(0);
+    // (a label map: above every label's opacity)
+    out[0].Opacity = info.LabelMap ? this->LabelMap.GetVisibleOpacity()
+                                   : info.Property->GetScalarOpacity(0);
     out[0].Bin = bin(&table);
     return 1;
   }

@@ -263,6 +263,23 @@ bool vtkPreIntegrationLabelMap::Prepare(
       p->SetScalarOpacity(0, mixed);
     }
   }
+  // The layers' maximum at the union of their nodes: each opacity is linear between
+  // them, so the chord of their maximum (convex there) is above every one.
+  std::set<double> xs;
+  for (size_t k = 0; k < layers; ++k)
+  {
+    AddNodes(this->Tables[k]->Property->GetScalarOpacity(0), xs);
+  }
+  this->Visible = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  for (double x : xs)
+  {
+    double top = 0.0;
+    for (size_t k = 0; k < layers; ++k)
+    {
+      top = std::max(top, this->Tables[k]->Property->GetScalarOpacity(0)->GetValue(x));
+    }
+    this->Visible->AddPoint(x, top);
+  }
   return true;
 }
 
@@ -400,4 +417,9 @@ void vtkPreIntegrationLabelMap::Drop()
     delete e;
   }
   this->Entries.clear();
+}
+
+vtkPiecewiseFunction* vtkPreIntegrationLabelMap::GetVisibleOpacity() const
+{
+  return this->Visible;
 }

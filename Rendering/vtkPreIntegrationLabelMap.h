@@ -32,6 +32,7 @@
 #include <vector>
 
 class vtkOpenGLRenderWindow;
+class vtkPiecewiseFunction;
 class vtkPreIntegrationTable;
 class vtkTextureObject;
 class vtkVolumeProperty;
@@ -58,6 +59,11 @@ public:
   const std::map<int, int>& GetLayers() const { return this->Layers; }
   /** Layers with the unlabelled one (1 + labels). */
   int GetNumberOfLayers() const { return 1 + static_cast<int>(this->Layers.size()); }
+  /**
+   * An opacity at least every layer's at each scalar (their maximum at the union of
+   * their nodes: above it between them), for empty-space skipping; after Prepare.
+   */
+  vtkPiecewiseFunction* GetVisibleOpacity() const;
 
   /**
    * The N x N x layers texture (N x 1 x layers in post-classification, mode 1) of the
@@ -85,6 +91,7 @@ private:
   struct Entry;
 
   std::map<int, int> Layers;
+  vtkSmartPointer<vtkPiecewiseFunction> Visible;
   std::vector<Layer*> Tables;   // layer 0 first
   std::vector<vtkMTimeType> Key; // what the proxies were made from
   std::vector<Entry*> Entries;  // textures per (mode, distance)

@@ -134,8 +134,11 @@ def labelmap_scene(n=96):
         for k, (points, rgb) in enumerate(functions):
             otf, ctf = vtk.vtkPiecewiseFunction(), vtk.vtkColorTransferFunction()
             for v, a in points:
-                a = a if step is None or k == 0 else 1.0 - (1.0 - a) ** step
                 otf.AddPoint(v, a)
+            if step is not None and k > 0:  # corrected finely: the correction is not linear
+                raw, otf = otf, vtk.vtkPiecewiseFunction()
+                for v in sorted(set(np.linspace(0, 4095, 2049)) | {p[0] for p in points}):
+                    otf.AddPoint(v, 1.0 - (1.0 - raw.GetValue(v)) ** step)
             ctf.AddRGBPoint(0, *[0.6 * c for c in rgb])
             ctf.AddRGBPoint(4095, *rgb)
             if k == 0:

@@ -19,7 +19,7 @@ def main():
     rgba, _ = psnrs["RGBA"]
     labels, _ = psnrs["CT, label map"]
     ok = (os.path.getsize(out) > 10000 and ours >= same + 10.0 and ours >= 42.0 and
-          rgba >= 42.0 and labels >= 42.0)
+          rgba >= 42.0 and labels >= 45.0)
     print("%s: 3 channels ours %.2f dB vs VTK at the same sampling %.2f; RGBA %.2f; CT with "
           "a label map %.2f; %s" % ("ok" if ok else "FAILED", ours, same, rgba, labels, out))
     return 0 if ok else 1

@@ -7,7 +7,8 @@ TestVTKMaskPorts.py), in post-classification, with nearest interpolation, shaded
 cropped, clipped, with MaskBlendFactor 0.5: each at least LIMIT dB, or where the mode's
 own agreement without the mask is below LIMIT + MASK_COST, within MASK_COST dB of it; MaskBlendFactor 0 renders the unmasked
 picture exactly; a label function changed remakes the tables (another picture), an
-unchanged frame remakes none; the mask removed releases the label tables; bricks refused.
+unchanged frame remakes none; the mask removed releases the label tables; empty-space
+skipping by every label's opacity; bricks refused.
 """
 import sys
 
@@ -110,6 +111,23 @@ def main():
     check(m.GetOtherGraphicsMemorySize() < memory,
           "the mask removed: the mask and label tables released (%d -> %d bytes)" % (
               memory, m.GetOtherGraphicsMemorySize()))
+
+    # Empty-space skipping classifies the bricks by every label's opacity: with the main
+    # opacity 0 everywhere, the labels still show, as without skipping.
+    def invisible_main(m, prop):
+        zero = vtk.vtkPiecewiseFunction()
+        zero.AddPoint(0.0, 0.0)
+        zero.AddPoint(255.0, 0.0)
+        for label in (1, 2):
+            prop.SetLabelScalarOpacity(label, prop.GetScalarOpacity())
+        prop.SetScalarOpacity(zero)
+    skipped, st = render(Mapper, {}, True, invisible_main)
+    unskipped, _ = render(Mapper, dict(SkipEmptySpace=0), True, invisible_main)
+    fraction = st[1].GetLastSkippedBrickFraction()
+    check(np.array_equal(skipped, unskipped) and P.lit(skipped, skipped[0, 0].astype(int)) > 5000
+          and fraction > 0.0,
+          "empty-space skipping with a label map (main opacity 0): the labels shown, the "
+          "picture of no skipping, %.0f %% of the bricks skipped" % (100 * fraction))
 
     img, st = render(Mapper, dict(MaximumGraphicsMemory=200000), True)
     errs = st[4].errors
