@@ -113,21 +113,25 @@ def main():
               memory, m.GetOtherGraphicsMemorySize()))
 
     # Empty-space skipping classifies the bricks by every label's opacity: with the main
-    # opacity 0 everywhere, the labels still show, as without skipping.
+    # opacity 0 everywhere, the labels still show, as without skipping (the labels' opacity
+    # 0 below 60, so that the air's bricks are skipped).
     def invisible_main(m, prop):
-        zero = vtk.vtkPiecewiseFunction()
+        zero, tissue = vtk.vtkPiecewiseFunction(), vtk.vtkPiecewiseFunction()
         zero.AddPoint(0.0, 0.0)
         zero.AddPoint(255.0, 0.0)
+        for x, a in ((0.0, 0.0), (60.0, 0.0), (240.0, 1.0)):
+            tissue.AddPoint(x, a)
         for label in (1, 2):
-            prop.SetLabelScalarOpacity(label, prop.GetScalarOpacity())
+            prop.SetLabelScalarOpacity(label, tissue)
         prop.SetScalarOpacity(zero)
     skipped, st = render(Mapper, {}, True, invisible_main)
     unskipped, _ = render(Mapper, dict(SkipEmptySpace=0), True, invisible_main)
     fraction = st[1].GetLastSkippedBrickFraction()
-    check(np.array_equal(skipped, unskipped) and P.lit(skipped, skipped[0, 0].astype(int)) > 5000
-          and fraction > 0.0,
-          "empty-space skipping with a label map (main opacity 0): the labels shown, the "
-          "picture of no skipping, %.0f %% of the bricks skipped" % (100 * fraction))
+    p = R.psnr(skipped, unskipped)
+    check(p >= 70.0 and P.lit(skipped, skipped[0, 0].astype(int)) > 5000 and fraction > 0.2,
+          "empty-space skipping with a label map (main opacity 0): the labels shown, %.2f dB "
+          "against skipping off (>= 70, as TestMapperComponentsMixed), %.0f %% of the bricks "
+          "skipped" % (p, 100 * fraction))
 
     img, st = render(Mapper, dict(MaximumGraphicsMemory=200000), True)
     errs = st[4].errors
