@@ -1,6 +1,6 @@
 // vtkPreIntegrationLabelMap: a label-map mask's tables, one per label with functions of
 // its own (its proxy property: the label's functions, blended with the main ones by
-// MaskBlendFactor), as the layers of one 3D texture. Knows no transfer-function math (the
+// MaskBlendFactor), as the layers of one 2D texture (stacked). Knows no transfer-function math (the
 // table filter has it) and nothing of the slices.
 #include "vtkPreIntegrationLabelMap.h"
 
@@ -362,14 +362,25 @@ vtkTextureObject* vtkPreIntegrationLabelMap::Update(vtkOpenGLRenderWindow* windo
   t->ResetFormatAndType();
   t->SetWrapS(vtkTextureObject::ClampToEdge);
   t->SetWrapT(vtkTextureObject::ClampToEdge);
-  t->SetWrapR(vtkTextureObject::ClampToEdge);
-  // Linear: the shader reads each layer at its centre, where the neighbours weigh 0.
+  // The layers one above the other in a 2D texture (bilinear: 4 texels a lookup, where a
+  // 3D texture's layers would cost 8): the table coordinates stay within half a texel of
+  // a layer's edge rows, so no lookup mixes two layers.
   t->SetMinificationFilter(vtkTextureObject::Linear);
   t->SetMagnificationFilter(vtkTextureObject::Linear);
   t->SetInternalFormat(GL_RGBA32F);
   t->SetFormat(GL_RGBA);
   t->SetDataType(GL_FLOAT);
-  if (!t->Create3DFromRaw(n, rows, layers, 4, VTK_FLOAT, data.data()))
+  GLint most = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &most);
+  if (rows * layers > most)
+  {
+    error = std::to_string(layers - 1) + " labels' tables of " + std::to_string(n) + " x " +
+      std::to_string(rows) + " exceed the texture size limit (" + std::to_string(most) +
+      " rows): fewer labels or a smaller SetTableSize";
+    delete e;
+    return nullptr;
+  }
+  if (!t->Create2DFromRaw(n, rows * layers, 4, VTK_FLOAT, data.data()))
   {
     error = "could not create the label tables' texture (out of GPU memory?)";
     t->ReleaseGraphicsResources(window);

@@ -2,7 +2,8 @@
  * @file    vtkPreIntegrationLabelMap.h
  * @brief   vtkPreIntegratedVolumeMapper's label-map mask (private helper): one
  *          pre-integration table per label with functions of its own, as the layers of
- *          one 3D texture, layer 0 the unlabelled voxels' (the main functions).
+ *          one 2D texture (stacked along t), layer 0 the unlabelled voxels' (the main
+ *          functions).
  *
  * VTK 9.1's GPU ray caster with MaskType LabelMapMaskType (vtkVolumeShaderComposer.h,
  * CompositeMaskImplementation; vtkOpenGLVolumeMaskTransferFunction2D.cxx) reads the mask
@@ -66,7 +67,7 @@ public:
   vtkPiecewiseFunction* GetVisibleOpacity() const;
 
   /**
-   * The N x N x layers texture (N x 1 x layers in post-classification, mode 1) of the
+   * The N x (N layers) texture (N x layers in post-classification, mode 1) of the
    * tables for slab length distance with settings' method, size and transparency floor,
    * over range with n entries a side (the main table's); cached. uploads counts the
    * tables computed. nullptr with error.

@@ -55,17 +55,22 @@ uniform sampler2D depthTex;    // the opaque geometry's window depth in the view
 #ifdef MASK
 uniform sampler3D maskTex;     // a binary mask: 1 where set (nearest filtering)
 #ifdef LABEL_MAP
-uniform sampler3D labelTableTex; // layer k: the table of the voxels of layer k
+uniform sampler2D labelTableTex; // layer k (stacked along t): the table of layer k's voxels
 float tableLayer = 0.0;        // the layer TABLE reads
 float labelLayers()
 {
-  return float(textureSize(labelTableTex, 0).z);
+  ivec2 size = textureSize(labelTableTex, 0); // N x N layers, or N x layers
+#ifdef PREINTEGRATED
+  return float(size.y / size.x);
+#else
+  return float(size.y);
+#endif
 }
 float labelAt(vec3 tc)         // (the mask holds layer / 255)
 {
   return floor(texture(maskTex, tc).r * 255.0 + 0.5);
 }
-#define TABLE(uv) texture(labelTableTex, vec3(uv, (tableLayer + 0.5) / labelLayers()))
+#define TABLE(uv) texture(labelTableTex, vec2((uv).x, ((uv).y + tableLayer) / labelLayers()))
 // The fraction of the way from tc0 (label l0) to tc1 where the label first changes: the
 // mask is read with nearest filtering, so at a texel boundary, and a (sub-)slab of at most
 // a voxel crosses at most one per axis; each candidate is tested in the middle of the

@@ -27,10 +27,12 @@ vec4 lookupSlab(float u0, float u1, float len)
 // with its label's table (layer); where the label changes, split where it changes (the
 // texel boundary, labelChange; the scalar read there; with NEAREST the scalar changes
 // there too).
+float labelCarried = -1.0; // the label at the end of the sub-slab before (classifySlab)
 vec4 labelSlab(vec3 tc0, vec3 tc1, float u0, float u1, float len)
 {
-  float l0 = labelAt(tc0);
+  float l0 = labelCarried >= 0.0 ? labelCarried : labelAt(tc0);
   float l1 = labelAt(tc1);
+  labelCarried = l1;
 #ifdef NEAREST
   // (the scalar changes where the label does, at the texel boundary)
   float t = l0 == l1 ? 0.5 : labelChange(tc0, tc1, l0);
@@ -83,6 +85,9 @@ vec4 maskedSlab(vec3 tc0, vec3 tc1, float u0, float u1, float len)
 // as long has opacity 1 - exp2(-len depth), colour mean * opacity.
 vec4 classifySlab(vec3 tcF, vec3 tcB, float uF, float uB, float len)
 {
+#ifdef LABEL_MAP
+  labelCarried = -1.0; // (each slab, or cropped piece, reads its front label)
+#endif
 #if SAMPLES_PER_SLAB > 1
   vec3 subStep = (tcB - tcF) / float(SAMPLES_PER_SLAB);
   float uPrev = uF;
