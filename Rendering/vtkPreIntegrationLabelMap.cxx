@@ -301,6 +301,15 @@ vtkTextureObject* vtkPreIntegrationLabelMap::Update(vtkOpenGLRenderWindow* windo
   }
   const int layers = this->GetNumberOfLayers();
   const int rows = mode == 0 ? n : 1;
+  GLint most = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &most);
+  if (rows * layers > most)
+  {
+    error = std::to_string(layers - 1) + " labels' tables of " + std::to_string(n) + " x " +
+      std::to_string(rows) + " exceed the texture size limit (" + std::to_string(most) +
+      " rows): fewer labels or a smaller SetTableSize";
+    return nullptr;
+  }
   const size_t layerFloats = 4 * static_cast<size_t>(n) * rows;
   std::vector<float> data(layerFloats * layers);
   for (int k = 0; k < layers; ++k)
@@ -370,16 +379,6 @@ vtkTextureObject* vtkPreIntegrationLabelMap::Update(vtkOpenGLRenderWindow* windo
   t->SetInternalFormat(GL_RGBA32F);
   t->SetFormat(GL_RGBA);
   t->SetDataType(GL_FLOAT);
-  GLint most = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &most);
-  if (rows * layers > most)
-  {
-    error = std::to_string(layers - 1) + " labels' tables of " + std::to_string(n) + " x " +
-      std::to_string(rows) + " exceed the texture size limit (" + std::to_string(most) +
-      " rows): fewer labels or a smaller SetTableSize";
-    delete e;
-    return nullptr;
-  }
   if (!t->Create2DFromRaw(n, rows * layers, 4, VTK_FLOAT, data.data()))
   {
     error = "could not create the label tables' texture (out of GPU memory?)";

@@ -14,7 +14,8 @@ and this makes VTK's fine picture the limit of the same medium). Ours at the scr
 settings must be >= LIMIT dB from it, and the picture lit; "composite-mask" is also compared
 with its regression baseline (Testing/Data/Baseline/TestVTKMaskPorts_composite-mask.png).
 "refusals": a mask of another size, a label function without points, a label-map mask on
-RGBA, more labels than supported, a label gradient opacity (not yet) -> one clear error
+RGBA, more labels than supported or than one texture holds, a label gradient opacity
+(not yet) -> one clear error
 each, a black picture, no OpenGL error, and the good scene renders again after.
 """
 import argparse
@@ -457,6 +458,12 @@ def refusals():
         for label in range(3, 3 + MAXIMUM_LABELS):
             prop.SetLabelColor(label, prop.GetLabelColor(1))
 
+    def beyond_texture(win, mapper, prop, keep):
+        # 40 labels of 1024 x 1024 tables: 41984 rows, beyond any GL_MAX_TEXTURE_SIZE here
+        mapper.GetPreIntegrationTable().SetTableSize(1024)
+        for label in range(3, 3 + 38):
+            prop.SetLabelColor(label, prop.GetLabelColor(1))
+
     def gradient(win, mapper, prop, keep):
         g = vtk.vtkPiecewiseFunction()
         g.AddPoint(0, 0)
@@ -468,6 +475,7 @@ def refusals():
              ("a label function without points", no_points, "has no points"),
              ("a label map on RGBA", rgba, "several components"),
              ("more labels than supported", too_many, "at most"),
+             ("more labels than the texture holds", beyond_texture, "texture size limit"),
              ("a label gradient opacity", gradient, "gradient opacit"))
     for what, spoil, message in cases:
         win, ren, mapper, prop, keep = good(Mapper, lambda m: None)
