@@ -8,8 +8,8 @@ skips the samples where it is 0), ours at the defaults: pre-integrated, post-cla
 shaded, cropped, nearest interpolation; the mask changed (uploaded again, another
 picture), removed (the unmasked picture exactly); and what is refused with an error and a
 black picture: a mask of another size, a label-map mask with a blend mode other than
-composite, a binary mask with one other than composite, maximum and minimum (label maps and
-MIP: TestVTKMaskPorts.py), a mask on RGBA data, a mask on a volume in bricks.
+composite, a binary mask with one other than composite and maximum (average, minimum; label
+maps and MIP: TestVTKMaskPorts.py), a mask on RGBA data, a mask on a volume in bricks.
 """
 import sys
 
@@ -163,7 +163,10 @@ def refusals(check, scene, mask):
                    BlendMode=vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND), "composite blend"),
              ("a binary mask with average intensity", scene.image, scene.property, mask,
               dict(BlendMode=vtk.vtkVolumeMapper.AVERAGE_INTENSITY_BLEND),
-              "maximum and minimum"),
+              "maximum intensity blend modes only"),
+             ("a binary mask with minimum intensity", scene.image, scene.property, mask,
+              dict(BlendMode=vtk.vtkVolumeMapper.MINIMUM_INTENSITY_BLEND),
+              "maximum intensity blend modes only"),
              ("a mask on RGBA", rgba, dependent, mask, {}, "several components"),
              ("a mask in bricks", scene.image, scene.property, mask,
               dict(MaximumGraphicsMemory=200000), "in bricks")]
