@@ -297,9 +297,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.TableTexture = table.Texture;
   p.DepthTexture = frame.UseDepth ? this->Depth.GetTexture() : nullptr;
   p.MaskTexture = info.Mask ? this->Mask.GetTexture() : nullptr; // (activated)
+  p.LabelTables = info.LabelMap ? this->LabelTables : nullptr;  // (activated)
   // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
-  const double n = table.Size;
-  const double width = table.Range[1] - table.Range[0];
+  const double n = table.Size, width = table.Range[1] - table.Range[0];
   p.ScalarScaleBias[0] = static_cast<float>(this->GetValueScale() * (n - 1) / (n * width));
   p.ScalarScaleBias[1] = static_cast<float>(-table.Range[0] * (n - 1) / (n * width) + 0.5 / n);
   if (info.IsMultiChannel())
@@ -508,6 +508,10 @@ vtkTextureObject* vtkPreIntegratedVolumeMapper::vtkInternals::ActivateTextures(
   {
     this->Mask.GetTexture()->Activate();
   }
+  if (info.LabelMap)
+  {
+    this->LabelTables->Activate();
+  }
   vtkTextureObject* front = nullptr;
   if (this->Shading.IsActive())
   {
@@ -552,7 +556,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
   {
     p.ComponentTables[k - 1]->Deactivate();
   }
-  for (vtkTextureObject* t : { p.FractionTexture, p.ColorTable, p.MaskTexture })
+  for (vtkTextureObject* t : { p.FractionTexture, p.ColorTable, p.MaskTexture, p.LabelTables })
   {
     if (t)
     {
@@ -575,7 +579,9 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::SkipChannels(const vtkPreIntegra
   { return (e->Range[1] - e->Range[0]) / (e->Size - 1); };
   if (!info.IsMultiChannel())
   {
-    out[0].Opacity = info.Property->GetScalarOpacity(0);
+    // (a label map: above every label's opacity)
+    out[0].Opacity = info.LabelMap ? this->LabelMap.GetVisibleOpacity()
+                                   : info.Property->GetScalarOpacity(0);
     out[0].Bin = bin(&table);
     return 1;
   }
