@@ -5,7 +5,8 @@ set(_rendering "${CMAKE_CURRENT_SOURCE_DIR}/../Rendering")
 
 set(classes
   ${_filters}/vtkPreIntegrationTable
-  ${_rendering}/vtkPreIntegratedVolumeMapper)
+  ${_rendering}/vtkPreIntegratedVolumeMapper
+  ${_rendering}/vtkPreIntegrationComponentRanges)
 if (PREINTEGRATION_USE_OPENIMAGEIO) # option and find_package in the top-level CMakeLists.txt
   list(APPEND classes ${_filters}/vtkOIIOImageStackReader)
 endif ()

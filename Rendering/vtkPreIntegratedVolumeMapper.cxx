@@ -67,6 +67,12 @@ vtkPreIntegrationTable* vtkPreIntegratedVolumeMapper::GetPreIntegrationTable()
 }
 
 //------------------------------------------------------------------------------
+vtkPreIntegrationComponentRanges* vtkPreIntegratedVolumeMapper::GetComponentRanges()
+{
+  return this->Internals->ComponentRanges;
+}
+
+//------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;

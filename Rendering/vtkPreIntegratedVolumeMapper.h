@@ -43,6 +43,7 @@
 class vtkContourValues;
 class vtkImageData;
 class vtkPreIntegrationTable;
+class vtkPreIntegrationComponentRanges;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkVolume;
@@ -298,6 +299,8 @@ public:
    * the last table computed.
    */
   vtkPreIntegrationTable* GetPreIntegrationTable();
+  /// Per-component ranges replacing the data's for several channels (ParaView: global).
+  vtkPreIntegrationComponentRanges* GetComponentRanges();
 
   ///@{
   /**

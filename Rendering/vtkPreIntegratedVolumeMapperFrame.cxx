@@ -59,7 +59,8 @@ bool CanBlendComponents(
   const double* r[4];
   for (int k = 0; k < info.Components; ++k)
   {
-    info.Scalars->GetFiniteRange(ranges[k], info.ComponentIndices[k]);
+    self->GetComponentRanges()->GetEffectiveRange(
+      info.Scalars, info.ComponentIndices[k], ranges[k]);
     r[k] = ranges[k];
   }
   return vtkPreIntegrationBlendModes::CanBlendChannels(
@@ -215,6 +216,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   }
   if (uploaded && this->UploadedArray == info.Scalars && this->UploadedChannels == channels &&
     info.Scalars->GetMTime() <= this->UploadTime.GetMTime() &&
+    (!info.IsMultiChannel() || this->ComponentRanges->GetMTime() <= this->UploadTime.GetMTime()) &&
     std::equal(info.TextureSize, info.TextureSize + 3, this->UploadedSize) &&
     this->UploadedPromoted == (self->PromoteEightBitScalars != 0) &&
     this->UploadedMaxAxis == maxAxis && this->UploadedMaxBytes == maxBytes &&
@@ -260,11 +262,13 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   }
   this->Bricks.SetResidentBudget(resident);
   static const int la[2] = { 0, 1 };
+  const vtkPreIntegrationComponentRanges* fixed = this->ComponentRanges;
   if (info.IsMixed() ? !this->Volume.UploadComponents(win, info.Scalars, info.TextureSize,
-                         info.ComponentIndices, info.Components, error)
+                         info.ComponentIndices, info.Components, error, fixed)
       : info.Dependent == 2
-      ? !this->Volume.UploadComponents(win, info.Scalars, info.TextureSize, la, 2, error)
-      : info.Dependent == 4 ? !this->Volume.UploadRGBA(win, info.Scalars, info.TextureSize, error)
+      ? !this->Volume.UploadComponents(win, info.Scalars, info.TextureSize, la, 2, error, fixed)
+      : info.Dependent == 4
+      ? !this->Volume.UploadRGBA(win, info.Scalars, info.TextureSize, error, fixed)
       : bricks == 1
       ? !this->Volume.Upload(win, info.Scalars, info.TextureSize, promote, error, converted)
       : !this->Bricks.Upload(win, info.Scalars, promote, error, converted))

@@ -27,6 +27,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
 #include "vtkPreIntegrationBlendModes.h"
+#include "vtkPreIntegrationComponentRanges.h"
 #include "vtkPreIntegrationComponentTables.h"
 #include "vtkPreIntegrationComponents.h"
 #include "vtkPreIntegrationDepthCopy.h"
@@ -54,6 +55,7 @@ class vtkPreIntegratedVolumeMapper::vtkInternals
 {
 public:
   vtkNew<vtkPreIntegrationTable> Table;
+  vtkNew<vtkPreIntegrationComponentRanges> ComponentRanges; // GetComponentRanges
   vtkNew<vtkImageData> RangeProxy; // two points [lo, hi] in the texture's type
   vtkPreIntegrationVolumeTexture Volume; // the volume in one texture, or
   vtkPreIntegrationVolumeBricks Bricks;  // cut into bricks (then Volume holds none)

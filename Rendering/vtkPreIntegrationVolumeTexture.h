@@ -26,6 +26,7 @@
 #include <string>
 
 class vtkDataArray;
+class vtkPreIntegrationComponentRanges;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 class vtkWindow;
@@ -48,19 +49,21 @@ public:
    * Uploads the n (2 to 4) components listed of scalars as the n channels of a 16-bit
    * normalised texture: channel k holds (v - lo_k) / (hi_k - lo_k) of component
    * components[k], [lo_k, hi_k] its finite range (+-0.5 around a constant one), which
-   * GetComponentRange(k) returns. Non-finite values are refused.
+   * GetComponentRange(k) returns; ranges set in fixed (if any) replace the data's.
+   * Non-finite values are refused.
    */
   bool UploadComponents(vtkOpenGLRenderWindow* window, vtkDataArray* scalars,
-    const int dims[3], const int* components, int n, std::string& error);
+    const int dims[3], const int* components, int n, std::string& error,
+    const vtkPreIntegrationComponentRanges* fixed = nullptr);
   /**
    * Uploads 4 dependent components (RGBA) as VTK 9.1's GPU ray caster's shader sees them
    * (shared/MULTICOMPONENT.md 2.2): unsigned char and short normalised by the type's
    * maximum (16-bit channels), float as it is, signed 8/16-bit by theirs, the larger types
    * (int, long, double, ...) normalised per component to their ranges (float channels).
-   * GetComponentRange(k) returns each component's finite range.
+   * GetComponentRange(k) returns each component's finite range (or the one set in fixed).
    */
-  bool UploadRGBA(
-    vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3], std::string& error);
+  bool UploadRGBA(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3],
+    std::string& error, const vtkPreIntegrationComponentRanges* fixed = nullptr);
   /** Bytes a channel of UploadComponents (rgba: UploadRGBA) takes for data of vtkType. */
   static int ChannelBytes(int vtkType, bool rgba);
   /** The range of channel k after UploadComponents. */

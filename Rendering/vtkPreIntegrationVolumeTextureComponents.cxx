@@ -9,6 +9,7 @@
 #include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
+#include "vtkPreIntegrationComponentRanges.h"
 #include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
 #include "vtkSmartPointer.h"
@@ -61,7 +62,8 @@ struct NormaliseWorker
 }
 
 bool vtkPreIntegrationVolumeTexture::UploadComponents(vtkOpenGLRenderWindow* window,
-  vtkDataArray* scalars, const int dims[3], const int* components, int n, std::string& error)
+  vtkDataArray* scalars, const int dims[3], const int* components, int n, std::string& error,
+  const vtkPreIntegrationComponentRanges* fixed)
 {
   const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
   if (n < 2 || n > 4 || scalars->GetNumberOfTuples() != count)
@@ -72,7 +74,14 @@ bool vtkPreIntegrationVolumeTexture::UploadComponents(vtkOpenGLRenderWindow* win
   for (int k = 0; k < n; ++k)
   {
     double* r = this->ComponentRanges[k];
-    scalars->GetFiniteRange(r, components[k]);
+    if (fixed)
+    {
+      fixed->GetEffectiveRange(scalars, components[k], r);
+    }
+    else
+    {
+      scalars->GetFiniteRange(r, components[k]);
+    }
     if (!(r[1] > r[0])) // a constant component: +-0.5 around it (as one scalar's table)
     {
       r[0] -= 0.5;
@@ -185,7 +194,8 @@ int vtkPreIntegrationVolumeTexture::ChannelBytes(int vtkType, bool rgba)
 }
 
 bool vtkPreIntegrationVolumeTexture::UploadRGBA(
-  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3], std::string& error)
+  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3], std::string& error,
+  const vtkPreIntegrationComponentRanges* fixed)
 {
   const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
   if (scalars->GetNumberOfComponents() != 4 || scalars->GetNumberOfTuples() != count)
@@ -196,7 +206,14 @@ bool vtkPreIntegrationVolumeTexture::UploadRGBA(
   for (int k = 0; k < 4; ++k)
   {
     double* r = this->ComponentRanges[k];
-    scalars->GetFiniteRange(r, k);
+    if (fixed)
+    {
+      fixed->GetEffectiveRange(scalars, k, r);
+    }
+    else
+    {
+      scalars->GetFiniteRange(r, k);
+    }
     if (!(r[1] > r[0]))
     {
       r[0] -= 0.5;

@@ -39,3 +39,7 @@ set_tests_properties(PreIntegrationParaView-ClientServer PROPERTIES PROCESSORS 2
 # The image-stack reader proxy; the GUI (paraview under Xvfb).
 preint_add_paraview_test(Reader TestPVReader.py)
 preint_add_paraview_test(GUI TestPVGUI.py)
+# Dependent components (RGBA with Map Scalars off, LA and RGBA with Multi Components
+# Mapping): serial against our mapper in VTK, np 2 against serial (global ranges).
+preint_add_paraview_test(Components TestPVComponents.py 2)
+set_tests_properties(PreIntegrationParaView-Components PROPERTIES PROCESSORS 2)

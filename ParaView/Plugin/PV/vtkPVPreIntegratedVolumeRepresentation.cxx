@@ -14,6 +14,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPreIntegratedVolumeMapper.h"
+#include "vtkPreIntegrationComponentRanges.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"
@@ -202,8 +203,22 @@ void vtkPVPreIntegratedVolumeRepresentation::UpdateMapperParameters()
     mapper->SetVectorComponent(component);
     if (this->NumberOfComponents > 1)
     {
-      range = magnitude ? MaximumComponents : component;
+      // (dependent: the range of the opacity's component, the last)
+      range = magnitude ? MaximumComponents
+        : independent   ? component
+                        : this->NumberOfComponents - 1;
     }
+  }
+  // Several channels (dependent LA and RGBA; mixed independent components, which
+  // ParaView 5.11 never asks for) take each component's range from these: the whole
+  // dataset's, as the one-scalar table below, so that every rank draws with the same
+  // normalisation and tables (a serial render: the data's own ranges, the same).
+  vtkPreIntegrationComponentRanges* ranges = mapper->GetComponentRanges();
+  for (int k = 0; k < MaximumComponents; ++k)
+  {
+    const double* r = this->GlobalRanges[k];
+    const bool known = k < this->NumberOfComponents && r[1] >= r[0];
+    ranges->SetRange(k, known ? r[0] : 1.0, known ? r[1] : 0.0);
   }
   std::copy(this->GlobalRanges[range], this->GlobalRanges[range] + 2, this->GlobalScalarRange);
   vtkPreIntegrationTable* table = mapper->GetPreIntegrationTable();
