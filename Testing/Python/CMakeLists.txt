@@ -153,6 +153,8 @@ preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
 preint_add_python_test(MapperComponents TestMapperComponents.py)
 preint_add_python_test(MapperComponentsMixed TestMapperComponentsMixed.py)
 preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.py)
+# Per-component ranges given from outside (a renderer's global ranges over pieces).
+preint_add_python_test(MapperComponentRanges TestMapperComponentRanges.py)
 # The blend modes other than composite with several components (issue 17 item 1): ports
 # of VTK 9.1's multi-component blend tests, independent components, the refusals.
 foreach (_port IN ITEMS FourComponentsMIP FourComponentsMinIP FourComponentsAverage
