@@ -12,7 +12,8 @@ it). For Magnitude and Component 1, each with the phantom's smooth TF remapped t
 field's range: serial pvbatch against the float64 reference of the one-component field
 (>= 40 dB, ParaView's camera), mpirun -np N against serial (>= 50 dB), the table's range
 the field's range. Then an 8-bit RGBA array with "Map Scalars" off (dependent components,
-serial) against VTK's ray caster at fine sampling (>= 45 dB).
+serial) against VTK's ray caster at fine sampling (>= 45 dB); the dependent cases in
+parallel are TestPVComponents.py's.
 """
 import os
 import sys
@@ -95,8 +96,8 @@ for label, (vector, field) in cases.items():
 
 # RGBA colour, "Map Scalars" off (dependent components: the data's colour, the opacity
 # function over the alpha channel), serial: against VTK 9.1's ray caster at d = 0.05 on the
-# same camera (the float64 reference has no RGBA). (In parallel the ranks would take their
-# own piece's alpha range, as VTK's mapper does: not reduced yet.)
+# same camera (the float64 reference has no RGBA). (Dependent components in parallel, with
+# the ranges reduced over the ranks: TestPVComponents.py.)
 t = s / 255.0
 rgba = np.stack([255.0 * t, 255.0 * (1.0 - t), 255.0 * (0.5 + 0.5 * np.sin(6.0 * t)),
                  20.0 + 180.0 * t], axis=1).astype(np.uint8)

@@ -8,12 +8,15 @@
  * Everything but the mapper is ParaView's "Volume" representation: data delivery, the
  * outline LOD, ordered compositing of the ranks' images (IceT, back to front by piece
  * bounds), the colour map, opacity function, unit distance, shading and blend mode. A
- * multi-component array is drawn as ParaView draws it with vtkSmartVolumeMapper: by the
- * colour map's vector mode (its magnitude, or one component).
+ * multi-component array is drawn as ParaView draws it with vtkSmartVolumeMapper: with
+ * "Map Scalars" on and "Multi Components Mapping" off, by the colour map's vector mode
+ * (its magnitude, or one component); else as dependent components (IndependentComponents
+ * off, set by vtkImageVolumeRepresentation; vector mode COMPONENT 0): LA and RGBA.
  *
  * In parallel each rank draws its own piece. So that the pieces meet without seams:
  * - the table is built over the scalar range of the whole dataset (a reduction over the
- *   ranks in RequestData), not over the local piece's;
+ *   ranks in RequestData), not over the local piece's; dependent components take every
+ *   component's whole range through the mapper's GetComponentRanges();
  * - the mapper's slices lie on the world-anchored lattice (WorldSliceLattice), so every
  *   rank cuts its piece with the planes a serial render would use.
  *
