@@ -14,8 +14,10 @@ own piece's ranges would differ from serial. Cases: 8-bit RGBA with Map Scalars 
 LA and float RGBA with Multi Components Mapping. Each: serial pvbatch against our mapper in
 the VTK 9.1 build at the same scene (ParaView's camera, WorldSliceLattice on as in the
 plugin) >= 50 dB; mpirun -np N against serial >= 50 dB (FXAA off); the table the
-representation reports over the opacity component's whole range.
+representation reports over the opacity component's whole range. Then three components
+with Map Scalars off (dependent, refused as VTK refuses them): the error, nothing drawn.
 """
+import json
 import os
 import sys
 
@@ -116,3 +118,22 @@ for label, (values, properties, crange, orange) in cases.items():
             % (label, p))
     p = T.psnr(parallel, serial)
     T.check(p >= 50.0, "%s: np%d vs serial %.2f dB (>= 50)" % (label, ranks, p))
+
+# Three components with Map Scalars off: dependent, which VTK refuses (its GPU mapper under
+# "Volume" too): our mapper's error in pvbatch's output, nothing drawn.
+rgb = image_of(rgba8[:, :3].copy(), "channels")
+vti = os.path.join(out, "RGB.vti")
+T.write_volume(rgb, vti)
+prop = property_over((0.0, 255.0), (0.0, 255.0))
+cfg = dict(T.tf_config(prop), volume=vti, array="channels", size=[64, 64],
+           properties=dict(MapScalars=0), cameras=[dict(azimuth=30)],
+           output=os.path.join(out, "RGB-serial"))
+path = os.path.join(out, "RGB-serial-config.json")
+with open(path, "w") as f:
+    json.dump(cfg, f)
+text, _ = T.pv_run(["pvbatch", T.PV_RENDER, path])
+T.check("either 2 or 4 component scalars" in text,
+        "RGB, Map Scalars off: the mapper's error is in pvbatch's output")
+with open(cfg["output"] + ".json") as f:
+    png = json.load(f)["cameras"][0]["png"]
+T.check(T.read_png(png).max() == 0, "RGB, Map Scalars off: nothing is drawn")
