@@ -20,6 +20,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationEmptySpace
   ${_rendering}/vtkPreIntegrationGradientTexture
   ${_rendering}/vtkPreIntegrationMask
+  ${_rendering}/vtkPreIntegrationMultiVolume
   ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading
   ${_rendering}/vtkPreIntegrationSlabPasses
@@ -40,6 +41,7 @@ set(sources
   ${_rendering}/vtkPreIntegratedVolumeMapperCompatibility.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperDraw.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
+  ${_rendering}/vtkPreIntegratedVolumeMapperMultiVolume.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx
   # vtkPreIntegrationVolumeTexture's multi-component upload.
   ${_rendering}/vtkPreIntegrationVolumeTextureComponents.cxx
@@ -52,7 +54,8 @@ set(private_headers
   ${_rendering}/vtkPreIntegratedVolumeMapperInternals.h
   ${_rendering}/vtkPreIntegrationAbandon.h
   ${_rendering}/vtkPreIntegrationGL.h
-  ${_rendering}/vtkPreIntegrationFrame.h)
+  ${_rendering}/vtkPreIntegrationFrame.h
+  ${_rendering}/vtkPreIntegrationStencilSaver.h)
 
 if (PREINTEGRATION_USE_OPENIMAGEIO)
   # The reader's jobs: finding the files, probing their headers, reading the slices.
@@ -85,7 +88,9 @@ foreach (_shader IN ITEMS
     # Independent components mixed in the slabs (vtkPreIntegrationComponents).
     vtkPreIntegrationComponentsFS vtkPreIntegrationComponentsSlabFS
     # Dependent components, LA and RGBA (vtkPreIntegrationComponents).
-    vtkPreIntegrationDependentFS)
+    vtkPreIntegrationDependentFS
+    # A vtkMultiVolume's ports in one pass (vtkPreIntegrationMultiVolume).
+    vtkPreIntegrationMultiVolumeFS vtkPreIntegrationMultiVolumeSlabFS)
   vtk_encode_string(
     INPUT         "${_rendering}/shaders/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

@@ -9,6 +9,7 @@
 
 #include "vtkContourValues.h"
 #include "vtkNew.h"
+#include "vtkMultiVolume.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderer.h"
@@ -29,6 +30,11 @@ vtkPreIntegratedVolumeMapper::vtkPreIntegratedVolumeMapper()
 {
   const char* env = std::getenv("PREINTEGRATION_CHECK_GL_ERRORS");
   this->CheckGLErrors = env && *env && std::string(env) != "0";
+  // Our defaults where vtkGPUVolumeRayCastMapper's differ: automatic spacing, no level of
+  // detail, the memory budget unset (the context's, MaxMemoryInBytes).
+  this->SampleDistance = 0.0f;
+  this->AutoAdjustSampleDistances = 0;
+  this->MaxMemoryInBytes = 0;
   this->Internals->Table->SetInputData(this->Internals->RangeProxy);
 }
 
@@ -46,12 +52,6 @@ vtkPreIntegratedVolumeMapper::~vtkPreIntegratedVolumeMapper()
     this->Internals->Drop();
   }
   this->Internals->Unwatch();
-  if (this->DepthPassContourValues)
-  {
-    this->DepthPassContourValues->Delete();
-  }
-  this->SetTransfer2DYAxisArray(nullptr);
-  this->SetMaskInput(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -73,9 +73,17 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastNumberOfSlices = 0;
   this->LastUsedRenderMode = InvalidRenderMode; // until the input is accepted
 
+  // A vtkMultiVolume: its ports in one pass (RenderMultiVolume), or with port 0 alone the
+  // volume registered there as a plain one (everything one volume supports).
+  vtkMultiVolume* multi = vtkMultiVolume::SafeDownCast(vol);
+  if (multi && this->Ports.size() == 1 && this->Ports[0] == 0)
+  {
+    vol = multi->GetVolume(0);
+    multi = nullptr;
+  }
   vtkOpenGLRenderWindow* win =
     ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
-  if (!win || !vol || !vol->GetProperty())
+  if (!win || !vol || (!multi && !vol->GetProperty()))
   {
     vtkErrorMacro("vtkPreIntegratedVolumeMapper needs a vtkVolume with a property, in a "
                   "renderer of a vtkOpenGLRenderWindow.");
@@ -91,30 +99,21 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   in.Attach(this, win); // the window our GL objects live in
+  if (multi)
+  {
+    this->RenderMultiVolume(ren, win, multi);
+    return;
+  }
+  in.Multi.Release(win); // (a vtkMultiVolume's ports, when it had several)
 
   vtkPreIntegrationInputInfo info;
   if (!in.ValidateInput(this, win, vol, info))
   {
     return;
   }
-  if (this->CheckGLErrors)
-  {
-    while (glGetError() != GL_NO_ERROR)
-    {
-    }
-  }
+  this->CheckErrors(false);
   // After the draw, or an upload that failed (a brick plan refused, a texture not made).
-  auto checkErrors = [this]()
-  {
-    if (this->CheckGLErrors)
-    {
-      for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
-      {
-        ++this->GLErrorCount;
-        vtkErrorMacro("OpenGL error 0x" << std::hex << e << std::dec << " while rendering.");
-      }
-    }
-  };
+  auto checkErrors = [this]() { this->CheckErrors(true); };
   in.Bricks.TakeUploadCount(); // (this render's uploads, streamed or not, from here)
   in.Bricks.TakePeakResidentBytes();
   if (!in.UpdateVolume(this, win, info) || !in.UpdateMask(this, win, info))
@@ -204,6 +203,51 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastResidentMemory = in.Bricks.TakePeakResidentBytes();
   this->WarnAboutMemory();
   checkErrors();
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::RenderMultiVolume(
+  vtkRenderer* ren, vtkOpenGLRenderWindow* win, vtkMultiVolume* multi)
+{
+  vtkInternals& in = *this->Internals;
+  this->CheckErrors(false);
+  this->WarnAboutCompatibility(ren, multi);
+  const bool timing = this->AdjustsSampleDistances();
+  vtkNew<vtkTimerLog> timer;
+  if (timing)
+  {
+    glFinish();
+    timer->StartTimer();
+  }
+  const float w = this->FinalColorWindow;
+  const float window = std::abs(w) >= 1e-5f ? w : (w < 0.0f ? -1e-5f : 1e-5f);
+  in.Accumulation.SetColorCorrection(1.0f / window, 0.5f - this->FinalColorLevel / window);
+  in.RenderMultiVolume(this, win, ren, multi);
+  if (timing)
+  {
+    glFinish();
+    timer->StopTimer();
+    const double full = timer->GetElapsedTime() * (1 << in.MultiLevel);
+    in.FullQualitySeconds =
+      in.FullQualitySeconds > 0.0 ? 0.5 * (in.FullQualitySeconds + full) : full;
+  }
+  this->CheckErrors(true);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::CheckErrors(bool report)
+{
+  if (this->CheckGLErrors)
+  {
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
+    {
+      if (report)
+      {
+        ++this->GLErrorCount;
+        vtkErrorMacro("OpenGL error 0x" << std::hex << e << std::dec << " while rendering.");
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

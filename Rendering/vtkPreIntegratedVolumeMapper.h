@@ -36,12 +36,14 @@
 
 #include "vtkPreIntegrationModule.h" // For export macro
 #include "vtkVersionMacros.h"         // For VTK_VERSION_CHECK (RenderModes)
-#include "vtkVolumeMapper.h"
+#include "vtkGPUVolumeRayCastMapper.h"
 
 #include <memory> // For std::unique_ptr
 
 class vtkContourValues;
 class vtkImageData;
+class vtkMultiVolume;
+class vtkOpenGLRenderWindow;
 class vtkPreIntegrationTable;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -49,13 +51,13 @@ class vtkVolume;
 class vtkVolumeProperty;
 class vtkWindow;
 
-class VTKPREINTEGRATION_EXPORT vtkPreIntegratedVolumeMapper : public vtkVolumeMapper
+class VTKPREINTEGRATION_EXPORT vtkPreIntegratedVolumeMapper : public vtkGPUVolumeRayCastMapper
 {
 public:
   /// Creates a mapper with the defaults listed with each setting.
   static vtkPreIntegratedVolumeMapper* New();
   /// Standard VTK type information (GetClassName, IsA, SafeDownCast, Superclass).
-  vtkTypeMacro(vtkPreIntegratedVolumeMapper, vtkVolumeMapper);
+  vtkTypeMacro(vtkPreIntegratedVolumeMapper, vtkGPUVolumeRayCastMapper);
   /// Prints the settings, the last render's statistics and the graphics memory held.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
@@ -95,10 +97,7 @@ public:
    * PostClassification mode every sample is a slice). With LockSampleDistanceToInputSpacing
    * VTK's spacing-adjusted distance is used instead.
    */
-  /// Sets the distance between samples along a ray in world units (<= 0: automatic).
-  vtkSetMacro(SampleDistance, double);
-  /// The sample distance set (default 0: automatic).
-  vtkGetMacro(SampleDistance, double);
+  /// (vtkGPUVolumeRayCastMapper's Set/GetSampleDistance; default 0 here: automatic.)
   ///@}
 
   /**
@@ -123,12 +122,7 @@ public:
    * full quality. The table follows the spacing in use (one cached table per spacing).
    * Default off, as in vtkGPUVolumeRayCastMapper.
    */
-  /// Turns the interactive spacing adjustment on or off (clamped to 0 or 1, as in VTK).
-  vtkSetClampMacro(AutoAdjustSampleDistances, vtkTypeBool, 0, 1);
-  /// Whether the interactive spacing adjustment is on (default off).
-  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
-  /// AutoAdjustSampleDistancesOn() / AutoAdjustSampleDistancesOff().
-  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  /// (vtkGPUVolumeRayCastMapper's AutoAdjustSampleDistances; default off here.)
   ///@}
 
   ///@{
@@ -441,10 +435,6 @@ public:
   };
   /// The values of LowResMode (vtkSmartVolumeMapper's, VTK 9.3 on).
   enum LowResModeType { LowResModeDisabled = 0, LowResModeResample = 1 };
-  /// The values of MaskType (vtkGPUVolumeRayCastMapper's).
-  enum MaskTypes { BinaryMaskType = 0, LabelMapMaskType = 1 };
-  /// The values of ColorRangeType and the other range types (vtkGPUVolumeRayCastMapper's).
-  enum TFRangeType { SCALAR = 0, NATIVE = 1 };
   /// The values of VectorMode (vtkSmartVolumeMapper's).
   enum VectorModeType { DISABLED = -1, MAGNITUDE = 0, COMPONENT = 1 };
 
@@ -455,7 +445,7 @@ public:
    * mode (docs/mapper.md "Components"). 0 otherwise. Shading, blend and gradient settings
    * never make it 0: what is not supported is warned at render time.
    */
-  virtual int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property);
+  int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property) override;
 
   /// vtkSmartVolumeMapper: sets the requested render mode (Default, RayCast, GPU, OSPRay or,
   /// VTK 9.4 on, Anari; other values are refused with an error). This mapper always renders
@@ -479,67 +469,19 @@ public:
   /// drew the volume, InvalidRenderMode after one that refused it (as vtkSmartVolumeMapper).
   int GetLastUsedRenderMode() { return this->LastUsedRenderMode; }
 
-  /// Jittered ray starts: not applicable, slices are not jittered (each slab is integrated
-  /// to its end, which has no wood-grain artefacts to hide). Kept; on: a one-time warning.
-  vtkSetClampMacro(UseJittering, vtkTypeBool, 0, 1);
-  /// Whether jittering was requested (default off, as in VTK).
-  vtkGetMacro(UseJittering, vtkTypeBool);
-  vtkBooleanMacro(UseJittering, vtkTypeBool);
-
-  /// When on, the slice spacing is VTK's spacing-adjusted sample distance
-  /// (vtkVolumeMapper::SpacingAdjustedSampleDistance: half the mean voxel spacing, less
-  /// for small volumes) instead of SampleDistance. Default off.
-  vtkSetClampMacro(LockSampleDistanceToInputSpacing, vtkTypeBool, 0, 1);
-  /// Whether the spacing follows the input spacing (default off).
-  vtkGetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
-  vtkBooleanMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
-
-  /// One ray per ImageSampleDistance pixels in VTK: not applicable, every pixel is drawn.
-  /// Kept (clamped to [0.1, 100] as in VTK); a value other than 1: a one-time warning.
-  vtkSetClampMacro(ImageSampleDistance, float, 0.1f, 100.0f);
-  /// The image sample distance set (default 1).
-  vtkGetMacro(ImageSampleDistance, float);
-  /// The smallest image sample distance of VTK's interactive adjustment: kept, no effect
-  /// (AutoAdjustSampleDistances adjusts the slice spacing here, never the image's).
-  vtkSetClampMacro(MinimumImageSampleDistance, float, 0.1f, 100.0f);
-  /// The minimum image sample distance set (default 1).
-  vtkGetMacro(MinimumImageSampleDistance, float);
-  /// The largest image sample distance of VTK's interactive adjustment: kept, no effect.
-  vtkSetClampMacro(MaximumImageSampleDistance, float, 0.1f, 100.0f);
-  /// The maximum image sample distance set (default 10).
-  vtkGetMacro(MaximumImageSampleDistance, float);
-
-  /// Window of the final colour correction, applied as VTK applies it: rgb' = rgb / W +
-  /// (0.5 - L / W) alpha on the premultiplied colour of the volume. Default 1 (none).
-  vtkSetMacro(FinalColorWindow, float);
-  /// The final colour window (default 1).
-  vtkGetMacro(FinalColorWindow, float);
-  /// Level of the final colour correction (see FinalColorWindow). Default 0.5 (none).
-  vtkSetMacro(FinalColorLevel, float);
-  /// The final colour level (default 0.5).
-  vtkGetMacro(FinalColorLevel, float);
-
-  /// Graphics memory the volume's textures may take (VTK's meaning): bricks beyond
-  /// MaxMemoryInBytes x MaxMemoryFraction are streamed; one texture over it (or one brick,
-  /// when no brick fits) is drawn anyway, with a one-time warning. 0 (default): the video
-  /// memory the context reports, none when it reports none (llvmpipe).
-  vtkSetMacro(MaxMemoryInBytes, vtkIdType);
-  /// The memory limit set (default 0: unset).
-  vtkGetMacro(MaxMemoryInBytes, vtkIdType);
-  /// The fraction of MaxMemoryInBytes the volume may use (clamped to [0.1, 1], default 0.75).
-  vtkSetClampMacro(MaxMemoryFraction, float, 0.1f, 1.0f);
-  /// The memory fraction set (default 0.75).
-  vtkGetMacro(MaxMemoryFraction, float);
-  /// Progress events during the render: kept, no effect (none are sent). Default true.
-  vtkSetMacro(ReportProgress, bool);
-  /// Whether progress reports were requested (default true).
-  vtkGetMacro(ReportProgress, bool);
+  /// vtkGPUVolumeRayCastMapper's settings, stored there: UseJittering (not applicable,
+  /// a one-time warning), LockSampleDistanceToInputSpacing (the slice spacing is VTK's
+  /// spacing-adjusted distance), Image/Minimum/MaximumImageSampleDistance (every pixel is
+  /// drawn; a value other than 1 warns once), FinalColorWindow/Level (applied as VTK does:
+  /// rgb' = rgb / W + (0.5 - L / W) alpha), MaxMemoryInBytes (the resident budget of the
+  /// bricks, with MaxMemoryFraction; default 0 here: the memory the context reports) and
+  /// ReportProgress (no effect).
   /// vtkOpenGLGPUVolumeRayCastMapper's texture partitions: kept, no effect (one texture).
   void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
   /// The partitions set (default 1, 1, 1).
   vtkGetVector3Macro(Partitions, int);
   /// The image reduction of the last render: always 1, 1, 1 (every pixel is drawn).
-  virtual void GetReductionRatio(double ratio[3]);
+  void GetReductionRatio(double ratio[3]) override;
 
   /// vtkSmartVolumeMapper: the interactive threshold. A render is interactive when the
   /// volume's allocated render time is below 1 / InteractiveUpdateRate seconds (default
@@ -579,15 +521,12 @@ public:
   /// The vector component set (default 0).
   vtkGetMacro(VectorComponent, int);
 
-  /// VTK's isosurface depth pass before the ray cast: not applicable (no ray entry points
-  /// to move). Kept; on: a one-time warning.
-  vtkSetClampMacro(UseDepthPass, vtkTypeBool, 0, 1);
-  /// Whether the depth pass was requested (default off).
-  vtkGetMacro(UseDepthPass, vtkTypeBool);
-  vtkBooleanMacro(UseDepthPass, vtkTypeBool);
-  /// The depth pass's contour values (kept, see UseDepthPass; Set keeps the object given).
-  vtkContourValues* GetDepthPassContourValues();
+  /// UseDepthPass (VTK's isosurface depth pass: not applicable, a one-time warning) and its
+  /// contour values are vtkGPUVolumeRayCastMapper's (SetDepthPassContourValues its own from
+  /// VTK 9.6; here before: keeps the object given).
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 6, 0)
   void SetDepthPassContourValues(vtkContourValues* values);
+#endif
 
   /// vtkSmartVolumeMapper's LowResModeResample (VTK 9.3 on; resamples a volume beyond the
   /// memory budget): not applied, bricks draw it whole. Kept; Resample: a one-time warning.
@@ -595,90 +534,29 @@ public:
   /// The low-resolution mode set (default LowResModeDisabled).
   vtkGetMacro(LowResMode, int);
 
-  /// VTK renders into images instead of the window when on: not supported. Kept; on: the
-  /// volume is still drawn into the window, with a one-time warning.
-  vtkSetMacro(RenderToImage, vtkTypeBool);
-  /// Whether rendering to images was requested (default off).
-  vtkGetMacro(RenderToImage, vtkTypeBool);
-  vtkBooleanMacro(RenderToImage, vtkTypeBool);
-  /// The depth image's scalar type of RenderToImage: kept, no effect.
-  vtkSetMacro(DepthImageScalarType, int);
-  /// The depth image scalar type set (default VTK_FLOAT).
-  vtkGetMacro(DepthImageScalarType, int);
-  /// SetDepthImageScalarType(VTK_UNSIGNED_CHAR).
-  void SetDepthImageScalarTypeToUnsignedChar()
-  {
-    this->SetDepthImageScalarType(VTK_UNSIGNED_CHAR);
-  }
-  /// SetDepthImageScalarType(VTK_UNSIGNED_SHORT).
-  void SetDepthImageScalarTypeToUnsignedShort()
-  {
-    this->SetDepthImageScalarType(VTK_UNSIGNED_SHORT);
-  }
-  /// SetDepthImageScalarType(VTK_FLOAT).
-  void SetDepthImageScalarTypeToFloat() { this->SetDepthImageScalarType(VTK_FLOAT); }
-  /// RenderToImage's depth clamping: kept, no effect.
-  vtkSetMacro(ClampDepthToBackface, vtkTypeBool);
-  /// Whether depth clamping was requested (default off).
-  vtkGetMacro(ClampDepthToBackface, vtkTypeBool);
-  vtkBooleanMacro(ClampDepthToBackface, vtkTypeBool);
+  /// RenderToImage (not supported: drawn into the window, a one-time warning),
+  /// DepthImageScalarType and ClampDepthToBackface (no effect) are vtkGPUVolumeRayCastMapper's.
   /// RenderToImage's depth image: not supported; an error, and image is emptied.
-  virtual void GetDepthImage(vtkImageData* image);
+  void GetDepthImage(vtkImageData* image) override;
   /// RenderToImage's colour image: not supported; an error, and image is emptied.
-  virtual void GetColorImage(vtkImageData* image);
+  void GetColorImage(vtkImageData* image) override;
 
-  /**
-   * vtkGPUVolumeRayCastMapper's mask: with BinaryMaskType, the volume is invisible where
-   * the mask's value is 0 or below, read with nearest interpolation as VTK reads it; of
-   * the volume's size (docs/mapper.md "Masks": label maps are not done yet). nullptr: none.
-   */
-  void SetMaskInput(vtkImageData* mask);
-  /// The mask input (nullptr: none).
-  vtkGetObjectMacro(MaskInput, vtkImageData);
-  /// The mask type (default LabelMapMaskType, as in VTK).
-  vtkSetMacro(MaskType, int);
-  /// The mask type set (default LabelMapMaskType, as in VTK).
-  vtkGetMacro(MaskType, int);
-  /// SetMaskType(BinaryMaskType).
-  void SetMaskTypeToBinary() { this->SetMaskType(BinaryMaskType); }
-  /// SetMaskType(LabelMapMaskType).
-  void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
-  /// The label map's blend factor: kept, no effect (clamped to [0, 1], default 1).
-  vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
-  /// The mask blend factor set (default 1).
-  vtkGetMacro(MaskBlendFactor, float);
+  /// vtkGPUVolumeRayCastMapper's MaskInput, MaskType, MaskBlendFactor: with BinaryMaskType
+  /// the volume is invisible where the mask is 0 or below (nearest, as VTK reads it; of the
+  /// volume's size; label maps are refused, docs/mapper.md "Masks"); the blend factor: no
+  /// effect. ColorRangeType and the other range types: SCALAR is what this mapper does;
+  /// NATIVE warns once (it differs only where a function does not clamp outside its
+  /// range). Transfer2DYAxisArray: no effect (no 2D transfer functions).
 
-  /// The colour function's range: SCALAR (default) is what this mapper does (the
-  /// functions are evaluated at the data values). NATIVE (values clamped to the function's
-  /// own range first) is kept and warned once: it differs only where the function does
-  /// not clamp outside its range.
-  vtkSetMacro(ColorRangeType, int);
-  /// The colour range type set (default SCALAR).
-  vtkGetMacro(ColorRangeType, int);
-  /// The scalar opacity function's range type (see ColorRangeType).
-  vtkSetMacro(ScalarOpacityRangeType, int);
-  /// The scalar opacity range type set (default SCALAR).
-  vtkGetMacro(ScalarOpacityRangeType, int);
-  /// The gradient opacity function's range type: kept, see ColorRangeType.
-  vtkSetMacro(GradientOpacityRangeType, int);
-  /// The gradient opacity range type set (default SCALAR).
-  vtkGetMacro(GradientOpacityRangeType, int);
-  /// The array of the 2D transfer functions' second axis: kept, no effect (2D transfer
-  /// functions are not supported).
-  vtkSetStringMacro(Transfer2DYAxisArray);
-  /// The 2D transfer function array name set (default nullptr).
-  vtkGetStringMacro(Transfer2DYAxisArray);
 
-  /// Volumetric shadows of VTK after 9.1 (shading only): kept, no effect; see
-  /// VolumetricScatteringBlending. Clamped to [0, 1], default 0.
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
+  /// VTK 9.2's GlobalIlluminationReach (no effect) and VolumetricScatteringBlending (not
+  /// supported; above 0 shaded: a one-time warning), the base class's from 9.2.
   vtkSetClampMacro(GlobalIlluminationReach, float, 0.0f, 1.0f);
-  /// The global illumination reach set (default 0).
   vtkGetMacro(GlobalIlluminationReach, float);
-  /// Volumetric scattering of VTK after 9.1 (shading only): not supported; above 0 with shading
-  /// on, a one-time warning. Clamped to [0, 2], default 0 (none).
   vtkSetClampMacro(VolumetricScatteringBlending, float, 0.0f, 2.0f);
-  /// The volumetric scattering blending set (default 0).
   vtkGetMacro(VolumetricScatteringBlending, float);
+#endif
   ///@}
 
   /**
@@ -698,11 +576,9 @@ protected:
   ~vtkPreIntegratedVolumeMapper() override;
 
   int ClassificationMode = PreIntegrated;
-  double SampleDistance = 0.0;
   double EffectiveSampleDistance = 0.0;
   double EffectiveSliceSpacing = 0.0;
   int LastSamplesPerSlab = 0;
-  vtkTypeBool AutoAdjustSampleDistances = 0;
   vtkTypeBool CheckGLErrors = 0;
   vtkTypeBool PromoteEightBitScalars = 1;
   vtkTypeBool SkipEmptySpace = 1;
@@ -734,37 +610,17 @@ protected:
   // vtkPreIntegratedVolumeMapperCompatibility.cxx).
   int RequestedRenderMode = DefaultRenderMode;
   int LastUsedRenderMode = UndefinedRenderMode;
-  vtkTypeBool UseJittering = 0;
-  vtkTypeBool LockSampleDistanceToInputSpacing = 0;
-  float ImageSampleDistance = 1.0f;
-  float MinimumImageSampleDistance = 1.0f;
-  float MaximumImageSampleDistance = 10.0f;
-  float FinalColorWindow = 1.0f;
-  float FinalColorLevel = 0.5f;
-  vtkIdType MaxMemoryInBytes = 0;
-  float MaxMemoryFraction = 0.75f;
-  bool ReportProgress = true;
   int Partitions[3] = { 1, 1, 1 };
   double InteractiveUpdateRate = 1.0;
   vtkTypeBool InteractiveAdjustSampleDistances = 0;
   int InterpolationMode = VTK_CUBIC_INTERPOLATION;
   int VectorMode = DISABLED;
   int VectorComponent = 0;
-  vtkTypeBool UseDepthPass = 0;
-  vtkContourValues* DepthPassContourValues = nullptr;
   int LowResMode = LowResModeDisabled;
-  vtkTypeBool RenderToImage = 0;
-  int DepthImageScalarType = VTK_FLOAT;
-  vtkTypeBool ClampDepthToBackface = 0;
-  vtkImageData* MaskInput = nullptr;
-  int MaskType = LabelMapMaskType;
-  float MaskBlendFactor = 1.0f;
-  int ColorRangeType = SCALAR;
-  int ScalarOpacityRangeType = SCALAR;
-  int GradientOpacityRangeType = SCALAR;
-  char* Transfer2DYAxisArray = nullptr;
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
   float GlobalIlluminationReach = 0.0f;
   float VolumetricScatteringBlending = 0.0f;
+#endif
 
   // Whether the level of detail applies (AutoAdjust or InteractiveAdjustSampleDistances),
   // and whether a render with this allocated time is an interactive one.
@@ -779,6 +635,17 @@ protected:
   void WarnAboutMemory();
   // PrintSelf's part for the settings above.
   void PrintCompatibility(ostream& os, vtkIndent indent);
+
+  // Render's part for a vtkMultiVolume of several ports (docs/mapper.md "Intersecting
+  // volumes"); Render has made win current and attached.
+  void RenderMultiVolume(vtkRenderer* ren, vtkOpenGLRenderWindow* win, vtkMultiVolume* multi);
+  // With CheckGLErrors: the GL errors so far cleared (report false), or reported and counted.
+  void CheckErrors(bool report);
+
+  // vtkGPUVolumeRayCastMapper's ray-casting steps: not used (Render draws the slabs).
+  void PreRender(vtkRenderer*, vtkVolume*, double[6], double[2], int, unsigned int) override {}
+  void RenderBlock(vtkRenderer*, vtkVolume*, unsigned int) override {}
+  void PostRender(vtkRenderer*, int) override {}
 
 private:
   vtkPreIntegratedVolumeMapper(const vtkPreIntegratedVolumeMapper&) = delete;

@@ -161,22 +161,14 @@ void vtkPreIntegratedVolumeMapper::SetVectorMode(int mode)
   }
 }
 
-//------------------------------------------------------------------------------
-vtkContourValues* vtkPreIntegratedVolumeMapper::GetDepthPassContourValues()
-{
-  if (!this->DepthPassContourValues)
-  {
-    this->DepthPassContourValues = vtkContourValues::New();
-  }
-  return this->DepthPassContourValues;
-}
-
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 6, 0)
 //------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::SetDepthPassContourValues(vtkContourValues* values)
 {
   // As vtkGPUVolumeRayCastMapper's (VTK 9.6 on, vtkCxxSetObjectMacro): the object is kept.
   vtkSetObjectBodyMacro(DepthPassContourValues, vtkContourValues, values);
 }
+#endif
 
 //------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::GetDepthImage(vtkImageData* image)
@@ -198,11 +190,6 @@ void vtkPreIntegratedVolumeMapper::GetColorImage(vtkImageData* image)
   }
 }
 
-//------------------------------------------------------------------------------
-void vtkPreIntegratedVolumeMapper::SetMaskInput(vtkImageData* mask)
-{
-  vtkSetObjectBodyMacro(MaskInput, vtkImageData, mask);
-}
 
 //------------------------------------------------------------------------------
 bool vtkPreIntegratedVolumeMapper::AdjustsSampleDistances() const

@@ -14,6 +14,7 @@
 #include "vtkDataArray.h"
 #include "vtkVolumeProperty.h"
 #include "vtkPreIntegrationGL.h"
+#include "vtkPreIntegrationStencilSaver.h"
 
 #include <algorithm>
 #include <string>
@@ -21,42 +22,6 @@
 namespace
 {
 constexpr int MaximumIsoValues = 32; // isosurface mode (ValidateInput warns beyond)
-constexpr int SamplesPerTerminationMask = 8; // automatic EarlyRayTerminationInterval
-
-// Saves the stencil function, operations and write mask, restores them on destruction
-// (vtkOpenGLState has no scoped saver for them).
-class StencilSaver
-{
-public:
-  StencilSaver(vtkOpenGLState* state, bool active)
-    : State(active ? state : nullptr)
-  {
-    if (this->State)
-    {
-      glGetIntegerv(GL_STENCIL_FUNC, &this->Values[0]);
-      glGetIntegerv(GL_STENCIL_REF, &this->Values[1]);
-      glGetIntegerv(GL_STENCIL_VALUE_MASK, &this->Values[2]);
-      glGetIntegerv(GL_STENCIL_FAIL, &this->Values[3]);
-      glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &this->Values[4]);
-      glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &this->Values[5]);
-      glGetIntegerv(GL_STENCIL_WRITEMASK, &this->Values[6]);
-    }
-  }
-  ~StencilSaver()
-  {
-    if (this->State)
-    {
-      const GLint* v = this->Values;
-      this->State->vtkglStencilFunc(v[0], v[1], static_cast<unsigned int>(v[2]));
-      this->State->vtkglStencilOp(v[3], v[4], v[5]);
-      this->State->vtkglStencilMask(static_cast<unsigned int>(v[6]));
-    }
-  }
-
-private:
-  vtkOpenGLState* State;
-  GLint Values[7] = { 0, 0, 0, 0, 0, 0, 0 };
-};
 }
 
 //------------------------------------------------------------------------------
@@ -206,7 +171,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
   vtkOpenGLState::ScopedglScissor scissorSaver(state);
   vtkOpenGLState::ScopedglClearColor clearColorSaver(state);
-  StencilSaver stencilSaver(state, skip || terminate);
+  vtkPreIntegrationStencilSaver stencilSaver(state, skip || terminate);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(
     GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);

@@ -369,23 +369,11 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
 {
   vtkNew<vtkMatrix4x4> indexToWorld, eyeToClip, indexToTex;
   this->SetupMatrices(ren, vol, info, frame, indexToWorld, eyeToClip);
-  vtkPreIntegrationToColumnMajor(eyeToClip, frame.Projection); // (the bricks' reach needs it)
   frame.WorldLattice = self->GetWorldSliceLattice() != 0;
   if (!this->SetupBox(self, info, frame, indexToTex))
   {
     return false; // cropped away
   }
-
-  // Eye z of the near and far planes; window depth -> eye z terms.
-  const double A = eyeToClip->GetElement(2, 2);
-  const double B = eyeToClip->GetElement(2, 3);
-  const double zNear = frame.Perspective ? B / (1.0 - A) : (-1.0 - B) / A;
-  const double zFar = frame.Perspective ? -B / (1.0 + A) : (1.0 - B) / A;
-  frame.DepthA = A;
-  frame.DepthB = B;
-  frame.ZFar = zFar;
-  // Just behind the near plane, so that the near cross section is not clipped.
-  frame.ZCut = zNear - std::max(1e-3 * std::abs(zNear - zFar), 1e-6 * std::abs(zNear));
 
   this->SetupSpacing(self, vol, info.Extent, indexToWorld, frame);
 
@@ -411,6 +399,15 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupMatrices(vtkRenderer* ren,
   vtkMatrix4x4* volumeMatrix = vol->GetMatrix();
   vtkNew<vtkMatrix4x4> worldToEye, indexToEye;
   vtkMatrix4x4::Multiply4x4(volumeMatrix, info.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+  CameraMatrices(ren, worldToEye, eyeToClip, frame);
+  vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
+  frame.IndexToEye->DeepCopy(indexToEye);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::CameraMatrices(vtkRenderer* ren,
+  vtkMatrix4x4* worldToEye, vtkMatrix4x4* eyeToClip, vtkPreIntegrationFrame& frame)
+{
   vtkCamera* cam = ren->GetActiveCamera();
   if (vtkOpenGLCamera* glCam = vtkOpenGLCamera::SafeDownCast(cam))
   {
@@ -425,10 +422,20 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupMatrices(vtkRenderer* ren,
     worldToEye->DeepCopy(cam->GetModelViewTransformMatrix());
     eyeToClip->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
   }
-  vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
-  frame.IndexToEye->DeepCopy(indexToEye);
   frame.Perspective = !cam->GetParallelProjection();
   frame.WorldOriginZ = worldToEye->GetElement(2, 3);
+  vtkPreIntegrationToColumnMajor(eyeToClip, frame.Projection); // (the bricks' reach needs it)
+
+  // Eye z of the near and far planes; window depth -> eye z terms.
+  const double A = eyeToClip->GetElement(2, 2);
+  const double B = eyeToClip->GetElement(2, 3);
+  const double zNear = frame.Perspective ? B / (1.0 - A) : (-1.0 - B) / A;
+  const double zFar = frame.Perspective ? -B / (1.0 + A) : (1.0 - B) / A;
+  frame.DepthA = A;
+  frame.DepthB = B;
+  frame.ZFar = zFar;
+  // Just behind the near plane, so that the near cross section is not clipped.
+  frame.ZCut = zNear - std::max(1e-3 * std::abs(zNear - zFar), 1e-6 * std::abs(zNear));
 }
 
 //------------------------------------------------------------------------------

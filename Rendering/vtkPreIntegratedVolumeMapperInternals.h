@@ -33,6 +33,7 @@
 #include "vtkPreIntegrationEmptySpace.h"
 #include "vtkPreIntegrationFrame.h"
 #include "vtkPreIntegrationMask.h"
+#include "vtkPreIntegrationMultiVolume.h"
 #include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlabPasses.h"
 #include "vtkPreIntegrationTable.h"
@@ -49,6 +50,7 @@
 #include <vector>
 
 class vtkDataArray;
+class vtkMultiVolume;
 
 class vtkPreIntegratedVolumeMapper::vtkInternals
 {
@@ -67,6 +69,8 @@ public:
   vtkPreIntegrationComponents Components; // a multi-component input as one scalar
   vtkPreIntegrationComponentTables ComponentTables; // mixed components' tables
   vtkPreIntegrationMask Mask;                       // a binary mask input's texture
+  vtkPreIntegrationMultiVolume Multi;               // a vtkMultiVolume's ports
+  int MultiLevel = 0; // the level of detail of its last frame
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release
   vtkSmartPointer<vtkCallbackCommand> WindowObserver; // DeleteEvent of Window
@@ -145,6 +149,7 @@ public:
   // than TerminationMinimumOpaque of the sliced pixels became opaque, the next
   // TerminationRestFrames frames draw no masks (TerminationWanted).
   static constexpr int TerminationRestFrames = 7;
+  static constexpr int SamplesPerTerminationMask = 8; // automatic EarlyRayTerminationInterval
   static constexpr double TerminationMinimumOpaque = 0.02;
   int TerminationRest = 0;         // frames left to rest
   bool TerminationPending = false; // the last frame counted its opaque pixels, unread
@@ -172,6 +177,12 @@ public:
   // is cropped away.
   bool SetupFrame(vtkPreIntegratedVolumeMapper* self, vtkRenderer* ren, vtkVolume* vol,
     const vtkPreIntegrationInputInfo& info, vtkPreIntegrationFrame& frame);
+
+  // --- vtkMultiVolume (vtkPreIntegratedVolumeMapperMultiVolume.cxx) ---
+
+  // Validates, uploads, sets up and draws mv's ports in one pass of the union box's slabs.
+  void RenderMultiVolume(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    vtkRenderer* ren, vtkMultiVolume* mv);
 
   // --- Draw (vtkPreIntegratedVolumeMapperDraw.cxx) ---
 
@@ -241,6 +252,15 @@ private:
     vtkPreIntegratedVolumeMapper* self, vtkMatrix4x4* texToWorld, vtkPreIntegrationFrame& frame);
   // Viewport and whether opaque geometry may have written depth.
   static void SetupViewport(vtkRenderer* ren, vtkPreIntegrationFrame& frame);
+  // The camera's world -> eye and eye -> clip (as VTK draws opaque geometry), and the
+  // frame's projection and depth terms from them.
+  static void CameraMatrices(vtkRenderer* ren, vtkMatrix4x4* worldToEye, vtkMatrix4x4* eyeToClip,
+    vtkPreIntegrationFrame& frame);
+  // RenderMultiVolume's frame (the union box, its spacing) and draw.
+  bool SetupMultiFrame(vtkPreIntegratedVolumeMapper* self, vtkRenderer* ren, vtkVolume* vol,
+    vtkPreIntegrationFrame& frame);
+  void DrawMultiVolume(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationFrame& frame);
 };
 
 #endif

@@ -51,6 +51,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Slabs.Release(w);
   this->Shading.ReleaseGraphicsResources(w);
   this->EmptySpace.Release();
+  this->Multi.Release(w);
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
   this->Termination = -1;
@@ -76,6 +77,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->Slabs.Drop();
   this->Shading.Drop();
   this->EmptySpace.Drop();
+  this->Multi.Drop();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
   this->Termination = -1;
@@ -230,7 +232,8 @@ vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
 //------------------------------------------------------------------------------
 vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeTextureMemorySize()
 {
-  return this->Internals->Volume.GetMemorySize() + this->Internals->Bricks.GetMemorySize();
+  return this->Internals->Volume.GetMemorySize() + this->Internals->Bricks.GetMemorySize() +
+    this->Internals->Multi.GetVolumeMemorySize();
 }
 
 //------------------------------------------------------------------------------
@@ -279,7 +282,7 @@ vtkIdType vtkPreIntegratedVolumeMapper::GetVolumeBrickMemorySize(int i)
 vtkIdType vtkPreIntegratedVolumeMapper::GetTableTextureMemorySize()
 {
   return this->Internals->Tables.GetMemorySize() +
-    this->Internals->ComponentTables.GetMemorySize();
+    this->Internals->ComponentTables.GetMemorySize() + this->Internals->Multi.GetTableMemorySize();
 }
 
 //------------------------------------------------------------------------------

@@ -13,6 +13,7 @@
 #include "vtkPreIntegrationAbandon.h"
 #include "vtkPreIntegrationAccumulationBuffer.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationMultiVolume.h"
 #include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlicer.h"
 #include "vtkShaderProgram.h"
@@ -237,6 +238,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
   variant.Cropping = frame.CroppingMask != 0;
+  variant.Volumes = p.MultiVolume ? static_cast<int>(p.MultiVolume->GetPorts().size()) : 0;
   // The blend modes other than composite and isosurface are unlit (as VTK's maximum,
   // minimum, average and additive modes); the isosurface is lit where the property shades
   // and has a gradient opacity, without front table (see IsLit).
@@ -411,8 +413,15 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   program->SetUniformMatrix4x4("projection", const_cast<float*>(frame.Projection));
   program->SetUniformMatrix4x4("eyeToTexture", const_cast<float*>(frame.EyeToTexture));
   program->SetUniformf("sampleDistance", static_cast<float>(frame.Distance));
-  program->SetUniformi("volumeTex", p.VolumeTexture->GetTextureUnit());
-  program->SetUniformi("tableTex", p.TableTexture->GetTextureUnit());
+  if (p.MultiVolume)
+  {
+    p.MultiVolume->SetUniforms(program);
+  }
+  else
+  {
+    program->SetUniformi("volumeTex", p.VolumeTexture->GetTextureUnit());
+    program->SetUniformi("tableTex", p.TableTexture->GetTextureUnit());
+  }
   if (frame.UseDepth)
   {
     program->SetUniformi("depthTex", p.DepthTexture->GetTextureUnit());

@@ -33,6 +33,7 @@ class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkPreIntegrationAccumulationBuffer;
+class vtkPreIntegrationMultiVolume;
 class vtkPreIntegrationShading;
 class vtkTextureObject;
 class vtkWindow;
@@ -113,6 +114,8 @@ public:
     float AdditiveScale = 1.0f;               // d / ScalarOpacityUnitDistance
     std::vector<float> IsoValues;             // isosurface: normalized, ascending
     const vtkPreIntegrationShading* Shading = nullptr; // shaded variants (textures active)
+    // A vtkMultiVolume's ports (textures active; then no VolumeTexture nor TableTexture).
+    const vtkPreIntegrationMultiVolume* MultiVolume = nullptr;
   };
 
   /**

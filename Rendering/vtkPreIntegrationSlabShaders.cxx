@@ -17,6 +17,8 @@
 #include "vtkPreIntegrationEarlyTestsFS.h"
 #include "vtkPreIntegrationExitPassFS.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationMultiVolume.h"
+#include "vtkPreIntegrationMultiVolumeSlabFS.h"
 #include "vtkPreIntegrationPostClassificationFS.h"
 #include "vtkPreIntegrationPreIntegratedFS.h"
 #include "vtkPreIntegrationPostClassificationShadedFS.h"
@@ -51,6 +53,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   if (v.Mask)
   {
     defs << "#define MASK\n";
+  }
+  if (v.Volumes > 0)
+  {
+    defs << "#define MULTI_VOLUME " << v.Volumes << "\n";
   }
   if (v.SmoothLabels)
   {
@@ -162,6 +168,10 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   {
     classification = vtkPreIntegrationDependentFS;
   }
+  if (v.Volumes > 0) // (composite, unlit, pre-integrated)
+  {
+    classification = vtkPreIntegrationMultiVolume::Declarations(v.Volumes);
+  }
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
     blend ? std::string(vtkPreIntegrationBlendFS) : classification);
   vtkShaderProgram::Substitute(
@@ -176,6 +186,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
     blend ? vtkPreIntegrationBlendSlabFS
+          : v.Volumes > 0 ? vtkPreIntegrationMultiVolumeSlabFS
           : components || v.Dependent > 0 ? vtkPreIntegrationComponentsSlabFS
           : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS
                              : (shaded ? vtkPreIntegrationPostClassificationShadedFS

@@ -54,6 +54,7 @@ public:
     int NumberOfLights = 1;
     bool TwoSided = true;
     bool FrontTable = false; // FRONT_TABLE: the front-weighted fractions (shaded, pre-int.)
+    int Volumes = 0;         // MULTI_VOLUME: a vtkMultiVolume's ports (0: one volume)
   };
 
   static std::string Vertex(const Variant& v, const vtkPreIntegrationFrame& frame);

@@ -226,7 +226,7 @@ void main()
 #ifdef REUSE_BACK_SAMPLES
   // The back scalar (the front one was kept by the slab in front).
   float uR = scalarAt(tcB);
-#elif !defined(COMPONENTS) && !defined(DEPENDENT)
+#elif !defined(COMPONENTS) && !defined(DEPENDENT) && !defined(MULTI_VOLUME)
   float uF = scalarAt(tcF);
 #endif
 //VTK::PreIntegration::Cropping::Impl

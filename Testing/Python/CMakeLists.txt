@@ -147,6 +147,9 @@ preint_add_python_test(ReferenceShadingEquivalences TestReferenceShadingEquivale
 # VTK's ray caster at fine sampling (a PSNR limit where the port uses only what the mapper
 # supports; the others report their PSNR and check the warnings).
 preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
+# vtkMultiVolume (issue 18): the mapper's ports in one pass; analytic media sharing space,
+# VTK's ray caster on the same scene, ports added and removed, channels, bad input.
+preint_add_python_test(MapperMultiVolume TestMapperMultiVolume.py)
 # Multi-component scalars (issue 17): a lone independent component, the vector modes,
 # shaded, the inputs refused, the caches; several visible components mixed; against VTK's
 # ray caster and the reference.

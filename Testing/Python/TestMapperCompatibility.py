@@ -21,27 +21,29 @@ from TestPreIntegratedVolumeMapper import smooth_property  # the same small scen
 
 # Public methods of VTK's two mappers that ours does not provide, and why.
 NOT_PROVIDED = {
-    "CreateCanonicalView": "VTK's thumbnail helper; render to a window and grab it instead",
     "DepthPass": "VTK's internal render pass enum",
     "RenderPass": "VTK's internal render pass enum",
     "Passes": "VTK's internal render pass enum",
     "GetCurrentPass": "VTK's internal render pass",
-    "GPURender": "VTK's internal render entry point (Render is the one to call)",
     "PreLoadData": "ours uploads at the first render",
-    "GetBoundsFromPort": "one input port only",
-    "GetInputCount": "one input port only",
-    "GetTransformedInput": "VTK's internal copy of the input",
     "GetColorTexture": "VTK's RenderToImage textures (not supported)",
     "GetDepthTexture": "VTK's RenderToImage textures (not supported)",
     "SetSharedDepthTexture": "VTK's RenderToImage textures (not supported)",
-    "GetPorts": "the active ports of VTK's multi-volume input (one input port only)",
-    "SetPorts": "the active ports of VTK's multi-volume input (one input port only)",
+}
+
+
+# vtkGPUVolumeRayCastMapper's, inherited (the mapper derives from it, so that vtkMultiVolume
+# takes it): the ports (GetBoundsFromPort, GetInputCount, GetTransformedInput; GetPorts and
+# SetPorts from VTK 9.6) are what vtkMultiVolume reads; these two do nothing useful here.
+INHERITED_UNUSED = {
+    "CreateCanonicalView": "VTK's thumbnail helper; render to a window and grab it instead",
+    "GPURender": "VTK's internal render entry point, empty here (Render is the one to call)",
 }
 
 
 def listed(name):
     """Whether name is in NOT_PROVIDED, or is the snake-case property (VTK 9.4 on) of a
-    method that is: input_count of GetInputCount, ports of GetPorts / SetPorts."""
+    method that is (VTK 9.4 on)."""
     if name in NOT_PROVIDED:
         return True
     camel = "".join(w[:1].upper() + w[1:] for w in name.split("_"))
@@ -124,6 +126,10 @@ def main():
     check(not missing, "every method of VTK's mappers is provided or listed (missing: %s)"
           % ", ".join(missing))
     check(not [n for n in NOT_PROVIDED if n in ours], "NOT_PROVIDED lists only absent methods")
+    check(Mapper().IsA("vtkGPUVolumeRayCastMapper") and
+          all(n in ours for n in INHERITED_UNUSED) and
+          all(n in ours for n in ("GetBoundsFromPort", "GetInputCount", "GetTransformedInput")),
+          "a vtkGPUVolumeRayCastMapper: its port methods, for vtkMultiVolume")
 
     # 2. Defaults and clamps as VTK's, and round trips.
     m, gpu, smart = Mapper(), vtk.vtkGPUVolumeRayCastMapper(), vtk.vtkSmartVolumeMapper()

@@ -1,0 +1,489 @@
+// vtkPreIntegrationMultiVolume: a vtkMultiVolume's ports for vtkPreIntegratedVolumeMapper
+// (validation, one texture and one table per port, the matrices from the union box to
+// each port's texture, the shader piece's text and uniforms). Knows nothing of the passes.
+#include "vtkPreIntegrationMultiVolume.h"
+
+#include "vtkAbstractMapper.h"
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMultiVolume.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPreIntegratedVolumeMapper.h"
+#include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationMultiVolumeFS.h"
+#include "vtkPreIntegrationTable.h"
+#include "vtkPreIntegrationTableTextures.h"
+#include "vtkPreIntegrationVolumeTexture.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTimeStamp.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace
+{
+// The property a vtkVolume holds, without vtkVolume::GetProperty's side effect of making a
+// default one (a volume without property is an error here).
+struct VolumePropertyAccess : public vtkVolume
+{
+  static vtkVolumeProperty* Peek(vtkVolume* volume)
+  {
+    vtkVolumeProperty* vtkVolume::*member = &VolumePropertyAccess::Property;
+    return volume->*member;
+  }
+};
+
+// Index -> world of a port: the volume's matrix times the image's index -> physical.
+void IndexToWorld(const vtkPreIntegrationMultiVolume::Port& p, vtkMatrix4x4* out)
+{
+  vtkMatrix4x4::Multiply4x4(p.Volume->GetMatrix(), p.Image->GetIndexToPhysicalMatrix(), out);
+}
+
+// The port's box in index space (as the single volume's, SetupBox) and the texture offset.
+void IndexBox(const vtkPreIntegrationMultiVolume::Port& p, double lo[3], double hi[3],
+  double offset[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    const int e0 = p.Extent[2 * k], e1 = p.Extent[2 * k + 1];
+    const bool thick = e1 > e0;
+    lo[k] = thick ? e0 : e0 - 0.5;
+    hi[k] = thick ? e1 : e0 + 0.5;
+    offset[k] = (thick && p.Cells) ? 0.0 : 0.5;
+  }
+}
+}
+
+struct vtkPreIntegrationMultiVolume::State
+{
+  vtkPreIntegrationVolumeTexture Volume;
+  vtkNew<vtkPreIntegrationTable> Table;
+  vtkNew<vtkImageData> RangeProxy; // two points [lo, hi] in the texture's type
+  vtkPreIntegrationTableTextures Tables;
+  const vtkPreIntegrationTableTextures::Entry* Entry = nullptr;
+  vtkDataArray* UploadedArray = nullptr;
+  int UploadedSize[3] = { 0, 0, 0 };
+  bool UploadedPromoted = false;
+  vtkTimeStamp UploadTime;
+  State() { this->Table->SetInputData(this->RangeProxy); }
+  void Release(vtkWindow* win)
+  {
+    this->Volume.ReleaseGraphicsResources(win);
+    this->Tables.ReleaseGraphicsResources(win);
+    this->Entry = nullptr;
+    this->UploadedArray = nullptr;
+  }
+  void Drop()
+  {
+    this->Volume.Drop();
+    this->Tables.Drop();
+    this->Entry = nullptr;
+    this->UploadedArray = nullptr;
+  }
+  // The table filter's range input: the texture's type and range (as the single volume's).
+  void UpdateRange()
+  {
+    const double* r = this->Volume.GetScalarRange();
+    const bool flat = !(r[1] > r[0]);
+    const int type = flat ? VTK_FLOAT : this->Volume.GetScalarType();
+    const double lo = flat ? r[0] - 0.5 : r[0];
+    const double hi = flat ? r[1] + 0.5 : r[1];
+    vtkDataArray* old = this->RangeProxy->GetPointData()->GetScalars();
+    if (!old || old->GetDataType() != type || old->GetTuple1(0) != lo || old->GetTuple1(1) != hi)
+    {
+      vtkSmartPointer<vtkDataArray> values;
+      values.TakeReference(vtkDataArray::CreateDataArray(type));
+      values->SetNumberOfTuples(2);
+      values->SetTuple1(0, lo);
+      values->SetTuple1(1, hi);
+      this->RangeProxy->SetDimensions(2, 1, 1);
+      this->RangeProxy->GetPointData()->SetScalars(values);
+      this->RangeProxy->Modified();
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationMultiVolume::vtkPreIntegrationMultiVolume() = default;
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationMultiVolume::~vtkPreIntegrationMultiVolume() = default;
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationMultiVolume::Validate(vtkPreIntegratedVolumeMapper* self,
+  vtkOpenGLRenderWindow* win, vtkMultiVolume* mv, const std::vector<int>& ports,
+  const Selection& sel, std::string& error)
+{
+  this->Ports.clear();
+  std::vector<int> sorted(ports);
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  // The state of ports no longer there is freed now (memory bounded as ports change).
+  for (auto it = this->States.begin(); it != this->States.end();)
+  {
+    if (std::find(sorted.begin(), sorted.end(), it->first) == sorted.end())
+    {
+      it->second->Release(win);
+      it = this->States.erase(it);
+    }
+    else
+    {
+      ++it;
+    }
+  }
+  for (const int port : sorted)
+  {
+    std::ostringstream where;
+    where << "port " << port << " of the vtkMultiVolume: ";
+    Port p;
+    p.Index = port;
+    if (port >= self->GetNumberOfInputPorts() || self->GetNumberOfInputConnections(port) < 1)
+    {
+      error = where.str() + "no input connection";
+      return false;
+    }
+    if (vtkAlgorithm* producer = self->GetInputAlgorithm(port, 0))
+    {
+      producer->Update();
+    }
+    p.Image = vtkImageData::SafeDownCast(self->GetInputDataObject(port, 0));
+    if (!p.Image)
+    {
+      error = where.str() + "the input is not a vtkImageData";
+      return false;
+    }
+    int cellFlag = 0;
+    p.Scalars = vtkAbstractMapper::GetScalars(
+      p.Image, sel.ScalarMode, sel.ArrayAccessMode, sel.ArrayId, sel.ArrayName, cellFlag);
+    if (!p.Scalars || (cellFlag != 0 && cellFlag != 1))
+    {
+      error = where.str() + "the input has no scalars to render (point or cell data)";
+      return false;
+    }
+    if (p.Scalars->GetNumberOfComponents() != 1)
+    {
+      error = where.str() + "the scalars have " +
+        std::to_string(p.Scalars->GetNumberOfComponents()) +
+        " components; a port of a vtkMultiVolume renders one (as in VTK 9.1)";
+      return false;
+    }
+    p.Cells = cellFlag == 1;
+    p.Image->GetExtent(p.Extent);
+    vtkIdType count = 1;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int n = p.Extent[2 * k + 1] - p.Extent[2 * k] + 1;
+      if (n < 1)
+      {
+        error = where.str() + "the input is empty";
+        return false;
+      }
+      p.TextureSize[k] = p.Cells ? std::max(n - 1, 1) : n;
+      count *= p.TextureSize[k];
+    }
+    if (p.Scalars->GetNumberOfTuples() != count)
+    {
+      error = where.str() + "the scalars do not match the image extent";
+      return false;
+    }
+    p.Volume = mv->GetVolume(port);
+    if (!p.Volume)
+    {
+      error = where.str() + "no vtkVolume is set on it (SetVolume(volume, port))";
+      return false;
+    }
+    p.Property = VolumePropertyAccess::Peek(p.Volume);
+    if (!p.Property)
+    {
+      error = where.str() + "its vtkVolume has no property (SetProperty)";
+      return false;
+    }
+    vtkPiecewiseFunction* opacity = p.Property->GetScalarOpacity(0);
+    if (!opacity || opacity->GetSize() == 0)
+    {
+      error = where.str() + "the volume property has no scalar opacity points";
+      return false;
+    }
+    this->Ports.push_back(p);
+    if (!this->States[port])
+    {
+      this->States[port].reset(new State);
+    }
+  }
+  if (this->Ports.empty())
+  {
+    error = "the vtkMultiVolume's mapper has no input port connected";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationMultiVolume::Update(vtkOpenGLRenderWindow* win, bool promote,
+  vtkPreIntegrationTable* proto, double distance, int& uploads, int& tableUploads,
+  std::string& error)
+{
+  const int maxAxis = vtkTextureObject::GetMaximumTextureSize3D(win);
+  for (Port& p : this->Ports)
+  {
+    State& s = *this->States[p.Index];
+    const bool resident = s.Volume.GetTexture() && s.Volume.GetTexture()->GetHandle();
+    if (!resident || s.UploadedArray != p.Scalars ||
+      p.Scalars->GetMTime() > s.UploadTime.GetMTime() ||
+      !std::equal(p.TextureSize, p.TextureSize + 3, s.UploadedSize) ||
+      s.UploadedPromoted != promote)
+    {
+      s.Release(win); // nothing of the last upload is kept
+      if (maxAxis > 0 && *std::max_element(p.TextureSize, p.TextureSize + 3) > maxAxis)
+      {
+        error = "the volume of port " + std::to_string(p.Index) +
+          " exceeds the 3D texture size limit (" + std::to_string(maxAxis) +
+          "); a vtkMultiVolume's volumes are not drawn in bricks yet";
+        return false;
+      }
+      bool converted = false;
+      if (!s.Volume.Upload(win, p.Scalars, p.TextureSize, promote, error, converted))
+      {
+        error = "port " + std::to_string(p.Index) + ": " + error;
+        return false;
+      }
+      s.UploadedArray = p.Scalars;
+      std::copy(p.TextureSize, p.TextureSize + 3, s.UploadedSize);
+      s.UploadedPromoted = promote;
+      s.UploadTime.Modified();
+      s.UpdateRange();
+      ++uploads;
+    }
+    // The table: this port's property, the mapper's table settings.
+    vtkPreIntegrationTable* table = s.Table;
+    if (table->GetVolumeProperty() != p.Property)
+    {
+      table->SetVolumeProperty(p.Property);
+    }
+    table->SetMethod(proto->GetMethod());
+    table->SetTableSize(proto->GetTableSize());
+    table->SetUseInputScalarRange(proto->GetUseInputScalarRange());
+    table->SetScalarRange(proto->GetScalarRange());
+    table->SetTransparencyFloor(1e-30);
+    bool uploaded = false;
+    s.Entry = s.Tables.Get(win, table, 0, distance, uploaded, error);
+    if (!s.Entry)
+    {
+      error = "port " + std::to_string(p.Index) + ": " + error;
+      return false;
+    }
+    tableUploads += uploaded ? 1 : 0;
+    // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
+    const double n = s.Entry->Size;
+    const double width = s.Entry->Range[1] - s.Entry->Range[0];
+    p.ScaleBias[0] = static_cast<float>(s.Volume.GetValueScale() * (n - 1) / (n * width));
+    p.ScaleBias[1] = static_cast<float>(-s.Entry->Range[0] * (n - 1) / (n * width) + 0.5 / n);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::GetWorldBounds(double bounds[6]) const
+{
+  vtkMath::UninitializeBounds(bounds);
+  bool first = true;
+  for (const Port& p : this->Ports)
+  {
+    vtkNew<vtkMatrix4x4> indexToWorld;
+    IndexToWorld(p, indexToWorld);
+    double lo[3], hi[3], offset[3];
+    IndexBox(p, lo, hi, offset);
+    for (int c = 0; c < 8; ++c)
+    {
+      const double q[4] = { (c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1],
+        (c & 4) ? hi[2] : lo[2], 1.0 };
+      double w[4];
+      indexToWorld->MultiplyPoint(q, w);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double x = w[k] / w[3];
+        bounds[2 * k] = first ? x : std::min(bounds[2 * k], x);
+        bounds[2 * k + 1] = first ? x : std::max(bounds[2 * k + 1], x);
+      }
+      first = false;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkPreIntegrationMultiVolume::GetSmallestVoxel() const
+{
+  double d = 0.0;
+  for (const Port& p : this->Ports)
+  {
+    vtkNew<vtkMatrix4x4> indexToWorld;
+    IndexToWorld(p, indexToWorld);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (p.Extent[2 * k + 1] > p.Extent[2 * k])
+      {
+        const double col[3] = { indexToWorld->GetElement(0, k), indexToWorld->GetElement(1, k),
+          indexToWorld->GetElement(2, k) };
+        const double len = vtkMath::Norm(col);
+        d = len > 0.0 && (d == 0.0 || len < d) ? len : d;
+      }
+    }
+  }
+  return d;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::SetMatrices(vtkMatrix4x4* unionTexToWorld)
+{
+  for (Port& p : this->Ports)
+  {
+    vtkNew<vtkMatrix4x4> indexToWorld, worldToIndex, indexToTex, unionToIndex, unionToTex;
+    IndexToWorld(p, indexToWorld);
+    vtkMatrix4x4::Invert(indexToWorld, worldToIndex);
+    double lo[3], hi[3], offset[3];
+    IndexBox(p, lo, hi, offset);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double n = p.TextureSize[k];
+      const double e0 = p.Extent[2 * k];
+      indexToTex->SetElement(k, k, 1.0 / n);
+      indexToTex->SetElement(k, 3, (offset[k] - e0) / n);
+      p.BoxLo[k] = static_cast<float>((lo[k] - e0 + offset[k]) / n);
+      p.BoxHi[k] = static_cast<float>((hi[k] - e0 + offset[k]) / n);
+    }
+    vtkMatrix4x4::Multiply4x4(worldToIndex, unionTexToWorld, unionToIndex);
+    vtkMatrix4x4::Multiply4x4(indexToTex, unionToIndex, unionToTex);
+    vtkPreIntegrationToColumnMajor(unionToTex, p.ToTexture);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::Activate()
+{
+  for (const Port& p : this->Ports)
+  {
+    State& s = *this->States[p.Index];
+    vtkTextureObject* tex = s.Volume.GetTexture();
+    const int filter = p.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+      ? vtkTextureObject::Nearest
+      : vtkTextureObject::Linear;
+    tex->SetMinificationFilter(filter);
+    tex->SetMagnificationFilter(filter);
+    tex->Activate();
+    s.Entry->Texture->Activate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::Deactivate()
+{
+  for (const Port& p : this->Ports)
+  {
+    State& s = *this->States[p.Index];
+    s.Entry->Texture->Deactivate();
+    s.Volume.GetTexture()->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::SetUniforms(vtkShaderProgram* program) const
+{
+  const int n = static_cast<int>(this->Ports.size());
+  std::vector<float> toTex(16 * n), lo(3 * n), hi(3 * n), sb(2 * n);
+  for (int i = 0; i < n; ++i)
+  {
+    const Port& p = this->Ports[i];
+    const State& s = *this->States.at(p.Index);
+    const std::string k = std::to_string(i);
+    program->SetUniformi(("mvVolumeTex" + k).c_str(), s.Volume.GetTexture()->GetTextureUnit());
+    program->SetUniformi(("mvTableTex" + k).c_str(), s.Entry->Texture->GetTextureUnit());
+    std::copy(p.ToTexture, p.ToTexture + 16, toTex.begin() + 16 * i);
+    std::copy(p.BoxLo, p.BoxLo + 3, lo.begin() + 3 * i);
+    std::copy(p.BoxHi, p.BoxHi + 3, hi.begin() + 3 * i);
+    std::copy(p.ScaleBias, p.ScaleBias + 2, sb.begin() + 2 * i);
+  }
+  program->SetUniformMatrix4x4v("mvToTexture", n, toTex.data());
+  program->SetUniform3fv("mvBoxLo", n, lo.data());
+  program->SetUniform3fv("mvBoxHi", n, hi.data());
+  program->SetUniform2fv("mvScaleBias", n, sb.data());
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPreIntegrationMultiVolume::Declarations(int n)
+{
+  // The per-port part once per port (@I@ its index), and the calls of each port's mvAdd.
+  std::string s = vtkPreIntegrationMultiVolumeFS;
+  const std::string begin = "//VTK::PreIntegration::MultiVolume::PerPort::Begin";
+  const std::string end = "//VTK::PreIntegration::MultiVolume::PerPort::End";
+  const size_t b = s.find(begin);
+  const size_t e = s.find(end);
+  const std::string part = s.substr(b + begin.size(), e - b - begin.size());
+  std::string parts, calls;
+  for (int i = 0; i < n; ++i)
+  {
+    std::string one = part;
+    const std::string k = std::to_string(i);
+    for (size_t at = one.find("@I@"); at != std::string::npos; at = one.find("@I@", at))
+    {
+      one.replace(at, 3, k);
+    }
+    parts += one;
+    calls += "    mvAdd" + k + "(a[" + k + "], d[" + k + "], r[" + k + "], s0, s1, perT, tPrev[" +
+      k + "], uPrev[" + k + "], depth, colour);\n";
+  }
+  s = s.substr(0, b) + parts + s.substr(e + end.size());
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Add", calls);
+  return s;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegrationMultiVolume::GetVolumeMemorySize() const
+{
+  vtkIdType bytes = 0;
+  for (const auto& it : this->States)
+  {
+    bytes += it.second->Volume.GetMemorySize();
+  }
+  return bytes;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPreIntegrationMultiVolume::GetTableMemorySize() const
+{
+  vtkIdType bytes = 0;
+  for (const auto& it : this->States)
+  {
+    bytes += it.second->Tables.GetMemorySize();
+  }
+  return bytes;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::Release(vtkWindow* win)
+{
+  for (auto& it : this->States)
+  {
+    it.second->Release(win);
+  }
+  this->States.clear();
+  this->Ports.clear();
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::Drop()
+{
+  for (auto& it : this->States)
+  {
+    it.second->Drop();
+  }
+  this->States.clear();
+  this->Ports.clear();
+}

@@ -1,0 +1,125 @@
+/**
+ * @class   vtkPreIntegrationMultiVolume
+ * @brief   The per-port state of vtkPreIntegratedVolumeMapper with a vtkMultiVolume
+ *          (private helper): each port's validated input, volume texture, table, matrices.
+ *
+ * VTK 9.1's rule (vtkOpenGLGPUVolumeRayCastMapper, ShadingMultipleInputs): the ports' data
+ * drawn along the same rays through the union of their boxes, each with the vtkVolume
+ * registered on its port in the vtkMultiVolume (its property, matrix, transfer functions,
+ * unit distance, scalar range), one component per port, composite only. Here every port has
+ * its own 3D texture and pre-integration table; the slabs of one lattice through the union
+ * box are cut per port at its own box, and the ports' slabs combine as media sharing space
+ * (docs/mapper.md "Intersecting volumes"): optical depths add, colours weighted by them.
+ *
+ * Knows the GL objects it owns and the uniforms and shader text of its piece; nothing of the
+ * passes, the accumulation target or the slicing.
+ */
+#ifndef vtkPreIntegrationMultiVolume_h
+#define vtkPreIntegrationMultiVolume_h
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkMultiVolume;
+class vtkOpenGLRenderWindow;
+class vtkPreIntegratedVolumeMapper;
+class vtkPreIntegrationTable;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkVolume;
+class vtkVolumeProperty;
+class vtkWindow;
+
+class vtkPreIntegrationMultiVolume
+{
+public:
+  vtkPreIntegrationMultiVolume();
+  ~vtkPreIntegrationMultiVolume();
+
+  /** One port's input and the frame's matrices for it. */
+  struct Port
+  {
+    int Index = 0; // the mapper's input port
+    vtkVolume* Volume = nullptr;
+    vtkImageData* Image = nullptr;
+    vtkDataArray* Scalars = nullptr;
+    vtkVolumeProperty* Property = nullptr;
+    bool Cells = false;
+    int Extent[6] = { 0, 0, 0, 0, 0, 0 };
+    int TextureSize[3] = { 1, 1, 1 };
+    float ToTexture[16];   // union-box texture -> this port's texture coordinates (GL order)
+    float BoxLo[3], BoxHi[3]; // the port's box in its texture coordinates
+    float ScaleBias[2] = { 1.0f, 0.0f }; // texel value -> table coordinate
+  };
+
+  /**
+   * The mapper's ports (vtkGPUVolumeRayCastMapper::Ports) with the volumes of mv: each
+   * input updated and checked (image data, one-component scalars, a volume with a property
+   * and scalar opacity); false with error (nothing to draw) otherwise. Forgets the state of
+   * the ports no longer there (released in win).
+   */
+  struct Selection // the mapper's scalar selection (vtkAbstractMapper::GetScalars)
+  {
+    int ScalarMode = 0;
+    int ArrayAccessMode = 0;
+    int ArrayId = -1;
+    const char* ArrayName = nullptr;
+  };
+  bool Validate(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    vtkMultiVolume* mv, const std::vector<int>& ports, const Selection& sel, std::string& error);
+  /** The ports validated, in port order. */
+  std::vector<Port>& GetPorts() { return this->Ports; }
+  const std::vector<Port>& GetPorts() const { return this->Ports; }
+
+  /**
+   * Uploads the ports' textures that changed (uploads counts them) and makes their tables
+   * for slabs of distance (pre-integrated), the table filter settings of proto; false with
+   * error on failure.
+   */
+  bool Update(vtkOpenGLRenderWindow* win, bool promote8Bit, vtkPreIntegrationTable* proto,
+    double distance, int& uploads, int& tableUploads, std::string& error);
+
+  /** The union of the ports' boxes in world coordinates (after Validate). */
+  void GetWorldBounds(double bounds[6]) const;
+  /** The smallest voxel edge of the ports in world units (0 for none). */
+  double GetSmallestVoxel() const;
+  /** Sets each port's ToTexture from the union box's texture -> world matrix. */
+  void SetMatrices(vtkMatrix4x4* unionTexToWorld);
+
+  /** Binds the textures (one unit each) / frees their units. */
+  void Activate();
+  void Deactivate();
+  /** The piece's uniforms. */
+  void SetUniforms(vtkShaderProgram* program) const;
+  /** The fragment shader's declarations for n ports (the piece, its per-port part n times). */
+  static std::string Declarations(int n);
+  /** Texture units the piece needs for n ports. */
+  static int TextureUnits(int n) { return 2 * n; }
+
+  /** Bytes of the ports' volume textures, and of their tables. */
+  vtkIdType GetVolumeMemorySize() const;
+  vtkIdType GetTableMemorySize() const;
+  /** Frees every port's GL objects (win current) / forgets them without a GL call. */
+  void Release(vtkWindow* win);
+  void Drop();
+
+private:
+  vtkPreIntegrationMultiVolume(const vtkPreIntegrationMultiVolume&) = delete;
+  void operator=(const vtkPreIntegrationMultiVolume&) = delete;
+
+  struct State; // a port's texture, table filter and table textures, kept between frames
+  std::map<int, std::unique_ptr<State>> States;
+  std::vector<Port> Ports;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPreIntegrationMultiVolume.h
