@@ -206,6 +206,16 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::SetInputConnection(int port, vtkAlgorithmOutput* input)
+{
+  this->Superclass::SetInputConnection(port, input);
+  if (!input)
+  {
+    this->RemovePortInternal(port);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::RenderMultiVolume(
   vtkRenderer* ren, vtkOpenGLRenderWindow* win, vtkMultiVolume* multi)
 {

@@ -571,6 +571,14 @@ public:
    */
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
+  /// As vtkGPUVolumeRayCastMapper's (the port joins the inputs of a vtkMultiVolume), but a
+  /// port set to nullptr leaves them (VTK 9.1 would dereference its missing data).
+  void SetInputConnection(int port, vtkAlgorithmOutput* input) override;
+  void SetInputConnection(vtkAlgorithmOutput* input) override
+  {
+    this->SetInputConnection(0, input);
+  }
+
 protected:
   vtkPreIntegratedVolumeMapper();
   ~vtkPreIntegratedVolumeMapper() override;

@@ -233,6 +233,22 @@ def overlap_scene(spp, slant):
         check(err <= 2.0 / 255, "opaque geometry inside the overlap ends the rays: %s vs %s, "
               "error %.2f/255" % (np.round(got, 4), np.round(exp, 4), err * 255))
         s.renderer.RemoveActor(actor)
+        # The camera inside B (perspective): the central ray from the near plane on.
+        cam.SetParallelProjection(False)
+        cam.SetPosition(8, 8, 12)
+        cam.SetFocalPoint(8, 8, 0)
+        cam.SetViewAngle(30)
+        near = 0.05
+        cam.SetClippingRange(near, 50)
+        img = s.render()
+        got = img[img.shape[0] // 2 - 1:img.shape[0] // 2 + 1,
+                  img.shape[1] // 2 - 1:img.shape[1] // 2 + 1].reshape(-1, 3).mean(0) / 255.0
+        exp = analytic([((0, sig_b), ((1, 0, 0), (0, 1, 0)), 2 - near),
+                        ((sig_a, sig_b), ((1, 0, 0), (0, 1, 0)), 5),
+                        ((sig_a, 0), ((1, 0, 0), (0, 1, 0)), 5)])
+        err = float(np.abs(got - exp).max())
+        check(err <= 2.0 / 255, "the camera inside the union (in B): %s vs %s, error %.2f/255"
+              % (np.round(got, 4), np.round(exp, 4), err * 255))
     check(m.GetGLErrorCount() == 0, "no GL error (analytic scene)")
     return s
 
@@ -435,6 +451,18 @@ def test_bad_input():
         v = vtk.vtkVolume()
         s.multi.SetVolume(v, 1)
     bad("a volume without property", lambda: (good(), no_property), "has no property")
+
+    def disconnected(s):
+        s.mapper.SetInputConnection(1, None)  # port 1 leaves the inputs
+    m = Mapper()
+    s = MultiScene(m, fused_items())
+    disconnected(s)
+    camera(s)
+    errors = Errors(m)
+    img = s.render()
+    check(m.GetInputCount() == 1 and float(img.max()) > 0 and m.GetGLErrorCount() == 0,
+          "a port set to None leaves the inputs (%d left), the others drawn%s"
+          % (m.GetInputCount(), "" if not errors.errors else ": " + errors.errors[-1]))
 
 
 def main():
