@@ -35,6 +35,7 @@ vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   TestPreIntegratedVolumeMapperEquivalences.cxx
   TestPreIntegratedVolumeMapperGeometry.cxx
   TestPreIntegratedVolumeMapperMemory.cxx
+  TestPreIntegratedVolumeMapperMultiVolume.cxx
   TestPreIntegratedVolumeMapperWindowLifetime.cxx
   TestPreIntegratedVolumeMapperResources.cxx
   TestPreIntegratedVolumeMapperReuse.cxx
