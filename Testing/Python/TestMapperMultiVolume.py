@@ -367,6 +367,13 @@ def test_add_remove():
     again = s.render()
     p = R.psnr(again, first)
     check(p >= 60.0, "port 1 added back: the first picture again (%.2f dB)" % p)
+    # Port 0 removed: vtkMultiVolume renders nothing without port 0 (its
+    # RenderVolumetricGeometry asks the mapper's port 0), as with VTK's mapper; no crash.
+    s.mapper.RemoveInputConnection(0, 0)
+    s.multi.RemoveVolume(0)
+    none = s.render()
+    check(float(none.max()) == 0 and s.mapper.GetGLErrorCount() == 0,
+          "port 0 removed: nothing drawn (vtkMultiVolume needs port 0), no GL error")
     s.mapper.ReleaseGraphicsResources(s.window)
     check(s.mapper.GetVolumeTextureMemorySize() == 0 and s.mapper.GetTableTextureMemorySize() == 0,
           "ReleaseGraphicsResources frees every port's textures")
