@@ -3,9 +3,9 @@
 // their boxes (matrices, spacing, clipping planes, viewport), and its draw: one lattice of
 // slabs through the union box, every port's volume in each slab (the shader piece
 // vtkPreIntegrationMultiVolumeFS.glsl), composited front to back into the float target
-// with early ray termination and opaque depth as for one volume. What VTK 9.1's multi-volume
-// ray cast does not do (other blend modes) or this one does not yet (shading, gradient
-// opacity, cropping, masks, bricks, empty-space skipping) is warned once or refused.
+// with early ray termination and opaque depth as for one volume, each port lit in its own
+// frame. What VTK 9.1's multi-volume ray cast does not do (other blend modes) or this one
+// does not yet (cropping, masks, bricks, empty-space skipping) is warned once or refused.
 #include "vtkPreIntegratedVolumeMapperInternals.h"
 
 #include "vtkMath.h"
@@ -50,16 +50,6 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::RenderMultiVolume(
     vtkErrorWithObjectMacro(self, "Cannot render the vtkMultiVolume: " << error << ".");
     return;
   }
-  const int n = static_cast<int>(this->Multi.GetPorts().size());
-  GLint units = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-  if (vtkPreIntegrationMultiVolume::TextureUnits(n) + 2 > units)
-  {
-    vtkErrorWithObjectMacro(self, "Cannot render the vtkMultiVolume: its " << n
-        << " ports need " << vtkPreIntegrationMultiVolume::TextureUnits(n) + 2
-        << " texture units, the context has " << units << ".");
-    return;
-  }
   // VTK 9.1 composites several inputs only; what is not done for them yet is said once.
   if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
@@ -71,13 +61,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::RenderMultiVolume(
     this->WarnOnce(self, "A vtkMultiVolume is rendered pre-integrated only; "
                          "PostClassification is not applied to it.");
   }
-  for (const auto& p : this->Multi.GetPorts())
+  if (self->SlabLighting == FrontWeightedLighting)
   {
-    if (p.Property->GetShade(0) || vtkPreIntegrationShading::HasEffectiveGradientOpacity(p.Property))
-    {
-      this->WarnOnce(self, "Shading and gradient opacity are not applied to a vtkMultiVolume "
-                           "yet: its volumes are rendered unshaded.");
-    }
+    this->WarnOnce(self, "A vtkMultiVolume's ports are lit with AveragedLighting "
+                         "(FrontWeightedLighting is not applied to several ports).");
   }
   if (self->Cropping || self->MaskInput)
   {
@@ -102,6 +89,22 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::RenderMultiVolume(
   if (!ok)
   {
     vtkErrorWithObjectMacro(self, "Cannot render the vtkMultiVolume: " << error << ".");
+    return;
+  }
+  // Each port lit in its own frame (its gradients, material, gradient opacity; the
+  // renderer's lights), then the texture units all of it needs.
+  if (!this->Multi.PrepareShading(self, win, ren, frame, error))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot shade the vtkMultiVolume: " << error << ".");
+    return;
+  }
+  GLint units = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+  if (this->Multi.TextureUnits() + 2 > units)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot render the vtkMultiVolume: its "
+        << this->Multi.GetPorts().size() << " ports need " << this->Multi.TextureUnits() + 2
+        << " texture units, the context has " << units << ".");
     return;
   }
   self->LastUsedRenderMode = GPURenderMode;

@@ -16,6 +16,8 @@
 #include "vtkPreIntegratedVolumeMapper.h"
 #include "vtkPreIntegrationFrame.h"
 #include "vtkPreIntegrationMultiVolumeFS.h"
+#include "vtkPreIntegrationShading.h"
+#include "vtkPreIntegrationShadingFS.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkPreIntegrationTableTextures.h"
 #include "vtkPreIntegrationVolumeTexture.h"
@@ -23,9 +25,11 @@
 #include "vtkTextureObject.h"
 #include "vtkTimeStamp.h"
 #include "vtkVolume.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <regex>
 #include <sstream>
 
 namespace
@@ -68,6 +72,7 @@ struct vtkPreIntegrationMultiVolume::State
   vtkNew<vtkPreIntegrationTable> Table;
   vtkNew<vtkImageData> RangeProxy; // two points [lo, hi] in the texture's type
   vtkPreIntegrationTableTextures Tables;
+  vtkPreIntegrationShading Shading; // in the port's own frame
   const vtkPreIntegrationTableTextures::Entry* Entry = nullptr;
   vtkDataArray* UploadedArray = nullptr;
   int UploadedSize[3] = { 0, 0, 0 };
@@ -78,6 +83,7 @@ struct vtkPreIntegrationMultiVolume::State
   {
     this->Volume.ReleaseGraphicsResources(win);
     this->Tables.ReleaseGraphicsResources(win);
+    this->Shading.ReleaseGraphicsResources(win);
     this->Entry = nullptr;
     this->UploadedArray = nullptr;
   }
@@ -85,6 +91,7 @@ struct vtkPreIntegrationMultiVolume::State
   {
     this->Volume.Drop();
     this->Tables.Drop();
+    this->Shading.Drop();
     this->Entry = nullptr;
     this->UploadedArray = nullptr;
   }
@@ -272,7 +279,9 @@ bool vtkPreIntegrationMultiVolume::Update(vtkOpenGLRenderWindow* win, bool promo
     table->SetTableSize(proto->GetTableSize());
     table->SetUseInputScalarRange(proto->GetUseInputScalarRange());
     table->SetScalarRange(proto->GetScalarRange());
-    table->SetTransparencyFloor(1e-30);
+    // (a gradient opacity scales the extinction: the single volume's floor, Render)
+    table->SetTransparencyFloor(
+      vtkPreIntegrationShading::HasEffectiveGradientOpacity(p.Property) ? 1e-7 : 1e-30);
     bool uploaded = false;
     s.Entry = s.Tables.Get(win, table, 0, distance, uploaded, error);
     if (!s.Entry)
@@ -343,6 +352,7 @@ double vtkPreIntegrationMultiVolume::GetSmallestVoxel() const
 //------------------------------------------------------------------------------
 void vtkPreIntegrationMultiVolume::SetMatrices(vtkMatrix4x4* unionTexToWorld)
 {
+  this->UnionTexToWorld->DeepCopy(unionTexToWorld);
   for (Port& p : this->Ports)
   {
     vtkNew<vtkMatrix4x4> indexToWorld, worldToIndex, indexToTex, unionToIndex, unionToTex;
@@ -379,6 +389,10 @@ void vtkPreIntegrationMultiVolume::Activate()
     tex->SetMagnificationFilter(filter);
     tex->Activate();
     s.Entry->Texture->Activate();
+    if (p.Shade || p.GradientOpacity)
+    {
+      s.Shading.Activate();
+    }
   }
 }
 
@@ -388,6 +402,7 @@ void vtkPreIntegrationMultiVolume::Deactivate()
   for (const Port& p : this->Ports)
   {
     State& s = *this->States[p.Index];
+    s.Shading.Deactivate();
     s.Entry->Texture->Deactivate();
     s.Volume.GetTexture()->Deactivate();
   }
@@ -409,6 +424,10 @@ void vtkPreIntegrationMultiVolume::SetUniforms(vtkShaderProgram* program) const
     std::copy(p.BoxLo, p.BoxLo + 3, lo.begin() + 3 * i);
     std::copy(p.BoxHi, p.BoxHi + 3, hi.begin() + 3 * i);
     std::copy(p.ScaleBias, p.ScaleBias + 2, sb.begin() + 2 * i);
+    if (p.Shade || p.GradientOpacity)
+    {
+      s.Shading.SetUniforms(program, "_" + k);
+    }
   }
   program->SetUniformMatrix4x4v("mvToTexture", n, toTex.data());
   program->SetUniform3fv("mvBoxLo", n, lo.data());
@@ -417,29 +436,173 @@ void vtkPreIntegrationMultiVolume::SetUniforms(vtkShaderProgram* program) const
 }
 
 //------------------------------------------------------------------------------
-std::string vtkPreIntegrationMultiVolume::Declarations(int n)
+bool vtkPreIntegrationMultiVolume::PrepareShading(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  vtkRenderer* ren, const vtkPreIntegrationFrame& frame, std::string& error)
 {
-  // The per-port part once per port (@I@ its index), and the calls of each port's mvAdd.
-  std::string s = vtkPreIntegrationMultiVolumeFS;
-  const std::string begin = "//VTK::PreIntegration::MultiVolume::PerPort::Begin";
-  const std::string end = "//VTK::PreIntegration::MultiVolume::PerPort::End";
+  // world -> eye from the union frame (its index space is the union box's texture space).
+  vtkNew<vtkMatrix4x4> texToWorldInv, worldToEye;
+  vtkMatrix4x4::Invert(this->UnionTexToWorld, texToWorldInv);
+  vtkMatrix4x4::Multiply4x4(frame.IndexToEye, texToWorldInv, worldToEye);
+  for (Port& p : this->Ports)
+  {
+    State& s = *this->States[p.Index];
+    // The port's own frame: its index space and texture coordinates.
+    vtkPreIntegrationFrame own = frame;
+    vtkNew<vtkMatrix4x4> indexToWorld, indexToEye, eyeToIndex, indexToTex, eyeToTex;
+    IndexToWorld(p, indexToWorld);
+    vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
+    own.IndexToEye->DeepCopy(indexToEye);
+    double lo[3], hi[3], offset[3];
+    IndexBox(p, lo, hi, offset);
+    for (int k = 0; k < 3; ++k)
+    {
+      indexToTex->SetElement(k, k, 1.0 / p.TextureSize[k]);
+      indexToTex->SetElement(k, 3, (offset[k] - p.Extent[2 * k]) / p.TextureSize[k]);
+      own.BoxLo[k] = p.BoxLo[k];
+      own.BoxHi[k] = p.BoxHi[k];
+    }
+    vtkMatrix4x4::Invert(indexToEye, eyeToIndex);
+    vtkMatrix4x4::Multiply4x4(indexToTex, eyeToIndex, eyeToTex);
+    vtkPreIntegrationToColumnMajor(eyeToTex, own.EyeToTexture);
+    vtkPreIntegrationInputInfo info;
+    info.Image = p.Image;
+    info.Scalars = p.Scalars;
+    info.Cells = p.Cells;
+    std::copy(p.Extent, p.Extent + 6, info.Extent);
+    std::copy(p.TextureSize, p.TextureSize + 3, info.TextureSize);
+    info.Property = p.Property;
+    info.BlendMode = 0; // composite
+    if (!s.Shading.Prepare(owner, win, ren, info, own, s.Volume.GetScalarRange(), error))
+    {
+      error = "port " + std::to_string(p.Index) + ": " + error;
+      return false;
+    }
+    p.Shade = s.Shading.GetShade();
+    p.GradientOpacity = s.Shading.GetGradientOpacity();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::Configure(vtkPreIntegrationSlabShaders::Variant& v) const
+{
+  v.Volumes = static_cast<int>(this->Ports.size());
+  v.VolumeShade = v.VolumeGradientOpacity = 0;
+  for (int i = 0; i < v.Volumes; ++i)
+  {
+    const Port& p = this->Ports[i];
+    if (p.Shade || p.GradientOpacity)
+    {
+      // The lights are the renderer's: the same for every port lit.
+      vtkPreIntegrationSlabShaders::Variant lit;
+      this->States.at(p.Index)->Shading.Configure(lit);
+      v.LightModel = lit.LightModel;
+      v.NumberOfLights = lit.NumberOfLights;
+      v.TwoSided = lit.TwoSided;
+    }
+    v.VolumeShade |= p.Shade ? 1 << i : 0;
+    v.VolumeGradientOpacity |= p.GradientOpacity ? 1 << i : 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegrationMultiVolume::TextureUnits() const
+{
+  int units = 0;
+  for (const Port& p : this->Ports)
+  {
+    units += 2 + (p.Shade || p.GradientOpacity ? 1 : 0) + (p.GradientOpacity ? 1 : 0);
+  }
+  return units;
+}
+
+namespace
+{
+// The text between begin and end tags of the piece (tags removed from s).
+std::string TakePart(std::string& s, const std::string& tag)
+{
+  const std::string begin = "//VTK::PreIntegration::MultiVolume::" + tag + "::Begin";
+  const std::string end = "//VTK::PreIntegration::MultiVolume::" + tag + "::End";
   const size_t b = s.find(begin);
   const size_t e = s.find(end);
-  const std::string part = s.substr(b + begin.size(), e - b - begin.size());
-  std::string parts, calls;
-  for (int i = 0; i < n; ++i)
+  std::string part = s.substr(b + begin.size(), e - b - begin.size());
+  s = s.substr(0, b) + s.substr(e + end.size());
+  return part;
+}
+
+std::string ForPort(std::string part, int i)
+{
+  const std::string k = std::to_string(i);
+  for (size_t at = part.find("@I@"); at != std::string::npos; at = part.find("@I@", at))
   {
-    std::string one = part;
-    const std::string k = std::to_string(i);
-    for (size_t at = one.find("@I@"); at != std::string::npos; at = one.find("@I@", at))
-    {
-      one.replace(at, 3, k);
-    }
-    parts += one;
-    calls += "    mvAdd" + k + "(a[" + k + "], d[" + k + "], r[" + k + "], s0, s1, perT, tPrev[" +
-      k + "], uPrev[" + k + "], depth, colour);\n";
+    part.replace(at, 3, k);
   }
-  s = s.substr(0, b) + parts + s.substr(e + end.size());
+  return part;
+}
+
+// Port i's copy of the shading piece: its names suffixed _i, its box the port's, its
+// SHADE and GRADIENT_OPACITY sections on or off for this port.
+std::string ShadingForPort(int i, bool shade, bool gradientOpacity)
+{
+  std::string s = vtkPreIntegrationShadingFS;
+  const std::string k = std::to_string(i);
+  s = std::regex_replace(s, std::regex("#ifdef SHADE\\b"), shade ? "#if 1" : "#if 0");
+  s = std::regex_replace(
+    s, std::regex("#ifdef GRADIENT_OPACITY\\b"), gradientOpacity ? "#if 1" : "#if 0");
+  s = std::regex_replace(s, std::regex("\\bboxLo\\b"), "mvBoxLo[" + k + "]");
+  s = std::regex_replace(s, std::regex("\\bboxHi\\b"), "mvBoxHi[" + k + "]");
+  static const char* const names = "gradientTex|gradientToEye|textureToEye|eyeToDataset|"
+                                   "textureToDataset|cameraDataset|entryZMax|"
+                                   "gradientOpacityTex|gradientOpacityScaleBias|material|"
+                                   "lightDiffuse|lightSpecular|lightAmbient|lightDirection|"
+                                   "lightPosition|lightAttenuation|lightSpot|lightSpotAxis|"
+                                   "Lit|eyePosition|toDataset|headlightDirection|shadeAt";
+  return std::regex_replace(s, std::regex(std::string("\\b(") + names + ")\\b"), "$1_" + k);
+}
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPreIntegrationMultiVolume::Declarations(
+  const vtkPreIntegrationSlabShaders::Variant& v)
+{
+  // The per-port part once per port (@I@ its index; the lit one with the port's copy of the
+  // shading piece), and the calls of each port's mvAdd.
+  std::string s = vtkPreIntegrationMultiVolumeFS;
+  const std::string part = TakePart(s, "PerPort");
+  const std::string litPart = TakePart(s, "PerPortLit");
+  std::ostringstream defs;
+  if (v.VolumeShade | v.VolumeGradientOpacity)
+  {
+    defs << "#define LIGHT_MODEL " << v.LightModel << "\n"
+         << "#define NUMBER_OF_LIGHTS " << std::max(v.NumberOfLights, 1) << "\n";
+    if (v.TwoSided)
+    {
+      defs << "#define TWO_SIDED\n";
+    }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+    defs << "#define PHONG_HEADLIGHT\n"; // as the single volume's (vtkPreIntegrationSlabShaders)
+#endif
+  }
+  std::string parts, lights, calls;
+  for (int i = 0; i < v.Volumes; ++i)
+  {
+    const std::string k = std::to_string(i);
+    const bool shade = (v.VolumeShade >> i) & 1;
+    const bool gradientOpacity = (v.VolumeGradientOpacity >> i) & 1;
+    const bool lit = shade || gradientOpacity;
+    parts += lit ? ShadingForPort(i, shade, gradientOpacity) + ForPort(litPart, i)
+                 : ForPort(part, i);
+    if (lit)
+    {
+      lights += "  vec3 L" + k + " = headlightDirection_" + k + "(a[" + k + "], d[" + k + "]);\n";
+    }
+    calls += "    mvAdd" + k + "(a[" + k + "], d[" + k + "], r[" + k + "], s0, s1, perT, " +
+      (lit ? "L" + k + ", " : "") + "tPrev[" + k + "], uPrev[" + k + "], depth, colour);\n";
+  }
+  const std::string begin = "//VTK::PreIntegration::MultiVolume::Parts";
+  s = defs.str() + s;
+  vtkShaderProgram::Substitute(s, begin, parts);
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Lights", lights);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Add", calls);
   return s;
 }

@@ -18,6 +18,7 @@
 #define vtkPreIntegrationMultiVolume_h
 
 #include "vtkNew.h"
+#include "vtkPreIntegrationSlabShaders.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
@@ -32,12 +33,15 @@ class vtkMatrix4x4;
 class vtkMultiVolume;
 class vtkOpenGLRenderWindow;
 class vtkPreIntegratedVolumeMapper;
+class vtkObject;
 class vtkPreIntegrationTable;
+class vtkRenderer;
 class vtkShaderProgram;
 class vtkTextureObject;
 class vtkVolume;
 class vtkVolumeProperty;
 class vtkWindow;
+struct vtkPreIntegrationFrame;
 
 class vtkPreIntegrationMultiVolume
 {
@@ -59,6 +63,8 @@ public:
     float ToTexture[16];   // union-box texture -> this port's texture coordinates (GL order)
     float BoxLo[3], BoxHi[3]; // the port's box in its texture coordinates
     float ScaleBias[2] = { 1.0f, 0.0f }; // texel value -> table coordinate
+    bool Shade = false;           // lit by its property (after PrepareShading)
+    bool GradientOpacity = false; // weighted by its gradient opacity
   };
 
   /**
@@ -94,16 +100,26 @@ public:
   double GetSmallestVoxel() const;
   /** Sets each port's ToTexture from the union box's texture -> world matrix. */
   void SetMatrices(vtkMatrix4x4* unionTexToWorld);
+  /**
+   * Each port's shading (vtkPreIntegrationShading, in the port's own frame: its gradient
+   * texture, lights, material, gradient opacity) for the union frame (after Update and
+   * SetMatrices); false with error.
+   */
+  bool PrepareShading(vtkObject* owner, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
+    const vtkPreIntegrationFrame& frame, std::string& error);
+  /** The variant's ports, their shading and the lights' model (after PrepareShading). */
+  void Configure(vtkPreIntegrationSlabShaders::Variant& v) const;
 
   /** Binds the textures (one unit each) / frees their units. */
   void Activate();
   void Deactivate();
   /** The piece's uniforms. */
   void SetUniforms(vtkShaderProgram* program) const;
-  /** The fragment shader's declarations for n ports (the piece, its per-port part n times). */
-  static std::string Declarations(int n);
-  /** Texture units the piece needs for n ports. */
-  static int TextureUnits(int n) { return 2 * n; }
+  /** The fragment shader's declarations for v's ports (the piece, its per-port part for
+   * each, the shading piece for each port lit). */
+  static std::string Declarations(const vtkPreIntegrationSlabShaders::Variant& v);
+  /** Texture units the piece needs (after PrepareShading). */
+  int TextureUnits() const;
 
   /** Bytes of the ports' volume textures, and of their tables. */
   vtkIdType GetVolumeMemorySize() const;
@@ -119,6 +135,7 @@ private:
   struct State; // a port's texture, table filter and table textures, kept between frames
   std::map<int, std::unique_ptr<State>> States;
   std::vector<Port> Ports;
+  vtkNew<vtkMatrix4x4> UnionTexToWorld; // SetMatrices'
 };
 
 #endif

@@ -312,43 +312,45 @@ void vtkPreIntegrationShading::Deactivate()
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program) const
+void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program, const std::string& suffix) const
 {
-  program->SetUniformi("gradientTex", this->GetGradientTexture()->GetTextureUnit());
-  program->SetUniformMatrix3x3("gradientToEye", const_cast<float*>(this->GradientToEye));
-  program->SetUniformMatrix4x4("textureToEye", const_cast<float*>(this->TextureToEye));
-  program->SetUniformf("entryZMax", this->EntryZMax); // parallel projection only
-  program->SetUniformMatrix4x4("eyeToDataset", const_cast<float*>(this->EyeToDataset));
+  // (suffix: a vtkMultiVolume port's copy of the piece, vtkPreIntegrationMultiVolume)
+  auto name = [&suffix](const char* n) { return n + suffix; };
+  program->SetUniformi(name("gradientTex").c_str(), this->GetGradientTexture()->GetTextureUnit());
+  program->SetUniformMatrix3x3(name("gradientToEye").c_str(), const_cast<float*>(this->GradientToEye));
+  program->SetUniformMatrix4x4(name("textureToEye").c_str(), const_cast<float*>(this->TextureToEye));
+  program->SetUniformf(name("entryZMax").c_str(), this->EntryZMax); // parallel projection only
+  program->SetUniformMatrix4x4(name("eyeToDataset").c_str(), const_cast<float*>(this->EyeToDataset));
   program->SetUniformMatrix4x4(
-    "textureToDataset", const_cast<float*>(this->TextureToDataset));
-  program->SetUniform3f("cameraDataset", this->CameraDataset);
+    name("textureToDataset").c_str(), const_cast<float*>(this->TextureToDataset));
+  program->SetUniform3f(name("cameraDataset").c_str(), this->CameraDataset);
   if (this->GradientOpacity)
   {
     const float n = GradientOpacityTableSize;
     const float scaleBias[2] = { (n - 1.0f) / n, 0.5f / n };
     program->SetUniformi(
-      "gradientOpacityTex", this->GradientOpacityTexture->GetTextureUnit());
-    program->SetUniform2f("gradientOpacityScaleBias", scaleBias);
+      name("gradientOpacityTex").c_str(), this->GradientOpacityTexture->GetTextureUnit());
+    program->SetUniform2f(name("gradientOpacityScaleBias").c_str(), scaleBias);
   }
   if (!this->Shade)
   {
     return;
   }
-  program->SetUniform4f("material", this->Material);
+  program->SetUniform4f(name("material").c_str(), this->Material);
   const int n = this->NumberOfLights;
   if (this->LightModel > 0)
   {
-    program->SetUniform3fv("lightDiffuse", n, this->Diffuse.data());
-    program->SetUniform3fv("lightSpecular", n, this->Specular.data());
+    program->SetUniform3fv(name("lightDiffuse").c_str(), n, this->Diffuse.data());
+    program->SetUniform3fv(name("lightSpecular").c_str(), n, this->Specular.data());
   }
   if (this->LightModel == 2)
   {
-    program->SetUniform3f("lightAmbient", this->Ambient);
-    program->SetUniform3fv("lightDirection", n, this->Direction.data());
-    program->SetUniform3fv("lightPosition", n, this->Position.data());
-    program->SetUniform3fv("lightAttenuation", n, this->Attenuation.data());
-    program->SetUniform3fv("lightSpot", n, this->Spot.data());
-    program->SetUniform3fv("lightSpotAxis", n, this->SpotAxis.data());
+    program->SetUniform3f(name("lightAmbient").c_str(), this->Ambient);
+    program->SetUniform3fv(name("lightDirection").c_str(), n, this->Direction.data());
+    program->SetUniform3fv(name("lightPosition").c_str(), n, this->Position.data());
+    program->SetUniform3fv(name("lightAttenuation").c_str(), n, this->Attenuation.data());
+    program->SetUniform3fv(name("lightSpot").c_str(), n, this->Spot.data());
+    program->SetUniform3fv(name("lightSpotAxis").c_str(), n, this->SpotAxis.data());
   }
 }
 

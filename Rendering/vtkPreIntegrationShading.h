@@ -86,7 +86,7 @@ public:
   void Activate();
   void Deactivate();
   /** The uniforms of the shading piece (the textures active). */
-  void SetUniforms(vtkShaderProgram* program) const;
+  void SetUniforms(vtkShaderProgram* program, const std::string& suffix = std::string()) const;
 
   /** Bytes of the gradient texture; of the gradient opacity texture. */
   vtkIdType GetGradientMemorySize() const { return this->Gradient.GetMemorySize(); }

@@ -238,7 +238,10 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());
   variant.Cropping = frame.CroppingMask != 0;
-  variant.Volumes = p.MultiVolume ? static_cast<int>(p.MultiVolume->GetPorts().size()) : 0;
+  if (p.MultiVolume)
+  {
+    p.MultiVolume->Configure(variant);
+  }
   // The blend modes other than composite and isosurface are unlit (as VTK's maximum,
   // minimum, average and additive modes); the isosurface is lit where the property shades
   // and has a gradient opacity, without front table (see IsLit).

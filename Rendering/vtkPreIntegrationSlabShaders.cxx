@@ -170,7 +170,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   }
   if (v.Volumes > 0) // (composite, unlit, pre-integrated)
   {
-    classification = vtkPreIntegrationMultiVolume::Declarations(v.Volumes);
+    classification = vtkPreIntegrationMultiVolume::Declarations(v);
   }
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
     blend ? std::string(vtkPreIntegrationBlendFS) : classification);

@@ -55,6 +55,8 @@ public:
     bool TwoSided = true;
     bool FrontTable = false; // FRONT_TABLE: the front-weighted fractions (shaded, pre-int.)
     int Volumes = 0;         // MULTI_VOLUME: a vtkMultiVolume's ports (0: one volume)
+    int VolumeShade = 0;           // the ports shaded (bit i: port i; the lights above)
+    int VolumeGradientOpacity = 0; // the ports with a gradient opacity
   };
 
   static std::string Vertex(const Variant& v, const vtkPreIntegrationFrame& frame);

@@ -55,6 +55,40 @@ void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s0, float s1, float len, inout float
 }
 //VTK::PreIntegration::MultiVolume::PerPort::End
 
+//VTK::PreIntegration::MultiVolume::PerPortLit::Begin
+uniform sampler3D mvVolumeTex@I@;
+uniform sampler2D mvTableTex@I@;
+
+// As mvAdd above, for a port that shades or has a gradient opacity (its copy of the
+// shading piece, names suffixed _@I@): its mean colour lit at the part's two ends, 1/2 each
+// (the single volume's AveragedLighting: K / alpha = (Mf + Mb) / 2 c + (Sf + Sb) / 2, at
+// most 1), its optical depth times the mean gradient opacity of the two ends. L: the
+// headlight direction of the ray in the port's dataset frame.
+void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s0, float s1, float len, vec3 L, inout float tPrev,
+  inout float uPrev, inout float depth, inout vec3 colour)
+{
+  float t0 = max(r.x, s0);
+  float t1 = min(r.y, s1);
+  if (t1 > t0)
+  {
+    vec2 sb = mvScaleBias[@I@];
+    vec3 p0 = a + t0 * d;
+    vec3 p1 = a + t1 * d;
+    float u0 = abs(t0 - tPrev) < 1e-6 ? uPrev : texture(mvVolumeTex@I@, p0).r * sb.x + sb.y;
+    float u1 = texture(mvVolumeTex@I@, p1).r * sb.x + sb.y;
+    vec4 t = texture(mvTableTex@I@, vec2(u0, u1));
+    Lit_@I@ l0 = shadeAt_@I@(p0, L);
+    Lit_@I@ l1 = shadeAt_@I@(p1, L);
+    float D = (t1 - t0) * len * t.a * 0.5 * (l0.G + l1.G);
+    depth += D;
+    colour += D * clamp(0.5 * (l0.M + l1.M) * t.rgb + 0.5 * (l0.S + l1.S), 0.0, 1.0);
+    tPrev = t1;
+    uPrev = u1;
+  }
+}
+//VTK::PreIntegration::MultiVolume::PerPortLit::End
+//VTK::PreIntegration::MultiVolume::Parts
+
 // The slab from tcF to tcB, len table slabs long per sub-slab, as premultiplied RGBA:
 // SAMPLES_PER_SLAB sub-slabs, each the ports' media combined, composited front to back.
 vec4 multiVolumeSlab(vec3 tcF, vec3 tcB, float len)
@@ -72,6 +106,7 @@ vec4 multiVolumeSlab(vec3 tcF, vec3 tcB, float len)
     tPrev[i] = -1.0;
     uPrev[i] = 0.0;
   }
+//VTK::PreIntegration::MultiVolume::Lights
   // t runs over the whole slab: each sub-slab is 1 / SAMPLES_PER_SLAB of it.
   float perT = len * float(SAMPLES_PER_SLAB);
   vec4 acc = vec4(0.0);

@@ -12,9 +12,12 @@
 4. Added and removed between frames: port 1 removed (RemoveInputConnection and
    RemoveVolume) draws exactly port 0 alone, its texture freed; added back, the first
    picture again; ReleaseGraphicsResources frees every port's textures.
-5. Six ports on one grid (channels) draw in one pass; a clipping plane and opaque geometry
+5. Shading per port: a shaded port beside a transparent one draws exactly the shaded
+   single volume (headlight; a light kit with a gradient opacity); two shaded ports against
+   VTK's shaded ray caster on the same vtkMultiVolume (headlight, the same material).
+6. Six ports on one grid (channels) draw in one pass; a clipping plane and opaque geometry
    cut the union as for one volume.
-6. Bad input: a port without scalars, two components on a port, a port with no volume
+7. Bad input: a port without scalars, two components on a port, a port with no volume
    in the vtkMultiVolume, a volume without property: a clear error, nothing drawn, no GL
    error, no crash.
 """
@@ -437,6 +440,72 @@ def bad(what, make, expect):
           "%s: a clear error, nothing drawn (%s)" % (what, errors.errors[-1:] or "no error"))
 
 
+def shaded_items(transparent_b=False, gradient=False):
+    items = fused_items()
+    for k, (img, prop, setup) in enumerate(items):
+        prop.ShadeOn()
+        prop.SetAmbient(0.2)
+        prop.SetDiffuse(0.7)
+        prop.SetSpecular(0.3)
+        prop.SetSpecularPower(20)
+        if gradient:
+            g = vtk.vtkPiecewiseFunction()
+            g.AddPoint(0, 0.2)
+            g.AddPoint(30, 1.0)
+            prop.SetGradientOpacity(g)
+    if transparent_b:
+        o = vtk.vtkPiecewiseFunction()
+        o.AddPoint(0, 0)
+        o.AddPoint(255, 0)
+        items[1][1].SetScalarOpacity(o)
+    return items
+
+
+def test_shaded():
+    for label, gradient, kit in (("headlight", False, False),
+                                 ("light kit, gradient opacity", True, True)):
+        items = shaded_items(transparent_b=True, gradient=gradient)
+        s = MultiScene(Mapper(), items)
+        camera(s)
+        single = vtk.vtkVolume()
+        single.SetProperty(items[0][1])
+        sm = Mapper()
+        sm.SetInputData(items[0][0])
+        single.SetMapper(sm)
+        ren = vtk.vtkRenderer()
+        ren.AddVolume(single)
+        ren.SetActiveCamera(s.renderer.GetActiveCamera())
+        if kit:
+            for r in (s.renderer, ren):
+                vtk.vtkLightKit().AddLightsToRenderer(r)
+        win = vtk.vtkRenderWindow()
+        win.SetSize(SIZE, SIZE)
+        win.SetMultiSamples(0)
+        win.OffScreenRenderingOn()
+        win.AddRenderer(ren)
+        a = s.render()
+        win.Render()
+        p = R.psnr(a, R.grab_rgb(win))
+        check(p >= 60.0 and s.mapper.GetGLErrorCount() == 0,
+              "shaded port 0 beside a transparent port 1 = the shaded single volume (%s): "
+              "%.2f dB" % (label, p))
+    ours = MultiScene(Mapper(), shaded_items())
+    camera(ours)
+    a = ours.render()
+    gpu = vtk.vtkGPUVolumeRayCastMapper()
+    gpu.SetAutoAdjustSampleDistances(False)
+    gpu.SetSampleDistance(0.05)
+    gpu.SetUseJittering(False)
+    theirs = MultiScene(gpu, shaded_items())
+    theirs.renderer.SetActiveCamera(ours.renderer.GetActiveCamera())
+    p = R.psnr(a, theirs.render())
+    unlit = MultiScene(Mapper(), fused_items())
+    unlit.renderer.SetActiveCamera(ours.renderer.GetActiveCamera())
+    q = R.psnr(a, unlit.render())
+    check(p >= 45.0 and q < 35.0, "two shaded ports vs VTK's shaded ray caster (d = 0.05): "
+          "%.2f dB (unshaded: %.2f dB from the shaded picture)" % (p, q))
+
+
 def test_bad_input():
     good = lambda: fused_items()
     empty = vtk.vtkImageData()
@@ -478,6 +547,7 @@ def main():
     overlap_scene(1, False)
     test_vs_vtk()
     test_add_remove()
+    test_shaded()
     test_channels_and_cuts()
     test_bad_input()
     if failures:
