@@ -289,7 +289,7 @@ vtkIdType vtkPreIntegratedVolumeMapper::GetTableTextureMemorySize()
 vtkIdType vtkPreIntegratedVolumeMapper::GetGradientTextureMemorySize()
 {
   return this->Internals->Shading.GetGradientMemorySize() +
-    this->Internals->Bricks.GetGradientMemorySize();
+    this->Internals->Bricks.GetGradientMemorySize() + this->Internals->Multi.GetGradientMemorySize();
 }
 
 //------------------------------------------------------------------------------

@@ -619,6 +619,17 @@ vtkIdType vtkPreIntegrationMultiVolume::GetVolumeMemorySize() const
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkPreIntegrationMultiVolume::GetGradientMemorySize() const
+{
+  vtkIdType bytes = 0;
+  for (const auto& it : this->States)
+  {
+    bytes += it.second->Shading.GetGradientMemorySize();
+  }
+  return bytes;
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkPreIntegrationMultiVolume::GetTableMemorySize() const
 {
   vtkIdType bytes = 0;

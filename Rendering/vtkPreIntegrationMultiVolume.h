@@ -124,6 +124,8 @@ public:
   /** Bytes of the ports' volume textures, and of their tables. */
   vtkIdType GetVolumeMemorySize() const;
   vtkIdType GetTableMemorySize() const;
+  /** Bytes of the ports' gradient textures (shading). */
+  vtkIdType GetGradientMemorySize() const;
   /** Frees every port's GL objects (win current) / forgets them without a GL call. */
   void Release(vtkWindow* win);
   void Drop();

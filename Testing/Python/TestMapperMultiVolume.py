@@ -486,6 +486,8 @@ def test_shaded():
         a = s.render()
         win.Render()
         p = R.psnr(a, R.grab_rgb(win))
+        check(s.mapper.GetGradientTextureMemorySize() > 0, "a gradient texture for port 0 "
+              "(%d bytes)" % s.mapper.GetGradientTextureMemorySize())
         check(p >= 60.0 and s.mapper.GetGLErrorCount() == 0,
               "shaded port 0 beside a transparent port 1 = the shaded single volume (%s): "
               "%.2f dB" % (label, p))
