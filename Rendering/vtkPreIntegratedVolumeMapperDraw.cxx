@@ -22,6 +22,41 @@
 namespace
 {
 constexpr int MaximumIsoValues = 32; // isosurface mode (ValidateInput warns beyond)
+
+// The blend modes' texture for what info renders: one scalar over range, several
+// independent channels (each over its data range), or dependent RGBA.
+bool UpdateBlend(vtkPreIntegrationBlendModes& blend, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationVolumeTexture& volume,
+  const double* range, const double* averageRange, double distance, std::string& error)
+{
+  if (info.Dependent > 0)
+  {
+    return blend.UpdateDependent(win, info.Property, info.BlendMode, info.Dependent,
+      volume.GetComponentRange(info.Dependent - 1), volume.GetComponentRange(0), averageRange,
+      distance, error);
+  }
+  if (!info.IsMixed())
+  {
+    return blend.Update(win, info.Property, range, error);
+  }
+  const double* ranges[4] = { nullptr, nullptr, nullptr, nullptr };
+  for (int k = 0; k < info.Components; ++k)
+  {
+    ranges[k] = volume.GetComponentRange(k); // (channel k's data range)
+  }
+  return blend.UpdateChannels(win, info.Property, info.BlendMode, info.Components,
+    info.ComponentIndices, info.ComponentWeights, ranges, averageRange, distance, error);
+}
+
+bool ResolveBlend(vtkPreIntegrationBlendModes& blend, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationInputInfo& info, vtkTextureObject* accumulation, std::string& error)
+{
+  return info.IsMixed() ? blend.Resolve(
+                            win, accumulation, info.BlendMode, blend.GetChannels().Weights, error)
+    : info.Dependent > 0
+    ? blend.ResolveDependent(win, accumulation, info.BlendMode, info.Dependent, error)
+                         : blend.Resolve(win, accumulation, info.BlendMode, error);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -181,23 +216,22 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   state->vtkglDisable(GL_CULL_FACE);
   const int blendMode = info.BlendMode;
   if (blendMode != vtkPreIntegrationBlendModes::Composite &&
-    !this->Blend.Update(win, info.Property, this->BlendRange(), error))
+    !UpdateBlend(this->Blend, win, info, this->Volume, this->BlendRange(),
+      self->GetAverageIPScalarRange(), frame.Distance, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
   }
   // The stencil: 255 (no visible brick) where the near bound draws no group, 0 (not
   // terminated) without it.
+  const bool select = vtkPreIntegrationBlendModes::SelectsByDepth(blendMode, info.Dependent > 0);
   if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], reuse,
-        skip || terminate, error, nearBound ? 255 : 0))
+        skip || terminate || select, error, nearBound ? 255 : 0))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return;
   }
-  if (blendMode != vtkPreIntegrationBlendModes::Composite)
-  {
-    vtkPreIntegrationBlendModes::SetBlending(state, blendMode);
-  }
+  vtkPreIntegrationBlendModes::SetBlending(state, blendMode, info.Dependent > 0);
   if (skip &&
     !this->EmptySpace.DrawBounds(
       self, win, frame, this->Slabs.GetPlanes(), geometry.ZTop, nearBound, farBound))
@@ -289,7 +323,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
         win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3], error)
     : (this->Accumulation.Finish(
          win, frame.Viewport[0], frame.Viewport[1], frame.Viewport[2], frame.Viewport[3]),
-        this->Blend.Resolve(win, this->Accumulation.GetColorTexture(), blendMode, error));
+        ResolveBlend(this->Blend, win, info, this->Accumulation.GetColorTexture(), error));
   if (!ended)
   {
     vtkErrorWithObjectMacro(self, "Cannot composite the volume: " << error << ".");
@@ -634,6 +668,17 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
   p.BlendMode = info.BlendMode;
   p.BlendTexture = this->Blend.GetTexture();
   p.BlendTexture->Activate();
+  p.SelectByDepth = vtkPreIntegrationBlendModes::SelectsByDepth(p.BlendMode, info.Dependent > 0);
+  if (info.IsMultiChannel()) // per channel (vtkPreIntegrationBlendModes::UpdateChannels)
+  {
+    const vtkPreIntegrationBlendModes::Channels& c = this->Blend.GetChannels();
+    std::copy(c.Scale, c.Scale + 4, p.ComponentScale);
+    std::copy(c.Bias, c.Bias + 4, p.ComponentBias);
+    std::copy(c.Factor, c.Factor + 4, p.ComponentFactor);
+    std::copy(c.AverageLow, c.AverageLow + 4, p.AverageLow);
+    std::copy(c.AverageHigh, c.AverageHigh + 4, p.AverageHigh);
+    return;
+  }
   const double* avg = self->AverageIPScalarRange;
   p.AverageRange[0] = static_cast<float>((avg[0] - r[0]) / width);
   p.AverageRange[1] = static_cast<float>((avg[1] - r[0]) / width);

@@ -44,6 +44,27 @@ constexpr int MaximumLODLevel = 3;    // interactive spacing up to 2^3 times the
 constexpr long MaximumSlices = 16384; // beyond this the spacing is raised (with a warning)
 constexpr int MaximumAutomaticSamplesPerSlab = 8; // automatic SamplesPerSlab: 8, 4, 2 or 1
 constexpr double MinimumAutomaticSlices = 64.0;   // ... the largest leaving this many slices
+
+// Whether several channels can be rendered in the mapper's blend mode (not composite).
+bool CanBlendComponents(
+  vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info, std::string& why)
+{
+  const int mode = vtkPreIntegrationBlendModes::FromVTK(self->GetBlendMode());
+  if (info.Dependent > 0)
+  {
+    why = "dependent components are not rendered in the isosurface blend mode yet";
+    return mode != vtkPreIntegrationBlendModes::IsoSurface; // (the others: LA and RGBA)
+  }
+  double ranges[4][2];
+  const double* r[4];
+  for (int k = 0; k < info.Components; ++k)
+  {
+    info.Scalars->GetFiniteRange(ranges[k], info.ComponentIndices[k]);
+    r[k] = ranges[k];
+  }
+  return vtkPreIntegrationBlendModes::CanBlendChannels(
+    mode, info.Components, self->GetAverageIPScalarRange(), r, why);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -94,7 +115,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
   info.Property = vol->GetProperty();
   // Multi-component scalars and the vector modes: one scalar and one property slot.
   std::string why;
-  switch (this->Components.Resolve(self->VectorMode, self->VectorComponent, info, why))
+  switch (this->Components.Resolve(self->VectorMode, self->VectorComponent, info, why,
+    std::max(vtkPreIntegrationBlendModes::FromVTK(self->BlendMode), 0)))
   {
     case vtkPreIntegrationComponents::Refused:
       vtkErrorWithObjectMacro(self, "Cannot render the array '"
@@ -104,14 +126,12 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
       return false; // every component weight is 0: nothing to draw, as in VTK
     case vtkPreIntegrationComponents::Mixed:
     case vtkPreIntegrationComponents::Dependent:
-      if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+      if (self->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+        !CanBlendComponents(self, info, why))
       {
         vtkErrorWithObjectMacro(self, "Cannot render the array '"
-            << (info.Scalars->GetName() ? info.Scalars->GetName() : "") << "': "
-            << (info.IsMixed() ? "several visible independent components are mixed"
-                               : "dependent components are rendered")
-            << " in the composite blend mode only (not yet in the others); render one "
-               "component (SetVectorMode(COMPONENT)) or the magnitude "
+            << (info.Scalars->GetName() ? info.Scalars->GetName() : "") << "': " << why
+            << "; render one component (SetVectorMode(COMPONENT)) or the magnitude "
                "(SetVectorMode(MAGNITUDE)).");
         return false;
       }

@@ -312,15 +312,20 @@ void vtkPreIntegrationShading::Deactivate()
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegrationShading::SetUniforms(vtkShaderProgram* program, const std::string& suffix) const
+void vtkPreIntegrationShading::SetUniforms(
+  vtkShaderProgram* program, const std::string& suffix) const
 {
   // (suffix: a vtkMultiVolume port's copy of the piece, vtkPreIntegrationMultiVolume)
   auto name = [&suffix](const char* n) { return n + suffix; };
-  program->SetUniformi(name("gradientTex").c_str(), this->GetGradientTexture()->GetTextureUnit());
-  program->SetUniformMatrix3x3(name("gradientToEye").c_str(), const_cast<float*>(this->GradientToEye));
-  program->SetUniformMatrix4x4(name("textureToEye").c_str(), const_cast<float*>(this->TextureToEye));
+  program->SetUniformi(
+    name("gradientTex").c_str(), this->GetGradientTexture()->GetTextureUnit());
+  program->SetUniformMatrix3x3(
+    name("gradientToEye").c_str(), const_cast<float*>(this->GradientToEye));
+  program->SetUniformMatrix4x4(
+    name("textureToEye").c_str(), const_cast<float*>(this->TextureToEye));
   program->SetUniformf(name("entryZMax").c_str(), this->EntryZMax); // parallel projection only
-  program->SetUniformMatrix4x4(name("eyeToDataset").c_str(), const_cast<float*>(this->EyeToDataset));
+  program->SetUniformMatrix4x4(
+    name("eyeToDataset").c_str(), const_cast<float*>(this->EyeToDataset));
   program->SetUniformMatrix4x4(
     name("textureToDataset").c_str(), const_cast<float*>(this->TextureToDataset));
   program->SetUniform3f(name("cameraDataset").c_str(), this->CameraDataset);

@@ -113,6 +113,13 @@ public:
     float AverageRange[2] = { 0.0f, 1.0f };   // normalized scalars
     float AdditiveScale = 1.0f;               // d / ScalarOpacityUnitDistance
     std::vector<float> IsoValues;             // isosurface: normalized, ascending
+    // Several components (Components > 1): each channel's factor (additive w d / u,
+    // average w) and average range as its normalized scalar; ComponentScale / Bias are
+    // then the channels' normalized scalars.
+    float ComponentFactor[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+    float AverageLow[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    float AverageHigh[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+    bool SelectByDepth = false; // the depth test GL_LESS keeps a sample (dependent MIP)
     const vtkPreIntegrationShading* Shading = nullptr; // shaded variants (textures active)
     // A vtkMultiVolume's ports (textures active; then no VolumeTexture nor TableTexture).
     const vtkPreIntegrationMultiVolume* MultiVolume = nullptr;

@@ -5,6 +5,9 @@
 
 #include "vtkPreIntegratedVolumeMapperFS.h"
 #include "vtkPreIntegratedVolumeMapperVS.h"
+#include "vtkPreIntegrationBlendComponentsFS.h"
+#include "vtkPreIntegrationBlendComponentsSlabFS.h"
+#include "vtkPreIntegrationBlendDependentFS.h"
 #include "vtkPreIntegrationBlendFS.h"
 #include "vtkPreIntegrationBlendSlabFS.h"
 #include "vtkPreIntegrationClipPlanesFS.h"
@@ -154,7 +157,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   const bool shaded = v.Shade || v.GradientOpacity;
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Shading::Dec", shaded ? vtkPreIntegrationShadingFS : "");
-  const bool components = v.Components > 1; // (composite, unlit)
+  const bool components = v.Components > 1; // (unlit)
   std::string classification = v.PreIntegrated ? vtkPreIntegrationPreIntegratedFS : "";
   if (shaded && v.PreIntegrated)
   {
@@ -168,12 +171,19 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   {
     classification = vtkPreIntegrationDependentFS;
   }
-  if (v.Volumes > 0) // (composite, unlit, pre-integrated)
+  if (v.Volumes > 0) // (composite, pre-integrated)
   {
     classification = vtkPreIntegrationMultiVolume::Declarations(v);
   }
+  // Several independent components blend per channel, dependent RGBA by its alpha
+  // (vtkPreIntegrationBlendModes).
+  const char* blendDec = components ? vtkPreIntegrationBlendComponentsFS
+    : v.Dependent > 0               ? vtkPreIntegrationBlendDependentFS
+                                    : vtkPreIntegrationBlendFS;
+  const char* blendImpl = components || v.Dependent > 0 ? vtkPreIntegrationBlendComponentsSlabFS
+                                                        : vtkPreIntegrationBlendSlabFS;
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Dec",
-    blend ? std::string(vtkPreIntegrationBlendFS) : classification);
+    blend ? std::string(blendDec) : classification);
   vtkShaderProgram::Substitute(
     s, "//VTK::PreIntegration::Cropping::Dec", v.Cropping ? vtkPreIntegrationCroppingFS : "");
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Cropping::Impl",
@@ -185,7 +195,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::ClipPlanes::Impl",
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
-    blend ? vtkPreIntegrationBlendSlabFS
+    blend ? blendImpl
           : v.Volumes > 0 ? vtkPreIntegrationMultiVolumeSlabFS
           : components || v.Dependent > 0 ? vtkPreIntegrationComponentsSlabFS
           : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS

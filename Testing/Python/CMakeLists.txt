@@ -156,6 +156,12 @@ preint_add_python_test(MapperMultiVolume TestMapperMultiVolume.py)
 preint_add_python_test(MapperComponents TestMapperComponents.py)
 preint_add_python_test(MapperComponentsMixed TestMapperComponentsMixed.py)
 preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.py)
+# The blend modes other than composite with several components (issue 17 item 1): ports
+# of VTK 9.1's multi-component blend tests, independent components, the refusals.
+foreach (_port IN ITEMS FourComponentsMIP FourComponentsMinIP FourComponentsAverage
+    FourComponentsAdditive ThreeComponentsAdditive Independent DependentLA Errors)
+  preint_add_python_test(VTKComponentPorts-${_port} TestVTKComponentPorts.py ${_port})
+endforeach ()
 preint_add_python_test(ChannelsExample TestChannelsExample.py)
 # Binary masks (issue 17 item 4): against VTK's ray caster with the same mask.
 preint_add_python_test(MapperMask TestMapperMask.py)
@@ -181,3 +187,37 @@ foreach (_case IN ITEMS go-constant-shaded go-constant-unshaded go-ramp-shaded s
                         mip-warning)
   preint_add_python_test(IsoSurfaceLighting-${_case} TestIsoSurfaceLighting.py ${_case})
 endforeach ()
+
+# vtkMultiVolume (issue 18). The multi-volume float64 reference (multivolume_reference.py)
+# against closed forms (one volume = the single-volume reference, homogeneous boxes, a
+# volume split into two ports, its step) and against VTK's own ray caster on the scene.
+foreach (_case IN ITEMS single slabs split step vtk)
+  preint_add_python_test(MultiVolumeReference-${_case} TestMultiVolumeReference.py ${_case})
+endforeach ()
+# Python ports of VTK 9.1's vtkMultiVolume tests (Overlapping, AddRemove, CellData, Clipping)
+# with our mapper against VTK's ray caster at fine sampling (>= 45 dB), and bad input (a
+# port without data, mismatched component counts, a port without a vtkVolume: an error, no
+# crash; a vtkVolume with SetProperty(None): an error or the default property's picture); the multi-volume scenes against the reference at 1 and 2 samples per voxel (>= 40
+# dB sharp, >= 50 smooth). They exit 77 (skipped) while vtkPreIntegratedVolumeMapper is not
+# a vtkGPUVolumeRayCastMapper (vtkMultiVolume not supported yet); celldata also without
+# tooth.mha in $PREINTEGRATION_DATA_DIR or <repo>/../shared/data.
+foreach (_case IN ITEMS overlapping addremove celldata clipping no-data components no-volume
+                        no-property)
+  preint_add_python_test(MultiVolumePorts-${_case} TestMultiVolumePorts.py ${_case})
+  set_tests_properties(PreIntegrationPython-MultiVolumePorts-${_case} PROPERTIES
+    SKIP_RETURN_CODE 77)
+endforeach ()
+foreach (_scene IN ITEMS overlay parallel inside disjoint channels)
+  preint_add_python_test(MultiVolumeQuality-${_scene} TestMultiVolumeQuality.py ${_scene})
+  set_tests_properties(PreIntegrationPython-MultiVolumeQuality-${_scene} PROPERTIES
+    SKIP_RETURN_CODE 77)
+endforeach ()
+# Examples/Python/fusion.py (CT + PET overlay, six channels) at a small size.
+preint_add_python_test(FusionExample TestFusionExample.py)
+# The slab-combination rule of vtkMultiVolume slabs (docs/mapper.md "Intersecting volumes"):
+# every random slab's colour error within the proved bound, its opacity exact.
+add_test(NAME PreIntegrationPython-MultiVolumeSlabBound
+  COMMAND "${PREINTEGRATION_PYTHON_EXECUTABLE}"
+    "${CMAKE_SOURCE_DIR}/Testing/Benchmarks/multivolume_slab_error.py" --slabs 400 --rays 0)
+set_tests_properties(PreIntegrationPython-MultiVolumeSlabBound PROPERTIES
+  LABELS "PreIntegration;Python")
