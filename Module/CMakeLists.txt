@@ -22,6 +22,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationGradientTexture
   ${_rendering}/vtkPreIntegrationLabelMap
   ${_rendering}/vtkPreIntegrationMask
+  ${_rendering}/vtkPreIntegrationMultiVolume
   ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading
   ${_rendering}/vtkPreIntegrationSlabPasses
@@ -42,6 +43,7 @@ set(sources
   ${_rendering}/vtkPreIntegratedVolumeMapperCompatibility.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperDraw.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
+  ${_rendering}/vtkPreIntegratedVolumeMapperMultiVolume.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx
   # vtkPreIntegrationVolumeTexture's multi-component upload.
   ${_rendering}/vtkPreIntegrationVolumeTextureComponents.cxx
@@ -54,7 +56,8 @@ set(private_headers
   ${_rendering}/vtkPreIntegratedVolumeMapperInternals.h
   ${_rendering}/vtkPreIntegrationAbandon.h
   ${_rendering}/vtkPreIntegrationGL.h
-  ${_rendering}/vtkPreIntegrationFrame.h)
+  ${_rendering}/vtkPreIntegrationFrame.h
+  ${_rendering}/vtkPreIntegrationStencilSaver.h)
 
 if (PREINTEGRATION_USE_OPENIMAGEIO)
   # The reader's jobs: finding the files, probing their headers, reading the slices.
@@ -91,7 +94,9 @@ foreach (_shader IN ITEMS
     # Dependent components, LA and RGBA (vtkPreIntegrationComponents).
     vtkPreIntegrationDependentFS
     # Several channels lit, each with its gradient and material (vtkPreIntegrationShading).
-    vtkPreIntegrationComponentsShadedFS vtkPreIntegrationDependentShadedFS)
+    vtkPreIntegrationComponentsShadedFS vtkPreIntegrationDependentShadedFS
+    # A vtkMultiVolume's ports in one pass (vtkPreIntegrationMultiVolume).
+    vtkPreIntegrationMultiVolumeFS vtkPreIntegrationMultiVolumeSlabFS)
   vtk_encode_string(
     INPUT         "${_rendering}/shaders/${_shader}.glsl"
     HEADER_OUTPUT _shader_header

@@ -33,6 +33,7 @@ class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkPreIntegrationAccumulationBuffer;
+class vtkPreIntegrationMultiVolume;
 class vtkPreIntegrationShading;
 class vtkTextureObject;
 class vtkWindow;
@@ -121,6 +122,8 @@ public:
     float AverageHigh[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
     bool SelectByDepth = false; // the depth test GL_LESS keeps a sample (dependent MIP)
     const vtkPreIntegrationShading* Shading = nullptr; // shaded variants (textures active)
+    // A vtkMultiVolume's ports (textures active; then no VolumeTexture nor TableTexture).
+    const vtkPreIntegrationMultiVolume* MultiVolume = nullptr;
   };
 
   /**

@@ -22,6 +22,8 @@
 #include "vtkPreIntegrationEarlyTestsFS.h"
 #include "vtkPreIntegrationExitPassFS.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationMultiVolume.h"
+#include "vtkPreIntegrationMultiVolumeSlabFS.h"
 #include "vtkPreIntegrationPostClassificationFS.h"
 #include "vtkPreIntegrationPreIntegratedFS.h"
 #include "vtkPreIntegrationPostClassificationShadedFS.h"
@@ -60,6 +62,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   if (v.LabelMap)
   {
     defs << "#define LABEL_MAP\n";
+  }
+  if (v.Volumes > 0)
+  {
+    defs << "#define MULTI_VOLUME " << v.Volumes << "\n";
   }
   if (v.SmoothLabels)
   {
@@ -173,6 +179,10 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
     classification = std::string(vtkPreIntegrationDependentFS) +
       (shaded ? vtkPreIntegrationDependentShadedFS : "");
   }
+  if (v.Volumes > 0) // (composite, pre-integrated)
+  {
+    classification = vtkPreIntegrationMultiVolume::Declarations(v);
+  }
   // Several independent components blend per channel, dependent RGBA by its alpha
   // (vtkPreIntegrationBlendModes).
   const char* blendDec = components ? vtkPreIntegrationBlendComponentsFS
@@ -194,6 +204,7 @@ std::string vtkPreIntegrationSlabShaders::Fragment(
     frame.ClipPlanes.empty() ? "" : vtkPreIntegrationClipPlanesFS);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::Classification::Impl",
     blend ? blendImpl
+          : v.Volumes > 0 ? vtkPreIntegrationMultiVolumeSlabFS
           : components || v.Dependent > 0 ? vtkPreIntegrationComponentsSlabFS
           : (v.PreIntegrated ? vtkPreIntegrationPreIntegratedSlabFS
                              : (shaded ? vtkPreIntegrationPostClassificationShadedFS
