@@ -38,6 +38,13 @@ Bad input (ours only: a clear vtkErrorMacro, no crash, nothing drawn wrong):
                the picture of VTK's ray caster on the same scene (>= 45 dB).
 While vtkPreIntegratedVolumeMapper is not a vtkGPUVolumeRayCastMapper (vtkMultiVolume not
 supported yet) the cases of ours exit 77 with a message.
+
+Shading: VTK 9.1's multi-volume ray cast shades every port when port 0's property shades,
+with port 0's material (ambient, diffuse, specular, specular power), under the headlight
+only; ours shades each port by its own property (docs/mapper.md "Intersecting volumes").
+So that both mappers render the same intended scene, every port here is given port 0's
+shade flag and material (_shade_as_vtk) and the renderers keep their default light, the
+headlight: the picture VTK draws is then the one each port's property asks for.
 """
 import argparse
 import os
@@ -119,6 +126,19 @@ def _three_volumes():
     return {0: (head, v0), 2: (vase, v1), 4: (brain, v2)}
 
 
+def _shade_as_vtk(ports):
+    """Every port's property shaded as port 0's, with its material (what VTK 9.1 applies)."""
+    first = ports[min(ports)][1].GetProperty()
+    for _, vol in ports.values():
+        prop = vol.GetProperty()
+        prop.SetShade(first.GetShade())
+        prop.SetAmbient(first.GetAmbient())
+        prop.SetDiffuse(first.GetDiffuse())
+        prop.SetSpecular(first.GetSpecular())
+        prop.SetSpecularPower(first.GetSpecularPower())
+    return ports
+
+
 def _window(size, renderers):
     win = vtk.vtkRenderWindow()
     win.SetSize(*size)
@@ -190,6 +210,7 @@ def scene_overlapping(size):
     ren.AddActor(cone)
     mv = vtk.vtkMultiVolume()
     ports[0][1].GetProperty().ShadeOn()
+    _shade_as_vtk(ports)
     ren.AddVolume(mv)
     _camera(ren, (41.9596, -17.9662, 78.5903), (373.891, 619.954, -53.5932),
             (-0.0358384, -0.184856, -0.982112))
@@ -197,7 +218,7 @@ def scene_overlapping(size):
 
 
 def scene_addremove(size):
-    ports = _three_volumes()
+    ports = _shade_as_vtk(_three_volumes())
     ren = vtk.vtkRenderer()
     ren.SetBackground(0.0, 0.0, 0.0)
     _camera(ren, (41.9596, -17.9662, 78.5903), (373.891, 619.954, -53.5932),
@@ -268,7 +289,8 @@ def scene_celldata(size):
             (0.130638, -0.194997, -0.972065))
     _camera(right, (97.8834, 78.0104, 31.3285), (99.8672, 68.0964, 91.3188),
             (-0.00395866, 0.986589, 0.163175))
-    return Port({0: (head, v0), 3: (tooth, v1)}, _window((2 * size, size), [left, right]), mv)
+    ports = _shade_as_vtk({0: (head, v0), 3: (tooth, v1)})
+    return Port(ports, _window((2 * size, size), [left, right]), mv)
 
 
 def scene_clipping(size):
@@ -293,7 +315,7 @@ def scene_clipping(size):
     mv = vtk.vtkMultiVolume()
     ren.AddVolume(mv)
     ren.GetActiveCamera().SetPosition(-1000, 0, 0)
-    port = Port({0: (srcs[0], v1), 2: (srcs[1], v2)}, _window((size, size), [ren]), mv)
+    port = Port(_shade_as_vtk({0: (srcs[0], v1), 2: (srcs[1], v2)}), _window((size, size), [ren]), mv)
     plane = vtk.vtkPlane()
     plane.SetOrigin(0.0, 0.0, 0.0)
     plane.SetNormal(0.0, 1.0, 0.0)
