@@ -2,7 +2,7 @@
 
 usage: multivolume_diagnosis.py quality SCENE [SCENE ...]   (TestMultiVolumeQuality's)
        multivolume_diagnosis.py ports                       (TestMultiVolumePorts' volumes)
-       multivolume_diagnosis.py reference CASE [CASE ...]   (overlapping, clipping)
+       multivolume_diagnosis.py reference CASE [CASE ...]   (overlapping, clipping, celldata)
 
 quality: for each port of the scene alone (on port 0: drawn by the single-volume path)
 and for the whole scene, sharp functions, our mapper at 1, 2 and 4 samples per voxel and
@@ -25,6 +25,7 @@ import os
 import sys
 import types
 
+import numpy as np
 import vtk
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -126,26 +127,32 @@ def reference(cases):
     def build(case):
         port = P.SCENES[case](128)
         port.render = P.Port.render.__get__(port)  # no clipping plane
-        ren = port.window.GetRenderers().GetFirstRenderer()
-        ren.RemoveAllViewProps()  # no geometry
-        ren.AddVolume(port.multivolume)
+        rens = list(port.window.GetRenderers())  # side by side, equal widths (celldata: 2)
+        for ren in rens:
+            ren.RemoveAllViewProps()  # no geometry
+            ren.AddVolume(port.multivolume)
         for _, vol in port.ports.values():
             vol.GetProperty().ShadeOff()
             vol.GetProperty().DisableGradientOpacityOn()
-        return port, ren
+        return port, rens
+
+    def references(rens, inputs, size):
+        w = size[0] // len(rens)
+        return np.concatenate([MR.render_multivolume_reference(r, inputs, size=(w, size[1]))
+                               for r in rens], axis=1)
 
     for case in cases:
-        port, ren = build(case)
+        port, rens = build(case)
         fine = P._finest_spacing(port.ports)
         vtk_frame = port.render(T.vtk_fine_mapper(0.1 * fine))[0]
         inputs = [MR.VolumeInput(src.GetOutputDataObject(0) if isinstance(
             src, vtk.vtkAlgorithm) else src, vol) for _, (src, vol) in sorted(port.ports.items())]
-        ref = MR.render_multivolume_reference(ren, inputs, size=port.window.GetSize())
+        ref = references(rens, inputs, port.window.GetSize())
         for inp in inputs:
             if not inp.cells:
                 e = inp.ext
                 inp.ext = (e[0] - 0.5, e[1] + 0.5, e[2] - 0.5, e[3] + 0.5, e[4] - 0.5, e[5] + 0.5)
-        grown = MR.render_multivolume_reference(ren, inputs, size=port.window.GetSize())
+        grown = references(rens, inputs, port.window.GetSize())
         port, _ = build(case)
         ours = port.render(T.make_mapper(T.mapper_class("ours")))[0]
         print("%s, plain: ours vs reference %.2f, VTK vs reference %.2f, VTK vs the reference "
@@ -165,7 +172,7 @@ def main(argv=None):
     elif args.what == "ports":
         ports()
     else:
-        reference(args.names or ["overlapping", "clipping"])
+        reference(args.names or ["overlapping", "clipping", "celldata"])
 
 
 if __name__ == "__main__":
