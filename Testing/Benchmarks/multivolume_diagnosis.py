@@ -3,6 +3,7 @@
 usage: multivolume_diagnosis.py quality SCENE [SCENE ...]   (TestMultiVolumeQuality's)
        multivolume_diagnosis.py ports                       (TestMultiVolumePorts' volumes)
        multivolume_diagnosis.py reference CASE [CASE ...]   (overlapping, clipping, celldata)
+       multivolume_diagnosis.py converge [CASE ...]         (TestMultiVolumePorts' scenes)
 
 quality: for each port of the scene alone (on port 0: drawn by the single-volume path)
 and for the whole scene, sharp functions, our mapper at 1, 2 and 4 samples per voxel and
@@ -19,6 +20,9 @@ of a voxel) and as port 0 of a vtkMultiVolume beside a transparent port 1 on the
 reference: the port scenes with shading, gradient opacity, geometry and clipping planes
 off (what the float64 reference integrates): ours and VTK (d = 1/10 voxel) against it,
 and VTK against the reference with every point-data port's box grown by half a voxel.
+
+converge: each frame of the port scenes as the test renders them, VTK at 1/5 voxel against
+VTK at 1/10 (is the yardstick converged?) and ours at its defaults against both.
 """
 import argparse
 import os
@@ -161,9 +165,23 @@ def reference(cases):
                   R.psnr(ours, vtk_frame)), flush=True)
 
 
+def converge(cases):
+    import TestMultiVolumePorts as P
+    ours = T.mapper_class("ours")
+    for case in cases:
+        port = P.SCENES[case](128)
+        fine = port.fine or P._finest_spacing(port.ports)
+        v5 = P.SCENES[case](128).render(T.vtk_fine_mapper(0.2 * fine))
+        v10 = P.SCENES[case](128).render(T.vtk_fine_mapper(0.1 * fine))
+        mine = P.SCENES[case](128).render(T.make_mapper(ours))
+        for i, (a, b, c) in enumerate(zip(v5, v10, mine)):
+            print("%s frame %d: VTK 1/5 vs 1/10 voxel %.2f; ours vs VTK 1/5 %.2f, vs 1/10 %.2f"
+                  % (case, i, R.psnr(a, b), R.psnr(c, a), R.psnr(c, b)), flush=True)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("what", choices=("quality", "ports", "reference"))
+    ap.add_argument("what", choices=("quality", "ports", "reference", "converge"))
     ap.add_argument("names", nargs="*")
     args = ap.parse_args(argv)
     T.require_ours()
@@ -171,6 +189,8 @@ def main(argv=None):
         quality(args.names or ["overlay", "parallel", "inside", "disjoint", "channels"])
     elif args.what == "ports":
         ports()
+    elif args.what == "converge":
+        converge(args.names or ["overlapping", "addremove", "celldata", "clipping"])
     else:
         reference(args.names or ["overlapping", "clipping", "celldata"])
 
