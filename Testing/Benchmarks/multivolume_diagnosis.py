@@ -44,8 +44,8 @@ def _transparent_twin(vol, gradient_opacity=False):
     """A vtkVolume with vol's matrix and an opacity of 0 everywhere."""
     prop = vtk.vtkVolumeProperty()
     otf = vtk.vtkPiecewiseFunction()
-    otf.AddPoint(-1e9, 0.0)
-    otf.AddPoint(1e9, 0.0)
+    otf.AddPoint(0.0, 0.0)  # within the scalars' range (VTK 9.1 draws nothing with +-1e9)
+    otf.AddPoint(1000.0, 0.0)
     prop.SetScalarOpacity(otf)
     if gradient_opacity:  # VTK 9.1 draws nothing when only some ports have one
         g = vtk.vtkPiecewiseFunction()
@@ -118,11 +118,12 @@ def ports():
                 src, vol = P._three_volumes()[port]
                 frames[who, multi] = _single_volume_frame(src, vol, T.make_mapper(cls, d), multi)
         plain = frames["vtk", False]
+        empty = " (VTK's port frame is empty)" if frames["vtk", True].max() == 0 else ""
         print("volume of port %d: against VTK's plain vtkVolume: VTK as a port %.2f, ours as a "
-              "port %.2f, ours plain %.2f; ours vs VTK, both as ports %.2f" % (
+              "port %.2f, ours plain %.2f; ours vs VTK, both as ports %.2f%s" % (
                   port, R.psnr(frames["vtk", True], plain), R.psnr(frames["ours", True], plain),
                   R.psnr(frames["ours", False], plain),
-                  R.psnr(frames["ours", True], frames["vtk", True])), flush=True)
+                  R.psnr(frames["ours", True], frames["vtk", True]), empty), flush=True)
 
 
 def reference(cases):
