@@ -1,6 +1,6 @@
 """vtkMultiVolume scenes against the multi-volume float64 reference (issue 18).
 
-usage: TestMultiVolumeQuality.py SCENE [--mapper ours|vtk] [--size N] [--save]
+usage: TestMultiVolumeQuality.py SCENE [--mapper ours|vtk] [--size N] [--samples 1,2] [--save]
 
 Each scene renders with the mapper at 1 and at 2 samples per voxel of its finest
 volume (SampleDistance that voxel / k, no auto-adjust, otherwise the defaults) and with
@@ -125,7 +125,10 @@ def main(argv=None):
     ap.add_argument("--mapper", choices=("ours", "vtk"), default="ours")
     ap.add_argument("--size", type=int, default=128)
     ap.add_argument("--save", action="store_true")
+    ap.add_argument("--samples", default="1,2",
+                    help="samples per voxel to test, comma-separated (default 1,2)")
     args = ap.parse_args(argv)
+    samples = [int(k) for k in args.samples.split(",")]
     if args.mapper == "ours":
         T.require_ours()
     cls = T.mapper_class(args.mapper)
@@ -135,7 +138,7 @@ def main(argv=None):
         ref = T.reference(sc)
         if not ref.max() > 0.2:
             fails.append("%s: the reference is empty" % tf)
-        for k in (1, 2):
+        for k in samples:
             img, ms = T.render(sc, T.make_mapper(cls, voxel / k))
             p = R.psnr(img, ref)
             print("%s %s, %d sample(s)/voxel: %s %.2f dB (SSIM %.4f, %.0f ms), limit %.0f"
