@@ -8,7 +8,7 @@ first, and the gradient textures' bytes. Not interleaved (run it on an idle mach
 read the ratios of one run):
 
     PYTHONPATH=build/python:Testing/Python xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
-        /usr/bin/python3 Testing/Benchmarks/bench_components_shaded.py
+        /usr/bin/python3 Testing/Benchmarks/components_shaded_speed.py
 """
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper as Mapper
