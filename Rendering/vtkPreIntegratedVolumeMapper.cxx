@@ -301,6 +301,7 @@ void vtkPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastNumberOfTerminationPasses: " << this->LastNumberOfTerminationPasses
      << "\n";
   os << indent << "LastSkippedBrickFraction: " << this->LastSkippedBrickFraction << "\n";
+  os << indent << "LastRayBounds: " << this->LastRayBounds << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TableUploadCount: " << this->TableUploadCount << "\n";
   os << indent << "LastNumberOfSlices: " << this->LastNumberOfSlices << "\n";

@@ -147,8 +147,11 @@ public:
    * Empty-space skipping (default on): the volume is cut into at most 32 x 32 x 32 bricks
    * with the [min, max] of their scalars; bricks where the scalar opacity is zero (and
    * not next to a brick where it is not) are not sliced, when that leaves out more than
-   * 15 % of them. The picture is the same; only fewer fragments are drawn.
-   * GetLastSkippedBrickFraction() tells the fraction left out by the last render.
+   * 15 % of them, and each pixel's slices are bounded by the nearest and farthest visible
+   * brick on its ray where that leaves out at least 10 % of the samples (not on dense
+   * data, whose invisible bricks lie scattered between visible ones). The picture is the
+   * same; only fewer fragments are drawn. GetLastSkippedBrickFraction() tells the
+   * fraction left out by the last render, GetLastRayBounds() whether it bounded the rays.
    */
   /// Turns empty-space skipping on or off.
   vtkSetMacro(SkipEmptySpace, vtkTypeBool);
@@ -158,6 +161,8 @@ public:
   vtkBooleanMacro(SkipEmptySpace, vtkTypeBool);
   /// The fraction of bricks the last render left out (0 when it skipped none).
   double GetLastSkippedBrickFraction() { return this->LastSkippedBrickFraction; }
+  /// Whether the last render bounded each pixel's slices by the visible bricks.
+  bool GetLastRayBounds() { return this->LastRayBounds; }
 
   /// Smooth label boundaries for a label volume rendered directly (default off): at each
   /// sample the label of the largest trilinear weight of the 8 voxels around it
@@ -605,6 +610,7 @@ protected:
   int LastNumberOfTerminationPasses = 0;
   bool LastReusedBackSamples = false;
   double LastSkippedBrickFraction = 0.0;
+  bool LastRayBounds = false;
   int VolumeUploadCount = 0;
   int TableUploadCount = 0;
   int LastNumberOfSlices = 0;

@@ -69,6 +69,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // the slices between the nearest and the farthest visible brick on the pixel's ray are
   // shaded (a depth/stencil test, early, rejects the others before the shader runs).
   self->LastSkippedBrickFraction = 0.0;
+  self->LastRayBounds = false;
   self->LastEarlyRayTermination = false;
   self->LastNumberOfTerminationPasses = 0;
   bool skip = false;
@@ -145,9 +146,16 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // (measured on the 128^3 CT scene, 85 % of its bricks empty: at 256 x 256 and one
   // sample per slab 22 slices 6.0 ms without the bounds vs 7.2 with, 86 slices 13.8 vs
   // 11.3; at 512 x 512, 8 per slab, 23 slices 44.4 ms without, 24.6 with).
+  // Nor where they would leave out little: on dense data the invisible bricks lie
+  // scattered between visible ones and the bounds cut almost nothing (the 192^3 dense
+  // field, 22 % of its bricks invisible, an estimated 3 % saved: 146 ms a frame with the
+  // bounds, 125 without, 384 x 384; the chest CT, 17 % estimated: 270 ms with, 299
+  // without on the smooth TF, equal on the sharp one; 128^3 CT, 73 %: 63 vs 150).
   constexpr int minimumSamplesForRayBounds = 48;
+  constexpr double minimumRayBoundSaving = 0.1;
   bool nearBound = false, farBound = false;
-  if (skip && geometry.Slices * std::max(1, frame.SamplesPerSlab) >= minimumSamplesForRayBounds)
+  if (skip && geometry.Slices * std::max(1, frame.SamplesPerSlab) >= minimumSamplesForRayBounds &&
+    this->EmptySpace.RayBoundSaving(frame) >= minimumRayBoundSaving)
   {
     nearBound = farBound = true;
     for (int c = 0; c < 8; ++c)
@@ -156,6 +164,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
       farBound = farBound && frame.Corners[c][2] > frame.ZFar;
     }
   }
+
+  self->LastRayBounds = nearBound || farBound;
 
   // Early ray termination: where slabs are composited ("over"; not the modes that take a
   // maximum, minimum or sum, whose rays are never done).

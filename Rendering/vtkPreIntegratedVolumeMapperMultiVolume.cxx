@@ -202,6 +202,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawMultiVolume(
   const vtkPreIntegrationFrame& frame)
 {
   self->LastSkippedBrickFraction = 0.0;
+  self->LastRayBounds = false;
   self->LastEarlyRayTermination = false;
   self->LastNumberOfTerminationPasses = 0;
   self->LastReusedBackSamples = false;

@@ -5,37 +5,171 @@
 
 #include "vtkDataArray.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkSMPTools.h"
 #include "vtkType.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <vector>
 
 namespace
 {
 constexpr int MaximumBricksPerAxis = 32;
 
-// Min/max over the texel box [lo, hi] (inclusive) of a contiguous array.
-// Min and max of component c of tuples of nc values.
-template <typename T>
-void BoxRange(const T* v, int nc, int c, const int size[3], const int lo[3], const int hi[3],
-  double& mn, double& mx)
+// The bricks' ranges, min/max being separable: per z slice, each row's windows along x
+// (one per brick column: texels [b B - 1, (b + 1) B + 1]), then their windows along y;
+// then, per brick, the slices' along z. Every texel is read about once (a box per
+// brick read each (B + 2)^3 / B^3 times); slices in parallel (vtkSMPTools).
+// Get(t) is the component's value at tuple t.
+template <typename Get>
+struct SliceWindows
 {
-  T a = std::numeric_limits<T>::max();
-  T b = std::numeric_limits<T>::lowest();
-  for (int z = lo[2]; z <= hi[2]; ++z)
+  Get Value;
+  const int* Size;
+  const int* B;
+  const int* Count;
+  double* Lo; // [(z * Count[1] + by) * Count[0] + bx]
+  double* Hi;
+  void operator()(vtkIdType z0, vtkIdType z1) const
   {
-    for (int y = lo[1]; y <= hi[1]; ++y)
+    const int nx = this->Count[0];
+    std::vector<double> rowLo(static_cast<size_t>(this->Size[1]) * nx);
+    std::vector<double> rowHi(rowLo.size());
+    for (vtkIdType z = z0; z < z1; ++z)
     {
-      const T* row = v + ((static_cast<size_t>(z) * size[1] + y) * size[0]) * nc + c;
-      for (int x = lo[0]; x <= hi[0]; ++x)
+      for (int y = 0; y < this->Size[1]; ++y)
       {
-        a = std::min(a, row[static_cast<size_t>(x) * nc]);
-        b = std::max(b, row[static_cast<size_t>(x) * nc]);
+        const vtkIdType row = (z * this->Size[1] + y) * this->Size[0];
+        for (int b = 0; b < nx; ++b)
+        {
+          const int x0 = std::max(0, b * this->B[0] - 1);
+          const int x1 = std::min(this->Size[0] - 1, (b + 1) * this->B[0] + 1);
+          auto a = this->Value(row + x0);
+          auto h = a;
+          for (int x = x0 + 1; x <= x1; ++x)
+          {
+            const auto v = this->Value(row + x);
+            a = std::min(a, v);
+            h = std::max(h, v);
+          }
+          rowLo[static_cast<size_t>(y) * nx + b] = static_cast<double>(a);
+          rowHi[static_cast<size_t>(y) * nx + b] = static_cast<double>(h);
+        }
+      }
+      for (int by = 0; by < this->Count[1]; ++by)
+      {
+        const int y0 = std::max(0, by * this->B[1] - 1);
+        const int y1 = std::min(this->Size[1] - 1, (by + 1) * this->B[1] + 1);
+        double* lo = this->Lo + (z * this->Count[1] + by) * nx;
+        double* hi = this->Hi + (z * this->Count[1] + by) * nx;
+        std::copy_n(&rowLo[static_cast<size_t>(y0) * nx], nx, lo);
+        std::copy_n(&rowHi[static_cast<size_t>(y0) * nx], nx, hi);
+        for (int y = y0 + 1; y <= y1; ++y)
+        {
+          for (int b = 0; b < nx; ++b)
+          {
+            lo[b] = std::min(lo[b], rowLo[static_cast<size_t>(y) * nx + b]);
+            hi[b] = std::max(hi[b], rowHi[static_cast<size_t>(y) * nx + b]);
+          }
+        }
       }
     }
   }
-  mn = static_cast<double>(a);
-  mx = static_cast<double>(b);
+};
+
+template <typename Get>
+void SliceRanges(Get get, const int size[3], const int brick[3], const int count[3],
+  std::vector<double>& lo, std::vector<double>& hi)
+{
+  SliceWindows<Get> w{ get, size, brick, count, lo.data(), hi.data() };
+  vtkSMPTools::For(0, size[2], w);
+}
+
+// SliceWindows for one contiguous component (the common case), in the other order: the
+// rows of each y window first, element by element (vectorised), then the x windows of
+// the Count[1] rows that leaves.
+template <typename T>
+struct DenseSliceWindows
+{
+  const T* V;
+  const int* Size;
+  const int* B;
+  const int* Count;
+  double* Lo;
+  double* Hi;
+  void operator()(vtkIdType z0, vtkIdType z1) const
+  {
+    const int n = this->Size[0];
+    std::vector<T> lo(n), hi(n);
+    for (vtkIdType z = z0; z < z1; ++z)
+    {
+      for (int by = 0; by < this->Count[1]; ++by)
+      {
+        const int y0 = std::max(0, by * this->B[1] - 1);
+        const int y1 = std::min(this->Size[1] - 1, (by + 1) * this->B[1] + 1);
+        const T* row = this->V + (z * this->Size[1] + y0) * n;
+        std::copy_n(row, n, lo.data());
+        std::copy_n(row, n, hi.data());
+        for (int y = y0 + 1; y <= y1; ++y)
+        {
+          row += n;
+          T* l = lo.data();
+          T* h = hi.data();
+          for (int x = 0; x < n; ++x)
+          {
+            l[x] = std::min(l[x], row[x]);
+            h[x] = std::max(h[x], row[x]);
+          }
+        }
+        double* outLo = this->Lo + (z * this->Count[1] + by) * this->Count[0];
+        double* outHi = this->Hi + (z * this->Count[1] + by) * this->Count[0];
+        for (int b = 0; b < this->Count[0]; ++b)
+        {
+          const int x0 = std::max(0, b * this->B[0] - 1);
+          const int x1 = std::min(n - 1, (b + 1) * this->B[0] + 1);
+          T a = lo[x0], m = hi[x0];
+          for (int x = x0 + 1; x <= x1; ++x)
+          {
+            a = std::min(a, lo[x]);
+            m = std::max(m, hi[x]);
+          }
+          outLo[b] = static_cast<double>(a);
+          outHi[b] = static_cast<double>(m);
+        }
+      }
+    }
+  }
+};
+
+// Component c of tuples of nc values of a contiguous array.
+template <typename T>
+struct Contiguous
+{
+  const T* V;
+  int Nc, C;
+  T operator()(vtkIdType t) const { return this->V[t * this->Nc + this->C]; }
+};
+
+// Any array, through GetComponent.
+struct Generic
+{
+  vtkDataArray* A;
+  int C;
+  double operator()(vtkIdType t) const { return this->A->GetComponent(t, this->C); }
+};
+
+template <typename T>
+void ContiguousRanges(const T* v, int nc, int c, const int size[3], const int brick[3],
+  const int count[3], std::vector<double>& lo, std::vector<double>& hi)
+{
+  if (nc == 1)
+  {
+    DenseSliceWindows<T> w{ v, size, brick, count, lo.data(), hi.data() };
+    vtkSMPTools::For(0, size[2], w);
+    return;
+  }
+  SliceRanges(Contiguous<T>{ v, nc, c }, size, brick, count, lo, hi);
 }
 
 // The largest opacity on [a, b] of a piecewise function (between nodes VTK's curves stay
@@ -88,56 +222,47 @@ void vtkPreIntegrationBricks::Build(
   this->Classified = false;
   this->Changed = true;
   const bool contiguous = scalars->HasStandardMemoryLayout();
-  for (int bz = 0; bz < this->Count[2]; ++bz)
+  const int nc = scalars->GetNumberOfComponents();
+  const size_t slices = static_cast<size_t>(size[2]) * this->Count[1] * this->Count[0];
+  std::vector<double> sliceLo(slices), sliceHi(slices);
+  for (int c = 0; c < count; ++c)
   {
-    for (int by = 0; by < this->Count[1]; ++by)
+    bool done = false;
+    if (contiguous)
     {
-      for (int bx = 0; bx < this->Count[0]; ++bx)
+      done = true;
+      switch (scalars->GetDataType())
       {
-        const int b[3] = { bx, by, bz };
-        int lo[3], hi[3];
-        for (int k = 0; k < 3; ++k)
+        vtkTemplateMacro(ContiguousRanges(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+          nc, components[c], size, this->BrickSize, this->Count, sliceLo, sliceHi));
+        default:
+          done = false;
+      }
+    }
+    if (!done)
+    {
+      SliceRanges(Generic{ scalars, components[c] }, size, this->BrickSize, this->Count, sliceLo,
+        sliceHi);
+    }
+    // Samples in [a, e] read texels a - 1 .. e + 1 at most (points or cells).
+    for (int bz = 0; bz < this->Count[2]; ++bz)
+    {
+      const int z0 = std::max(0, bz * this->BrickSize[2] - 1);
+      const int z1 = std::min(size[2] - 1, (bz + 1) * this->BrickSize[2] + 1);
+      for (int by = 0; by < this->Count[1]; ++by)
+      {
+        for (int bx = 0; bx < this->Count[0]; ++bx)
         {
-          // Samples in [a, e] read texels a - 1 .. e + 1 at most (points or cells).
-          lo[k] = std::max(0, b[k] * this->BrickSize[k] - 1);
-          hi[k] = std::min(size[k] - 1, (b[k] + 1) * this->BrickSize[k] + 1);
-        }
-        const int i = bx + this->Count[0] * (by + this->Count[1] * bz);
-        const int nc = scalars->GetNumberOfComponents();
-        for (int c = 0; c < count; ++c)
-        {
-          double mn = 0.0, mx = 0.0;
-          if (contiguous)
+          double mn = VTK_DOUBLE_MAX, mx = -VTK_DOUBLE_MAX;
+          for (int z = z0; z <= z1; ++z)
           {
-            switch (scalars->GetDataType())
-            {
-              vtkTemplateMacro(BoxRange(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-                nc, components[c], size, lo, hi, mn, mx));
-              default:
-                mn = -VTK_DOUBLE_MAX;
-                mx = VTK_DOUBLE_MAX;
-            }
+            const size_t j = (static_cast<size_t>(z) * this->Count[1] + by) * this->Count[0] + bx;
+            mn = std::min(mn, sliceLo[j]);
+            mx = std::max(mx, sliceHi[j]);
           }
-          else
-          {
-            mn = VTK_DOUBLE_MAX;
-            mx = -VTK_DOUBLE_MAX;
-            for (int z = lo[2]; z <= hi[2]; ++z)
-            {
-              for (int y = lo[1]; y <= hi[1]; ++y)
-              {
-                for (int x = lo[0]; x <= hi[0]; ++x)
-                {
-                  const double v = scalars->GetComponent(
-                    (static_cast<vtkIdType>(z) * size[1] + y) * size[0] + x, components[c]);
-                  mn = std::min(mn, v);
-                  mx = std::max(mx, v);
-                }
-              }
-            }
-          }
-          this->Min[static_cast<size_t>(i) * count + c] = mn;
-          this->Max[static_cast<size_t>(i) * count + c] = mx;
+          const size_t i = bx + static_cast<size_t>(this->Count[0]) * (by + this->Count[1] * bz);
+          this->Min[i * count + c] = mn;
+          this->Max[i * count + c] = mx;
         }
       }
     }
@@ -211,7 +336,55 @@ double vtkPreIntegrationBricks::Classify(const Channel* channels, int count)
   }
   this->Changed = this->Changed || changed;
   this->NumberOfVisible = visible;
+  this->ComputeAxisSaving();
   return static_cast<double>(visible) / n;
+}
+
+void vtkPreIntegrationBricks::ComputeAxisSaving()
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    this->AxisSaving[a] = 0.0;
+    if (this->VisibleHi[a] < 0)
+    {
+      continue;
+    }
+    // Columns along a through the visible box: the bricks between each column's first
+    // and last visible one are drawn; the others (and empty columns) bounded away.
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    double drawn = 0.0, all = 0.0;
+    int b[3];
+    for (b[v] = this->VisibleLo[v]; b[v] <= this->VisibleHi[v]; ++b[v])
+    {
+      for (b[u] = this->VisibleLo[u]; b[u] <= this->VisibleHi[u]; ++b[u])
+      {
+        int first = -1, last = -1;
+        for (b[a] = this->VisibleLo[a]; b[a] <= this->VisibleHi[a]; ++b[a])
+        {
+          if (this->Visible(b[0], b[1], b[2]))
+          {
+            first = first < 0 ? b[a] : first;
+            last = b[a];
+          }
+        }
+        drawn += first < 0 ? 0.0 : last - first + 1.0;
+        all += this->VisibleHi[a] - this->VisibleLo[a] + 1.0;
+      }
+    }
+    this->AxisSaving[a] = all > 0.0 ? 1.0 - drawn / all : 0.0;
+  }
+}
+
+double vtkPreIntegrationBricks::GetRayBoundSaving(const double dir[3]) const
+{
+  double sum = 0.0, weight = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double w = std::abs(dir[a]) / this->BrickSize[a]; // bricks crossed per unit
+    sum += w * this->AxisSaving[a];
+    weight += w;
+  }
+  return weight > 0.0 ? sum / weight : 0.0;
 }
 
 bool vtkPreIntegrationBricks::GetVisibleBounds(double bounds[6]) const

@@ -94,6 +94,15 @@ public:
   bool GetVisibleBounds(double bounds[6]) const;
 
   /**
+   * The fraction of the visible box's brick steps that per-pixel ray bounds (the nearest
+   * and the farthest visible brick on a ray) would leave out, for rays along dir (in index
+   * units): along each axis, the bricks of each column of the visible box outside its
+   * first and last visible brick, weighted by how many bricks a ray crosses along that
+   * axis. 0 when nothing is visible or everything between the ends is (dense data).
+   */
+  double GetRayBoundSaving(const double dir[3]) const;
+
+  /**
    * Appends the triangles (xyz floats, 3 vertices each) of the boundary surface of the
    * union of the visible bricks, in index coordinates: brick faces offset by the extent's
    * start e0[3]; an axis one sample thick (thin[k]) spans [lo[k], hi[k]]. Returns the
@@ -103,6 +112,7 @@ public:
     std::vector<float>& out) const;
 
 private:
+  void ComputeAxisSaving();
   bool Visible(int x, int y, int z) const
   {
     return x >= 0 && y >= 0 && z >= 0 && x < this->Count[0] && y < this->Count[1] &&
@@ -118,6 +128,7 @@ private:
   int NumberOfVisible = 0;
   int VisibleLo[3] = { 0, 0, 0 }; // brick index box of the visible bricks (empty: hi < 0)
   int VisibleHi[3] = { -1, -1, -1 };
+  double AxisSaving[3] = { 0.0, 0.0, 0.0 }; // GetRayBoundSaving along each axis
   bool Changed = true;
   // What the visible set was classified for.
   std::vector<Channel> ClassifiedChannels;

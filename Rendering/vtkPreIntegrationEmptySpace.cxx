@@ -3,6 +3,8 @@
 // the vtkVolumeProperty beyond the scalar opacity, nor of the slab shaders' arithmetic.
 #include "vtkPreIntegrationEmptySpace.h"
 
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -132,6 +134,18 @@ vtkPreIntegrationEmptySpace::Result vtkPreIntegrationEmptySpace::Prepare(vtkObje
     }
   }
   return Skip;
+}
+
+//------------------------------------------------------------------------------
+double vtkPreIntegrationEmptySpace::RayBoundSaving(const vtkPreIntegrationFrame& frame) const
+{
+  // The view direction in index coordinates: the eye's z axis taken back through the
+  // index-to-eye matrix (its 3 x 3 part; perspective rays are near enough to it).
+  vtkNew<vtkMatrix4x4> eyeToIndex;
+  vtkMatrix4x4::Invert(frame.IndexToEye, eyeToIndex);
+  const double dir[3] = { eyeToIndex->GetElement(0, 2), eyeToIndex->GetElement(1, 2),
+    eyeToIndex->GetElement(2, 2) };
+  return this->Bricks.GetRayBoundSaving(dir);
 }
 
 //------------------------------------------------------------------------------

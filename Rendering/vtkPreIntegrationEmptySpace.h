@@ -78,6 +78,14 @@ public:
     double subHi[3]);
 
   /**
+   * The fraction of the sub-box's samples that the ray bounds would leave out for this
+   * frame's view (vtkPreIntegrationBricks::GetRayBoundSaving): on dense data, where the
+   * invisible bricks lie scattered between visible ones, next to nothing, and the bound
+   * passes then cost more than they save.
+   */
+  double RayBoundSaving(const vtkPreIntegrationFrame& frame) const;
+
+  /**
    * Draws the bounds into the depth/stencil attachment (bound and cleared): with
    * nearBound the stencil receives the group (slice index / GetGroupSize()) of the
    * nearest visible surface point, with farBound the depth the farthest one's. planes

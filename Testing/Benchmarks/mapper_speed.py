@@ -2,7 +2,7 @@
 """Interleaved frame times of a few mappers on one benchmark scene (a development tool;
 bench_mapper.py is the report).
 
-usage: mapper_speed.py [--scene 256x256x280|phantom256|...] [--tf sharp|smooth]
+usage: mapper_speed.py [--scene 256x256x280|phantom256|dense192|...] [--tf sharp|smooth]
                        [--size 512] [--frames 7] [--rounds 2]
                        [--mappers gpu:1,post:1,pre:1,pre:1:SkipEmptySpace=0,fixed:1]
 
@@ -13,7 +13,7 @@ post-classification / pre-integrated) at sample distance / slice spacing d (worl
 SkipEmptySpace=0, PromoteEightBitScalars=0, ...), except Float=1: the mapper renders a
 float32 copy of the scalars (any kind; e.g. fixed:1:Float=1). Scenes: the keys of scenes.SIZES
 (real data when present, else the phantom), or phantomN (the n^3 8-bit phantom, as the
-mapper's first measurements used). The camera turns 5 degrees per frame.
+mapper's first measurements used), or a dense scene (scenes.DENSE). The camera turns 5 degrees per frame.
 Run under Xvfb (-noreset) with PYTHONPATH holding the build's python/, Testing/Python
 and Testing/Benchmarks (run.py sets the latter two itself; this script does too).
 """
@@ -54,6 +54,10 @@ def main():
         image = R.phantom_volume((n, n, n))
         prop = (R.phantom_sharp_property if args.tf == "sharp" else R.phantom_smooth_property)(image)
         print("scene: %d^3 8-bit phantom, %s TF" % (n, args.tf))
+    elif args.scene in scenes.DENSE:
+        v = scenes.dense(args.scene)
+        image, prop = v.image, v.props[args.tf]
+        print("scene: %s, %s TF" % (v.source, args.tf))
     else:
         sizes = dict(scenes.SIZES, **scenes.QUICK_SIZES)
         v = scenes.load(args.scene, sizes[args.scene])

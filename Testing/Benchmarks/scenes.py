@@ -133,6 +133,38 @@ def load(key, spec, use_data=True):
                   R.phantom_smooth_property(img), slices, fps)
 
 
+#: dense scenes (issue 19): key -> (n, dtype); every voxel classified, no empty brick
+DENSE = {"dense128": (128, "uint16"), "dense192": (192, "uint16"),
+         "dense256": (256, "uint16"), "dense192f": (192, "float32")}
+
+
+def dense_volume(n, dtype="uint16"):
+    """An n^3 smooth field that fills its range everywhere (simulation-like data: no
+    empty space), 16-bit over 0..65535 or float32 over 0..1. About three periods per
+    axis, so that every empty-space brick holds a wide range of values."""
+    t = (np.arange(n, dtype=np.float64) + 0.5) / n
+    z, y, x = np.meshgrid(t, t, t, indexing="ij")
+    f = (np.sin(2 * np.pi * (3.0 * x + 0.7 * y)) + np.cos(2 * np.pi * (2.5 * y - 0.4 * z))
+         + np.sin(2 * np.pi * (3.5 * z + 0.3 * x)))
+    f = 0.04 + 0.92 * (f - f.min()) / (f.max() - f.min())
+    if dtype == "float32":
+        return _to_image(f.astype(np.float32))
+    return _to_image(np.rint(f * 65535.0).astype(np.uint16))
+
+
+def dense(key):
+    """The Volume of a dense scene: a sharp TF of two narrow opacity spikes of 0.6 at 35 %
+    and 65 % of the range (half width 1 %), a smooth one ramping over the whole range."""
+    n, dtype = DENSE[key]
+    top = 1.0 if dtype == "float32" else 65535.0
+    img = dense_volume(n, dtype)
+    sharp = R.sharp_property([(0.35 * top, 0.6, (1.0, 0.55, 0.3)),
+                              (0.65 * top, 0.6, (0.4, 0.7, 1.0))], half_width=0.01 * top)
+    smooth = R.smooth_property(0.0, top, peak=0.08)
+    source = "dense smooth field %d^3 (%s, no empty space)" % (n, dtype)
+    return Volume(key, img, source, sharp, smooth, n, None)
+
+
 def load_all(quick=False, use_data=True):
     sizes = QUICK_SIZES if quick else SIZES
     return [load(k, s, use_data and not quick) for k, s in sizes.items()]

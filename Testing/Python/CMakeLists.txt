@@ -82,6 +82,8 @@ endforeach ()
 preint_add_python_test(MapperTermination-standard TestMapperTermination.py all)
 preint_add_python_test(MapperTermination-shaded TestMapperTermination.py shaded)
 preint_add_python_test(MapperTerminationRest TestMapperTerminationRest.py)
+preint_add_python_test(MapperTimeSeries TestMapperTimeSeries.py)
+preint_add_python_test(MapperDense TestMapperDense.py)
 preint_add_python_test(MapperDefaults TestMapperDefaults.py)
 # CT presets (3D Slicer's) at the default settings: a phantom in HU always, the real CT
 # prone.mha when $PREINTEGRATION_DATA_DIR or <repo>/../shared/data has it (else 77).
