@@ -213,8 +213,9 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   std::string error;
   bool converted = false;
   this->UploadedArray = nullptr;
-  // Nothing of the last upload is kept: a failure below leaves no texture to draw.
-  this->Volume.ReleaseGraphicsResources(win);
+  // Nothing of the last upload is kept: a failure below leaves no texture to draw (the
+  // one texture of one component is written over in place where it has the new
+  // input's size and format: Volume.Upload releases it otherwise, or on failure).
   this->Bricks.ReleaseGraphicsResources(win);
   const bool promote = self->PromoteEightBitScalars != 0;
   const int texelBytes = info.IsMultiChannel()
@@ -231,6 +232,10 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   if (bricks == 0)
   {
     bricks = this->Bricks.Plan(info, maxAxis, maxBytes, texelBytes, error);
+  }
+  if (bricks != 1 || info.IsMultiChannel() || info.Dependent > 0)
+  {
+    this->Volume.ReleaseGraphicsResources(win);
   }
   if (bricks == 0)
   {

@@ -18,10 +18,27 @@
 
 namespace
 {
-// An RGBA32F n x rows texture of data, linear, clamped; nullptr on failure.
-vtkSmartPointer<vtkTextureObject> MakeTexture(
-  vtkOpenGLRenderWindow* window, int n, int rows, const float* data)
+// An RGBA32F n x rows texture of data, linear, clamped; nullptr on failure. A spare
+// texture of that size is written over in place instead (a new one costs llvmpipe an
+// allocation whose pages the kernel zeroes: most of a transfer-function change's cost).
+vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window, int n, int rows,
+  const float* data, std::vector<vtkSmartPointer<vtkTextureObject>>& spare)
 {
+  for (auto it = spare.begin(); it != spare.end(); ++it)
+  {
+    vtkTextureObject* s = *it;
+    if (s->GetHandle() && s->GetContext() == window &&
+      s->GetWidth() == static_cast<unsigned int>(n) &&
+      s->GetHeight() == static_cast<unsigned int>(rows))
+    {
+      vtkSmartPointer<vtkTextureObject> t = s;
+      spare.erase(it);
+      t->Activate();
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n, rows, GL_RGBA, GL_FLOAT, data);
+      t->Deactivate();
+      return t;
+    }
+  }
   auto t = vtkSmartPointer<vtkTextureObject>::New();
   t->SetContext(window);
   t->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -84,7 +101,16 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
   key.Floor = table->GetTransparencyFloor();
   if (!(key == this->CurrentKey))
   {
-    this->ReleaseGraphicsResources(window);
+    // (The textures become spares, written over by the new tables; the rest released.)
+    for (Entry& old : this->Entries)
+    {
+      this->Spare.push_back(old.Texture);
+      if (old.FrontTexture)
+      {
+        this->Spare.push_back(old.FrontTexture);
+      }
+    }
+    this->Entries.clear();
     this->CurrentKey = key;
   }
   for (auto it = this->Entries.begin(); it != this->Entries.end(); ++it)
@@ -103,16 +129,23 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
 
   table->SetComputeFrontWeighted(front);
   Entry e;
-  std::vector<float> encoded;
-  if (!vtkPreIntegrationTableTextures::Encode(table, mode, distance, encoded, e, error))
-  {
-    return nullptr;
-  }
+  std::vector<float>& encoded = this->Encoded;
+  const bool ok = vtkPreIntegrationTableTextures::Encode(table, mode, distance, encoded, e, error);
+  const Entry* made = ok ? this->Make(window, table, mode, e, uploaded, error, front) : nullptr;
+  this->ReleaseSpares(window);
+  return made;
+}
+
+const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Make(
+  vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* table, int mode, Entry& e,
+  bool& uploaded, std::string& error, bool front)
+{
+  const std::vector<float>& encoded = this->Encoded;
   const int n = e.Size;
   const vtkIdType count = mode == 0 ? static_cast<vtkIdType>(n) * n : n;
   vtkImageData* out = table->GetOutput();
   vtkFloatArray* values = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
-  e.Texture = MakeTexture(window, n, mode == 0 ? n : 1, encoded.data());
+  e.Texture = MakeTexture(window, n, mode == 0 ? n : 1, encoded.data(), this->Spare);
   if (!e.Texture)
   {
     error = "could not create the table texture";
@@ -130,7 +163,7 @@ const vtkPreIntegrationTableTextures::Entry* vtkPreIntegrationTableTextures::Get
     }
     const std::vector<float> fractions =
       FrontFractions(values->GetPointer(0), f->GetPointer(0), count);
-    e.FrontTexture = MakeTexture(window, n, n, fractions.data());
+    e.FrontTexture = MakeTexture(window, n, n, fractions.data(), this->Spare);
     if (!e.FrontTexture)
     {
       error = "could not create the front-weighted table texture";
@@ -230,5 +263,15 @@ void vtkPreIntegrationTableTextures::ReleaseGraphicsResources(vtkWindow* window)
     }
   }
   this->Entries.clear();
+  this->ReleaseSpares(window);
   this->CurrentKey = Key();
+}
+
+void vtkPreIntegrationTableTextures::ReleaseSpares(vtkWindow* window)
+{
+  for (vtkTextureObject* t : this->Spare)
+  {
+    t->ReleaseGraphicsResources(window);
+  }
+  this->Spare.clear();
 }

@@ -69,7 +69,11 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets the textures without a GL call (their window is gone). */
-  void Drop() { this->Entries.clear(); }
+  void Drop()
+  {
+    this->Entries.clear();
+    this->Spare.clear();
+  }
 
   /** Bytes of the cached table textures. */
   vtkIdType GetMemorySize() const;
@@ -91,8 +95,16 @@ private:
     bool operator==(const Key& o) const;
   };
 
+  // The textures of e (encoded from this->Encoded), added to the entries.
+  const Entry* Make(vtkOpenGLRenderWindow* window, vtkPreIntegrationTable* table, int mode,
+    Entry& e, bool& uploaded, std::string& error, bool front);
+  void ReleaseSpares(vtkWindow* window);
+
   Key CurrentKey;
   std::vector<Entry> Entries;
+  // The last key's textures until the new tables have taken what fits (then released).
+  std::vector<vtkSmartPointer<vtkTextureObject>> Spare;
+  std::vector<float> Encoded; // (kept: a table's worth of floats, for each change)
 };
 
 #endif

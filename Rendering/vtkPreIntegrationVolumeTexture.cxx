@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <vector>
 
 namespace
 {
@@ -61,17 +62,16 @@ bool NativeFormat(int vtkType, GLFormat& f)
   }
 }
 
-// out[i] = factor * in[i] for 8-bit in (contiguous when possible).
+// out[i] = factor * in[first + i], i < n, for 8-bit in (contiguous when possible).
 template <typename Out>
-void Widen(vtkDataArray* in, int factor, Out* out)
+void Widen(vtkDataArray* in, int factor, vtkIdType first, vtkIdType n, Out* out)
 {
-  const vtkIdType n = in->GetNumberOfTuples();
   if (in->HasStandardMemoryLayout() && in->GetDataTypeSize() == 1)
   {
     if (in->GetDataType() == VTK_UNSIGNED_CHAR ||
       (in->GetDataType() == VTK_CHAR && !std::is_signed<char>::value))
     {
-      const unsigned char* p = static_cast<const unsigned char*>(in->GetVoidPointer(0));
+      const unsigned char* p = static_cast<const unsigned char*>(in->GetVoidPointer(0)) + first;
       for (vtkIdType i = 0; i < n; ++i)
       {
         out[i] = static_cast<Out>(factor * p[i]);
@@ -79,7 +79,7 @@ void Widen(vtkDataArray* in, int factor, Out* out)
     }
     else
     {
-      const signed char* p = static_cast<const signed char*>(in->GetVoidPointer(0));
+      const signed char* p = static_cast<const signed char*>(in->GetVoidPointer(0)) + first;
       for (vtkIdType i = 0; i < n; ++i)
       {
         out[i] = static_cast<Out>(factor * p[i]);
@@ -89,7 +89,7 @@ void Widen(vtkDataArray* in, int factor, Out* out)
   }
   for (vtkIdType i = 0; i < n; ++i)
   {
-    out[i] = static_cast<Out>(factor * in->GetComponent(i, 0));
+    out[i] = static_cast<Out>(factor * in->GetComponent(first + i, 0));
   }
 }
 
@@ -131,6 +131,7 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
   // The texture needs a plain contiguous array of a type OpenGL can take.
   vtkSmartPointer<vtkDataArray> data = scalars;
   GLFormat format;
+  int widen = 0; // 8-bit data widened to 16 bits, by this factor, as it is uploaded
   if (!NativeFormat(scalars->GetDataType(), format))
   {
     vtkNew<vtkFloatArray> f;
@@ -141,17 +142,13 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
   }
   else if (promote8Bit && format.Type == GL_UNSIGNED_BYTE)
   {
-    vtkNew<vtkUnsignedShortArray> wide;
-    Widen(scalars, 257, wide->WritePointer(0, count));
-    data = wide;
+    widen = 257;
     format = { GL_R16, GL_UNSIGNED_SHORT, 255.0 };
   }
   else if (promote8Bit && format.Type == GL_BYTE)
   {
-    vtkNew<vtkShortArray> wide;
     // 256 c: -128 becomes -32768, which reads as -1 = -127.996 (-127 as R8_SNORM).
-    Widen(scalars, 256, wide->WritePointer(0, count));
-    data = wide;
+    widen = 256;
     format = { GL_R16_SNORM, GL_SHORT, 32767.0 / 256.0 };
   }
   else if (!scalars->HasStandardMemoryLayout())
@@ -166,6 +163,7 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
     {
       error = "the scalars contain NaN or infinite values (not supported: replace them, "
               "e.g. with vtkImageMathematics or numpy, before rendering)";
+      this->ReleaseGraphicsResources(window);
       return false;
     }
   }
@@ -174,15 +172,67 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
     scalars->GetRange(this->Range, 0); // scalar units, before any widening
   }
 
-  this->Prepare(window, format.Internal, GL_RED, format.Type);
-  if (!this->Create(window, dims, 1, data->GetDataType(), data->GetVoidPointer(0), error))
+  // A new input of the texture's size and format (a time step) is written into the
+  // texture it has: a new one costs llvmpipe an allocation whose pages the kernel then
+  // zeroes, a quarter of a time step's cost (issue 19).
+  const bool reuse = this->Texture && this->Texture->GetHandle() &&
+    this->Texture->GetContext() == window && this->Texture->GetWidth() == static_cast<unsigned>(dims[0]) &&
+    this->Texture->GetHeight() == static_cast<unsigned>(dims[1]) &&
+    this->Texture->GetDepth() == static_cast<unsigned>(dims[2]) &&
+    this->Texture->GetInternalFormat(VTK_VOID, 1, false) == format.Internal &&
+    this->Texture->GetDataType(VTK_VOID) == format.Type;
+  if (!reuse)
+  {
+    this->ReleaseGraphicsResources(window);
+    this->Prepare(window, format.Internal, GL_RED, format.Type);
+    const int type = widen ? (widen == 257 ? VTK_UNSIGNED_SHORT : VTK_SHORT) : data->GetDataType();
+    if (!this->Create(window, dims, 1, type, widen ? nullptr : data->GetVoidPointer(0), error))
+    {
+      return false;
+    }
+  }
+  if ((reuse || widen) && !this->Write(window, dims, data, widen, format.Type, error))
   {
     return false;
   }
   this->Channels = 1;
   this->ValueScale = format.Scale;
   this->ScalarType = converted ? VTK_FLOAT : scalars->GetDataType();
-  this->MemorySize = count * data->GetDataTypeSize();
+  this->MemorySize = count * (widen ? 2 : data->GetDataTypeSize());
+  return true;
+}
+
+bool vtkPreIntegrationVolumeTexture::Write(vtkOpenGLRenderWindow* window, const int dims[3],
+  vtkDataArray* data, int widen, unsigned int type, std::string& error)
+{
+  // 8-bit data is widened a few slices at a time, into a buffer that stays in the cache.
+  vtkOpenGLState* state = window->GetState();
+  GLint alignment = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  this->Texture->Activate();
+  const size_t slice = static_cast<size_t>(dims[0]) * dims[1];
+  const int chunk = widen ? std::max(1, static_cast<int>((1 << 20) / std::max<size_t>(slice, 1))) : dims[2];
+  std::vector<unsigned short> buffer(widen ? slice * std::min(chunk, dims[2]) : 0);
+  for (int z = 0; z < dims[2]; z += chunk)
+  {
+    const int n = std::min(chunk, dims[2] - z);
+    const void* pixels = static_cast<const char*>(data->GetVoidPointer(0)) + z * slice * data->GetDataTypeSize();
+    if (widen)
+    {
+      Widen(data, widen, z * static_cast<vtkIdType>(slice), n * static_cast<vtkIdType>(slice), buffer.data());
+      pixels = buffer.data();
+    }
+    glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, dims[0], dims[1], n, GL_RED, type, pixels);
+  }
+  this->Texture->Deactivate();
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+  if (glGetError() == GL_OUT_OF_MEMORY)
+  {
+    error = "could not write the 3D texture (out of GPU memory?)";
+    this->ReleaseGraphicsResources(window);
+    return false;
+  }
   return true;
 }
 

@@ -92,6 +92,9 @@ private:
     unsigned int type);
   bool Create(vtkOpenGLRenderWindow* window, const int dims[3], int channels, int vtkType,
     void* data, std::string& error);
+  // Writes the contiguous data (widened by widen when not 0) into the texture of dims.
+  bool Write(vtkOpenGLRenderWindow* window, const int dims[3], vtkDataArray* data, int widen,
+    unsigned int type, std::string& error);
 
   vtkSmartPointer<vtkTextureObject> Texture;
   double ComponentRanges[4][2] = {};

@@ -2,8 +2,8 @@
 
 usage: TestMapperDense.py
 
-A smooth field that fills its range everywhere (simulation data: no empty space, 64^3
-16-bit, three periods per axis) with two narrow opacity spikes leaves some bricks
+A smooth field that fills its range everywhere (simulation data: no empty space,
+192^3 16-bit, three periods per axis) with two narrow opacity spikes leaves some bricks
 invisible, scattered between visible ones: the per-pixel ray bounds would cut almost
 nothing and cost a quarter of the frame (docs/mapper.md, "How it renders"), so the mapper
 slices without them. On the sparse phantom they apply. Asserted (120 x 120):
