@@ -23,6 +23,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationLabelMap
   ${_rendering}/vtkPreIntegrationMask
   ${_rendering}/vtkPreIntegrationMultiVolume
+  ${_rendering}/vtkPreIntegrationSampling
   ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading
   ${_rendering}/vtkPreIntegrationSlabPasses
@@ -45,6 +46,7 @@ set(sources
   ${_rendering}/vtkPreIntegratedVolumeMapperFrame.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperMultiVolume.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx
+  ${_rendering}/vtkPreIntegratedVolumeMapperSampling.cxx
   # vtkPreIntegrationVolumeTexture's multi-component upload.
   ${_rendering}/vtkPreIntegrationVolumeTextureComponents.cxx
   # vtkPreIntegrationVolumeBricks' residency and streaming.

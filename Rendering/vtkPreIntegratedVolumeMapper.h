@@ -93,8 +93,12 @@ public:
   ///@{
   /**
    * Distance between samples along a ray in world units, as in VTK's ray casters. <= 0
-   * (the default) is automatic: half the smallest voxel spacing in world units (two
-   * samples per voxel). The slices lie SampleDistance x SamplesPerSlab apart (in
+   * (the default) is automatic: the smallest voxel spacing in world units over the
+   * automatic samples per voxel, two, or one where the data are smooth enough for the
+   * transfer functions that a second sample would not change the picture (one scalar
+   * component, composite, unlit, linear interpolation, an RGB colour function; measured
+   * per brick from the data's second differences against the functions' slopes:
+   * docs/mapper.md "Sampling"). The slices lie SampleDistance x SamplesPerSlab apart (in
    * PostClassification mode every sample is a slice). With LockSampleDistanceToInputSpacing
    * VTK's spacing-adjusted distance is used instead.
    */

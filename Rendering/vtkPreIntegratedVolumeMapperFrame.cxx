@@ -2,8 +2,8 @@
 // validation, the volume texture's upload (one texture, or the volume's bricks when it
 // exceeds a texture's limits; the empty-space bricks and the table filter's range input
 // made with it), and the per-frame vtkPreIntegrationFrame: matrices, the cropped
-// box (or, for cropping masks other than the sub-volume, the cropping regions), the slice
-// spacing, the clipping planes, the viewport. CPU only apart from the
+// box (or, for cropping masks other than the sub-volume, the cropping regions), the
+// clipping planes, the viewport (the spacing: vtkPreIntegratedVolumeMapperSampling.cxx). CPU only apart from the
 // upload; knows no transfer-function math and nothing of the passes that use the frame.
 #include "vtkPreIntegratedVolumeMapperInternals.h"
 
@@ -40,10 +40,6 @@
 namespace
 {
 constexpr int MaximumClippingPlanes = 6;
-constexpr int MaximumLODLevel = 3;    // interactive spacing up to 2^3 times the full one
-constexpr long MaximumSlices = 16384; // beyond this the spacing is raised (with a warning)
-constexpr int MaximumAutomaticSamplesPerSlab = 8; // automatic SamplesPerSlab: 8, 4, 2 or 1
-constexpr double MinimumAutomaticSlices = 64.0;   // ... the largest leaving this many slices
 
 // Whether several channels can be rendered in the mapper's blend mode (not composite).
 bool CanBlendComponents(
@@ -280,6 +276,14 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
   this->EmptySpace.BuildBricks(info.Scalars, info.TextureSize, info.Cells,
     info.IsMixed() ? info.ComponentIndices : (info.Dependent > 0 ? &last : nullptr),
     info.IsMixed() ? info.Components : 1);
+  if (info.IsMultiChannel() || info.Dependent > 0)
+  {
+    this->Sampling.Clear();
+  }
+  else
+  {
+    this->Sampling.Build(info.Scalars, info.TextureSize, this->EmptySpace.GetBricks());
+  }
   this->UploadedArray = info.Scalars;
   this->UploadedChannels = channels;
   std::copy(info.TextureSize, info.TextureSize + 3, this->UploadedSize);
@@ -445,7 +449,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupFrame(vtkPreIntegratedVolu
     return false; // cropped away
   }
 
-  this->SetupSpacing(self, vol, info.Extent, indexToWorld, frame);
+  this->SetupSpacing(self, vol, info, indexToWorld, frame);
 
   vtkNew<vtkMatrix4x4> texToIndex, texToWorld;
   vtkMatrix4x4::Invert(indexToTex, texToIndex);
@@ -616,110 +620,6 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Crop(vtkPreIntegratedVolumeMapp
     frame.CropLo[k] = static_cast<float>((std::min(a[k], b[k]) - e0 + o) / n);
     frame.CropHi[k] = static_cast<float>((std::max(a[k], b[k]) - e0 + o) / n);
   }
-}
-
-//------------------------------------------------------------------------------
-void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVolumeMapper* self,
-  vtkVolume* vol, const int extent[6], vtkMatrix4x4* indexToWorld, vtkPreIntegrationFrame& frame)
-{
-  // The distance between samples along a ray: automatic = half the smallest voxel edge in
-  // world units (two samples per voxel); interactive renders may use 2, 4 or 8 times it
-  // (AutoAdjust/InteractiveAdjustSampleDistances).
-  vtkImageData* image = vtkImageData::SafeDownCast(self->GetInput());
-  double d = self->GetRequestedSampleDistance(image); // SampleDistance, or locked to spacing
-  if (!(d > 0.0))
-  {
-    d = VTK_DOUBLE_MAX;
-    for (int k = 0; k < 3; ++k)
-    {
-      if (extent[2 * k + 1] > extent[2 * k])
-      {
-        const double col[3] = { indexToWorld->GetElement(0, k), indexToWorld->GetElement(1, k),
-          indexToWorld->GetElement(2, k) };
-        const double len = vtkMath::Norm(col);
-        d = len > 0.0 ? std::min(d, len) : d;
-      }
-    }
-    d = d == VTK_DOUBLE_MAX ? 0.5 : 0.5 * d;
-  }
-  int level = 0;
-  if (self->AdjustsSampleDistances() &&
-    self->IsInteractiveRender(vol->GetAllocatedRenderTime()) && this->FullQualitySeconds > 0.0)
-  {
-    while (level < MaximumLODLevel &&
-      this->FullQualitySeconds / (1 << level) > vol->GetAllocatedRenderTime())
-    {
-      ++level;
-    }
-  }
-  d *= (1 << level);
-  frame.Level = level;
-  int k = self->ClassificationMode != PreIntegrated ? 1
-    : self->SamplesPerSlab > 0                      ? self->SamplesPerSlab
-                                                    : AutomaticSamplesPerSlab(self, frame, d);
-  // In bricks, an automatic k keeps the slabs within the ghost texels' reach, so that the
-  // bricks draw the slabs of one texture (vtkPreIntegrationVolumeBricks::Continuous).
-  while (self->SamplesPerSlab == 0 && k > 1 && this->IsBricked())
-  {
-    frame.Distance = k * d;
-    if (this->Bricks.Continuous(frame))
-    {
-      break;
-    }
-    k /= 2;
-  }
-  double zMin, zMax;
-  vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zMax);
-  if ((zMax - zMin) / (k * d) > MaximumSlices)
-  {
-    d = (zMax - zMin) / (k * MaximumSlices);
-    this->WarnOnce(self, "The sample distance gives too many slices; it is raised.");
-  }
-  frame.SampleDistance = d;
-  frame.SamplesPerSlab = k;
-  frame.Distance = k * d;
-}
-
-//------------------------------------------------------------------------------
-int vtkPreIntegratedVolumeMapper::vtkInternals::AutomaticSamplesPerSlab(
-  vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationFrame& frame, double d)
-{
-  // The same samples drawn k per slab give the same picture in less time (fewer slices
-  // to rasterise and blend), until too few slices are left for the empty-space bounds
-  // and early termination to act (run.py --only slabs: k = 8 fastest on the 256-voxel
-  // scenes, 4 on the 128^3 one, where 8 leaves under 64). The depth is the whole
-  // extent's along the view, so that every piece of a distributed volume picks the same
-  // k (and so the same slice lattice).
-  int whole[6];
-  vtkInformation* info = self->GetInputInformation();
-  if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  }
-  else
-  {
-    vtkImageData::SafeDownCast(self->GetInput())->GetExtent(whole);
-  }
-  double zMin = VTK_DOUBLE_MAX, zMax = -VTK_DOUBLE_MAX;
-  for (int c = 0; c < 8; ++c)
-  {
-    const double p[4] = { static_cast<double>(whole[(c & 1) ? 1 : 0]),
-      static_cast<double>(whole[(c & 2) ? 3 : 2]), static_cast<double>(whole[(c & 4) ? 5 : 4]),
-      1.0 };
-    double e[4];
-    frame.IndexToEye->MultiplyPoint(p, e);
-    zMin = std::min(zMin, e[2]);
-    zMax = std::max(zMax, e[2]);
-  }
-  const double samples = (zMax - zMin) / d;
-  for (int k = MaximumAutomaticSamplesPerSlab; k > 1; k /= 2)
-  {
-    if (samples / k >= MinimumAutomaticSlices)
-    {
-      return k;
-    }
-  }
-  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -8,8 +8,10 @@
  * accumulation target, the empty-space bounds, the slab passes), the window the GL
  * objects live in, and what was uploaded. Its member functions are defined by job:
  * - vtkPreIntegratedVolumeMapperFrame.cxx: input validation, volume upload and the
- *   per-frame set-up (matrices, box, cropping, spacing, clipping planes, viewport);
+ *   per-frame set-up (matrices, box, cropping, clipping planes, viewport);
  *   the shading set-up is vtkPreIntegrationShading's (called from Render);
+ * - vtkPreIntegratedVolumeMapperSampling.cxx: the frame's sample distance (automatic
+ *   samples per voxel, level of detail) and samples per slab;
  * - vtkPreIntegratedVolumeMapperDraw.cxx: one frame's draw (empty space, slicing, GL
  *   state, the passes, brick by brick for a volume in bricks, the composite);
  * - vtkPreIntegratedVolumeMapperResources.cxx: the GL objects' lifetime (release, drop,
@@ -32,6 +34,7 @@
 #include "vtkPreIntegrationComponents.h"
 #include "vtkPreIntegrationDepthCopy.h"
 #include "vtkPreIntegrationEmptySpace.h"
+#include "vtkPreIntegrationSampling.h"
 #include "vtkPreIntegrationFrame.h"
 #include "vtkPreIntegrationLabelMap.h"
 #include "vtkPreIntegrationMask.h"
@@ -66,6 +69,7 @@ public:
   vtkPreIntegrationDepthCopy Depth;
   vtkPreIntegrationAccumulationBuffer Accumulation;
   vtkPreIntegrationEmptySpace EmptySpace; // the bricks and the ray bounds
+  vtkPreIntegrationSampling Sampling;     // the automatic samples per voxel
   vtkPreIntegrationSlabPasses Slabs;      // the slice geometry and its passes
   vtkPreIntegrationBlendModes Blend;      // maximum, minimum, average, additive
   vtkPreIntegrationShading Shading;       // gradient texture, gradient opacity, lights
@@ -250,8 +254,12 @@ private:
     vtkPreIntegrationFrame& frame, double boxLo[3], double boxHi[3]);
   // The sample distance, samples per slab and slice spacing (automatic, level of detail,
   // slice cap).
-  void SetupSpacing(vtkPreIntegratedVolumeMapper* self, vtkVolume* vol, const int extent[6],
-    vtkMatrix4x4* indexToWorld, vtkPreIntegrationFrame& frame);
+  void SetupSpacing(vtkPreIntegratedVolumeMapper* self, vtkVolume* vol,
+    const vtkPreIntegrationInputInfo& info, vtkMatrix4x4* indexToWorld,
+    vtkPreIntegrationFrame& frame);
+  // The automatic samples per voxel (1 or 2, vtkPreIntegrationSampling) for this input.
+  int AutomaticSamplesPerVoxel(
+    vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info);
   // Automatic SamplesPerSlab at sample distance d: 8, 4, 2 or 1.
   int AutomaticSamplesPerSlab(
     vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationFrame& frame, double d);

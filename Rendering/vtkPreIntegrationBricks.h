@@ -26,6 +26,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 class vtkDataArray;
@@ -85,6 +86,10 @@ public:
   int GetNumberOfBricks() const { return this->Count[0] * this->Count[1] * this->Count[2]; }
   int GetNumberOfVisibleBricks() const { return this->NumberOfVisible; }
   const int* GetBrickSize() const { return this->BrickSize; }
+  const int* GetCount() const { return this->Count; }
+  /** The range of brick i's first built component (index x + Count[0] (y + Count[1] z)). */
+  double GetMin(int i) const { return this->Min[static_cast<std::size_t>(i) * this->Channels]; }
+  double GetMax(int i) const { return this->Max[static_cast<std::size_t>(i) * this->Channels]; }
 
   /**
    * The bounding box of the visible bricks (kept by Build and Classify), index

@@ -47,6 +47,7 @@ public:
   }
   using Channel = vtkPreIntegrationBricks::Channel;
   int GetNumberOfBricks() const { return this->Bricks.GetNumberOfBricks(); }
+  const vtkPreIntegrationBricks& GetBricks() const { return this->Bricks; }
 
   enum Result
   {

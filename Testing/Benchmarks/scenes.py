@@ -138,12 +138,13 @@ DENSE = {"dense128": (128, "uint16"), "dense192": (192, "uint16"),
          "dense256": (256, "uint16"), "dense192f": (192, "float32")}
 
 
-def dense_volume(n, dtype="uint16"):
+def dense_volume(n, dtype="uint16", shift=0.0):
     """An n^3 smooth field that fills its range everywhere (simulation-like data: no
     empty space), 16-bit over 0..65535 or float32 over 0..1. About three periods per
-    axis, so that every empty-space brick holds a wide range of values."""
+    axis, so that every empty-space brick holds a wide range of values. shift moves the
+    field along x by that many voxels (the time steps of bench_timeseries)."""
     t = (np.arange(n, dtype=np.float64) + 0.5) / n
-    z, y, x = np.meshgrid(t, t, t, indexing="ij")
+    z, y, x = t[:, None, None], t[None, :, None], t[None, None, :] + shift / n
     f = (np.sin(2 * np.pi * (3.0 * x + 0.7 * y)) + np.cos(2 * np.pi * (2.5 * y - 0.4 * z))
          + np.sin(2 * np.pi * (3.5 * z + 0.3 * x)))
     f = 0.04 + 0.92 * (f - f.min()) / (f.max() - f.min())

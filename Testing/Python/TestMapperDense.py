@@ -1,4 +1,5 @@
-"""Dense volumes: empty-space skipping that finds nothing to bound turns its passes off.
+"""Dense volumes: one sample per voxel where the data are smooth enough for the transfer
+function, and empty-space skipping that finds nothing to bound turns its passes off.
 
 usage: TestMapperDense.py
 
@@ -12,16 +13,26 @@ slices without them. On the sparse phantom they apply. Asserted (120 x 120):
   off; the picture equals SkipEmptySpaceOff()'s within 60 dB;
 - sparse (the phantom's sharp TF): GetLastRayBounds() is on, the picture equals
   SkipEmptySpaceOff()'s within 60 dB;
+- the automatic samples per voxel (docs/mapper.md, "Sampling"): one on the dense field
+  (its sharp and its smooth function) and on the phantom's smooth ramp, two on the
+  phantom's sharp function, two on the dense field shaded, with a grey colour function
+  or as a time step with a seam (the field rolled by a third of its width); a new input
+  changes it at the next render; an explicit SampleDistance is kept;
+- the dense field's default picture against the float64 reference >= 48 dB (one sample
+  per voxel; VTK's ray caster at its default gives about 24 dB here);
 - no OpenGL error.
 """
 import sys
 
 import numpy as np
+import vtk
+from vtk.util import numpy_support
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
 
 SAME = 60.0
+QUALITY = 48.0
 
 
 def dense_field(n):
@@ -56,6 +67,63 @@ def render(scene, **settings):
     return out
 
 
+def automatic(scene, check, expected, what, **settings):
+    """The automatic sample distance of one render of scene, in voxels."""
+    m = vtkPreIntegratedVolumeMapper()
+    m.AutoAdjustSampleDistancesOff()
+    for k, v in settings.items():
+        getattr(m, "Set" + k)(v)
+    m.SetInputData(scene.image)
+    scene.volume.SetMapper(m)
+    scene.window.Render()
+    voxel = min(scene.image.GetSpacing())
+    got = m.GetEffectiveSampleDistance() / voxel
+    print("%-44s %.3f voxel" % (what, got))
+    check.append(("%s: sample distance %g voxel" % (what, expected), abs(got - expected) < 1e-9))
+    return m
+
+
+def sampling(dense, sparse, checks):
+    automatic(dense, checks, 1.0, "dense, sharp")
+    smooth = R.smooth_property(0.0, 65535.0, peak=0.08)
+    prop = dense.volume.GetProperty()
+    dense.volume.SetProperty(smooth)
+    automatic(dense, checks, 1.0, "dense, smooth")
+    dense.volume.SetProperty(prop)
+    automatic(sparse, checks, 0.5, "phantom, sharp")
+    sparse_prop = sparse.volume.GetProperty()
+    sparse.volume.SetProperty(R.phantom_smooth_property(sparse.image))
+    automatic(sparse, checks, 1.0, "phantom, smooth")
+    sparse.volume.SetProperty(sparse_prop)
+    automatic(dense, checks, 0.5, "dense, explicit SampleDistance 0.5", SampleDistance=0.5)
+    prop.ShadeOn()
+    automatic(dense, checks, 0.5, "dense, shaded")
+    prop.ShadeOff()
+    grey = vtk.vtkPiecewiseFunction()
+    grey.AddPoint(0.0, 0.2)
+    grey.AddPoint(65535.0, 1.0)
+    prop.SetColor(grey)
+    automatic(dense, checks, 0.5, "dense, a grey colour function")
+    prop.SetColor(dense_property().GetRGBTransferFunction())
+    # One mapper: a seam in a new input, then a sharp function on a smooth ramp.
+    m = automatic(dense, checks, 1.0, "one mapper: dense")
+    image = dense.image
+    a = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars())
+    n = image.GetDimensions()[0]
+    seam = R._numpy_to_image(np.roll(a.reshape(n, n, n), n // 3, axis=2))
+    m.SetInputData(seam)
+    dense.window.Render()
+    got = m.GetEffectiveSampleDistance()
+    print("%-44s %.3f voxel" % ("one mapper: a time step with a seam", got))
+    checks.append(("one mapper: a time step with a seam takes 0.5 voxel", got == 0.5))
+    m.SetInputData(image)
+    dense.window.Render()
+    checks.append(("one mapper: the smooth step again takes 1 voxel",
+                   m.GetEffectiveSampleDistance() == 1.0))
+    dense.volume.SetMapper(None)
+    m.ReleaseGraphicsResources(dense.window)
+
+
 def main():
     checks = []
     dense = R.make_scene(dense_field(192), dense_property(), (120, 120), azimuth=30,
@@ -73,6 +141,12 @@ def main():
         checks.append(("%s: ray bounds %s" % (name, "on" if bounded else "off"),
                        bool(bounds) == bounded))
         checks.append(("%s: the picture of no skipping (>= %g dB)" % (name, SAME), same >= SAME))
+    sampling(dense, sparse, checks)
+    ref = R.reference_for(dense)
+    img = render(dense)[0]
+    quality = R.psnr(img, ref)
+    print("dense, the defaults vs the float64 reference: %.2f dB" % quality)
+    checks.append(("dense: the defaults >= %g dB from the reference" % QUALITY, quality >= QUALITY))
     checks.append(("no OpenGL error", errors == 0))
     for c, ok in checks:
         print("%-4s %s" % ("ok" if ok else "FAIL", c))

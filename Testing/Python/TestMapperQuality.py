@@ -9,8 +9,10 @@ transfer function (narrow +-2-unit opacity spikes) and its smooth one (a ramp), 
 every frame's 8-bit RGB is compared by PSNR with the reference of the same scene
 (DESIGN.md section 4; README "Measuring quality"). d is the smallest voxel spacing; the
 rows other than the default set SampleDistance (the distance between samples along the
-ray) and SamplesPerSlab explicitly. The default's automatic sample distance (d / 2) and
-samples per slab (2 on these 64^3 scenes: 4 would leave under 64 slices) are checked.
+ray) and SamplesPerSlab explicitly. The default's automatic sample distance (d / 2 on
+the sharp functions, d on the smooth ones: the automatic samples per voxel) and samples
+per slab (2 and 1 on these 64^3 scenes: twice that would leave under 64 slices) are
+checked.
 
 The targets of issue 3, asserted per scene (README "Quality"):
 
@@ -25,6 +27,7 @@ sharp TF
   * post-classification within 1.5 dB of vtkGPUVolumeRayCastMapper at SampleDistance d
 smooth TF
   * pre-integrated and post-classification, 1 slice per voxel      >= 45 dB
+  * the default settings (1 sample per voxel there)                >= 45 dB
 
 The ray-caster baseline is VTK at its best on this machine: it renders a float32 copy
 of the same scalar values (Mesa llvmpipe filters 8-bit textures only to whole scalar
@@ -217,13 +220,19 @@ def check(name, tf, rows, meta):
                    by[key]["vs_ideal"] >= IDEAL)
     d = meta["d"]
     dflt = by["default"]
-    target("automatic sample distance is half a voxel", dflt["effective_d"],
-           math.isclose(dflt["effective_d"], d / 2, rel_tol=1e-9))
-    target("automatic samples per slab is 2 (64^3: 4 would leave < 64 slices)", dflt["k"],
-           dflt["k"] == 2 and math.isclose(dflt["spacing"], d, rel_tol=1e-9))
+    # The automatic samples per voxel: two on the sharp functions, one on the smooth ones,
+    # where the scalar between samples a voxel apart is linear to within what the
+    # function resolves (vtkPreIntegrationSampling).
+    per_voxel, same_as = (2, "pre1k2") if tf == "sharp" else (1, "pre1")
+    target("automatic sample distance is 1/%d voxel" % per_voxel, dflt["effective_d"],
+           math.isclose(dflt["effective_d"], d / per_voxel, rel_tol=1e-9))
+    k = 2 if tf == "sharp" else 1
+    target("automatic samples per slab is %d (64^3: %d would leave < 64 slices)" % (k, 2 * k),
+           dflt["k"], dflt["k"] == k and math.isclose(dflt["spacing"], d * k / per_voxel,
+                                                     rel_tol=1e-9))
     # (>= 80 dB, not identical: a rotated volume's automatic distance is d / 2 to rounding.)
-    same = R.psnr(dflt["image"], by["pre1k2"]["image"])
-    target("the default draws what 1 slice/voxel, 2 samples/slab does (>= 80 dB)",
+    same = R.psnr(dflt["image"], by[same_as]["image"])
+    target("the default draws what %s does (>= 80 dB)" % by[same_as]["label"].split(" (")[0],
            same, same >= 80.0)
     target("slices drawn", by["pre1"]["slices"], by["pre1"]["slices"] > 0)
     target("no OpenGL error", sum(r["gl_errors"] for r in rows),
