@@ -59,7 +59,11 @@ int TestPreIntegratedVolumeMapperUploads(int, char*[])
   s.Window->Render();
   expect(1, 6, "automatic sample distance again (cached)");
 
-  // New values in the same range: the volume only; the image changes.
+  // New values in the same range: the volume only; the image changes. (The distance is
+  // set from here: the automatic one follows the data's smoothness, vtkPreIntegrationSampling,
+  // and the flat lower half below makes a step that takes two samples per voxel, so a
+  // table for that distance.)
+  m->SetSampleDistance(m->GetEffectiveSampleDistance());
   s.Renderer->GetActiveCamera()->Azimuth(-25.0);
   const std::vector<unsigned char> before = Grab(s.Window);
   auto* scalars = vtkUnsignedCharArray::SafeDownCast(img->GetPointData()->GetScalars());
