@@ -370,25 +370,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateRange()
 {
   // The table filter sees the data's type and range through a two-point image, changed
   // only when they change (new values in the same range keep the tables).
-  const double* r = this->GetScalarRange();
-  const bool flat = !(r[1] > r[0]);
-  const int type = flat      ? VTK_FLOAT
-    : this->IsBricked() ? this->Bricks.GetScalarType()
-                 : this->Volume.GetScalarType();
-  const double lo = flat ? r[0] - 0.5 : r[0];
-  const double hi = flat ? r[1] + 0.5 : r[1];
-  vtkDataArray* old = this->RangeProxy->GetPointData()->GetScalars();
-  if (!old || old->GetDataType() != type || old->GetTuple1(0) != lo || old->GetTuple1(1) != hi)
-  {
-    vtkSmartPointer<vtkDataArray> values;
-    values.TakeReference(vtkDataArray::CreateDataArray(type));
-    values->SetNumberOfTuples(2);
-    values->SetTuple1(0, lo);
-    values->SetTuple1(1, hi);
-    this->RangeProxy->SetDimensions(2, 1, 1);
-    this->RangeProxy->GetPointData()->SetScalars(values);
-    this->RangeProxy->Modified();
-  }
+  vtkPreIntegrationTableTextures::UpdateRangeProxy(this->RangeProxy, this->GetScalarRange(),
+    this->IsBricked() ? this->Bricks.GetScalarType() : this->Volume.GetScalarType());
   return true;
 }
 

@@ -98,23 +98,8 @@ struct vtkPreIntegrationMultiVolume::State
   // The table filter's range input: the texture's type and range (as the single volume's).
   void UpdateRange()
   {
-    const double* r = this->Volume.GetScalarRange();
-    const bool flat = !(r[1] > r[0]);
-    const int type = flat ? VTK_FLOAT : this->Volume.GetScalarType();
-    const double lo = flat ? r[0] - 0.5 : r[0];
-    const double hi = flat ? r[1] + 0.5 : r[1];
-    vtkDataArray* old = this->RangeProxy->GetPointData()->GetScalars();
-    if (!old || old->GetDataType() != type || old->GetTuple1(0) != lo || old->GetTuple1(1) != hi)
-    {
-      vtkSmartPointer<vtkDataArray> values;
-      values.TakeReference(vtkDataArray::CreateDataArray(type));
-      values->SetNumberOfTuples(2);
-      values->SetTuple1(0, lo);
-      values->SetTuple1(1, hi);
-      this->RangeProxy->SetDimensions(2, 1, 1);
-      this->RangeProxy->GetPointData()->SetScalars(values);
-      this->RangeProxy->Modified();
-    }
+    vtkPreIntegrationTableTextures::UpdateRangeProxy(
+      this->RangeProxy, this->Volume.GetScalarRange(), this->Volume.GetScalarType());
   }
 };
 

@@ -1,7 +1,7 @@
 /**
  * @file    vtkPreIntegrationStencilSaver.h
- * @brief   A scoped saver of the GL stencil state (private header), shared by the
- *          mapper's draws (one volume, vtkMultiVolume).
+ * @brief   Scoped savers of the GL state the mapper's draws change (private header),
+ *          shared by its draws (one volume, vtkMultiVolume).
  */
 #ifndef vtkPreIntegrationStencilSaver_h
 #define vtkPreIntegrationStencilSaver_h
@@ -42,6 +42,39 @@ public:
 private:
   vtkOpenGLState* State;
   GLint Values[7] = { 0, 0, 0, 0, 0, 0, 0 };
+};
+
+// Every piece of GL state a slab draw changes, saved on construction and restored on
+// destruction (members are destroyed in reverse order): blending, depth, stencil (its
+// function, operations and mask only when stencil is set), culling, scissor, colour mask,
+// viewport and clear colour.
+struct vtkPreIntegrationDrawStateSaver
+{
+  vtkPreIntegrationDrawStateSaver(vtkOpenGLState* state, bool stencil)
+    : Blend(state, GL_BLEND)
+    , DepthTest(state, GL_DEPTH_TEST)
+    , StencilTest(state, GL_STENCIL_TEST)
+    , Cull(state, GL_CULL_FACE)
+    , ScissorTest(state, GL_SCISSOR_TEST)
+    , BlendFunc(state)
+    , DepthMask(state)
+    , DepthFunc(state)
+    , ColorMask(state)
+    , Viewport(state)
+    , Scissor(state)
+    , ClearColor(state)
+    , Stencil(state, stencil)
+  {
+  }
+  vtkOpenGLState::ScopedglEnableDisable Blend, DepthTest, StencilTest, Cull, ScissorTest;
+  vtkOpenGLState::ScopedglBlendFuncSeparate BlendFunc;
+  vtkOpenGLState::ScopedglDepthMask DepthMask;
+  vtkOpenGLState::ScopedglDepthFunc DepthFunc;
+  vtkOpenGLState::ScopedglColorMask ColorMask;
+  vtkOpenGLState::ScopedglViewport Viewport;
+  vtkOpenGLState::ScopedglScissor Scissor;
+  vtkOpenGLState::ScopedglClearColor ClearColor;
+  vtkPreIntegrationStencilSaver Stencil;
 };
 
 #endif

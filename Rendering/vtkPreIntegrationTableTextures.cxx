@@ -3,6 +3,7 @@
 // math (the table filter computes it) and nothing of the slices.
 #include "vtkPreIntegrationTableTextures.h"
 
+#include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -239,6 +240,27 @@ bool vtkPreIntegrationTableTextures::Encode(vtkPreIntegrationTable* table, int m
     o[3] = static_cast<float>(std::min(-std::log2(std::max(1.0 - alpha, 1e-30)), maxDepth));
   }
   return true;
+}
+
+void vtkPreIntegrationTableTextures::UpdateRangeProxy(
+  vtkImageData* proxy, const double range[2], int dataType)
+{
+  const bool flat = !(range[1] > range[0]);
+  const int type = flat ? VTK_FLOAT : dataType;
+  const double lo = flat ? range[0] - 0.5 : range[0];
+  const double hi = flat ? range[1] + 0.5 : range[1];
+  vtkDataArray* old = proxy->GetPointData()->GetScalars();
+  if (!old || old->GetDataType() != type || old->GetTuple1(0) != lo || old->GetTuple1(1) != hi)
+  {
+    vtkSmartPointer<vtkDataArray> values;
+    values.TakeReference(vtkDataArray::CreateDataArray(type));
+    values->SetNumberOfTuples(2);
+    values->SetTuple1(0, lo);
+    values->SetTuple1(1, hi);
+    proxy->SetDimensions(2, 1, 1);
+    proxy->GetPointData()->SetScalars(values);
+    proxy->Modified();
+  }
 }
 
 vtkIdType vtkPreIntegrationTableTextures::GetMemorySize() const

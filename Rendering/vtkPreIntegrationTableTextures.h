@@ -67,6 +67,13 @@ public:
   static bool Encode(vtkPreIntegrationTable* table, int mode, double distance,
     std::vector<float>& encoded, Entry& e, std::string& error);
 
+  /**
+   * Makes proxy (the table filter's input) a two-point image of the data's type and range,
+   * only when they change (new values in the same range keep the tables); a flat range
+   * becomes [r - 0.5, r + 0.5] of float. dataType is the texture's scalar type.
+   */
+  static void UpdateRangeProxy(vtkImageData* proxy, const double range[2], int dataType);
+
   void ReleaseGraphicsResources(vtkWindow* window);
   /** Forgets the textures without a GL call (their window is gone). */
   void Drop()
