@@ -6,6 +6,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
+#include "vtkExtractVOI.h"
 #include "vtkErrorCode.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -93,13 +94,23 @@ bool Run(const std::string& tmp)
   fs::remove_all(dir);
   fs::create_directories(dir + "/png");
 
-  // 16-bit PNG stack written by VTK: png/slice_000.png ... slice_009.png.
+  // 16-bit PNG stack written by VTK: png/slice_000.png ... slice_009.png, one slice at a
+  // time by file name. (Not FilePrefix + FilePattern "%s_%03d.png": VTK 9.7's vtkPNGWriter
+  // hands a printf pattern to std::format unconverted, vtkImageWriter's own conversion
+  // skipped, and writes one file named "%s_%03d.png" in the working directory.)
   auto u16 = MakeVolume(VTK_UNSIGNED_SHORT);
+  vtkNew<vtkExtractVOI> slice;
+  slice->SetInputData(u16);
   vtkNew<vtkPNGWriter> png;
-  png->SetInputData(u16);
-  png->SetFilePrefix((dir + "/png/slice").c_str());
-  png->SetFilePattern("%s_%03d.png");
-  png->Write();
+  png->SetInputConnection(slice->GetOutputPort());
+  for (int z = 0; z < NZ; ++z)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/png/slice_%03d.png", z);
+    slice->SetVOI(0, NX - 1, 0, NY - 1, z, z);
+    png->SetFileName((dir + name).c_str());
+    png->Write();
+  }
 
   // By pattern: VTK's writers store the picture upright, so the default orientation
   // (FileLowerLeft off) must reproduce the volume exactly.
