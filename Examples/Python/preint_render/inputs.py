@@ -193,6 +193,16 @@ def _metaio_errors(native):
             if re.search(r"error|not read|cannot|fail", line, re.I)]
 
 
+def _with_metaio_errors(errors, metaio):
+    """VTK's errors, then MetaIO's stderr lines. A truncated file: VTK 9.1 reports nothing
+    (MetaIO's "data not read completely" is the only message), VTK 9.7 reports the generic
+    "MetaImage cannot read data from file."; MetaIO's reason is added to it there."""
+    detail = [line for line in metaio if "not read completely" in line]
+    if errors and detail and detail[0] not in errors[0]:
+        return ["%s (%s)" % (errors[0].rstrip(". "), detail[0])] + errors[1:] + metaio
+    return errors + metaio
+
+
 def read(spec, args, messages, progress):
     """Reads INPUT; returns a Volume whose scalars have one component."""
     from vtkmodules.vtkCommonCore import vtkCommand
@@ -209,7 +219,7 @@ def read(spec, args, messages, progress):
         reader.Update()
     errors = messages.errors()
     if spec.kind == "vtk" and spec.reader == "meta":
-        errors += _metaio_errors(native)
+        errors = _with_metaio_errors(errors, _metaio_errors(native))
     if errors:
         progress.clear()
         raise CLIError("cannot read %s: %s" % (label, errors[0]))
