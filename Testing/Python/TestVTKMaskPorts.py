@@ -213,19 +213,21 @@ def label_map_1label(cls, settle):
     """TestGPURayCastLabelMap1Label (synthetic in VTK too: a vtkSampleFunction sphere,
     127^3, shifted and scaled to 0..255 as short), shaded; the whole volume label 1
     (green), the label's opacity the main one."""
-    sphere = vtk.vtkSphere()
-    sphere.SetRadius(0.1)
-    sample = vtk.vtkSampleFunction()
-    sample.SetImplicitFunction(sphere)
-    sample.SetOutputScalarTypeToDouble()
-    sample.SetSampleDimensions(127, 127, 127)
-    sample.SetModelBounds(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
-    sample.SetCapping(False)
-    sample.SetComputeNormals(False)
-    sample.Update()
-    lo, hi = sample.GetOutput().GetPointData().GetScalars().GetRange()
+    # vtkSampleFunction's sphere (x^2 + y^2 + z^2 - r^2 at -1 + i * 2/126) computed here:
+    # the same doubles, bit for bit (checked against VTK 9.1's vtkSampleFunction), without
+    # VTK::ImagingHybrid, which the headless VTK 9.7 build (scripts/build-vtk.sh) leaves out.
+    n = 127
+    c = -1.0 + np.arange(n) * (2.0 / (n - 1))
+    z, y, x = np.meshgrid(c, c, c, indexing="ij")
+    sampled = vtk.vtkImageData()
+    sampled.SetDimensions(n, n, n)
+    sampled.SetOrigin(-1.0, -1.0, -1.0)
+    sampled.SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1))
+    values = numpy_support.numpy_to_vtk((x * x + y * y + z * z - 0.1 * 0.1).ravel(), deep=1)
+    sampled.GetPointData().SetScalars(values)
+    lo, hi = values.GetRange()
     shift = vtk.vtkImageShiftScale()
-    shift.SetInputConnection(sample.GetOutputPort())
+    shift.SetInputData(sampled)
     shift.SetShift(-lo)
     shift.SetScale(255.0 / (hi - lo))
     shift.SetOutputScalarTypeToShort()
