@@ -14,6 +14,7 @@
 #include "vtkPreIntegratedVolumeMapper.h"
 #include "vtkPreIntegrationFrame.h"
 #include "vtkSMPTools.h"
+#include "vtkVersionMacros.h" // For VTK_VERSION_CHECK (the RGBA gradient)
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -21,6 +22,12 @@
 
 namespace
 {
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+constexpr int RGBAGradientComponent = 3; // VTK 9.4: RGBA lit by its alpha's gradient
+#else
+constexpr int RGBAGradientComponent = 0; // VTK 9.1-9.3: by its red's
+#endif
+
 // |v| of every tuple, in parallel.
 struct MagnitudeWorker
 {
@@ -272,15 +279,17 @@ int vtkPreIntegrationComponents::GetShadingChannels(const vtkPreIntegrationInput
   }
   const int last = info.Dependent - 1;
   vtkPreIntegrationShadingChannel& c = out[0];
-  c.Component = 0;
+  // LA: component 0's gradient. RGBA: component 0's up to VTK 9.3, the alpha's from 9.4
+  // (its computeColor calls computeLighting(..., 3, ...)), as the ray caster built with.
+  c.Component = info.Dependent == 4 ? RGBAGradientComponent : 0;
   c.Property = info.Property;
   std::copy(ranges[last], ranges[last] + 2, c.OpacityRange);
-  std::copy(ranges[0], ranges[0] + 2, c.GradientRange);
+  std::copy(ranges[c.Component], ranges[c.Component] + 2, c.GradientRange);
   if (info.Dependent == 4)
   {
     // VTK differentiates the raw texel values and divides by a quarter: data units per
     // raw unit (vtkPreIntegrationVolumeTexture::UploadRGBA's normalisation).
-    double unit = ranges[0][1] - ranges[0][0];
+    double unit = ranges[c.Component][1] - ranges[c.Component][0];
     switch (info.Scalars->GetDataType())
     {
       case VTK_UNSIGNED_CHAR:

@@ -101,7 +101,8 @@ public:
    * (shared/MULTICOMPONENT.md 1.3, 2.1, 2.2). Mixed: each visible component its own
    * gradient over its own range, its own material and gradient opacity (the component's
    * own, not VTK's product: docs/decisions.md), one channel per visible component.
-   * Dependent: one channel, component 0's gradient (VTK's, not the one its header names),
+   * Dependent: one channel, component 0's gradient (VTK 9.1's, not the one its header
+   * names; RGBA built against VTK 9.4 or later: the alpha's, as that VTK's ray caster),
    * slot 0's material and gradient opacity, the opacity over the last component's range;
    * LA's gradient over component 0's range, RGBA's in VTK's raw units (GL's
    * normalisation of the type; the larger types per component). ranges[k]: the range of

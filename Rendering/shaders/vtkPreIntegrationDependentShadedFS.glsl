@@ -3,7 +3,8 @@
 // vtkPreIntegrationDependentFS.glsl and the shading piece): classifyComponentsShaded, a
 // dependent (LA, RGBA) slab lit by VTK 9.1's rules (shared/MULTICOMPONENT.md 2.1, 2.2):
 // the gradient of component 0 (the colour channel, not the opacity channel the VTK
-// header names; gradientTex), the material of slot 0 (material), slot 0's gradient
+// header names; built against VTK 9.4 or later, RGBA's alpha, as that VTK: gradientTex
+// holds whichever), the material of slot 0 (material), slot 0's gradient
 // opacity over a quarter of the last component's range. Knows nothing of how the slab
 // was found nor of the box, opaque depth or clipping planes.
 //
