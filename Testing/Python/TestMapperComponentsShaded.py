@@ -3,9 +3,10 @@
 VTK 9.1's rules (shared/MULTICOMPONENT.md 1.3, 2.1, 2.2): mixed independent components
 each lit with their own gradient (from their own channel), material and gradient opacity
 before the mix; dependent LA and RGBA with component 0's gradient (not the one VTK's
-header names), slot 0's material and gradient opacity over a quarter of the last
-component's range. Scenes of TestMapperComponents{Mixed,Dependent}.py (the rotated
-phantom, the headlight), against VTK's vtkGPUVolumeRayCastMapper at sample distance 0.05,
+header names; RGBA's alpha built against VTK 9.4 or later, as that VTK's ray caster),
+slot 0's material and gradient opacity over a quarter of the last component's range.
+Scenes of TestMapperComponents{Mixed,Dependent}.py (the rotated phantom, the headlight),
+against VTK's vtkGPUVolumeRayCastMapper at sample distance 0.05,
 ours at the defaults, pre-integrated and post-classification:
 - two and three mixed components shaded, a material per component; the wrong rule
   "material 0 for every component" is shown to fail the same limit;
@@ -20,7 +21,8 @@ ours at the defaults, pre-integrated and post-classification:
 then the resources (a gradient texture per visible channel, 6 bytes a voxel each, made once;
 a material or gradient opacity change uploads no gradient, new data does), no warning, bad
 input (shaded dependent 3 components: VTK's error, black; an empty gradient opacity
-function: none), and the regression image (TestMapperComponentsShaded.png: the shaded mixed scene).
+function: none), and the regression image (TestMapperComponentsShaded.png: the shaded mixed
+scene; -vtk92.png built against VTK 9.2 or later, whose headlight is Phong).
 """
 import os
 import sys
@@ -278,15 +280,22 @@ def bad_input(check, base, multi):
 
 
 def regression(check, scene, img):
-    """The shaded mixed scene's frame against its baseline (vtkTesting, and PSNR)."""
+    """The shaded mixed scene's frame against its baseline (vtkTesting, and PSNR). The
+    headlight is the one of the VTK built against (docs/decisions.md): VTK 9.1's
+    Blinn-Phong, TestMapperComponentsShaded.png; VTK 9.2 and later's Phong,
+    TestMapperComponentsShaded-vtk92.png (made with VTK 9.7.0; the 9.1 picture is 38.8 dB
+    from it, and the 9.7 build with 9.1's headlight reproduces the 9.1 baseline exactly)."""
     baseline_dir = os.environ.get("PREINTEGRATION_BASELINE_DIR", os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline"))
     temp_dir = os.environ.get("PREINTEGRATION_TEMP_DIR", ".")
-    baseline = os.path.join(baseline_dir, "TestMapperComponentsShaded.png")
+    version = (vtk.vtkVersion.GetVTKMajorVersion(), vtk.vtkVersion.GetVTKMinorVersion())
+    name = ("TestMapperComponentsShaded.png" if version < (9, 2)
+            else "TestMapperComponentsShaded-vtk92.png")
+    baseline = os.path.join(baseline_dir, name)
     made = []
     frame, _ = R.render_with(ours(made), scene)
     if not os.path.exists(baseline):
-        out = os.path.join(temp_dir, "TestMapperComponentsShaded.png")
+        out = os.path.join(temp_dir, name)
         R.save_png(frame, out)
         check(False, "no baseline %s (frame written to %s)" % (baseline, out))
         return
