@@ -83,8 +83,25 @@ case "${1:-}" in
   *) echo "usage: $0 [--print-dir | --print-vtk-dir]" >&2; exit 2 ;;
 esac
 
+# Ninja's own wall time over all its runs, from build/.ninja_log (a run's entries end in
+# order; a new run starts where the end times drop back): counted even for runs that were
+# killed before this script could add up its own time (build/.elapsed).
+ninja_time() {
+  [ -f "$dir/build/.ninja_log" ] || { echo "unknown"; return; }
+  awk -F'\t' '!/^#/ { e = $2 + 0; if (e < prev) { total += last; runs++ } prev = e; last = e }
+    END { total += last; runs++; s = int(total / 1000);
+          printf "%d h %d min (%d runs)\n", s / 3600, (s % 3600) / 60, runs }' \
+    "$dir/build/.ninja_log"
+}
+
 if [ -f "$dir/BUILD-INFO" ] && [ -f "$vtk_dir/vtk-config.cmake" ]; then
   echo "build-vtk: reusing $dir"
+  # A BUILD-INFO written before the Ninja time was recorded gets it (its "build time (all
+  # runs)" missed the runs that were killed).
+  if ! grep -q '^ninja time' "$dir/BUILD-INFO"; then
+    sed -i 's/^build time (all runs)/script time (runs that ended normally)/' "$dir/BUILD-INFO"
+    echo "ninja time (all runs, build/.ninja_log) $(ninja_time)" >> "$dir/BUILD-INFO"
+  fi
   cat "$dir/BUILD-INFO"
   echo "VTK_DIR=$vtk_dir"
   exit 0
@@ -128,7 +145,8 @@ echo "build-vtk: VTK $VTK_VERSION from $src"
 echo "build-vtk: $dir (log: $dir/build.log)"
 printf '%s\n' "${options[@]}" > "$dir/OPTIONS"
 
-# The time of every run is added up in build/.elapsed, interrupted runs included.
+# The time of every run is added up in build/.elapsed, interrupted runs included when the
+# shell gets to run its EXIT trap (not for a SIGKILL; ninja_time above counts those too).
 start=$(date +%s)
 add_elapsed() {
   local prev=0
@@ -153,7 +171,8 @@ site="$(cd "$dir/install" && find . -name vtkmodules -type d -path '*-packages/*
 {
   echo "VTK $VTK_VERSION (OSMesa, no X) from $src"
   echo "built $(date -u +%Y-%m-%dT%H:%MZ) on $(nproc) cores, jobs $JOBS, nice $NICE"
-  echo "build time (all runs) $((total / 60)) min $((total % 60)) s"
+  echo "script time (runs that ended normally) $((total / 60)) min $((total % 60)) s"
+  echo "ninja time (all runs, build/.ninja_log) $(ninja_time)"
   echo "install size $(du -sh "$dir/install" | cut -f1), build tree $(du -sh "$dir/build" | cut -f1)"
   echo "python site-packages $dir/install/${site#./}" | sed 's|/vtkmodules$||'
 } > "$dir/BUILD-INFO"
