@@ -257,6 +257,8 @@ private:
   void SetupSpacing(vtkPreIntegratedVolumeMapper* self, vtkVolume* vol,
     const vtkPreIntegrationInputInfo& info, vtkMatrix4x4* indexToWorld,
     vtkPreIntegrationFrame& frame);
+  // The level of detail of this render: its spacing is 2^level times the full one.
+  int LevelOfDetail(vtkPreIntegratedVolumeMapper* self, vtkVolume* vol);
   // The automatic samples per voxel (1 or 2, vtkPreIntegrationSampling) for this input.
   int AutomaticSamplesPerVoxel(
     vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info);

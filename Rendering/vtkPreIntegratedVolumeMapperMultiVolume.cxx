@@ -29,7 +29,6 @@
 namespace
 {
 // As the single volume's (vtkPreIntegratedVolumeMapperFrame.cxx).
-constexpr int MaximumLODLevel = 3;
 constexpr double MaximumSlices = 16384.0;
 constexpr double MinimumAutomaticSlices = 64.0;
 }
@@ -159,16 +158,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupMultiFrame(
     const double voxel = this->Multi.GetSmallestVoxel();
     d = voxel > 0.0 ? 0.5 * voxel : 0.5;
   }
-  int level = 0;
-  if (self->AdjustsSampleDistances() &&
-    self->IsInteractiveRender(vol->GetAllocatedRenderTime()) && this->FullQualitySeconds > 0.0)
-  {
-    while (level < MaximumLODLevel &&
-      this->FullQualitySeconds / (1 << level) > vol->GetAllocatedRenderTime())
-    {
-      ++level;
-    }
-  }
+  const int level = this->LevelOfDetail(self, vol);
   d *= (1 << level);
   frame.Level = level;
   this->MultiLevel = level;

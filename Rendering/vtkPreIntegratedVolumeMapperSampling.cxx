@@ -52,16 +52,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVo
     const double perVoxel = this->AutomaticSamplesPerVoxel(self, info);
     d = (d == VTK_DOUBLE_MAX ? 1.0 : d) / perVoxel;
   }
-  int level = 0;
-  if (self->AdjustsSampleDistances() &&
-    self->IsInteractiveRender(vol->GetAllocatedRenderTime()) && this->FullQualitySeconds > 0.0)
-  {
-    while (level < MaximumLODLevel &&
-      this->FullQualitySeconds / (1 << level) > vol->GetAllocatedRenderTime())
-    {
-      ++level;
-    }
-  }
+  const int level = this->LevelOfDetail(self, vol);
   d *= (1 << level);
   frame.Level = level;
   int k = self->ClassificationMode != PreIntegrated ? 1
@@ -88,6 +79,25 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVo
   frame.SampleDistance = d;
   frame.SamplesPerSlab = k;
   frame.Distance = k * d;
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::vtkInternals::LevelOfDetail(
+  vtkPreIntegratedVolumeMapper* self, vtkVolume* vol)
+{
+  // An interactive render (AutoAdjust/InteractiveAdjustSampleDistances) coarsens the
+  // spacing by 2^level until the last full-quality frame's time fits the allotted time.
+  int level = 0;
+  if (self->AdjustsSampleDistances() &&
+    self->IsInteractiveRender(vol->GetAllocatedRenderTime()) && this->FullQualitySeconds > 0.0)
+  {
+    while (level < MaximumLODLevel &&
+      this->FullQualitySeconds / (1 << level) > vol->GetAllocatedRenderTime())
+    {
+      ++level;
+    }
+  }
+  return level;
 }
 
 //------------------------------------------------------------------------------

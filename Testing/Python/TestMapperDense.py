@@ -51,7 +51,8 @@ def dense_property():
                              (0.65 * 65535, 0.6, (0.4, 0.7, 1.0))], half_width=655.0)
 
 
-def render(scene, **settings):
+def rendered(scene, **settings):
+    """A new mapper with settings (Set<name>(value) calls), given scene's image and drawn."""
     m = vtkPreIntegratedVolumeMapper()
     m.AutoAdjustSampleDistancesOff()
     m.CheckGLErrorsOn()
@@ -60,6 +61,11 @@ def render(scene, **settings):
     m.SetInputData(scene.image)
     scene.volume.SetMapper(m)
     scene.window.Render()
+    return m
+
+
+def render(scene, **settings):
+    m = rendered(scene, **settings)
     out = (R.grab_rgb(scene.window), m.GetLastSkippedBrickFraction(), m.GetLastRayBounds(),
            m.GetGLErrorCount())
     scene.volume.SetMapper(None)
@@ -69,13 +75,7 @@ def render(scene, **settings):
 
 def automatic(scene, check, expected, what, **settings):
     """The automatic sample distance of one render of scene, in voxels."""
-    m = vtkPreIntegratedVolumeMapper()
-    m.AutoAdjustSampleDistancesOff()
-    for k, v in settings.items():
-        getattr(m, "Set" + k)(v)
-    m.SetInputData(scene.image)
-    scene.volume.SetMapper(m)
-    scene.window.Render()
+    m = rendered(scene, **settings)
     voxel = min(scene.image.GetSpacing())
     got = m.GetEffectiveSampleDistance() / voxel
     print("%-44s %.3f voxel" % (what, got))
