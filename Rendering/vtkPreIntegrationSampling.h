@@ -19,11 +19,18 @@
  * per voxel against the float64 reference, 56.9 at two; the rt wavelet with narrow spikes
  * r = 0.39, 39.3 dB against 48.3; the phantoms and real CT with sharp functions 1.7-32).
  *
+ * The measure is lazy: a brick's delta is at most its range (each difference above is
+ * at most twice it), so a brick whose range times slope is under the threshold is never
+ * read, and the others are read a row of bricks at a time, the largest bound first,
+ * until one exceeds the threshold (a new time step under a sharp function reads a few
+ * rows of bricks, not the volume). Deltas read are kept until the next Build.
+ *
  * Knows nothing of GL; reads the bricks' layout and ranges from vtkPreIntegrationBricks.
  */
 #ifndef vtkPreIntegrationSampling_h
 #define vtkPreIntegrationSampling_h
 
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <vector>
@@ -37,14 +44,15 @@ class vtkPreIntegrationSampling
 {
 public:
   /**
-   * The bricks' delta (see the class comment) from component 0 of scalars (size[3]
-   * tuples, x fastest, one component, as the bricks were built from). Data that are not
-   * one contiguous component of a numeric type get no measure (two samples per voxel).
+   * Takes scalars for the bricks' delta (see the class comment; size[3] tuples, x
+   * fastest, one component, as the bricks were built from), read lazily by
+   * SamplesPerVoxel. Data that are not one contiguous component of a numeric type get no
+   * measure (two samples per voxel).
    */
   void Build(vtkDataArray* scalars, const int size[3], const vtkPreIntegrationBricks& bricks);
 
-  /** Forgets the measure (two samples per voxel until the next Build). */
-  void Clear() { this->Delta.clear(); }
+  /** Forgets the measure and the scalars (two samples per voxel until the next Build). */
+  void Clear();
 
   /**
    * 1 or 2: the samples per voxel the functions need on the built data (cached until a
@@ -53,14 +61,27 @@ public:
   int SamplesPerVoxel(vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color,
     const double range[2], const vtkPreIntegrationBricks& bricks);
 
-  /** The last SamplesPerVoxel's r (the error measure; 0 before). */
+  /**
+   * The last SamplesPerVoxel's r over the bricks it has read (0 before): when it gave
+   * two samples per voxel, over the threshold; when one, at most it (as is every unread
+   * brick's bound).
+   */
   double GetLastRatio() const { return this->Ratio; }
+
+  /** The fraction of bricks whose delta has been read since the last Build. */
+  double GetMeasuredFraction() const;
 
   /** The threshold on r for one sample per voxel. */
   static constexpr double MaximumRatio = 0.06;
 
 private:
-  std::vector<float> Delta; // per brick, in scalar units (empty: not measured)
+  // The deltas of the bricks in rows (bz * Count[1] + by) of bricks, into Delta.
+  bool MeasureRows(const std::vector<int>& rows, const vtkPreIntegrationBricks& bricks);
+
+  vtkSmartPointer<vtkDataArray> Scalars; // what Build took (null: no measure)
+  int Size[3] = { 0, 0, 0 };
+  std::vector<float> Delta; // per brick, in scalar units (< 0: not read yet)
+  std::vector<char> RowRead; // per row of bricks: read
   vtkMTimeType BuildTime = 0;
   // What the last SamplesPerVoxel was computed for.
   vtkPiecewiseFunction* Opacity = nullptr;

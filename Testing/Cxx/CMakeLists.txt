@@ -2,6 +2,7 @@
 # also compare against Testing/Data/Baseline/<Test>.png.
 vtk_add_test_cxx(vtkPreIntegrationCxxTests tests
   NO_VALID
+  TestPreIntegrationSampling.cxx
   TestPreIntegrationSlicer.cxx
   TestPreIntegrationTableSmoke.cxx
   TestPreIntegrationTableAccuracy.cxx
