@@ -172,22 +172,54 @@ void ContiguousRanges(const T* v, int nc, int c, const int size[3], const int br
   SliceRanges(Contiguous<T>{ v, nc, c }, size, brick, count, lo, hi);
 }
 
-// The largest opacity on [a, b] of a piecewise function (between nodes VTK's curves stay
-// between the nodes' values).
-double MaxOn(vtkPiecewiseFunction* f, double a, double b)
+// Whether a piecewise function is above 0 anywhere on [a, b], from its nodes: a node
+// inside with a positive value, or an end where it is positive (between two nodes VTK's
+// curves stay between the nodes' values, so a segment between two zero nodes is zero;
+// only an end on a segment with a positive node asks the function). Built once per
+// Classify: a brick costs two binary searches instead of a pass over the nodes.
+class PositiveOn
 {
-  double m = std::max(f->GetValue(a), f->GetValue(b));
-  double node[4];
-  for (int i = 0; i < f->GetSize(); ++i)
+public:
+  explicit PositiveOn(vtkPiecewiseFunction* f)
+    : F(f)
   {
-    f->GetNodeValue(i, node);
-    if (node[0] > a && node[0] < b)
+    double node[4];
+    this->Positive.push_back(0);
+    for (int i = 0; i < f->GetSize(); ++i)
     {
-      m = std::max(m, node[1]);
+      f->GetNodeValue(i, node);
+      this->X.push_back(node[0]);
+      this->Y.push_back(node[1]);
+      this->Positive.push_back(this->Positive.back() + (node[1] > 0.0));
     }
   }
-  return m;
-}
+  bool operator()(double a, double b) const
+  {
+    // Nodes strictly inside (a, b): [i0, i1).
+    const size_t i0 = std::upper_bound(this->X.begin(), this->X.end(), a) - this->X.begin();
+    const size_t i1 = std::lower_bound(this->X.begin(), this->X.end(), b) - this->X.begin();
+    if (i1 > i0 && this->Positive[i1] > this->Positive[i0])
+    {
+      return true;
+    }
+    return this->At(a) > 0.0 || this->At(b) > 0.0;
+  }
+
+private:
+  double At(double t) const
+  {
+    const size_t n = this->X.size();
+    const size_t i = std::upper_bound(this->X.begin(), this->X.end(), t) - this->X.begin();
+    if (n > 0 && i > 0 && i < n && this->Y[i - 1] <= 0.0 && this->Y[i] <= 0.0)
+    {
+      return 0.0; // on a segment between two zero nodes
+    }
+    return this->F->GetValue(t);
+  }
+  vtkPiecewiseFunction* F;
+  std::vector<double> X, Y;
+  std::vector<int> Positive; // Positive[i]: nodes before i with a value > 0
+};
 }
 
 void vtkPreIntegrationBricks::Build(
@@ -296,6 +328,11 @@ double vtkPreIntegrationBricks::Classify(const Channel* channels, int count)
     this->ClassifiedMTimes.push_back(channels[c].Opacity->GetMTime());
   }
   this->Classified = true;
+  std::vector<PositiveOn> positive;
+  for (int c = 0; c < count; ++c)
+  {
+    positive.emplace_back(channels[c].Opacity);
+  }
   int visible = 0;
   bool changed = false;
   for (int k = 0; k < 3; ++k)
@@ -317,7 +354,7 @@ double vtkPreIntegrationBricks::Classify(const Channel* channels, int count)
           const size_t j = static_cast<size_t>(i) * count + c;
           const double lo = ch.Offset + ch.Scale * std::min(std::max(this->Min[j], ch.Low), ch.High);
           const double hi = ch.Offset + ch.Scale * std::min(std::max(this->Max[j], ch.Low), ch.High);
-          v = MaxOn(ch.Opacity, lo - ch.Bin, hi + ch.Bin) > 0.0;
+          v = positive[c](lo - ch.Bin, hi + ch.Bin);
         }
         changed = changed || v != this->VisibleFlags[i];
         this->VisibleFlags[i] = v;

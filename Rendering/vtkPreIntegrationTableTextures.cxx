@@ -9,6 +9,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkPreIntegrationTable.h"
+#include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
 #include "vtkPreIntegrationGL.h"
@@ -225,20 +226,24 @@ bool vtkPreIntegrationTableTextures::Encode(vtkPreIntegrationTable* table, int m
     : std::numeric_limits<double>::infinity();
   const vtkIdType count = mode == 0 ? static_cast<vtkIdType>(n) * n : n;
   encoded.resize(4 * static_cast<size_t>(count));
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    // Post-classification uses the diagonal: slabs of constant scalar, VTK's
-    // opacity-corrected transfer function.
-    const vtkIdType src = mode == 0 ? i : i * n + i;
-    const float* v = values->GetPointer(4 * src);
-    const double alpha = std::min(std::max(static_cast<double>(v[3]), 0.0), 1.0);
-    const double mean = alpha > 0.0 ? 1.0 / alpha : 0.0;
-    float* o = encoded.data() + 4 * i;
-    o[0] = static_cast<float>(v[0] * mean);
-    o[1] = static_cast<float>(v[1] * mean);
-    o[2] = static_cast<float>(v[2] * mean);
-    o[3] = static_cast<float>(std::min(-std::log2(std::max(1.0 - alpha, 1e-30)), maxDepth));
-  }
+  const float* in = values->GetPointer(0);
+  float* enc = encoded.data();
+  // In parallel: a log2 per entry, 512^2 of them with each changed transfer function.
+  vtkSMPTools::For(0, count, [in, enc, mode, n, maxDepth](vtkIdType i0, vtkIdType i1) {
+    for (vtkIdType i = i0; i < i1; ++i)
+    {
+      // Post-classification uses the diagonal: slabs of constant scalar, VTK's
+      // opacity-corrected transfer function.
+      const float* v = in + 4 * (mode == 0 ? i : i * n + i);
+      const double alpha = std::min(std::max(static_cast<double>(v[3]), 0.0), 1.0);
+      const double mean = alpha > 0.0 ? 1.0 / alpha : 0.0;
+      float* o = enc + 4 * i;
+      o[0] = static_cast<float>(v[0] * mean);
+      o[1] = static_cast<float>(v[1] * mean);
+      o[2] = static_cast<float>(v[2] * mean);
+      o[3] = static_cast<float>(std::min(-std::log2(std::max(1.0 - alpha, 1e-30)), maxDepth));
+    }
+  });
   return true;
 }
 
