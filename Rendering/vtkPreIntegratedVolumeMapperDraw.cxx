@@ -419,15 +419,17 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::TerminationWanted(
   // work is done). Where fewer than TerminationMinimumOpaque of the slices' pixels did,
   // the masks and the stencil test cost more than they save: the next
   // TerminationRestFrames frames go without them (the same picture, within what the
-  // threshold leaves out), then it is tried again; at once when the mapper, the property
-  // (its transfer functions) or the data change. The camera's changes wait for the try.
+  // threshold leaves out), then it is tried again; a change of the mapper, the property
+  // (its transfer functions) or the data cuts the rest to TerminationRestAfterChange
+  // frames. (Not to none: under a change every frame, a time series or an animated
+  // function, every frame would try: +5 % of the 256^3 phantom's frame.) The camera's
+  // changes wait for the try.
   const vtkMTimeType key = std::max(
     { self->GetMTime(), info.Property->GetMTime(), info.Image->GetMTime() });
   if (key != this->TerminationKey)
   {
     this->TerminationKey = key;
-    this->TerminationRest = 0;
-    this->TerminationPending = false;
+    this->TerminationRest = std::min(this->TerminationRest, TerminationRestAfterChange);
   }
   if (this->TerminationPending)
   {

@@ -156,8 +156,10 @@ public:
   bool SupportsTermination();
   // Early ray termination rests where almost no ray ends: after a frame in which fewer
   // than TerminationMinimumOpaque of the sliced pixels became opaque, the next
-  // TerminationRestFrames frames draw no masks (TerminationWanted).
+  // TerminationRestFrames frames draw no masks (TerminationWanted); a change of the
+  // mapper, property or data cuts a rest to TerminationRestAfterChange frames.
   static constexpr int TerminationRestFrames = 7;
+  static constexpr int TerminationRestAfterChange = 3;
   static constexpr int SamplesPerTerminationMask = 8; // automatic EarlyRayTerminationInterval
   static constexpr double TerminationMinimumOpaque = 0.02;
   int TerminationRest = 0;         // frames left to rest

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <functional>
 #include <utility>
 #include <type_traits>
 
@@ -288,25 +287,34 @@ int vtkPreIntegrationSampling::SamplesPerVoxel(vtkPiecewiseFunction* opacity,
       toRead.emplace_back(width * slopes[b], b);
     }
   }
+  if (ratio > MaximumRatio)
+  {
+    toRead.clear(); // decided by the bricks already read (a new function on the same data)
+  }
   // Read the rows of bricks holding the largest bounds first, 1, 1, 2, 4, ... rows at a
   // time, until a brick passes the threshold or none is left to read.
-  std::sort(toRead.begin(), toRead.end(), std::greater<std::pair<double, int>>());
-  std::vector<int> rows;
+  // (A heap: the first rows usually decide, so the bounds are not all sorted.)
+  std::make_heap(toRead.begin(), toRead.end());
   std::vector<char> queued(this->RowRead);
-  for (const auto& c : toRead)
-  {
-    const int r = c.second / perRow;
-    if (!queued[r])
-    {
-      queued[r] = 1;
-      rows.push_back(r);
-    }
-  }
   size_t next = 0, batch = 1;
-  while (ratio <= MaximumRatio && next < rows.size())
+  while (ratio <= MaximumRatio && !toRead.empty())
   {
-    const std::vector<int> some(
-      rows.begin() + next, rows.begin() + std::min(rows.size(), next + batch));
+    std::vector<int> some;
+    while (some.size() < batch && !toRead.empty())
+    {
+      const int r = toRead.front().second / perRow;
+      std::pop_heap(toRead.begin(), toRead.end());
+      toRead.pop_back();
+      if (!queued[r])
+      {
+        queued[r] = 1;
+        some.push_back(r);
+      }
+    }
+    if (some.empty())
+    {
+      break;
+    }
     if (!this->MeasureRows(some, bricks))
     {
       ratio = VTK_DOUBLE_MAX; // unreadable: two samples per voxel

@@ -4,14 +4,15 @@ usage: TestMapperTerminationRest.py
 
 The last termination mask of a frame counts the pixels that became opaque; where fewer
 than 2 % of the sliced pixels did, the next 7 frames draw no masks and no stencil test,
-then it is tried again, and at once when the mapper, the property or the data change
-(docs/mapper.md, "Early ray termination"). On the standard rt scene (160 x 160, n = 64)
+then it is tried again, and 3 frames after a change of the mapper, the property or the
+data, when that is sooner (docs/mapper.md, "Early ray termination"). On the standard rt scene (160 x 160, n = 64)
 rendered 18 frames by one mapper, asserted:
 
 - a transparent TF (peak opacity 0.05, no ray ends): frame 1 terminates, frames 2-8 rest
   (GetLastEarlyRayTermination off, no masks), frame 9 tries again, 10-16 rest; a resting
-  frame is the picture of EarlyRayTermination off, exactly; after a change of the opacity
-  function in a rest, the next frame tries again;
+  frame is the picture of EarlyRayTermination off, exactly; a change of the opacity
+  function in a rest (before frame 4) cuts it to 3 frames (frame 7 tries again); a change
+  before every frame tries once in 5 frames (not on every frame);
 - an opaque TF (a ramp to 1, most rays end): every frame terminates, with masks, and
   each frame is the picture of the first mapper's frame of that view within 50 dB of
   termination off;
@@ -27,6 +28,7 @@ from TestMapperTermination import opaque
 
 FRAMES = 18
 REST = 7  # the mapper's TerminationRestFrames
+REST_AFTER_CHANGE = 3  # its TerminationRestAfterChange
 ON_VS_OFF = 50.0
 
 
@@ -51,7 +53,7 @@ def frames(scene, on, modify_at=None):
     cam = scene.renderer.GetActiveCamera()
     out = []
     for i in range(FRAMES):
-        if modify_at is not None and i == modify_at:
+        if modify_at is not None and (i == modify_at or (modify_at < 0 and i > 0)):
             scene.volume.GetProperty().GetScalarOpacity().Modified()
         cam.Azimuth(2.0)
         scene.window.Render()
@@ -81,8 +83,15 @@ def main():
     changed = frames(scene, 1, modify_at=3)
     pattern = "".join("T" if t else "." for t, _, _ in changed)
     print("transparent, opacity changed before frame 4: %s" % pattern)
-    checks.append(("transparent: a change of the opacity function ends the rest",
-                   pattern.startswith("T..T" + "." * REST + "T")))
+    expected = "T" + "." * (3 - 1 + REST_AFTER_CHANGE) + "T" + "." * REST + "T"
+    checks.append(("transparent: a change of the opacity function cuts the rest to %d "
+                   "frames (%s)" % (REST_AFTER_CHANGE, expected), pattern.startswith(expected)))
+    always = frames(scene, 1, modify_at=-1)
+    pattern = "".join("T" if t else "." for t, _, _ in always)
+    print("transparent, opacity changed before every frame: %s" % pattern)
+    expected = (("T" + "." * (REST_AFTER_CHANGE + 1)) * FRAMES)[:FRAMES]
+    checks.append(("transparent: a change before every frame tries once in %d frames (%s)"
+                   % (REST_AFTER_CHANGE + 2, expected), pattern == expected))
 
     scene = opaque(R.standard_scene("rt", "smooth", (160, 160), 64))
     on, off = frames(scene, 1), frames(scene, 0)

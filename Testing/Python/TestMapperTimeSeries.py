@@ -13,8 +13,9 @@ kept 8-bit), short, unsigned short, float and double (converted to float):
   a step of another size, then of another type, rendered by one mapper: each frame is the
   picture of a new mapper given that step alone, exactly;
 - a transfer function alternated between two opacity peaks for six frames: each frame is
-  the picture of a new mapper with that function, exactly, and the table textures take
-  the same memory throughout (nothing piles up);
+  the picture of a new mapper with that function, exactly (with early ray termination as
+  that frame had it: where few rays end, a change keeps termination resting up to 3
+  frames), and the table textures take the same memory throughout (nothing piles up);
 - the volume texture's memory is that of one step after the series;
 - no OpenGL error, no VTK error or warning but the double input's conversion warning.
 """
@@ -59,9 +60,10 @@ def mapper(eight_bit):
     return m
 
 
-def fresh(scene, image, eight_bit):
-    """The picture of a new mapper given image alone."""
+def fresh(scene, image, eight_bit, terminate=True):
+    """The picture of a new mapper given image alone (early ray termination on or off)."""
     m = mapper(eight_bit)
+    m.SetEarlyRayTermination(terminate)
     m.SetInputData(image)
     scene.volume.SetMapper(m)
     scene.window.Render()
@@ -117,7 +119,7 @@ def run_type(name, checks):
         node[1] = peaks[i % 2]
         otf.SetNodeValue(1, node)
         base.window.Render()
-        frames.append(R.grab_rgb(base.window))
+        frames.append((R.grab_rgb(base.window), m.GetLastEarlyRayTermination()))
         table_bytes.append(m.GetTableTextureMemorySize())
     errors += m.GetGLErrorCount()
     base.volume.SetMapper(None)
@@ -126,9 +128,10 @@ def run_type(name, checks):
     for i in range(2):
         node[1] = peaks[i]
         otf.SetNodeValue(1, node)
-        ref, e = fresh(base, steps[0], eight_bit)
-        errors += e
-        worst = min([worst] + [R.psnr(f, ref) for f in frames[i::2]])
+        for terminate in (True, False):
+            ref, e = fresh(base, steps[0], eight_bit, terminate)
+            errors += e
+            worst = min([worst] + [R.psnr(f, ref) for f, t in frames[i::2] if t == terminate])
     print("%-10s transfer function changes: worst frame %.2f dB, table bytes %s"
           % (name, worst, table_bytes))
     checks.append(("%s: every changed function is a new mapper's picture" % name,
