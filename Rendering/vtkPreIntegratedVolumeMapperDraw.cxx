@@ -422,7 +422,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::TerminationWanted(
   // threshold leaves out), then it is tried again; a change of the mapper, the property
   // (its transfer functions) or the data cuts the rest to TerminationRestAfterChange
   // frames. (Not to none: under a change every frame, a time series or an animated
-  // function, every frame would try: +5 % of the 256^3 phantom's frame.) The camera's
+  // function, every frame would draw the masks where they save nothing.) The camera's
   // changes wait for the try.
   const vtkMTimeType key = std::max(
     { self->GetMTime(), info.Property->GetMTime(), info.Image->GetMTime() });
