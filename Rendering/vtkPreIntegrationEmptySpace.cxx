@@ -111,7 +111,8 @@ vtkPreIntegrationEmptySpace::Result vtkPreIntegrationEmptySpace::Prepare(vtkObje
       return Nothing; // the visible bricks are cropped away
     }
   }
-  // The boundary surface, rebuilt when the visible set or the box changes.
+  // The boundary surface, rebuilt when the visible set or the box changes, by the first
+  // DrawBounds after that (dense data, whose bounds are not drawn, never builds it).
   std::array<double, 12> key;
   for (int k = 0; k < 3; ++k)
   {
@@ -120,18 +121,10 @@ vtkPreIntegrationEmptySpace::Result vtkPreIntegrationEmptySpace::Prepare(vtkObje
     key[6 + k] = frame.BoxHiIndex[k];
     key[9 + k] = thin[k];
   }
-  if (this->Bricks.TakeChanged() || key != this->SurfaceKey || !this->SurfaceUploaded)
+  if (this->Bricks.TakeChanged() || key != this->SurfaceKey)
   {
-    this->SurfaceVertices.clear();
-    this->Bricks.BuildSurface(e0, thin, frame.BoxLoIndex, frame.BoxHiIndex, this->SurfaceVertices);
     this->SurfaceKey = key;
-    this->SurfaceUploaded =
-      this->SurfaceVBO->Upload(this->SurfaceVertices, vtkOpenGLBufferObject::ArrayBuffer);
-    if (!this->SurfaceUploaded)
-    {
-      vtkErrorWithObjectMacro(owner, "Could not upload the empty-space geometry.");
-      return Error;
-    }
+    this->SurfaceStale = true;
   }
   return Skip;
 }
@@ -161,6 +154,23 @@ bool vtkPreIntegrationEmptySpace::DrawBounds(vtkObject* owner, vtkOpenGLRenderWi
     mMax = std::max(mMax, p[0]);
   }
   this->GroupSize = std::max(1, (mMax + 254) / 254);
+  if (this->SurfaceStale || !this->SurfaceUploaded)
+  {
+    const std::array<double, 12>& key = this->SurfaceKey;
+    const int e0[3] = { static_cast<int>(key[0]), static_cast<int>(key[1]),
+      static_cast<int>(key[2]) };
+    const bool thin[3] = { key[9] != 0.0, key[10] != 0.0, key[11] != 0.0 };
+    this->SurfaceVertices.clear();
+    this->Bricks.BuildSurface(e0, thin, key.data() + 3, key.data() + 6, this->SurfaceVertices);
+    this->SurfaceUploaded =
+      this->SurfaceVBO->Upload(this->SurfaceVertices, vtkOpenGLBufferObject::ArrayBuffer);
+    this->SurfaceStale = false;
+    if (!this->SurfaceUploaded)
+    {
+      vtkErrorWithObjectMacro(owner, "Could not upload the empty-space geometry.");
+      return false;
+    }
+  }
   const int count = static_cast<int>(this->SurfaceVertices.size() / 3);
   vtkOpenGLState* state = win->GetState();
   state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);

@@ -125,6 +125,7 @@ private:
   std::vector<float> SurfaceVertices;
   std::array<double, 12> SurfaceKey; // e0, box lo, box hi the surface was built for
   bool SurfaceUploaded = false;
+  bool SurfaceStale = true; // the key changed since the surface was built (DrawBounds builds)
 };
 
 #endif

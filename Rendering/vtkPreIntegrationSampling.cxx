@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <utility>
 #include <type_traits>
 
@@ -261,7 +262,7 @@ int vtkPreIntegrationSampling::SamplesPerVoxel(vtkPiecewiseFunction* opacity,
   const int n = bricks.GetNumberOfBricks();
   const int perRow = bricks.GetCount()[0];
   std::vector<double> slopes(n, 0.0);
-  std::vector<std::pair<double, int>> toRead; // (bound, brick)
+  std::vector<double> rowBound(this->RowRead.size(), 0.0); // the largest bound to read
   double ratio = 0.0;
   for (int b = 0; b < n; ++b)
   {
@@ -284,36 +285,29 @@ int vtkPreIntegrationSampling::SamplesPerVoxel(vtkPiecewiseFunction* opacity,
     }
     else if (width * slopes[b] > MaximumRatio)
     {
-      toRead.emplace_back(width * slopes[b], b);
+      rowBound[b / perRow] = std::max(rowBound[b / perRow], width * slopes[b]);
     }
   }
-  if (ratio > MaximumRatio)
+  // The rows of bricks to read, the largest bound first (none when the bricks already
+  // read decide: a new function on the same data).
+  std::vector<std::pair<double, int>> rows;
+  for (size_t r = 0; ratio <= MaximumRatio && r < rowBound.size(); ++r)
   {
-    toRead.clear(); // decided by the bricks already read (a new function on the same data)
+    if (rowBound[r] > 0.0)
+    {
+      rows.emplace_back(rowBound[r], static_cast<int>(r));
+    }
   }
+  std::sort(rows.begin(), rows.end(), std::greater<std::pair<double, int>>());
   // Read the rows of bricks holding the largest bounds first, 1, 1, 2, 4, ... rows at a
   // time, until a brick passes the threshold or none is left to read.
-  // (A heap: the first rows usually decide, so the bounds are not all sorted.)
-  std::make_heap(toRead.begin(), toRead.end());
-  std::vector<char> queued(this->RowRead);
   size_t next = 0, batch = 1;
-  while (ratio <= MaximumRatio && !toRead.empty())
+  while (ratio <= MaximumRatio && next < rows.size())
   {
     std::vector<int> some;
-    while (some.size() < batch && !toRead.empty())
+    for (size_t i = next; i < std::min(rows.size(), next + batch); ++i)
     {
-      const int r = toRead.front().second / perRow;
-      std::pop_heap(toRead.begin(), toRead.end());
-      toRead.pop_back();
-      if (!queued[r])
-      {
-        queued[r] = 1;
-        some.push_back(r);
-      }
-    }
-    if (some.empty())
-    {
-      break;
+      some.push_back(rows[i].second);
     }
     if (!this->MeasureRows(some, bricks))
     {
