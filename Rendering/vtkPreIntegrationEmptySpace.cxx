@@ -154,7 +154,7 @@ bool vtkPreIntegrationEmptySpace::DrawBounds(vtkObject* owner, vtkOpenGLRenderWi
     mMax = std::max(mMax, p[0]);
   }
   this->GroupSize = std::max(1, (mMax + 254) / 254);
-  if (this->SurfaceStale || !this->SurfaceUploaded)
+  if ((nearBound || farBound) && (this->SurfaceStale || !this->SurfaceUploaded))
   {
     const std::array<double, 12>& key = this->SurfaceKey;
     const int e0[3] = { static_cast<int>(key[0]), static_cast<int>(key[1]),
