@@ -229,30 +229,25 @@ int vtkPreIntegrationTable::RequestData(
     return 1;
   }
 
-  vtkNew<vtkFloatArray> table;
-  table->SetName("PreIntegration");
-  table->SetNumberOfComponents(4);
-  table->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
-  if (table->GetNumberOfTuples() != static_cast<vtkIdType>(n) * n || !table->GetPointer(0))
+  vtkFloatArray* table = this->TableArray(0, n, "PreIntegration");
+  if (!table)
   {
     vtkErrorMacro("Could not allocate a table of " << n << " x " << n << " RGBA floats.");
     return 1;
   }
   float* out = table->GetPointer(0);
-  vtkNew<vtkFloatArray> frontTable;
+  vtkFloatArray* frontTable = nullptr;
   float* front = nullptr;
   if (this->ComputeFrontWeighted)
   {
-    frontTable->SetName(vtkPreIntegrationTable::GetFrontWeightedArrayName());
-    frontTable->SetNumberOfComponents(4);
-    frontTable->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
-    front = frontTable->GetPointer(0);
-    if (frontTable->GetNumberOfTuples() != static_cast<vtkIdType>(n) * n || !front)
+    frontTable = this->TableArray(1, n, vtkPreIntegrationTable::GetFrontWeightedArrayName());
+    if (!frontTable)
     {
       vtkErrorMacro("Could not allocate a front-weighted table of " << n << " x " << n
                                                                     << " RGBA floats.");
       return 1;
     }
+    front = frontTable->GetPointer(0);
   }
 
   this->UpdateProgress(0.0);
@@ -281,9 +276,11 @@ int vtkPreIntegrationTable::RequestData(
   output->SetExtent(0, n - 1, 0, n - 1, 0, 0);
   output->SetOrigin(range[0], range[0], 0.0);
   output->SetSpacing(delta, delta, 1.0);
+  table->Modified();
   output->GetPointData()->SetScalars(table);
   if (front)
   {
+    frontTable->Modified();
     output->GetPointData()->AddArray(frontTable);
   }
 
@@ -320,4 +317,24 @@ void vtkPreIntegrationTable::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Method: " << this->GetMethodAsString() << "\n";
   os << indent << "ComputeFrontWeighted: " << this->ComputeFrontWeighted << "\n";
   os << indent << "TransparencyFloor: " << this->TransparencyFloor << "\n";
+}
+
+//------------------------------------------------------------------------------
+vtkFloatArray* vtkPreIntegrationTable::TableArray(int slot, int n, const char* name)
+{
+  vtkSmartPointer<vtkFloatArray>& a = this->Arrays[slot];
+  const vtkIdType count = static_cast<vtkIdType>(n) * n;
+  if (!a || a->GetReferenceCount() != 1 || a->GetNumberOfComponents() != 4 ||
+    a->GetNumberOfTuples() != count)
+  {
+    a = vtkSmartPointer<vtkFloatArray>::New();
+    a->SetNumberOfComponents(4);
+    a->SetNumberOfTuples(count);
+  }
+  a->SetName(name);
+  if (a->GetNumberOfTuples() != count || !a->GetPointer(0))
+  {
+    a = nullptr;
+  }
+  return a;
 }

@@ -60,6 +60,9 @@
 
 #include "vtkImageAlgorithm.h"
 #include "vtkPreIntegrationModule.h" // For export macro
+#include "vtkSmartPointer.h"          // For the reused arrays
+
+class vtkFloatArray;
 
 class vtkImageData;
 class vtkVolumeProperty;
@@ -246,7 +249,14 @@ private:
   // The table's range from the input or ScalarRange; false (after an error) if invalid.
   bool ComputeScalarRange(vtkImageData* input, double range[2]);
 
+  // An n x n RGBA float array named name: the last one made in that slot when nothing
+  // else holds it any more (a changed transfer function's table then reuses its memory:
+  // a new 16 n^2 bytes cost llvmpipe's process the kernel's zeroing of the pages), else
+  // a new one; nullptr if it cannot be allocated.
+  vtkFloatArray* TableArray(int slot, int n, const char* name);
+
   int InputScalarType = -1; // from the pipeline information, -1 without input
+  vtkSmartPointer<vtkFloatArray> Arrays[2]; // the last table and front-weighted table
 };
 
 #endif

@@ -1,12 +1,19 @@
 // MTime-correct pipeline: each input of the table re-executes it, nothing else does.
+// A re-executed table reuses its array's memory only where nothing else holds the array:
+// a table a caller kept stays as it was.
 #include "PreIntegrationTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <vector>
 
 namespace
 {
@@ -148,6 +155,34 @@ int TestPreIntegrationTableMTime(int, char*[])
   if (d != 0.5)
   {
     std::cerr << "FAILED: field data SampleDistance " << d << "\n";
+    ++failures;
+  }
+
+  // Memory reuse: a new function's table is written into the last one's array when
+  // nobody else holds it; a kept array is left alone (and its values unchanged).
+  auto scalars = [&]() {
+    return vtkFloatArray::SafeDownCast(table->GetOutput()->GetPointData()->GetScalars());
+  };
+  const float* before = scalars()->GetPointer(0);
+  opacity->AddPoint(60, 0.3);
+  check("opacity->AddPoint (reuse)", true);
+  if (scalars()->GetPointer(0) != before)
+  {
+    std::cerr << "FAILED: a new table of the same size did not reuse the array\n";
+    ++failures;
+  }
+  vtkSmartPointer<vtkFloatArray> kept = scalars();
+  std::vector<float> copy(kept->GetPointer(0), kept->GetPointer(0) + 4 * kept->GetNumberOfTuples());
+  opacity->AddPoint(90, 0.9);
+  check("opacity->AddPoint (an array kept)", true);
+  if (scalars() == kept.Get() || !std::equal(copy.begin(), copy.end(), kept->GetPointer(0)))
+  {
+    std::cerr << "FAILED: a kept table array was reused or changed\n";
+    ++failures;
+  }
+  if (std::equal(copy.begin(), copy.end(), scalars()->GetPointer(0)))
+  {
+    std::cerr << "FAILED: the new function gave the same table\n";
     ++failures;
   }
   return failures ? 1 : 0;
