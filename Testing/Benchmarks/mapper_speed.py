@@ -13,7 +13,8 @@ post-classification / pre-integrated) at sample distance / slice spacing d (worl
 SkipEmptySpace=0, PromoteEightBitScalars=0, ...), except Float=1: the mapper renders a
 float32 copy of the scalars (any kind; e.g. fixed:1:Float=1). Scenes: the keys of scenes.SIZES
 (real data when present, else the phantom), or phantomN (the n^3 8-bit phantom, as the
-mapper's first measurements used), or a dense scene (scenes.DENSE). The camera turns 5 degrees per frame.
+mapper's first measurements used), or a dense scene (scenes.DENSE), or a dataset of
+scenes.DATASETS at its own size (e.g. foot: ../shared/data/foot.mha, 256^3 8-bit). The camera turns 5 degrees per frame.
 Run under Xvfb (-noreset) with PYTHONPATH holding the build's python/, Testing/Python
 and Testing/Benchmarks (run.py sets the latter two itself; this script does too).
 """
@@ -56,6 +57,10 @@ def main():
         print("scene: %d^3 8-bit phantom, %s TF" % (n, args.tf))
     elif args.scene in scenes.DENSE:
         v = scenes.dense(args.scene)
+        image, prop = v.image, v.props[args.tf]
+        print("scene: %s, %s TF" % (v.source, args.tf))
+    elif args.scene in scenes.DATASETS:
+        v = scenes.load_dataset(args.scene)
         image, prop = v.image, v.props[args.tf]
         print("scene: %s, %s TF" % (v.source, args.tf))
     else:

@@ -115,6 +115,19 @@ def _dataset_props(name):
     return sharp, smooth
 
 
+def load_dataset(name):
+    """The Volume of a dataset of DATASETS at its own size (spacing set to 1); raises
+    when its file is not there."""
+    path = data_dir() / ("%s.mha" % name)
+    if not path.exists():
+        raise SystemExit("%s is not there (../shared/data)" % path)
+    vol = _read(path)
+    sharp, smooth = _dataset_props(name)
+    nz, ny, nx = vol.shape
+    return Volume(name, _to_image(vol), "%s (%dx%dx%d %s; spacing set to 1)" % (
+        name, nx, ny, nz, vol.dtype), sharp, smooth, nx, None)
+
+
 def load(key, spec, use_data=True):
     """The Volume of one size: real data when found (use_data), else the phantom."""
     dims, slices, dataset, fps, ptype = spec
