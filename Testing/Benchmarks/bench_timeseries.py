@@ -4,11 +4,12 @@ Two volumes: the 192^3 16-bit dense field (scenes.DENSE) and the 256^3 8-bit CT-
 phantom (uploaded as 16-bit), sharp transfer functions, 384 x 384, the camera still. The
 time steps are four vtkImageData made before timing (new arrays, same size and type,
 as a 4D CT or a simulation's steps: the dense field moved by 0-3 voxels along x, the
-phantom rolled by 0-3 voxels). Per
-mapper, interleaved in rounds: steady frames, frames each after a change of the opacity
-function (its first spike's peak alternated 0.6 / 0.55: a new table), frames each with
-the next time step (SetInputData). Mappers: ours at its default, ours at one sample per
-voxel, vtkGPUVolumeRayCastMapper at one sample per voxel (its default).
+phantom rolled by 0-3 voxels). Per mapper, in rounds: steady frames, frames each after
+a change of the opacity function (its first spike's peak alternated 0.6 / 0.55: a new
+table) and frames each with the next time step (SetInputData), frame by frame in the
+order steady, new input, steady, TF change (so that each changed frame is compared with steady frames next to it
+in time). Mappers: ours at its default, ours at one sample per voxel,
+vtkGPUVolumeRayCastMapper at one sample per voxel (its default).
 
 Targets: a new time step <= 1.10 of a steady frame, a transfer-function change <= 1.05
 (VTK's ray caster: 1.01-1.09 and about 1.0).
@@ -58,16 +59,21 @@ def measure(bench, spec, series, views, rounds, frames):
     otf.GetNodeValue(1, node)
     peak = node[1]
     res = {"steady": [], "tf": [], "input": []}
+    # Frame by frame: steady, new input, steady, TF change, ... so that each changed
+    # frame has steady neighbours in time (the shared machine's speed drifts by more
+    # than the 5-10 % measured over seconds).
+    step = tf = 0
     for _ in range(rounds):
-        for mode in res:
-            bench.frame()
-            for i in range(1, frames + 1):
-                if mode == "input":
-                    m.SetInputData(series[i % len(series)])
-                elif mode == "tf":
-                    node[1] = peak if i % 2 else 0.55 / 0.6 * peak
-                    otf.SetNodeValue(1, node)
-                res[mode].append(bench.frame()[0])
+        for i in range(2 * frames):
+            mode = ("steady", "input", "steady", "tf")[i % 4]
+            if mode == "input":
+                step += 1
+                m.SetInputData(series[step % len(series)])
+            elif mode == "tf":
+                tf += 1
+                node[1] = peak if tf % 2 else 0.55 / 0.6 * peak
+                otf.SetNodeValue(1, node)
+            res[mode].append(bench.frame()[0])
     node[1] = peak
     otf.SetNodeValue(1, node)
     return {k: 1e3 * statistics.median(v) for k, v in res.items()}
@@ -104,8 +110,10 @@ def run(args):
 def _report(args, size, rows):
     out = ["## %s" % TITLE, "", "%s." % args.machine, "",
            "`Testing/Benchmarks/run.py --only timeseries%s`: %d x %d, median wall-clock "
-           "ms/frame of %d frames x %d rounds per kind of frame, interleaved."
-           % (" --quick" if args.quick else "", size, size, args.frames, args.rounds), "",
+           "ms/frame; per mapper %d rounds of %d frames in the order steady, new input, "
+           "steady, TF change (%d steady frames, %d of each change in all)."
+           % (" --quick" if args.quick else "", size, size, args.rounds, 2 * args.frames,
+              args.rounds * args.frames, args.rounds * args.frames // 2), "",
            "| volume | mapper | steady ms | TF change ms | new input ms | TF / steady | "
            "input / steady |", "| --- | --- | ---: | ---: | ---: | ---: | ---: |"]
     worst_tf = worst_in = 0.0
