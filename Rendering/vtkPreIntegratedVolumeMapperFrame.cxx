@@ -307,18 +307,21 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateMask(
   {
     return true;
   }
-  // Masks on one scalar: binary in the composite and maximum intensity modes, label maps in
-  // the composite mode (not yet: several channels, the other modes, where VTK's picture
-  // with a mask is not verified; bricks are refused at the upload).
+  // Masks on one scalar: binary in every mode but the isosurface (VTK 9.1 skips a masked
+  // sample in each: BinaryMaskImplementation's g_skip guards ShadingSingleInput), label
+  // maps in the composite mode (not yet: several channels, the other modes, where VTK's
+  // picture with a mask is not verified; bricks are refused at the upload).
   const int mode = self->BlendMode;
-  const bool binaryMode =
-    mode == vtkVolumeMapper::COMPOSITE_BLEND || mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  const bool binaryMode = mode == vtkVolumeMapper::COMPOSITE_BLEND ||
+    mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+    mode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ||
+    mode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND || mode == vtkVolumeMapper::ADDITIVE_BLEND;
   std::string why = info.IsMultiChannel() ? "masks on several components are not supported yet"
     : labels && mode != vtkVolumeMapper::COMPOSITE_BLEND
     ? "label-map masks are applied in the composite blend mode only (not yet in the others)"
     : !labels && !binaryMode
-    ? "binary masks are applied in the composite and maximum intensity blend modes only (not "
-      "yet in the others)"
+    ? "binary masks are applied in the composite, maximum, minimum, average and additive "
+      "blend modes only (not yet in the isosurface mode)"
     : labels && self->SmoothLabels ? "label-map masks with SmoothLabelsOn are not supported yet"
     : "";
   if (why.empty() && labels &&

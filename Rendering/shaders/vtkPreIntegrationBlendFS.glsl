@@ -40,9 +40,10 @@ vec4 blendSlab(float sF, float sB, float len, vec3 tc0, vec3 tc1, vec3 headlight
   {
     return vec4(0.0); // behind opaque geometry, or cut to nothing
   }
-#if BLEND_MODE <= 2 && defined(MASK)
-  // A binary mask (nearest, as VTK's, which skips the samples where it is 0): the slab
-  // where it is set, the half at that end where it is set at one end only.
+#if BLEND_MODE <= 4 && defined(MASK)
+  // A binary mask (nearest, as VTK's, which skips the samples where it is 0, in every
+  // mode): the slab where it is set, the half at that end where it is set at one end
+  // only (half as long for the average and the sum).
   float m0 = maskAt(tc0);
 #ifdef PREINTEGRATED
   float m1 = maskAt(tc1);
@@ -58,6 +59,7 @@ vec4 blendSlab(float sF, float sB, float len, vec3 tc0, vec3 tc1, vec3 headlight
     float sm = scalarAt(0.5 * (tc0 + tc1));
     sF = m0 > 0.5 ? sF : sm;
     sB = m0 > 0.5 ? sm : sB;
+    len *= BLEND_MODE >= 3 ? 0.5 : 1.0;
   }
 #endif
 #if BLEND_MODE == 1

@@ -6,10 +6,14 @@ tissue along curved and flat boundaries), against VTK's vtkGPUVolumeRayCastMappe
 the same mask at sample distance 0.05 (VTK reads the mask with nearest interpolation and
 skips the samples where it is 0), ours at the defaults: pre-integrated, post-classification,
 shaded, cropped, nearest interpolation; the mask changed (uploaded again, another
-picture), removed (the unmasked picture exactly); and what is refused with an error and a
-black picture: a mask of another size, a label-map mask with a blend mode other than
-composite, a binary mask with one other than composite and maximum (average, minimum; label
-maps and MIP: TestVTKMaskPorts.py), a mask on RGBA data, a mask on a volume in bricks.
+picture), removed (the unmasked picture exactly); the maximum, minimum, average and
+additive intensity modes with the mask (pre-integrated and post-classification, on the
+wavelet under its smooth function, whose every sample is in the range: VTK skips a masked
+sample in every mode), each against VTK in that mode within MASK_COST of the unmasked
+pair and changed by the mask; and what is refused with an error and a black picture: a
+mask of another size, a label-map mask with a blend mode other than composite (label maps
+and MIP: TestVTKMaskPorts.py), a binary mask with the isosurface mode, a mask on RGBA
+data, a mask on a volume in bricks.
 """
 import sys
 
@@ -119,9 +123,63 @@ def main():
     check(p >= 38.0, "cropped (sub-volume): %.2f dB vs VTK (limit 38)" % p)
 
     changes(check, scene, mask, unmasked)
+    blend_modes(check)
     refusals(check, scene, mask)
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
+
+
+def blend_modes(check):
+    """The intensity modes with a binary mask against VTK's in the same mode."""
+    scene = R.standard_scene("rt", "smooth", size=(128, 128), scalar_type="float32")
+    # The wavelet's extent starts at -32; VTK 9.1's ray caster misplaces a mask there (a
+    # mask of one half of the box had no effect in its picture; ours masks that half), so
+    # the extent is moved to start at 0, the volume where it was.
+    moved = vtk.vtkImageTranslateExtent()
+    moved.SetInputData(scene.image)
+    moved.SetTranslation([-e for e in scene.image.GetExtent()[::2]])
+    moved.Update()
+    scene.image = moved.GetOutput()
+    mask = mask_image(scene.image)
+    modes = (("maximum", vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND),
+             ("minimum", vtk.vtkVolumeMapper.MINIMUM_INTENSITY_BLEND),
+             ("average", vtk.vtkVolumeMapper.AVERAGE_INTENSITY_BLEND),
+             ("additive", vtk.vtkVolumeMapper.ADDITIVE_BLEND))
+    for name, mode in modes:
+        ref, _ = R.render_with(vtk_fine(mask, BlendMode=mode), scene)
+        plain_ref, _ = R.render_with(vtk_fine(None, BlendMode=mode), scene)
+        for label, settings in (("pre-integrated", {}),
+                                ("post-classification",
+                                 dict(ClassificationMode=Mapper.PostClassification))):
+            made = []
+            img, _ = R.render_with(ours(made, mask, BlendMode=mode, **settings), scene)
+            plain, _ = R.render_with(ours([], None, BlendMode=mode, **settings), scene)
+            m, ev = made[0]
+            p, p0 = R.psnr(img, ref), R.psnr(plain, plain_ref)
+            changed = int(np.count_nonzero(np.any(img != plain, axis=2)))
+            limit = min(LIMIT, p0) - MASK_COST
+            extra = ""
+            if mode == vtk.vtkVolumeMapper.MINIMUM_INTENSITY_BLEND:
+                # A ray whose samples are all masked is empty in ours; VTK 9.1 draws the
+                # function at the top of the range there (its minimum starts at 1 and is
+                # classified whether or not a sample was taken): compared where ours has
+                # a sample, and VTK's colour checked where it has none.
+                empty = ~np.any(img > 0, axis=2)
+                p = R.psnr(img[~empty], ref[~empty])
+                hi = scene.image.GetScalarRange()[1]
+                prop = scene.volume.GetProperty()
+                top = 255.0 * np.array(prop.GetRGBTransferFunction(0).GetColor(hi)) * \
+                    prop.GetScalarOpacity(0).GetValue(hi)
+                there = empty & np.any(ref > 0, axis=2)
+                at_top = np.all(np.abs(ref[there] - top) <= 2.0, axis=1)
+                ok_top = there.sum() > 100 and at_top.mean() > 0.99
+                extra = "; where ours has no sample (%d pixels) VTK is the function's top " \
+                    "colour %s at %.1f %%" % (there.sum(), np.round(top).astype(int).tolist(),
+                                                100.0 * at_top.mean() if there.any() else 0.0)
+                changed = changed if ok_top else 0
+            check(p >= limit and changed > 300 and not ev.errors and m.GetGLErrorCount() == 0,
+                  "%s, %s intensity: %.2f dB vs VTK with the mask (%.2f without; limit %.1f), "
+                  "%d pixels changed by the mask%s" % (label, name, p, p0, limit, changed, extra))
 
 
 def changes(check, scene, mask, unmasked):
@@ -161,12 +219,9 @@ def refusals(check, scene, mask):
              ("a label-map mask with maximum intensity", scene.image, scene.property, mask,
               dict(MaskType=Mapper.LabelMapMaskType,
                    BlendMode=vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND), "composite blend"),
-             ("a binary mask with average intensity", scene.image, scene.property, mask,
-              dict(BlendMode=vtk.vtkVolumeMapper.AVERAGE_INTENSITY_BLEND),
-              "maximum intensity blend modes only"),
-             ("a binary mask with minimum intensity", scene.image, scene.property, mask,
-              dict(BlendMode=vtk.vtkVolumeMapper.MINIMUM_INTENSITY_BLEND),
-              "maximum intensity blend modes only"),
+             ("a binary mask with the isosurface mode", scene.image, scene.property, mask,
+              dict(BlendMode=vtk.vtkVolumeMapper.ISOSURFACE_BLEND),
+              "not yet in the isosurface mode"),
              ("a mask on RGBA", rgba, dependent, mask, {}, "several components"),
              ("a mask in bricks", scene.image, scene.property, mask,
               dict(MaximumGraphicsMemory=200000), "in bricks")]
