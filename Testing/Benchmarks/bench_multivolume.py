@@ -10,9 +10,8 @@
 2. Six channels of 256^3 (8-bit, on one grid) at 512 x 512, d = 1/2 voxel: six ports of a
    vtkMultiVolume; six separate vtkVolumes in one renderer (each its own mapper, drawn
    one after the other); four of the channels as independent components of one volume.
-Medians over the frames of a short camera path, ratios within one run. Until
-vtkPreIntegratedVolumeMapper takes a vtkMultiVolume (it is not yet a
-vtkGPUVolumeRayCastMapper) its multi-volume rows say "ours: unsupported".
+Medians over the frames of a short camera path, ratios within one run. (A build whose
+mapper does not take a vtkMultiVolume reports its rows as "ours: unsupported".)
 """
 import statistics
 import time

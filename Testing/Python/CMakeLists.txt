@@ -246,8 +246,13 @@ set_tests_properties(PreIntegrationPython-MultiVolumePorts-overlapping
 # sampling's limit, as for one volume (MapperQuality asserts 34 there). channels' three
 # sharp ports at 2 samples per voxel: 39.1 dB (their errors add). Disabled until met.
 foreach (_scene IN ITEMS overlay parallel inside disjoint channels)
+  # (overlay: also the regression image of its sharp frame.)
+  set(_baseline)
+  if (_scene STREQUAL "overlay")
+    set(_baseline --baseline TestMultiVolumeQuality-overlay.png)
+  endif ()
   preint_add_python_test(MultiVolumeQuality-${_scene} TestMultiVolumeQuality.py ${_scene}
-    --samples 2)
+    --samples 2 ${_baseline})
   preint_add_python_test(MultiVolumeQuality-${_scene}-1spv TestMultiVolumeQuality.py ${_scene}
     --samples 1)
   set_tests_properties(PreIntegrationPython-MultiVolumeQuality-${_scene}

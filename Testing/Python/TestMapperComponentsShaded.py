@@ -24,7 +24,6 @@ input (shaded dependent 3 components: VTK's error, black; an empty gradient opac
 function: none), and the regression image (TestMapperComponentsShaded.png: the shaded mixed
 scene; -vtk92.png built against VTK 9.2 or later, whose headlight is Phong).
 """
-import os
 import sys
 
 import numpy as np
@@ -36,6 +35,7 @@ from TestMapperComponents import component_property, lit, three_components, with
 from TestMapperComponents import ours_with_events as ours
 from TestMapperComponentsDependent import la_scene, rgba_scene
 from TestMapperComponentsMixed import mixed_property
+import regression_images
 
 FINE = 0.05
 LIMIT = 50.0  # ours at the defaults vs VTK at d = 0.05 (measured 56.8-65.7)
@@ -285,39 +285,13 @@ def regression(check, scene, img):
     Blinn-Phong, TestMapperComponentsShaded.png; VTK 9.2 and later's Phong,
     TestMapperComponentsShaded-vtk92.png (made with VTK 9.7.0; the 9.1 picture is 38.8 dB
     from it, and the 9.7 build with 9.1's headlight reproduces the 9.1 baseline exactly)."""
-    baseline_dir = os.environ.get("PREINTEGRATION_BASELINE_DIR", os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline"))
-    temp_dir = os.environ.get("PREINTEGRATION_TEMP_DIR", ".")
     version = (vtk.vtkVersion.GetVTKMajorVersion(), vtk.vtkVersion.GetVTKMinorVersion())
     name = ("TestMapperComponentsShaded.png" if version < (9, 2)
             else "TestMapperComponentsShaded-vtk92.png")
-    baseline = os.path.join(baseline_dir, name)
     made = []
     frame, _ = R.render_with(ours(made), scene)
-    if not os.path.exists(baseline):
-        out = os.path.join(temp_dir, name)
-        R.save_png(frame, out)
-        check(False, "no baseline %s (frame written to %s)" % (baseline, out))
-        return
-    testing = vtk.vtkTesting()
-    for a in ("-V", baseline, "-T", temp_dir):
-        testing.AddArgument(a)
-    testing.SetRenderWindow(scene.window)
-    result = testing.RegressionTest(0.15)
-    p = R.psnr(frame, read_png(baseline))
-    check(result == vtk.vtkTesting.PASSED and p >= 45.0 and np.array_equal(frame, img),
-          "regression image: vtkTesting %s, %.2f dB vs the baseline" % (result, p))
-
-
-def read_png(path):
-    r = vtk.vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    from vtk.util import numpy_support
-    im = r.GetOutput()
-    w, h, _ = im.GetDimensions()
-    a = numpy_support.vtk_to_numpy(im.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
-    return a[::-1]
+    ok, text = regression_images.compare(scene.window, frame, name)
+    check(ok and np.array_equal(frame, img), text + " (and the frame of the run above)")
 
 
 if __name__ == "__main__":

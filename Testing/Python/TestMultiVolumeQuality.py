@@ -1,14 +1,17 @@
 """vtkMultiVolume scenes against the multi-volume float64 reference (issue 18).
 
 usage: TestMultiVolumeQuality.py SCENE [--mapper ours|vtk] [--size N] [--samples 1,2] [--save]
+                                 [--baseline NAME.png]
 
 Each scene renders with the mapper at 1 and at 2 samples per voxel of its finest
 volume (SampleDistance that voxel / k, no auto-adjust, otherwise the defaults) and with
 a sharp and a smooth pair of transfer functions, against multivolume_reference.py:
 ours must reach 40 dB on the sharp functions and 50 dB on the smooth ones (issue 18).
+With --baseline, ours' sharp frame at the last sampling is also the regression image
+Testing/Data/Baseline/NAME (vtkTesting, and >= 45 dB from it: regression_images.py).
 --mapper vtk renders VTK's vtkGPUVolumeRayCastMapper at the same sampling and only
-reports (its per-sample rule is far below these limits on sharp functions). While
-vtkPreIntegratedVolumeMapper is not a vtkGPUVolumeRayCastMapper the ours cases exit 77.
+reports (its per-sample rule is far below these limits on sharp functions). A mapper
+that does not take a vtkMultiVolume makes the ours cases exit 77.
 
   overlay    a CT-like phantom (64^3, voxel 1) and a PET-like blob field at a coarser
              voxel (2.6), rotated, overlapping part of it (perspective)
@@ -28,6 +31,7 @@ from vtk.util import numpy_support
 
 import multivolume_testing as T
 import preint_reference as R
+import regression_images
 
 LIMITS = {"sharp": 40.0, "smooth": 50.0}
 
@@ -127,6 +131,7 @@ def main(argv=None):
     ap.add_argument("--save", action="store_true")
     ap.add_argument("--samples", default="1,2",
                     help="samples per voxel to test, comma-separated (default 1,2)")
+    ap.add_argument("--baseline", help="the regression image of the sharp frame")
     args = ap.parse_args(argv)
     samples = [int(k) for k in args.samples.split(",")]
     if args.mapper == "ours":
@@ -150,6 +155,11 @@ def main(argv=None):
                     out, "MultiVolumeQuality_%s_%s_%s_%d.png" % (args.scene, tf, args.mapper, k)))
             if args.mapper == "ours" and not p >= LIMITS[tf]:
                 fails.append("%s %d/voxel: %.2f dB < %.0f" % (tf, k, p, LIMITS[tf]))
+            if args.baseline and args.mapper == "ours" and tf == "sharp" and k == samples[-1]:
+                ok, text = regression_images.compare(sc.window, img, args.baseline)
+                print(text)
+                if not ok:
+                    fails.append(text)
     if fails:
         sys.exit("FAILED: " + "; ".join(fails))
     print("ok")
