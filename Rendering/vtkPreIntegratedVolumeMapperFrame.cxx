@@ -312,13 +312,23 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateMask(
   // maps in the composite mode (not yet: several channels, the other modes, where VTK's
   // picture with a mask is not verified; bricks are refused at the upload).
   const int mode = self->BlendMode;
-  const bool binaryMode = mode == vtkVolumeMapper::COMPOSITE_BLEND ||
-    mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+  const bool intensity = mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
     mode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ||
     mode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND || mode == vtkVolumeMapper::ADDITIVE_BLEND;
+  const bool binaryMode = mode == vtkVolumeMapper::COMPOSITE_BLEND || intensity;
+  if (labels && intensity && !info.IsMultiChannel())
+  {
+    // VTK 9.1 classifies a label map in its composite code only: in the intensity modes
+    // its picture is the one without the mask (TestMapperMask), and so is ours.
+    this->WarnOnce(self, "A label-map mask applies in the composite blend mode only (as in "
+                         "VTK 9.1): it is ignored in the maximum, minimum, average and additive "
+                         "modes.");
+    return true;
+  }
   std::string why = info.IsMultiChannel() ? "masks on several components are not supported yet"
     : labels && mode != vtkVolumeMapper::COMPOSITE_BLEND
-    ? "label-map masks are applied in the composite blend mode only (not yet in the others)"
+    ? "label-map masks are applied in the composite blend mode only (not in the isosurface "
+      "mode)"
     : !labels && !binaryMode
     ? "binary masks are applied in the composite, maximum, minimum, average and additive "
       "blend modes only (not yet in the isosurface mode)"
