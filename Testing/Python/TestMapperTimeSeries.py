@@ -16,7 +16,8 @@ kept 8-bit), short, unsigned short, float and double (converted to float):
   the picture of a new mapper with that function, exactly (with early ray termination as
   that frame had it: where few rays end, a change keeps termination resting up to 3
   frames), and the table textures take the same memory throughout (nothing piles up);
-- the volume texture's memory is that of one step after the series;
+- the volume texture's memory is that of one step after the series, and after
+  ReleaseGraphicsResources the mapper holds none of the steps' arrays;
 - no OpenGL error, no VTK error or warning but the double input's conversion warning.
 """
 import sys
@@ -85,6 +86,7 @@ def run_type(name, checks):
     steps.append(step(base.image, 0, n=40))  # another size
     other = "int16" if dtype != "int16" else "uint16"
     steps.append(R.as_scalar_type(steps[0], other))  # another type
+    counts = [s.GetPointData().GetScalars().GetReferenceCount() for s in steps]
     m = mapper(eight_bit)
     series, errors = [], 0
     for s in steps:
@@ -96,6 +98,9 @@ def run_type(name, checks):
     volume_bytes = m.GetVolumeTextureMemorySize()
     base.volume.SetMapper(None)
     m.ReleaseGraphicsResources(base.window)
+    after = [s.GetPointData().GetScalars().GetReferenceCount() for s in steps]
+    checks.append(("%s: after ReleaseGraphicsResources the mapper holds no step's scalars "
+                   "(references %s, before %s)" % (name, after, counts), after == counts))
     worst = min(R.psnr(a, fresh(base, s, eight_bit)[0]) for a, s in zip(series, steps))
     print("%-10s time steps: worst frame vs a new mapper %.2f dB" % (name, worst))
     checks.append(("%s: every time step is a new mapper's picture" % name,
