@@ -23,6 +23,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationLabelMap
   ${_rendering}/vtkPreIntegrationMask
   ${_rendering}/vtkPreIntegrationMultiVolume
+  ${_rendering}/vtkPreIntegrationMultiVolumeSpace
   ${_rendering}/vtkPreIntegrationSampling
   ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading

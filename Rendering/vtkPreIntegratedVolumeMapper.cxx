@@ -111,6 +111,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   in.Multi.Release(win); // (a vtkMultiVolume's ports, when it had several)
+  in.MultiSpace.Clear();
 
   vtkPreIntegrationInputInfo info;
   if (!in.ValidateInput(this, win, vol, info))

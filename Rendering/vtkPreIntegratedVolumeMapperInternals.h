@@ -39,6 +39,7 @@
 #include "vtkPreIntegrationLabelMap.h"
 #include "vtkPreIntegrationMask.h"
 #include "vtkPreIntegrationMultiVolume.h"
+#include "vtkPreIntegrationMultiVolumeSpace.h"
 #include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlabPasses.h"
 #include "vtkPreIntegrationTable.h"
@@ -79,6 +80,7 @@ public:
   vtkPreIntegrationLabelMap LabelMap; // a label map's tables (LabelTables: this frame's)
   vtkTextureObject* LabelTables = nullptr;
   vtkPreIntegrationMultiVolume Multi;               // a vtkMultiVolume's ports
+  vtkPreIntegrationMultiVolumeSpace MultiSpace;     // ... and their visible bricks
   int MultiLevel = 0; // the level of detail of its last frame
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release

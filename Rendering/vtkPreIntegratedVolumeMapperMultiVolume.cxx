@@ -90,6 +90,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::RenderMultiVolume(
     vtkErrorWithObjectMacro(self, "Cannot render the vtkMultiVolume: " << error << ".");
     return;
   }
+  this->MultiSpace.Update(this->Multi.GetPorts());
   // Each port lit in its own frame (its gradients, material, gradient opacity; the
   // renderer's lights), then the texture units all of it needs.
   if (!this->Multi.PrepareShading(self, win, ren, frame, error))
@@ -197,9 +198,25 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawMultiVolume(
   self->LastNumberOfTerminationPasses = 0;
   self->LastReusedBackSamples = false;
   self->LastNumberOfSlices = 0;
-  const double none[3] = { 0.0, 0.0, 0.0 };
+  // Empty-space skipping: only the box of the ports' visible bricks is sliced, with a
+  // margin of two slabs (vtkPreIntegrationMultiVolumeSpace), on the union box's lattice.
+  double subLo[3] = { 0.0, 0.0, 0.0 }, subHi[3] = { 1.0, 1.0, 1.0 };
+  bool skip = false;
+  if (self->SkipEmptySpace)
+  {
+    double skipped = 0.0;
+    const vtkPreIntegrationMultiVolumeSpace::Result r = this->MultiSpace.VisibleBox(
+      this->Multi.GetPorts(), this->Multi.GetUnionTexToWorld(), 2.0 * frame.Distance, subLo,
+      subHi, skipped);
+    self->LastSkippedBrickFraction = skipped;
+    if (r == vtkPreIntegrationMultiVolumeSpace::Nothing)
+    {
+      return; // every port is transparent
+    }
+    skip = r == vtkPreIntegrationMultiVolumeSpace::Skip;
+  }
   const vtkPreIntegrationSlabPasses::Geometry geometry =
-    this->Slabs.Build(frame, false, none, none, false);
+    this->Slabs.Build(frame, skip, subLo, subHi, false);
   if (geometry.SliceVerts + geometry.EntryVerts == 0)
   {
     return; // behind the camera

@@ -53,6 +53,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->Shading.ReleaseGraphicsResources(w);
   this->EmptySpace.Release();
   this->Multi.Release(w);
+  this->MultiSpace.Clear();
   this->Sampling.Clear(); // (it holds the uploaded scalars for its lazy reads)
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
@@ -81,6 +82,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->Shading.Drop();
   this->EmptySpace.Drop();
   this->Multi.Drop();
+  this->MultiSpace.Clear();
   this->Sampling.Clear();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;

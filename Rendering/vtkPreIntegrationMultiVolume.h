@@ -100,6 +100,8 @@ public:
   double GetSmallestVoxel() const;
   /** Sets each port's ToTexture from the union box's texture -> world matrix. */
   void SetMatrices(vtkMatrix4x4* unionTexToWorld);
+  /** The union box's texture -> world matrix (SetMatrices'). */
+  vtkMatrix4x4* GetUnionTexToWorld() const { return this->UnionTexToWorld; }
   /**
    * Each port's shading (vtkPreIntegrationShading, in the port's own frame: its gradient
    * texture, lights, material, gradient opacity) for the union frame (after Update and

@@ -7,7 +7,9 @@ Each scene renders with the mapper at 1 and at 2 samples per voxel of its finest
 volume (SampleDistance that voxel / k, no auto-adjust, otherwise the defaults) and with
 a sharp and a smooth pair of transfer functions, against multivolume_reference.py:
 ours must reach 40 dB on the sharp functions and 50 dB on the smooth ones (issue 18).
-With --baseline, ours' sharp frame at the last sampling is also the regression image
+Ours also renders each frame without empty-space skipping: the same within 60 dB, and
+on overlay and parallel under the sharp functions (the phantom's air around the tissue)
+> 20 % of the bricks skipped and fewer slices. With --baseline, ours' sharp frame at the last sampling is also the regression image
 Testing/Data/Baseline/NAME (vtkTesting, and >= 45 dB from it: regression_images.py).
 --mapper vtk renders VTK's vtkGPUVolumeRayCastMapper at the same sampling and only
 reports (its per-sample rule is far below these limits on sharp functions). A mapper
@@ -34,6 +36,8 @@ import preint_reference as R
 import regression_images
 
 LIMITS = {"sharp": 40.0, "smooth": 50.0}
+SAME_WITHOUT_SKIPPING = 60.0
+SKIPS = ("overlay", "parallel")  # scenes whose ports' transparent air is cut away
 
 
 def _ct(tf, dims=(64, 64, 64), **kw):
@@ -144,8 +148,27 @@ def main(argv=None):
         if not ref.max() > 0.2:
             fails.append("%s: the reference is empty" % tf)
         for k in samples:
-            img, ms = T.render(sc, T.make_mapper(cls, voxel / k))
+            mapper = T.make_mapper(cls, voxel / k)
+            img, ms = T.render(sc, mapper)
             p = R.psnr(img, ref)
+            if args.mapper == "ours":
+                # Empty-space skipping (the box of the ports' visible bricks) changes
+                # nothing: the frame without it within SAME_WITHOUT_SKIPPING dB.
+                skipped = mapper.GetLastSkippedBrickFraction()
+                slices = mapper.GetLastNumberOfSlices()
+                mapper.SkipEmptySpaceOff()
+                plain, _ = T.render(sc)
+                same = R.psnr(img, plain)
+                print("%s %s, %d sample(s)/voxel: %.0f %% of the ports' bricks skipped, %d "
+                      "slices (%d without), %.1f dB from the frame without skipping"
+                      % (args.scene, tf, k, 100 * skipped, slices,
+                         mapper.GetLastNumberOfSlices(), same))
+                if not same >= SAME_WITHOUT_SKIPPING:
+                    fails.append("%s %d/voxel: %.1f dB from the frame without skipping"
+                                 % (tf, k, same))
+                if args.scene in SKIPS and tf == "sharp" and not (
+                        skipped > 0.2 and slices < mapper.GetLastNumberOfSlices()):
+                    fails.append("%s %d/voxel: nothing skipped" % (tf, k))
             print("%s %s, %d sample(s)/voxel: %s %.2f dB (SSIM %.4f, %.0f ms), limit %.0f"
                   % (args.scene, tf, k, args.mapper, p, R.ssim(img, ref), ms, LIMITS[tf]))
             if args.save:
