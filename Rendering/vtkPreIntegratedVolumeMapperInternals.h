@@ -269,6 +269,12 @@ private:
   // Automatic SamplesPerSlab at sample distance d: 8, 4, 2 or 1.
   int AutomaticSamplesPerSlab(
     vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationFrame& frame, double d);
+  // The largest automatic SamplesPerSlab (8, 4 or 2) leaving at least 64 slices for that
+  // many samples along the view, else 1 (the single volume's and the vtkMultiVolume's).
+  static int SamplesPerSlabFor(double samples);
+  // frame's sample distance d, k samples per slab and slice spacing k d; d raised (warned
+  // once) where the box's depth would take more than 16384 slices.
+  void SetSpacing(vtkPreIntegratedVolumeMapper* self, double d, int k, vtkPreIntegrationFrame& frame);
   // The clipping planes in texture coordinates.
   void SetupClipPlanes(
     vtkPreIntegratedVolumeMapper* self, vtkMatrix4x4* texToWorld, vtkPreIntegrationFrame& frame);

@@ -26,13 +26,6 @@
 #include <cmath>
 #include <string>
 
-namespace
-{
-// As the single volume's (vtkPreIntegratedVolumeMapperFrame.cxx).
-constexpr double MaximumSlices = 16384.0;
-constexpr double MinimumAutomaticSlices = 64.0;
-}
-
 //------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::vtkInternals::RenderMultiVolume(
   vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win, vtkRenderer* ren,
@@ -165,20 +158,9 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SetupMultiFrame(
   this->MultiLevel = level;
   double zMin, zMax;
   vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zMax);
-  int k = self->SamplesPerSlab;
-  for (int c = 8; k == 0 && c > 1; c /= 2)
-  {
-    k = (zMax - zMin) / (c * d) >= MinimumAutomaticSlices ? c : 0;
-  }
-  k = std::max(k, 1);
-  if ((zMax - zMin) / (k * d) > MaximumSlices)
-  {
-    d = (zMax - zMin) / (k * MaximumSlices);
-    this->WarnOnce(self, "The sample distance gives too many slices; it is raised.");
-  }
-  frame.SampleDistance = d;
-  frame.SamplesPerSlab = k;
-  frame.Distance = k * d;
+  const int k = self->SamplesPerSlab > 0 ? self->SamplesPerSlab
+                                         : SamplesPerSlabFor((zMax - zMin) / d);
+  this->SetSpacing(self, d, k, frame);
 
   this->SetupClipPlanes(self, texToWorld, frame);
   vtkMatrix4x4::Invert(texToEye, eyeToTex);

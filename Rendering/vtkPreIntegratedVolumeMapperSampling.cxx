@@ -69,6 +69,13 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetupSpacing(vtkPreIntegratedVo
     }
     k /= 2;
   }
+  this->SetSpacing(self, d, k, frame);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::SetSpacing(
+  vtkPreIntegratedVolumeMapper* self, double d, int k, vtkPreIntegrationFrame& frame)
+{
   double zMin, zMax;
   vtkPreIntegrationSlicer::ZRange(frame.Corners, zMin, zMax);
   if ((zMax - zMin) / (k * d) > MaximumSlices)
@@ -152,7 +159,12 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::AutomaticSamplesPerSlab(
     zMin = std::min(zMin, e[2]);
     zMax = std::max(zMax, e[2]);
   }
-  const double samples = (zMax - zMin) / d;
+  return SamplesPerSlabFor((zMax - zMin) / d);
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegratedVolumeMapper::vtkInternals::SamplesPerSlabFor(double samples)
+{
   for (int k = MaximumAutomaticSamplesPerSlab; k > 1; k /= 2)
   {
     if (samples / k >= MinimumAutomaticSlices)
