@@ -16,9 +16,7 @@ import subprocess
 import sys
 import time
 
-import numpy as np
 import vtk
-from vtk.util import numpy_support
 
 from preintegration import reference as R
 
@@ -137,16 +135,7 @@ def tf_config(prop):
     return {"ctf": c, "opacity": o, "unit_distance": prop.GetScalarOpacityUnitDistance(0)}
 
 
-def read_png(path):
-    """RGB uint8, row 0 at the top (as the reference)."""
-    r = vtk.vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    w, h, _ = img.GetDimensions()
-    a = numpy_support.vtk_to_numpy(img.GetPointData().GetScalars())
-    a = a.reshape(h, w, -1)[::-1, :, :3]
-    return np.ascontiguousarray(a)
+read_png = R.read_png  # RGB uint8, row 0 at the top (as the reference)
 
 
 def reference(image, prop, cam, mapper=None):

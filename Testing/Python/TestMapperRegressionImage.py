@@ -25,11 +25,11 @@ vtkRegressionTestImage), and, since that comparison tolerates a lot, numerically
 import os
 import sys
 
-import numpy as np
 import vtk
 
 from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper
+import regression_images
 import slicing_emulation
 
 SIZE = 200
@@ -92,17 +92,6 @@ def scene(image, prop, mode):
     return R.Scene("regression", image, prop, ren, win, volume, (SIZE, SIZE)), mapper
 
 
-def read_png(path):
-    r = vtk.vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    out = r.GetOutput()
-    w, h, _ = out.GetDimensions()
-    from vtk.util.numpy_support import vtk_to_numpy
-    a = vtk_to_numpy(out.GetPointData().GetScalars()).reshape(h, w, -1)[::-1, :, :3]
-    return np.ascontiguousarray(a)
-
-
 def render(mode_name):
     mode = MODES[mode_name][0]
     sc, mapper = scene(wavelet_uchar(), sharp_property(), mode)
@@ -119,12 +108,7 @@ def main(argv=None):
         sys.exit("usage: TestMapperRegressionImage.py {%s}" % ",".join(MODES))
     mode_name = argv[0]
     _, baseline_name, emulation_min = MODES[mode_name]
-    baseline_dir = os.environ.get("PREINTEGRATION_BASELINE_DIR", os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline"))
     temp_dir = os.environ.get("PREINTEGRATION_TEMP_DIR", ".")
-    baseline = os.path.join(baseline_dir, baseline_name)
-    if not os.path.exists(baseline):
-        sys.exit("FAILED: no baseline %s" % baseline)
 
     sc, mapper, img, events = render(mode_name)
     other_name = [m for m in MODES if m != mode_name][0]
@@ -132,31 +116,23 @@ def main(argv=None):
     ref = R.reference_for(sc)
     emulated = slicing_emulation.emulate(sc, mapper.GetEffectiveSampleDistance(), mode_name)
 
-    testing = vtk.vtkTesting()
-    for a in ("-V", baseline, "-T", temp_dir):
-        testing.AddArgument(a)
-    testing.SetRenderWindow(sc.window)
-    result = testing.RegressionTest(0.15)
+    passed, regression = regression_images.compare(sc.window, img, baseline_name)
+    print(regression)
 
-    p_base = R.psnr(img, read_png(baseline))
     p_emu = R.psnr(img, emulated)
     p_ref, p_other = R.psnr(img, ref), R.psnr(other, ref)
     pre, post = (p_ref, p_other) if mode_name == "pre-integrated" else (p_other, p_ref)
     print(R.format_table([
-        {"what": "%s vs baseline %s" % (mode_name, baseline_name), "psnr": p_base},
         {"what": "%s vs CPU slicing emulation (same planes)" % mode_name, "psnr": p_emu},
         {"what": "%s vs float64 reference" % mode_name, "psnr": p_ref},
         {"what": "%s vs float64 reference" % other_name, "psnr": p_other}],
         columns=(("what", "%s"), ("psnr", "%.2f")),
-        title="C++ regression scene from Python, %d slices, d = %g, vtkTesting: %s" % (
-            mapper.GetLastNumberOfSlices(), mapper.GetEffectiveSampleDistance(),
-            {1: "passed", 0: "FAILED"}.get(result, result))))
+        title="C++ regression scene from Python, %d slices, d = %g" % (
+            mapper.GetLastNumberOfSlices(), mapper.GetEffectiveSampleDistance())))
 
     failures = []
-    if result != vtk.vtkTesting.PASSED:
-        failures.append("vtkTesting regression image (see %s)" % temp_dir)
-    if not p_base >= 45.0:
-        failures.append("PSNR vs baseline %.2f < 45 dB" % p_base)
+    if not passed:
+        failures.append(regression)
     if not p_emu >= emulation_min:
         failures.append("PSNR vs the slicing emulation %.2f < %g dB" % (p_emu, emulation_min))
     if not pre >= post + 6.0:

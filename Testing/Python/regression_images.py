@@ -10,23 +10,10 @@ the baseline and output folders.
 import os
 
 import vtk
-from vtk.util import numpy_support
-
 from preintegration import reference as R
 
 BASELINE_DIR = os.environ.get("PREINTEGRATION_BASELINE_DIR", os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "Data", "Baseline"))
-
-
-def read_png(path):
-    """RGB uint8, row 0 at the top (as grab_rgb)."""
-    r = vtk.vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    im = r.GetOutput()
-    w, h, _ = im.GetDimensions()
-    a = numpy_support.vtk_to_numpy(im.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
-    return a[::-1]
 
 
 def compare(window, frame, name, min_psnr=45.0):
@@ -44,7 +31,7 @@ def compare(window, frame, name, min_psnr=45.0):
         testing.AddArgument(a)
     testing.SetRenderWindow(window)
     result = testing.RegressionTest(0.15)
-    p = R.psnr(frame, read_png(baseline))
+    p = R.psnr(frame, R.read_png(baseline))
     return (result == vtk.vtkTesting.PASSED and p >= min_psnr,
             "regression image %s: vtkTesting %s, %.2f dB vs the baseline (floor %.0f)"
             % (name, "passed" if result == vtk.vtkTesting.PASSED else "FAILED", p, min_psnr))

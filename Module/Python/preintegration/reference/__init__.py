@@ -83,7 +83,7 @@ its sample distance shrinks. Known VTK deviations, kept out of the reference:
 #   shading.py   the renderer's lights and the lighting models ("corrected", "vtk91")
 #   shaded.py    the integrator's body with shading and gradient opacity
 #   shaded_scenes.py SHADED_SCENES and shaded_scene (lights, gradient opacity, poses)
-#   images.py    frame and depth grabs, to_uint8, PSNR, SSIM, PNG output
+#   images.py    frame and depth grabs, to_uint8, PSNR, SSIM, PNG input and output
 #   volumes.py   synthetic volumes (phantom, wavelet) and transfer functions
 #   harness.py   scenes, mapper factories, renders and quality rows
 #   scenes.py    STANDARD_SCENES and standard_scene
@@ -96,7 +96,7 @@ from .harness import (  # noqa: F401
 from .gradients import (  # noqa: F401
     GradientOpacityTable, effective_gradient_opacity, gradient_magnitude, gradient_offsets,
     vtk_gradient)
-from .images import _as255, grab_rgb, grab_zbuffer, psnr, save_png, ssim, to_uint8  # noqa: F401
+from .images import _as255, grab_rgb, grab_zbuffer, psnr, read_png, save_png, ssim, to_uint8  # noqa: F401
 from .integrate import DEFAULT_STEP, _image_scalars, render_reference  # noqa: F401
 from .scenes import (  # noqa: F401
     STANDARD_SCENES, _phantom_props, _standard_scene, as_scalar_type, rt_sharp_property,
@@ -120,7 +120,7 @@ __all__ = [
     "smooth_property", "Scene", "make_scene", "gpu_raycast_factory", "mapper_factory",
     "standard_scene", "STANDARD_SCENES", "refine_vtk_tables", "as_scalar_type",
     "geometry_layer",
-    "render_with", "reference_for", "quality_rows", "format_table", "save_png",
+    "render_with", "reference_for", "quality_rows", "format_table", "read_png", "save_png",
     "LIGHTING_MODELS", "Lighting", "light_complexity", "renderer_lights", "vtk_lighting_model",
     "vtk_gradient",
     "gradient_offsets", "gradient_magnitude", "effective_gradient_opacity",

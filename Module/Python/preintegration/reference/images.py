@@ -73,6 +73,17 @@ def ssim(a, b, sigma=1.5):
     return float(np.mean(vals))
 
 
+def read_png(path):
+    """A PNG as RGB uint8, row 0 at the top (as grab_rgb and save_png)."""
+    r = vtk.vtkPNGReader()
+    r.SetFileName(str(path))
+    r.Update()
+    im = r.GetOutput()
+    w, h, _ = im.GetDimensions()
+    a = numpy_support.vtk_to_numpy(im.GetPointData().GetScalars()).reshape(h, w, -1)
+    return np.ascontiguousarray(a[::-1, :, :3])
+
+
 def save_png(img, path):
     """Write an image (uint8 or float [0, 1], row 0 at the top) as PNG."""
     a = to_uint8(img)
