@@ -24,25 +24,18 @@ import time
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-sys.path[:0] = [str(HERE), str(ROOT / "ParaView" / "Testing")]
+sys.path[:0] = [str(HERE), str(ROOT / "Testing" / "Python"), str(ROOT / "ParaView" / "Testing")]
 
 import run as bench_run  # noqa: E402
 
 
 def volume(n, path):
-    import vtk
+    import scenes
     from preintegration import reference as R
     t0 = time.perf_counter()
     image = R.phantom_volume((n, n, n), dtype="uint16")
     prop = R.phantom_sharp_property(image)
-    w = vtk.vtkXMLImageDataWriter()
-    w.SetFileName(str(path))
-    w.SetInputData(image)
-    w.SetCompressorTypeToNone()
-    w.SetDataModeToAppended()
-    w.EncodeAppendedDataOff()
-    if not w.Write():
-        raise RuntimeError("cannot write " + str(path))
+    scenes.write_vti(image, path)
     print("volume %d^3 uint16: %.1f s" % (n, time.perf_counter() - t0), flush=True)
     return image, prop
 

@@ -36,21 +36,13 @@ NAMES = ["Volume", "Pre-integrated Volume"]
 
 
 def write_steps(n, steps, out):
-    import vtk
     import scenes
     files = []
     for s in range(steps):
         image = scenes.dense_volume(n, "uint16", shift=float(s))
         image.GetPointData().GetScalars().SetName("field")
         path = out / ("dense%d_%02d.vti" % (n, s))
-        w = vtk.vtkXMLImageDataWriter()
-        w.SetFileName(str(path))
-        w.SetInputData(image)
-        w.SetCompressorTypeToNone()
-        w.SetDataModeToAppended()
-        w.EncodeAppendedDataOff()
-        if not w.Write():
-            raise RuntimeError("cannot write " + str(path))
+        scenes.write_vti(image, path)
         files.append(str(path))
         print("\rwriting time steps: %d/%d" % (s + 1, steps), end="", flush=True)
     print(flush=True)

@@ -15,11 +15,10 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                 "ParaView", "Testing"))
-import pv_render  # noqa: E402
+import pv_bench  # noqa: E402
 
 from paraview import simple as S  # noqa: E402
 from paraview import servermanager as sm  # noqa: E402
-from vtkmodules.vtkCommonCore import vtkUnsignedCharArray  # noqa: E402
 
 
 def main(cfg):
@@ -27,32 +26,7 @@ def main(cfg):
     src = S.XMLImageDataReader(FileName=[cfg["volume"]])
     src.UpdatePipeline()
     t_read = time.perf_counter() - t0
-    view = S.GetActiveViewOrCreate("RenderView")
-    view.ViewSize = cfg["size"]
-    view.OrientationAxesVisibility = 0
-    view.UseFXAA = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.0, 0.0, 0.0]
-    display = S.Show(src, view)
-    S.ColorBy(display, ("POINTS", cfg["array"]))
-    lut, pwf = pv_render._transfer_functions(cfg, cfg["array"])
-    display.SetRepresentationType("Pre-integrated Volume")
-    display.LookupTable = lut
-    display.ScalarOpacityFunction = pwf
-    view.ResetCamera(False)
-    cam = view.GetActiveCamera()
-    cam.Azimuth(30)
-    cam.Elevation(20)
-    cam.OrthogonalizeViewUp()
-    window = view.GetRenderWindow()
-    pixel = vtkUnsignedCharArray()
-
-    def frame():
-        """Render() and a one-pixel read-back (waits for llvmpipe to finish the frame)."""
-        t0 = time.perf_counter()
-        S.Render(view)
-        window.GetPixelData(0, 0, 0, 0, 0, pixel, 0)
-        return time.perf_counter() - t0
+    view, display, cam, frame = pv_bench.show(src, cfg, "Pre-integrated Volume")
 
     t_first = frame()
     frames = []

@@ -12,16 +12,15 @@ then the steps in order, each read (UpdatePipeline at its time) and then drawn
 a screenshot of the last step per representation (<output>-<n>.png).
 """
 import json
+import os
 import sys
 import time
 
-sys.path.insert(0, __import__("os").path.join(
-    __import__("os").path.dirname(__import__("os").path.abspath(__file__)), "..", "..",
-    "ParaView", "Testing"))
-import pv_render  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "ParaView", "Testing"))
+import pv_bench  # noqa: E402
 
 from paraview import simple as S  # noqa: E402
-from vtkmodules.vtkCommonCore import vtkUnsignedCharArray  # noqa: E402
 
 REPRESENTATIONS = ["Volume", "Pre-integrated Volume"]
 
@@ -30,32 +29,9 @@ def main(cfg):
     src = S.XMLImageDataReader(FileName=cfg["files"])
     src.UpdatePipelineInformation()
     times = list(src.TimestepValues) or [0.0]
-    view = S.GetActiveViewOrCreate("RenderView")
-    view.ViewSize = cfg["size"]
-    view.OrientationAxesVisibility = 0
-    view.UseFXAA = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.0, 0.0, 0.0]
-    view.ViewTime = times[0]
     src.UpdatePipeline(times[0])
-    display = S.Show(src, view)
-    S.ColorBy(display, ("POINTS", cfg["array"]))
-    lut, pwf = pv_render._transfer_functions(cfg, cfg["array"])
-    display.LookupTable = lut
-    display.ScalarOpacityFunction = pwf
-    view.ResetCamera(False)
-    cam = view.GetActiveCamera()
-    cam.Azimuth(30)
-    cam.Elevation(20)
-    cam.OrthogonalizeViewUp()
-    window = view.GetRenderWindow()
-    pixel = vtkUnsignedCharArray()
-
-    def frame():
-        t0 = time.perf_counter()
-        S.Render(view)
-        window.GetPixelData(0, 0, 0, 0, 0, pixel, 0)
-        return time.perf_counter() - t0
+    view, display, cam, frame = pv_bench.show(src, cfg)
+    view.ViewTime = times[0]
 
     out = {r: {"steady": [], "step": [], "read": []} for r in REPRESENTATIONS}
     for rep in REPRESENTATIONS:  # warm both up: shaders, first upload

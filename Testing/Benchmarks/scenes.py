@@ -115,6 +115,19 @@ def _dataset_props(name):
     return sharp, smooth
 
 
+def write_vti(image, path):
+    """image as a .vti that readers take fast: uncompressed, appended raw (the ParaView
+    benchmarks' volumes)."""
+    w = vtk.vtkXMLImageDataWriter()
+    w.SetFileName(str(path))
+    w.SetInputData(image)
+    w.SetCompressorTypeToNone()
+    w.SetDataModeToAppended()
+    w.EncodeAppendedDataOff()
+    if not w.Write():
+        raise RuntimeError("cannot write " + str(path))
+
+
 def load_dataset(name):
     """The Volume of a dataset of DATASETS at its own size (spacing set to 1); raises
     when its file is not there."""
