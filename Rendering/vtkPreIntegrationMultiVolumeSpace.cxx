@@ -4,13 +4,13 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 
 //------------------------------------------------------------------------------
@@ -74,16 +74,22 @@ vtkPreIntegrationMultiVolumeSpace::Result vtkPreIntegrationMultiVolumeSpace::Vis
     vtkNew<vtkMatrix4x4> indexToWorld, indexToTex;
     vtkMatrix4x4::Multiply4x4(p.Volume->GetMatrix(), p.Image->GetIndexToPhysicalMatrix(), indexToWorld);
     vtkMatrix4x4::Multiply4x4(worldToTex, indexToWorld, indexToTex);
+    double boxLo[3], boxHi[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double col[3] = { indexToWorld->GetElement(0, k), indexToWorld->GetElement(1, k),
+        indexToWorld->GetElement(2, k) };
+      const double len = vtkMath::Norm(col);
+      const double grow = len > 0.0 ? margin / len + 1.0 : 1.0;
+      boxLo[k] = p.Extent[2 * k] + vb[2 * k] - grow;
+      boxHi[k] = p.Extent[2 * k] + vb[2 * k + 1] + grow;
+    }
     for (int c = 0; c < 8; ++c)
     {
       double q[4] = { 0.0, 0.0, 0.0, 1.0 };
       for (int k = 0; k < 3; ++k)
       {
-        const double col = std::sqrt(std::pow(indexToWorld->GetElement(0, k), 2) +
-          std::pow(indexToWorld->GetElement(1, k), 2) + std::pow(indexToWorld->GetElement(2, k), 2));
-        const double grow = col > 0.0 ? margin / col + 1.0 : 1.0;
-        const double e0 = p.Extent[2 * k];
-        q[k] = e0 + ((c >> k) & 1 ? vb[2 * k + 1] + grow : vb[2 * k] - grow);
+        q[k] = (c >> k) & 1 ? boxHi[k] : boxLo[k];
       }
       double t[4];
       indexToTex->MultiplyPoint(q, t);
