@@ -568,7 +568,7 @@ std::string vtkPreIntegrationMultiVolume::Declarations(
     defs << "#define PHONG_HEADLIGHT\n"; // as the single volume's (vtkPreIntegrationSlabShaders)
 #endif
   }
-  std::string parts, lights, calls;
+  std::string parts, lights, start, calls;
   for (int i = 0; i < v.Volumes; ++i)
   {
     const std::string k = std::to_string(i);
@@ -577,17 +577,24 @@ std::string vtkPreIntegrationMultiVolume::Declarations(
     const bool lit = shade || gradientOpacity;
     parts += lit ? ShadingForPort(i, shade, gradientOpacity) + ForPort(litPart, i)
                  : ForPort(part, i);
+    const std::string q = "q" + k, u = "u" + k, l = "l" + k;
+    const std::string port = "a[" + k + "], d[" + k + "], r[" + k + "], ";
+    const std::string light = lit ? "L" + k + ", " : "";
+    start += "  float " + q + ", " + u + ";\n";
     if (lit)
     {
       lights += "  vec3 L" + k + " = headlightDirection_" + k + "(a[" + k + "], d[" + k + "]);\n";
+      start += "  Lit_" + k + " " + l + ";\n";
     }
-    calls += "    mvAdd" + k + "(a[" + k + "], d[" + k + "], r[" + k + "], s0, s1, perT, " +
-      (lit ? "L" + k + ", " : "") + "tPrev[" + k + "], uPrev[" + k + "], depth, colour);\n";
+    start += "  mvStart" + k + "(" + port + light + q + ", " + u + (lit ? ", " + l : "") + ");\n";
+    calls += "    mvAdd" + k + "(" + port + "s1, perT, " + light + q + ", " + u + ", " +
+      (lit ? l + ", " : "") + "depth, colour);\n";
   }
   const std::string begin = "//VTK::PreIntegration::MultiVolume::Parts";
   s = defs.str() + s;
   vtkShaderProgram::Substitute(s, begin, parts);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Lights", lights);
+  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Start", start);
   vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Add", calls);
   return s;
 }

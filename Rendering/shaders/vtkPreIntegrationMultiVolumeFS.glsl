@@ -31,27 +31,33 @@ vec2 mvClip(vec3 a, vec3 d, vec3 lo, vec3 hi)
 uniform sampler3D mvVolumeTex@I@;
 uniform sampler2D mvTableTex@I@;
 
-// Port @I@'s part [max(r.x, s0), min(r.y, s1)] of the slab a + t d (r: its part in the box,
-// s0, s1: the sub-slab), len table slabs per unit of t: adds its optical depth (log2 units)
-// to depth and its depth-weighted mean colour to colour. The scalar at the part's front is
-// the last back read (tPrev, uPrev) where they meet.
-void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s0, float s1, float len, inout float tPrev,
-  inout float uPrev, inout float depth, inout vec3 colour)
+// Port @I@ along the slab a + t d, t in [0, 1], r its part in its box: its parts of the
+// sub-slabs [s_j, s_j+1] (s_j = j / SAMPLES_PER_SLAB) are [q_j, q_j+1], q_j = s_j clamped
+// to r (outside r empty: q_j = q_j+1), u_j their table coordinates. One fetch per end,
+// the back one kept for the next sub-slab, without a branch (llvmpipe runs both sides of
+// one, fetches included, for every fragment).
+// mvStart: q_0, u_0.
+void mvStart@I@(vec3 a, vec3 d, vec2 r, out float q, out float u)
 {
-  float t0 = max(r.x, s0);
-  float t1 = min(r.y, s1);
-  if (t1 > t0)
-  {
-    vec2 sb = mvScaleBias[@I@];
-    float u0 = abs(t0 - tPrev) < 1e-6 ? uPrev : texture(mvVolumeTex@I@, a + t0 * d).r * sb.x + sb.y;
-    float u1 = texture(mvVolumeTex@I@, a + t1 * d).r * sb.x + sb.y;
-    vec4 t = texture(mvTableTex@I@, vec2(u0, u1));
-    float D = (t1 - t0) * len * t.a;
-    depth += D;
-    colour += D * t.rgb;
-    tPrev = t1;
-    uPrev = u1;
-  }
+  vec2 sb = mvScaleBias[@I@];
+  q = r.x;
+  u = texture(mvVolumeTex@I@, a + q * d).r * sb.x + sb.y;
+}
+
+// The sub-slab from (q, u) to s1, len table slabs per unit of t: adds its optical depth
+// (log2 units) to depth and its depth-weighted mean colour to colour; (q, u) then its back.
+void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s1, float len, inout float q, inout float u,
+  inout float depth, inout vec3 colour)
+{
+  vec2 sb = mvScaleBias[@I@];
+  float q1 = clamp(s1, r.x, max(r.x, r.y));
+  float u1 = texture(mvVolumeTex@I@, a + q1 * d).r * sb.x + sb.y;
+  vec4 t = texture(mvTableTex@I@, vec2(u, u1));
+  float D = (q1 - q) * len * t.a;
+  depth += D;
+  colour += D * t.rgb;
+  q = q1;
+  u = u1;
 }
 //VTK::PreIntegration::MultiVolume::PerPort::End
 
@@ -59,32 +65,36 @@ void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s0, float s1, float len, inout float
 uniform sampler3D mvVolumeTex@I@;
 uniform sampler2D mvTableTex@I@;
 
-// As mvAdd above, for a port that shades or has a gradient opacity (its copy of the
-// shading piece, names suffixed _@I@): its mean colour lit at the part's two ends, 1/2 each
-// (the single volume's AveragedLighting: K / alpha = (Mf + Mb) / 2 c + (Sf + Sb) / 2, at
-// most 1), its optical depth times the mean gradient opacity of the two ends. L: the
-// headlight direction of the ray in the port's dataset frame.
-void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s0, float s1, float len, vec3 L, inout float tPrev,
-  inout float uPrev, inout float depth, inout vec3 colour)
+// As mvStart and mvAdd above, for a port that shades or has a gradient opacity (its copy of
+// the shading piece, names suffixed _@I@), each end also lit (l). L: the headlight direction
+// of the ray in the port's dataset frame.
+void mvStart@I@(vec3 a, vec3 d, vec2 r, vec3 L, out float q, out float u, out Lit_@I@ l)
 {
-  float t0 = max(r.x, s0);
-  float t1 = min(r.y, s1);
-  if (t1 > t0)
-  {
-    vec2 sb = mvScaleBias[@I@];
-    vec3 p0 = a + t0 * d;
-    vec3 p1 = a + t1 * d;
-    float u0 = abs(t0 - tPrev) < 1e-6 ? uPrev : texture(mvVolumeTex@I@, p0).r * sb.x + sb.y;
-    float u1 = texture(mvVolumeTex@I@, p1).r * sb.x + sb.y;
-    vec4 t = texture(mvTableTex@I@, vec2(u0, u1));
-    Lit_@I@ l0 = shadeAt_@I@(p0, L);
-    Lit_@I@ l1 = shadeAt_@I@(p1, L);
-    float D = (t1 - t0) * len * t.a * 0.5 * (l0.G + l1.G);
-    depth += D;
-    colour += D * clamp(0.5 * (l0.M + l1.M) * t.rgb + 0.5 * (l0.S + l1.S), 0.0, 1.0);
-    tPrev = t1;
-    uPrev = u1;
-  }
+  vec2 sb = mvScaleBias[@I@];
+  q = r.x;
+  vec3 p = a + q * d;
+  u = texture(mvVolumeTex@I@, p).r * sb.x + sb.y;
+  l = shadeAt_@I@(p, L);
+}
+
+// Its mean colour lit at the part's two ends, 1/2 each (the single volume's
+// AveragedLighting: K / alpha = (Mf + Mb) / 2 c + (Sf + Sb) / 2, at most 1), its optical
+// depth times the mean gradient opacity of the two ends.
+void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s1, float len, vec3 L, inout float q,
+  inout float u, inout Lit_@I@ l, inout float depth, inout vec3 colour)
+{
+  vec2 sb = mvScaleBias[@I@];
+  float q1 = clamp(s1, r.x, max(r.x, r.y));
+  vec3 p = a + q1 * d;
+  float u1 = texture(mvVolumeTex@I@, p).r * sb.x + sb.y;
+  Lit_@I@ l1 = shadeAt_@I@(p, L);
+  vec4 t = texture(mvTableTex@I@, vec2(u, u1));
+  float D = (q1 - q) * len * t.a * 0.5 * (l.G + l1.G);
+  depth += D;
+  colour += D * clamp(0.5 * (l.M + l1.M) * t.rgb + 0.5 * (l.S + l1.S), 0.0, 1.0);
+  q = q1;
+  u = u1;
+  l = l1;
 }
 //VTK::PreIntegration::MultiVolume::PerPortLit::End
 //VTK::PreIntegration::MultiVolume::Parts
@@ -96,24 +106,20 @@ vec4 multiVolumeSlab(vec3 tcF, vec3 tcB, float len)
   vec3 a[MULTI_VOLUME];
   vec3 d[MULTI_VOLUME];
   vec2 r[MULTI_VOLUME];
-  float tPrev[MULTI_VOLUME];
-  float uPrev[MULTI_VOLUME];
   for (int i = 0; i < MULTI_VOLUME; ++i)
   {
     a[i] = (mvToTexture[i] * vec4(tcF, 1.0)).xyz;
     d[i] = (mvToTexture[i] * vec4(tcB, 1.0)).xyz - a[i];
     r[i] = mvClip(a[i], d[i], mvBoxLo[i], mvBoxHi[i]);
-    tPrev[i] = -1.0;
-    uPrev[i] = 0.0;
   }
 //VTK::PreIntegration::MultiVolume::Lights
+//VTK::PreIntegration::MultiVolume::Start
   // t runs over the whole slab: each sub-slab is 1 / SAMPLES_PER_SLAB of it.
   float perT = len * float(SAMPLES_PER_SLAB);
   vec4 acc = vec4(0.0);
-  for (int j = 0; j < SAMPLES_PER_SLAB; ++j)
+  for (int j = 1; j <= SAMPLES_PER_SLAB; ++j)
   {
-    float s0 = float(j) / float(SAMPLES_PER_SLAB);
-    float s1 = float(j + 1) / float(SAMPLES_PER_SLAB);
+    float s1 = float(j) / float(SAMPLES_PER_SLAB);
     float depth = 0.0;
     vec3 colour = vec3(0.0);
 //VTK::PreIntegration::MultiVolume::Add
