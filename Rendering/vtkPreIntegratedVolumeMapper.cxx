@@ -153,7 +153,11 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // A gradient opacity G scales the pre-integrated slabs' extinction: an opacity of 1 is
   // then 16.1 per unit distance (the reference's clamp), not 69, or G would barely matter
   // there (docs/decisions.md). Post-classification keeps VTK's per-sample rule.
-  const bool scaled = this->ClassificationMode == PreIntegrated && in.Shading.GetGradientOpacity();
+  // (A label map's layers take their own, vtkPreIntegrationLabelMap: where only labels
+  // have a gradient opacity, the main table is not scaled.)
+  const bool scaled = this->ClassificationMode == PreIntegrated &&
+    in.Shading.GetGradientOpacity() &&
+    (info.IsMultiChannel() || vtkPreIntegrationShading::HasEffectiveGradientOpacity(info.Property));
   table->SetTransparencyFloor(scaled ? 1e-7 : 1e-30);
   bool uploaded = false;
   // Pre-integrated sub-slabs: the table is made for their length, the sample distance.
@@ -184,7 +188,11 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         entry->Size, labelUploads, error)
     : nullptr;
   this->TableUploadCount += labelUploads;
-  if (!entry || (info.LabelMap && !in.LabelTables))
+  in.LabelGradients = in.LabelTables && info.LabelGradientOpacity
+    ? in.LabelMap.UpdateGradientOpacity(win, in.GetScalarRange(), error)
+    : nullptr;
+  if (!entry || (info.LabelMap && !in.LabelTables) ||
+    (info.LabelGradientOpacity && !in.LabelGradients))
   {
     vtkErrorMacro("Cannot classify the volume: " << error << ".");
     return;

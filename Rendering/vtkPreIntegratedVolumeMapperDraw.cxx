@@ -261,6 +261,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.DepthTexture = frame.UseDepth ? this->Depth.GetTexture() : nullptr;
   p.MaskTexture = info.Mask ? this->Mask.GetTexture() : nullptr; // (activated)
   p.LabelTables = info.LabelMap ? this->LabelTables : nullptr;  // (activated)
+  // (activated)
+  p.LabelGradientOpacity = info.LabelGradientOpacity ? this->LabelGradients : nullptr;
   // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
   const double n = table.Size, width = table.Range[1] - table.Range[0];
   p.ScalarScaleBias[0] = static_cast<float>(this->GetValueScale() * (n - 1) / (n * width));
@@ -477,6 +479,10 @@ vtkTextureObject* vtkPreIntegratedVolumeMapper::vtkInternals::ActivateTextures(
   {
     this->LabelTables->Activate();
   }
+  if (info.LabelGradientOpacity)
+  {
+    this->LabelGradients->Activate();
+  }
   vtkTextureObject* front = nullptr;
   if (this->Shading.IsActive())
   {
@@ -521,7 +527,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DeactivateTextures(
   {
     p.ComponentTables[k - 1]->Deactivate();
   }
-  for (vtkTextureObject* t : { p.FractionTexture, p.ColorTable, p.MaskTexture, p.LabelTables })
+  for (vtkTextureObject* t :
+    { p.FractionTexture, p.ColorTable, p.MaskTexture, p.LabelTables, p.LabelGradientOpacity })
   {
     if (t)
     {

@@ -334,11 +334,9 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateMask(
       "blend modes only (not yet in the isosurface mode)"
     : labels && self->SmoothLabels ? "label-map masks with SmoothLabelsOn are not supported yet"
     : "";
-  if (why.empty() && labels &&
-    this->LabelMap.Prepare(vol->GetProperty(), info.Property, self->MaskBlendFactor, why) &&
-    this->LabelMap.HasGradientOpacity())
+  if (why.empty() && labels)
   {
-    why = "label gradient opacities (SetLabelGradientOpacity) are not supported yet";
+    this->LabelMap.Prepare(vol->GetProperty(), info.Property, self->MaskBlendFactor, why);
   }
   if (!why.empty())
   {
@@ -347,6 +345,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateMask(
   }
   info.Mask = self->MaskInput;
   info.LabelMap = labels;
+  info.LabelGradientOpacity = labels && this->LabelMap.HasGradientOpacity();
   return true;
 }
 

@@ -79,6 +79,7 @@ public:
   vtkPreIntegrationMask Mask;                       // a mask input's texture
   vtkPreIntegrationLabelMap LabelMap; // a label map's tables (LabelTables: this frame's)
   vtkTextureObject* LabelTables = nullptr;
+  vtkTextureObject* LabelGradients = nullptr; // its labels' gradient opacities, this frame's
   vtkPreIntegrationMultiVolume Multi;               // a vtkMultiVolume's ports
   vtkPreIntegrationMultiVolumeSpace MultiSpace;     // ... and their visible bricks
   int MultiLevel = 0; // the level of detail of its last frame

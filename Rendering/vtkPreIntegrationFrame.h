@@ -43,6 +43,8 @@ struct vtkPreIntegrationInputInfo
   // (vtkPreIntegrationLabelMap) with LabelMap.
   vtkImageData* Mask = nullptr;
   bool LabelMap = false;
+  // The label map's labels have gradient opacities (vtkPreIntegrationLabelMap).
+  bool LabelGradientOpacity = false;
   // Smooth label boundaries (vtkPreIntegratedVolumeMapper::SmoothLabels), validated.
   bool SmoothLabels = false;
 };

@@ -4,6 +4,8 @@
 // table filter has it) and nothing of the slices.
 #include "vtkPreIntegrationLabelMap.h"
 
+#include "vtkPreIntegrationShading.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -26,6 +28,29 @@
 namespace
 {
 constexpr int BlendSamples = 1024; // points of a blended function between its nodes' ends
+// The table's TransparencyFloor where a gradient opacity scales a layer's extinction
+// (docs/decisions.md "An opacity of exactly 1 under a gradient opacity"), and without.
+constexpr double ScaledFloor = 1e-7;
+constexpr double PlainFloor = 1e-30;
+
+// Whether f has a value other than 1 at a node (a gradient opacity that changes something).
+bool NotOne(vtkPiecewiseFunction* f)
+{
+  if (!f)
+  {
+    return false;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 vtkMTimeType Bits(double v)
 {
@@ -121,7 +146,6 @@ struct vtkPreIntegrationLabelMap::Entry
   double Range[2] = { 0, 0 };
   int Size = 0;
   int Method = 0;
-  double Floor = 0.0;
   vtkIdType Bytes = 0;
 };
 
@@ -196,9 +220,22 @@ bool vtkPreIntegrationLabelMap::Prepare(
     this->Tables.push_back(new Layer);
   }
   this->Tables[0]->Property = main;
+  this->LayerGradients.assign(layers, nullptr);
+  this->MainGradient = vtkPreIntegrationShading::HasEffectiveGradientOpacity(main)
+    ? main->GetStoredGradientOpacity(0)
+    : nullptr;
+  this->Blend = blend;
+  // A layer's extinction is scaled by G where its G is not 1 everywhere: f G_label +
+  // (1 - f) G_main (UpdateGradientOpacity), layer 0 the main G.
+  const double f = std::min(std::max(blend, 0.0), 1.0);
+  this->LayerScaled.assign(layers, false);
+  this->LayerScaled[0] = this->MainGradient != nullptr;
   int layer = 1;
   for (int id : ids)
   {
+    this->LayerGradients[layer] = labels->GetLabelGradientOpacity(id);
+    this->LayerScaled[layer] = (f > 0.0 && NotOne(this->LayerGradients[layer])) ||
+      (f < 1.0 && this->MainGradient != nullptr);
     this->Layers[id] = layer;
     vtkColorTransferFunction* color = labels->GetLabelColor(id);
     vtkPiecewiseFunction* opacity = labels->GetLabelScalarOpacity(id);
@@ -293,7 +330,7 @@ vtkTextureObject* vtkPreIntegrationLabelMap::Update(vtkOpenGLRenderWindow* windo
   {
     if (e->Generation == this->Generation && e->Mode == mode && e->Distance == distance &&
       e->Range[0] == range[0] && e->Range[1] == range[1] && e->Size == n &&
-      e->Method == settings->GetMethod() && e->Floor == settings->GetTransparencyFloor() &&
+      e->Method == settings->GetMethod() &&
       e->Texture->GetHandle())
     {
       return e->Texture;
@@ -336,7 +373,9 @@ vtkTextureObject* vtkPreIntegrationLabelMap::Update(vtkOpenGLRenderWindow* windo
     }
     l->Table->SetMethod(settings->GetMethod());
     l->Table->SetTableSize(n);
-    l->Table->SetTransparencyFloor(settings->GetTransparencyFloor());
+    // The floor of an opacity of 1 where G scales the layer's extinction (as the main
+    // table's, vtkPreIntegratedVolumeMapper), else none (an opacity of 1 opaque at once).
+    l->Table->SetTransparencyFloor(mode == 0 && this->LayerScaled[k] ? ScaledFloor : PlainFloor);
     l->Table->UseInputScalarRangeOn();
     l->Table->SetComputeFrontWeighted(false);
     vtkPreIntegrationTableTextures::Entry made;
@@ -393,9 +432,72 @@ vtkTextureObject* vtkPreIntegrationLabelMap::Update(vtkOpenGLRenderWindow* windo
   e->Range[1] = range[1];
   e->Size = n;
   e->Method = settings->GetMethod();
-  e->Floor = settings->GetTransparencyFloor();
   e->Bytes = static_cast<vtkIdType>(data.size() * sizeof(float));
   this->Entries.push_back(e);
+  return t;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPreIntegrationLabelMap::UpdateGradientOpacity(
+  vtkOpenGLRenderWindow* window, const double range[2], std::string& error)
+{
+  if (this->GradientTexture && this->GradientTexture->GetHandle() &&
+    this->GradientGeneration == this->Generation && this->GradientRange[0] == range[0] &&
+    this->GradientRange[1] == range[1])
+  {
+    return this->GradientTexture;
+  }
+  // As the main gradient opacity's table (vtkPreIntegrationShading): the same domain and
+  // size, read at the same coordinate.
+  constexpr int size = vtkPreIntegrationShading::GradientOpacityTableSize;
+  const double width = range[1] - range[0];
+  const double top = 0.25 * (width > 0.0 ? width : 4.0);
+  const int layers = this->GetNumberOfLayers();
+  std::vector<float> values(static_cast<size_t>(size) * layers, 1.0f);
+  std::vector<float> label(size), mainG(size, 1.0f);
+  if (this->MainGradient)
+  {
+    this->MainGradient->GetTable(0.0, top, size, mainG.data());
+  }
+  const double f = std::min(std::max(this->Blend, 0.0), 1.0);
+  for (int k = 1; k < layers; ++k)
+  {
+    std::fill(label.begin(), label.end(), 1.0f);
+    if (k < static_cast<int>(this->LayerGradients.size()) && this->LayerGradients[k])
+    {
+      this->LayerGradients[k]->GetTable(0.0, top, size, label.data());
+    }
+    float* row = values.data() + static_cast<size_t>(k) * size;
+    for (int i = 0; i < size; ++i)
+    {
+      row[i] = static_cast<float>(f * label[i] + (1.0 - f) * mainG[i]);
+    }
+  }
+  if (!this->GradientTexture)
+  {
+    this->GradientTexture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  vtkTextureObject* t = this->GradientTexture;
+  t->ReleaseGraphicsResources(window);
+  t->SetContext(window);
+  t->ResetFormatAndType();
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(vtkTextureObject::Linear); // (rows read at their centres)
+  t->SetMagnificationFilter(vtkTextureObject::Linear);
+  t->SetInternalFormat(GL_R32F);
+  t->SetFormat(GL_RED);
+  t->SetDataType(GL_FLOAT);
+  if (!t->Create2DFromRaw(size, layers, 1, VTK_FLOAT, values.data()))
+  {
+    error = "could not create the labels' gradient opacity texture";
+    t->ReleaseGraphicsResources(window);
+    this->GradientGeneration = -1;
+    return nullptr;
+  }
+  this->GradientGeneration = this->Generation;
+  this->GradientRange[0] = range[0];
+  this->GradientRange[1] = range[1];
   return t;
 }
 
@@ -403,6 +505,11 @@ vtkTextureObject* vtkPreIntegrationLabelMap::Update(vtkOpenGLRenderWindow* windo
 vtkIdType vtkPreIntegrationLabelMap::GetMemorySize() const
 {
   vtkIdType bytes = 0;
+  if (this->GradientTexture && this->GradientTexture->GetHandle())
+  {
+    bytes += static_cast<vtkIdType>(sizeof(float)) *
+      vtkPreIntegrationShading::GradientOpacityTableSize * this->GradientTexture->GetHeight();
+  }
   for (const Entry* e : this->Entries)
   {
     bytes += e->Texture->GetHandle() ? e->Bytes : 0;
@@ -412,6 +519,11 @@ vtkIdType vtkPreIntegrationLabelMap::GetMemorySize() const
 
 void vtkPreIntegrationLabelMap::ReleaseGraphicsResources(vtkWindow* window)
 {
+  if (this->GradientTexture)
+  {
+    this->GradientTexture->ReleaseGraphicsResources(window);
+  }
+  this->GradientGeneration = -1;
   for (Entry* e : this->Entries)
   {
     e->Texture->ReleaseGraphicsResources(window);
@@ -422,6 +534,8 @@ void vtkPreIntegrationLabelMap::ReleaseGraphicsResources(vtkWindow* window)
 
 void vtkPreIntegrationLabelMap::Drop()
 {
+  this->GradientTexture = nullptr; // (vtkPreIntegrationAbandon: its window is gone)
+  this->GradientGeneration = -1;
   for (Entry* e : this->Entries)
   {
     delete e;

@@ -76,8 +76,20 @@ public:
     int mode, double distance, const double range[2], int n, int& uploads,
     std::string& error);
 
-  /** Whether a label has a gradient opacity of its own (not rendered yet). */
+  /** Whether a label has a gradient opacity of its own (after Prepare). */
   bool HasGradientOpacity() const { return this->GradientOpacities; }
+
+  /**
+   * The labels' gradient opacities as VTK 9.1 applies them (its in_labelMapGradientOpacity:
+   * a labelled voxel takes its label's, and not the main one): row k of a 1024 x layers
+   * texture is layer k's factor G over the gradient magnitude [0, R / 4] (R the width of
+   * range, the data's, as the main gradient opacity's), f G_label + (1 - f) G_main with
+   * f the MaskBlendFactor, G_label the label's function (1 without one), G_main the main
+   * property's effective gradient opacity (1 without one); row 0 ones (the unlabelled
+   * voxels take the main G). Cached (after Prepare); nullptr with error.
+   */
+  vtkTextureObject* UpdateGradientOpacity(
+    vtkOpenGLRenderWindow* window, const double range[2], std::string& error);
 
   /** Bytes of the textures. */
   vtkIdType GetMemorySize() const;
@@ -98,6 +110,15 @@ private:
   std::vector<Entry*> Entries;  // textures per (mode, distance)
   bool GradientOpacities = false;
   int Generation = 0; // of Key
+  // What the gradient opacity texture is made of (Prepare): each layer's label function
+  // (layer 0 and labels without one: nullptr), the main one (nullptr: none), the blend.
+  std::vector<vtkSmartPointer<vtkPiecewiseFunction>> LayerGradients;
+  vtkSmartPointer<vtkPiecewiseFunction> MainGradient;
+  double Blend = 1.0;
+  std::vector<bool> LayerScaled; // G scales the layer's extinction (its table's floor)
+  vtkSmartPointer<vtkTextureObject> GradientTexture;
+  int GradientGeneration = -1; // of the texture
+  double GradientRange[2] = { 0.0, 0.0 };
 };
 
 #endif

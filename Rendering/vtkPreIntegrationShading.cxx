@@ -26,7 +26,7 @@
 
 namespace
 {
-constexpr int GradientOpacityTableSize = 1024; // as VTK's 1D tables (>= 1024 texels)
+constexpr int GradientOpacityTableSize = vtkPreIntegrationShading::GradientOpacityTableSize;
 
 void Append3(std::vector<float>& v, const double x[3], double scale = 1.0)
 {
@@ -100,7 +100,9 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   // Nearest interpolation: VTK differentiates nearest texel values, so the gradient is the
   // texel's own central difference (the texture read unfiltered), not interpolated.
   this->NearestGradient = prop->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  this->GradientOpacity = false;
+  // A label map's gradient opacities need the gradient (its G per layer; the main rows
+  // are ones where the main property has none).
+  this->GradientOpacity = lit && info.LabelGradientOpacity;
   for (int k = 0; k < n; ++k)
   {
     this->GradientOpacity =

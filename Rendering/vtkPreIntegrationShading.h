@@ -59,6 +59,9 @@ public:
    */
   static bool HasEffectiveGradientOpacity(vtkVolumeProperty* property);
 
+  /** Entries of a gradient opacity table row (as VTK's 1D tables: >= 1024 texels). */
+  static constexpr int GradientOpacityTableSize = 1024;
+
   /**
    * Reads the frame's shading set-up and makes the textures it needs; dataRange is the
    * finite scalar range of the data; colorScale the scale of the colour in its table (a

@@ -234,6 +234,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.Dependent = p.Dependent;
   variant.Mask = p.MaskTexture != nullptr;
   variant.LabelMap = p.LabelTables != nullptr;
+  variant.LabelGradientOpacity = p.LabelTables && p.LabelGradientOpacity;
   variant.SmoothLabels = p.SmoothLabels;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
@@ -443,6 +444,10 @@ void vtkPreIntegrationSlabPasses::SetPassUniforms(vtkShaderProgram* program,
   if (p.LabelTables)
   {
     program->SetUniformi("labelTableTex", p.LabelTables->GetTextureUnit());
+    if (p.LabelGradientOpacity)
+    {
+      program->SetUniformi("labelGradientOpacityTex", p.LabelGradientOpacity->GetTextureUnit());
+    }
   }
   if (p.SmoothLabels)
   {

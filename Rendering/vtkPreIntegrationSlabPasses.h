@@ -78,6 +78,7 @@ public:
     vtkTextureObject* DepthTexture = nullptr;  // active, with frame.UseDepth only
     vtkTextureObject* MaskTexture = nullptr;   // active, with a mask only
     vtkTextureObject* LabelTables = nullptr;   // active, with a label map (its layers)
+    vtkTextureObject* LabelGradientOpacity = nullptr; // active, its labels' G (lit only)
     float ScalarScaleBias[2] = { 1.0f, 0.0f }; // texel value -> table coordinate
     bool PreIntegrated = true;
     bool Reuse = false;

@@ -63,6 +63,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define LABEL_MAP\n";
   }
+  if (v.LabelGradientOpacity)
+  {
+    defs << "#define LABEL_GRADIENT_OPACITY\n";
+  }
   if (v.Volumes > 0)
   {
     defs << "#define MULTI_VOLUME " << v.Volumes << "\n";

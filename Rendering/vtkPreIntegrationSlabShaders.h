@@ -44,6 +44,7 @@ public:
     int Dependent = 0;       // DEPENDENT: dependent components, 2 (LA) or 4 (RGBA)
     bool Mask = false;       // MASK: a binary mask (maskTex)
     bool LabelMap = false;   // LABEL_MAP (with MASK): maskTex holds label-table layers
+    bool LabelGradientOpacity = false; // LABEL_GRADIENT_OPACITY: the layers' G (lit)
     bool SmoothLabels = false; // SMOOTH_LABELS: scalarAt picks the label (volumeSize)
     bool EarlyTests = false; // slice pass with the empty-space bounds or termination
     int BlendMode = 0;       // vtkPreIntegrationBlendModes::Mode (0: composite)

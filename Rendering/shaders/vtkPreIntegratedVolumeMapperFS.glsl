@@ -103,14 +103,29 @@ float labelChange(vec3 tc0, vec3 tc1, float l0)
   }
   return labelAt(mix(tc0, tc1, 0.5 * (b + c))) != l0 || c >= 1.0 ? b : c;
 }
-// VTK applies the main gradient opacity to the unlabelled voxels only.
-#define MASK_G(tc, G) (labelAt(tc) > 0.5 ? 1.0 : (G))
+#ifdef LABEL_GRADIENT_OPACITY
+uniform sampler2D labelGradientOpacityTex; // row k: layer k's G (vtkPreIntegrationLabelMap)
+#endif
+// The gradient opacity factor at a sample of layer layer whose main G is G, its gradient at
+// W in a gradient opacity table: VTK applies the main gradient opacity to the unlabelled
+// voxels only, and a labelled voxel's label's (LABEL_GRADIENT_OPACITY; else none).
+float labelG(float layer, float G, float W)
+{
+#ifdef LABEL_GRADIENT_OPACITY
+  float rows = float(textureSize(labelGradientOpacityTex, 0).y);
+  return layer > 0.5 ? texture(labelGradientOpacityTex, vec2(W, (layer + 0.5) / rows)).r : G;
+#else
+  return layer > 0.5 ? 1.0 : G;
+#endif
+}
+// The G of the lighting terms l (shadeAt's) at tc, as the mask makes it.
+#define MASK_G(tc, l) labelG(labelAt(tc), (l).G, (l).W)
 #else
 float maskAt(vec3 tc)
 {
   return texture(maskTex, tc).r > 0.5 ? 1.0 : 0.0;
 }
-#define MASK_G(tc, G) ((G) * maskAt(tc))
+#define MASK_G(tc, l) ((l).G * maskAt(tc))
 #endif
 #endif
 #ifndef TABLE

@@ -10,7 +10,7 @@
   vec4 c = TABLE(vec2(uF, 0.5));
   Lit lF = shadeAt(tcF, headlightDirection(tcF, dir));
 #ifdef LABEL_MAP
-  lF.G = MASK_G(tcF, lF.G);
+  lF.G = MASK_G(tcF, lF);
 #endif
   float a = (1.0 - exp2(-len * c.a)) * lF.G;
   vec3 rgb = clamp(lF.M * c.rgb + lF.S, 0.0, litClamp);

@@ -31,7 +31,7 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
   float uPrev = uF;
   Lit lPrev = shadeAt(tcF, L);
 #ifdef MASK
-  lPrev.G = MASK_G(tcF, lPrev.G); // (the mask gates the optical depth at each end)
+  lPrev.G = MASK_G(tcF, lPrev); // (the mask gates the optical depth at each end)
 #endif
   vec4 acc = vec4(0.0);
   for (int i = 1; i <= SAMPLES_PER_SLAB; ++i)
@@ -42,7 +42,7 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
       : scalarAt(tcNext);
     Lit lNext = shadeAt(tcNext, L);
 #ifdef MASK
-    lNext.G = MASK_G(tcNext, lNext.G);
+    lNext.G = MASK_G(tcNext, lNext);
 #endif
 #ifdef LABEL_MAP
     vec3 tcPrev = tcF + float(i - 1) * subStep;

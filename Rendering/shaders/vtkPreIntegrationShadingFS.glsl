@@ -56,6 +56,7 @@ struct Lit
   vec3 M;  // ka + kd diffuse, per channel (multiplies the colour)
   vec3 S;  // ks specular, per channel (added)
   float G; // gradient opacity factor
+  float W; // the gradient's coordinate in a gradient opacity table (0 without one)
 };
 
 vec3 eyePosition(vec3 tc)
@@ -97,9 +98,10 @@ Lit shadeGradient(vec3 tc, vec3 g, vec4 mat, float goRow, vec3 headlight)
   Lit l;
 #ifdef GRADIENT_OPACITY
   float gw = min(length(g), 1.0);
-  l.G = texture(gradientOpacityTex, vec2(gw * gradientOpacityScaleBias.x +
-    gradientOpacityScaleBias.y, goRow)).r;
+  l.W = gw * gradientOpacityScaleBias.x + gradientOpacityScaleBias.y;
+  l.G = texture(gradientOpacityTex, vec2(l.W, goRow)).r;
 #else
+  l.W = 0.0;
   l.G = 1.0;
 #endif
 #ifdef SHADE

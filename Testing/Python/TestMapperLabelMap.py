@@ -4,7 +4,8 @@ The scene of TestGPURayCastCompositeMask (TestVTKMaskPorts.py: the phantom, a gr
 checkerboard of labels 1 and 2 with their own colours), ours at the defaults against
 VTK's ray caster at 0.05 voxel with the label opacities corrected for its step (see
 TestVTKMaskPorts.py), in post-classification, with nearest interpolation, shaded,
-cropped, clipped, with MaskBlendFactor 0.5: each at least LIMIT dB, or where the mode's
+cropped, clipped, with MaskBlendFactor 0.5, with label gradient opacities (label 1's
+alone; with a main one, shaded): each at least LIMIT dB, or where the mode's
 own agreement without the mask is below LIMIT + MASK_COST, within MASK_COST dB of it; MaskBlendFactor 0 renders the unmasked
 picture exactly; a label function changed remakes the tables (another picture), an
 unchanged frame remakes none; the mask removed releases the label tables; empty-space
@@ -52,6 +53,23 @@ def render(cls, settings, masked, modify=None):
     return R.grab_rgb(win), (win, m, prop, keep, events)
 
 
+def label_gradient_opacity(main_too):
+    """A modify for render: label 1 a gradient opacity of its own (and the main property
+    another with main_too); label 2 none."""
+    def modify(m, prop):
+        label = vtk.vtkPiecewiseFunction()
+        label.AddPoint(0.0, 0.0)
+        label.AddPoint(60.0, 1.0)
+        prop.SetLabelGradientOpacity(1, label)
+        if main_too:
+            main = vtk.vtkPiecewiseFunction()
+            main.AddPoint(0.0, 0.2)
+            main.AddPoint(30.0, 1.0)
+            prop.SetGradientOpacity(main)
+        m.keep_gradients = (label, prop.GetStoredGradientOpacity() if main_too else None)
+    return modify
+
+
 def main():
     failures = []
 
@@ -69,12 +87,21 @@ def main():
              ("cropped", dict(Cropping=1, CroppingRegionFlags=vtk.VTK_CROP_SUBVOLUME,
                               CroppingRegionPlanes=crop)),
              ("clipped", dict(Clip=1)),
-             ("MaskBlendFactor 0.5", dict(MaskBlendFactor=0.5)))
-    for label, settings in modes:
-        ours, st = render(Mapper, settings, True)
-        ref, _ = render(vtk.vtkGPUVolumeRayCastMapper, settings, True)
-        plain, _ = render(Mapper, settings, False)
-        plain_ref, _ = render(vtk.vtkGPUVolumeRayCastMapper, settings, False)
+             ("MaskBlendFactor 0.5", dict(MaskBlendFactor=0.5)),
+             # Label gradient opacities (VTK 9.1: a labelled voxel takes its label's G, 1
+             # without one, and never the main one): label 1's alone, unlit; with a main
+             # gradient opacity (the unlabelled voxels') and shading.
+             ("label gradient opacity", {}, label_gradient_opacity(False)),
+             ("label and main gradient opacity, shaded", dict(Shade=1),
+              label_gradient_opacity(True)),
+             ("label gradient opacity, MaskBlendFactor 0.5", dict(MaskBlendFactor=0.5),
+              label_gradient_opacity(True)))
+    for label, settings, *modify in modes:
+        modify = modify[0] if modify else None
+        ours, st = render(Mapper, settings, True, modify)
+        ref, _ = render(vtk.vtkGPUVolumeRayCastMapper, settings, True, modify)
+        plain, _ = render(Mapper, settings, False, modify)
+        plain_ref, _ = render(vtk.vtkGPUVolumeRayCastMapper, settings, False, modify)
         p, p0 = R.psnr(ours, ref), R.psnr(plain, plain_ref)
         limit = min(LIMIT, p0 - MASK_COST)
         if label == "cropped":
@@ -87,6 +114,15 @@ def main():
         check(p >= limit and changed > 2000 and not events.errors and m.GetGLErrorCount() == 0,
               "%s: %.2f dB vs VTK with the label map (%.2f without; limit %.1f), %d pixels "
               "differ from the unmasked picture" % (label, p, p0, limit, changed))
+
+    # The label gradient opacity is applied, by both: without it each picture is another.
+    for cls in (Mapper, vtk.vtkGPUVolumeRayCastMapper):
+        with_go, _ = render(cls, {}, True, label_gradient_opacity(False))
+        without, _ = render(cls, {}, True)
+        moved = int(np.count_nonzero(np.abs(with_go.astype(int) - without).sum(-1) > 30))
+        check(moved > 2000 and R.psnr(with_go, without) < 35.0,
+              "%s: label 1's gradient opacity changes %d pixels (%.1f dB from the picture "
+              "without it)" % (cls.__name__, moved, R.psnr(with_go, without)))
 
     zero, st = render(Mapper, dict(MaskBlendFactor=0.0), True)
     plain, _ = render(Mapper, {}, False)

@@ -15,7 +15,7 @@ settings must be >= LIMIT dB from it, and the picture lit; "composite-mask" is a
 with its regression baseline (Testing/Data/Baseline/TestVTKMaskPorts_composite-mask.png).
 "refusals": a mask of another size, a label function without points, a label-map mask on
 RGBA, more labels than supported or than one texture holds, a label gradient opacity
-(not yet) -> one clear error
+without points -> one clear error
 each, a black picture, no OpenGL error, and the good scene renders again after.
 """
 import argparse
@@ -145,11 +145,11 @@ def mip_binary_mask(cls, settle):
     return win, ren, mapper, prop, [image, mask, ctf, otf]
 
 
-def label_map(cls, settle, gradient=False):
+def label_map(cls, settle, gradient=True):
     """TestGPURayCastLabelMap: tooth.nhdr (16-bit, 0..~1400) -> the phantom 0..1400 at
     94 x 94 x 160; label 1 a sphere of radius 35 voxels, label 2 the voxels below 375 in
-    the bottom half (the test's rules); the test's functions. Without the label's gradient
-    opacity gf_1 (not yet: "refusals" checks its error) unless gradient."""
+    the bottom half (the test's rules); the test's functions, label 1's gradient opacity
+    gf_1 included (unless not gradient)."""
     image = phantom((94, 94, 160), 1400)
     nx, ny, nz = image.GetDimensions()
     s = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
@@ -466,19 +466,18 @@ def refusals():
         for label in range(3, 3 + 38):
             prop.SetLabelColor(label, prop.GetLabelColor(1))
 
-    def gradient(win, mapper, prop, keep):
-        g = vtk.vtkPiecewiseFunction()
-        g.AddPoint(0, 0)
-        g.AddPoint(50, 1)
-        keep.append(g)
-        prop.SetLabelGradientOpacity(1, g)
+    def gradient_no_points(win, mapper, prop, keep):
+        empty = vtk.vtkPiecewiseFunction()
+        keep.append(empty)
+        prop.SetLabelGradientOpacity(1, empty)
 
     cases = (("a mask of another size", too_small, "not the volume's"),
              ("a label function without points", no_points, "has no points"),
              ("a label map on RGBA", rgba, "several components"),
              ("more labels than supported", too_many, "at most"),
              ("more labels than the texture holds", beyond_texture, "texture size limit"),
-             ("a label gradient opacity", gradient, "gradient opacit"))
+             ("a label gradient opacity without points", gradient_no_points,
+              "gradient opacity function of label 1 has no points"))
     for what, spoil, message in cases:
         win, ren, mapper, prop, keep = good(Mapper, lambda m: None)
         events = Events(mapper)
