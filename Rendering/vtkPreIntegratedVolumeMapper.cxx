@@ -181,18 +181,12 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       front);
     this->TableUploadCount += uploaded ? 1 : 0;
   }
-  // A label map: every label's table over the main table's range (layer 0 the main's).
   int labelUploads = 0;
-  in.LabelTables = entry && info.LabelMap
-    ? in.LabelMap.Update(win, table, this->ClassificationMode, tableDistance, entry->Range,
-        entry->Size, labelUploads, error)
-    : nullptr;
+  const bool labelsOk = !entry ||
+    in.UpdateLabelTextures(win, table, info, *entry, this->ClassificationMode, tableDistance,
+      labelUploads, error);
   this->TableUploadCount += labelUploads;
-  in.LabelGradients = in.LabelTables && info.LabelGradientOpacity
-    ? in.LabelMap.UpdateGradientOpacity(win, in.GetScalarRange(), error)
-    : nullptr;
-  if (!entry || (info.LabelMap && !in.LabelTables) ||
-    (info.LabelGradientOpacity && !in.LabelGradients))
+  if (!entry || !labelsOk)
   {
     vtkErrorMacro("Cannot classify the volume: " << error << ".");
     return;

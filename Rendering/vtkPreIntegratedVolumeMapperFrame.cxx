@@ -378,6 +378,23 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateMask(vtkPreIntegratedVolu
 }
 
 //------------------------------------------------------------------------------
+bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateLabelTextures(vtkOpenGLRenderWindow* win,
+  vtkPreIntegrationTable* table, const vtkPreIntegrationInputInfo& info,
+  const vtkPreIntegrationTableTextures::Entry& main, int mode, double distance, int& uploads,
+  std::string& error)
+{
+  uploads = 0;
+  this->LabelTables = info.LabelMap
+    ? this->LabelMap.Update(win, table, mode, distance, main.Range, main.Size, uploads, error)
+    : nullptr;
+  this->LabelGradients = this->LabelTables && info.LabelGradientOpacity
+    ? this->LabelMap.UpdateGradientOpacity(win, this->GetScalarRange(), error)
+    : nullptr;
+  return (!info.LabelMap || this->LabelTables) &&
+    (!info.LabelGradientOpacity || this->LabelGradients);
+}
+
+//------------------------------------------------------------------------------
 bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateRange()
 {
   // The table filter sees the data's type and range through a two-point image, changed

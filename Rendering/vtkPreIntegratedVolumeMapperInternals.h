@@ -80,6 +80,12 @@ public:
   vtkPreIntegrationLabelMap LabelMap; // a label map's tables (LabelTables: this frame's)
   vtkTextureObject* LabelTables = nullptr;
   vtkTextureObject* LabelGradients = nullptr; // its labels' gradient opacities, this frame's
+  // A label map's textures for this frame: every label's table over the main table's
+  // range and size (layer 0 the main's), and the labels' gradient opacities; false with
+  // error. Without a label map, none.
+  bool UpdateLabelTextures(vtkOpenGLRenderWindow* win, vtkPreIntegrationTable* table,
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationTableTextures::Entry& main,
+    int mode, double distance, int& uploads, std::string& error);
   vtkPreIntegrationMultiVolume Multi;               // a vtkMultiVolume's ports
   vtkPreIntegrationMultiVolumeSpace MultiSpace;     // ... and their visible bricks
   int MultiLevel = 0; // the level of detail of its last frame

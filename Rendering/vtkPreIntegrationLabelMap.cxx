@@ -126,6 +126,67 @@ bool HasPoints(vtkObject* f)
   auto* c = vtkColorTransferFunction::SafeDownCast(f);
   return c && c->GetSize() > 0;
 }
+
+// A label's proxy property: its colour and scalar opacity (the main ones where it has
+// none), blended with the main ones by blend = MaskBlendFactor, the main unit distance.
+vtkSmartPointer<vtkVolumeProperty> LabelProperty(vtkVolumeProperty* main, vtkObject* mainColor,
+  vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity, double blend)
+{
+  vtkSmartPointer<vtkVolumeProperty> p = vtkSmartPointer<vtkVolumeProperty>::New();
+  p->SetScalarOpacityUnitDistance(0, main->GetScalarOpacityUnitDistance(0));
+  // f = 1: the label's functions as they are; else (1 - f) main + f label, per scalar.
+  if (!color)
+  {
+    if (main->GetColorChannels(0) == 1)
+    {
+      p->SetColor(0, main->GetGrayTransferFunction(0));
+    }
+    else
+    {
+      p->SetColor(0, main->GetRGBTransferFunction(0));
+    }
+  }
+  else if (blend >= 1.0)
+  {
+    p->SetColor(0, color);
+  }
+  else
+  {
+    vtkNew<vtkColorTransferFunction> mixed;
+    for (double x : BlendPoints(mainColor, color))
+    {
+      double a[3], b[3];
+      MainColor(main, x, a);
+      color->GetColor(x, b);
+      mixed->AddRGBPoint(x, (1.0 - blend) * a[0] + blend * b[0],
+        (1.0 - blend) * a[1] + blend * b[1], (1.0 - blend) * a[2] + blend * b[2]);
+    }
+    p->SetColor(0, mixed);
+  }
+  vtkPiecewiseFunction* mainOpacity = main->GetScalarOpacity(0);
+  if (!opacity)
+  {
+    p->SetScalarOpacity(0, mainOpacity);
+  }
+  else if (blend >= 1.0)
+  {
+    p->SetScalarOpacity(0, opacity);
+  }
+  else
+  {
+    vtkNew<vtkPiecewiseFunction> mixed;
+    for (double x : BlendPoints(mainOpacity, opacity))
+    {
+      // VTK blends the samples' opacities, whose limit for short steps blends the
+      // extinctions: (1 - a)^(1 - f) (1 - b)^f is transmitted per unit distance.
+      const double a = std::min(std::max(mainOpacity->GetValue(x), 0.0), 1.0);
+      const double b = std::min(std::max(opacity->GetValue(x), 0.0), 1.0);
+      mixed->AddPoint(x, 1.0 - std::pow(1.0 - a, 1.0 - blend) * std::pow(1.0 - b, blend));
+    }
+    p->SetScalarOpacity(0, mixed);
+  }
+  return p;
+}
 }
 
 // A layer: its proxy property and its table (input: two points, the table's range).
@@ -245,60 +306,7 @@ bool vtkPreIntegrationLabelMap::Prepare(
       l->Property = main; // (a gradient opacity of its own only)
       continue;
     }
-    l->Property = vtkSmartPointer<vtkVolumeProperty>::New();
-    vtkVolumeProperty* p = l->Property;
-    p->SetScalarOpacityUnitDistance(0, main->GetScalarOpacityUnitDistance(0));
-    // f = 1: the label's functions as they are; else (1 - f) main + f label, per scalar.
-    if (!color)
-    {
-      if (main->GetColorChannels(0) == 1)
-      {
-        p->SetColor(0, main->GetGrayTransferFunction(0));
-      }
-      else
-      {
-        p->SetColor(0, main->GetRGBTransferFunction(0));
-      }
-    }
-    else if (blend >= 1.0)
-    {
-      p->SetColor(0, color);
-    }
-    else
-    {
-      vtkNew<vtkColorTransferFunction> mixed;
-      for (double x : BlendPoints(mainColor, color))
-      {
-        double a[3], b[3];
-        MainColor(main, x, a);
-        color->GetColor(x, b);
-        mixed->AddRGBPoint(x, (1.0 - blend) * a[0] + blend * b[0],
-          (1.0 - blend) * a[1] + blend * b[1], (1.0 - blend) * a[2] + blend * b[2]);
-      }
-      p->SetColor(0, mixed);
-    }
-    vtkPiecewiseFunction* mainOpacity = main->GetScalarOpacity(0);
-    if (!opacity)
-    {
-      p->SetScalarOpacity(0, mainOpacity);
-    }
-    else if (blend >= 1.0)
-    {
-      p->SetScalarOpacity(0, opacity);
-    }
-    else
-    {
-      vtkNew<vtkPiecewiseFunction> mixed;
-      for (double x : BlendPoints(mainOpacity, opacity))
-      {
-        // VTK blends the samples' opacities, whose limit for short steps blends the
-        // extinctions: (1 - a)^(1 - f) (1 - b)^f is transmitted per unit distance.
-        const double a = std::min(std::max(mainOpacity->GetValue(x), 0.0), 1.0);
-        const double b = std::min(std::max(opacity->GetValue(x), 0.0), 1.0);
-        mixed->AddPoint(x, 1.0 - std::pow(1.0 - a, 1.0 - blend) * std::pow(1.0 - b, blend));
-      }
-      p->SetScalarOpacity(0, mixed);
-    }
+    l->Property = LabelProperty(main, mainColor, color, opacity, blend);
   }
   // The layers' maximum at the union of their nodes: each opacity is linear between
   // them, so the chord of their maximum (convex there) is above every one.

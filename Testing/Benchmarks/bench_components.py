@@ -13,11 +13,16 @@ our default) and at VTK's default (1 voxel):
 
 Targets (issue 17): ours with 4 components at most 2.5x ours with 1, and at most 0.7x
 VTK's ray caster at equal sampling. Also the graphics memory (volume texture and tables)
-per case. The machine is shared: the ratios of one run are the measurement.
+per case, and the time to 40 dB: 1 and 4 components at 256 x 256 against VTK's ray caster
+at d = 0.1 voxel (VTK's per-sample rule, to which ours converges as the slabs shrink: a
+yardstick, not a converged reference), both mappers at d = 2, 1, 1/2 and 1/4 voxel.
+The machine is shared: the ratios of one run are the measurement.
 """
 import numpy as np
 import vtk
 from vtk.util import numpy_support
+
+from preintegration import reference as R
 
 import scenes
 import timing
@@ -104,7 +109,48 @@ def run(args):
         res = timing.interleaved(image, base, specs, views, size, args.rounds,
                                  progress=lambda s: print(s, flush=True))
         rows.append((name, [res[s.label] for s in specs]))
-    return _report(args, v, size, rows)
+    size40 = 64 if args.quick else 256
+    t40 = [(name, time_to_40(image, base, hook, views, size40))
+           for name, image, hook in cases[:2]]
+    return _report(args, v, size, rows) + "\n\n" + _report_40(size40, t40)
+
+
+def time_to_40(image, base, hook, views, size, steps=(2.0, 1.0, 0.5, 0.25)):
+    """{kind: [(d, psnr, ms)]}: ours ('pre') and VTK ('gpu') at each d against VTK at 0.1,
+    at the first view (a warm-up frame, then the median of two timed ones)."""
+    bench = timing.Bench(image, base, size)
+
+    def shot(spec):
+        bench.show(spec)
+        scenes.set_view(bench.renderer, views[0])
+        bench.frame()
+        ms = sorted(1e3 * bench.frame()[0] for _ in range(2))[0]
+        return R.grab_rgb(bench.window), ms
+    fine, _ = shot(timing.MapperSpec("gpu", 0.1, "VTK d=0.1", prop_hook=hook))
+    out = {}
+    for kind in ("pre", "gpu"):
+        out[kind] = []
+        for d in steps:
+            img, ms = shot(timing.MapperSpec(kind, d, "%s %g" % (kind, d), prop_hook=hook))
+            out[kind].append((d, R.psnr(img, fine), ms))
+            print("  time to 40 dB: %s d=%g %.1f dB %.0f ms" % (kind, d, out[kind][-1][1], ms),
+                  flush=True)
+    return out
+
+
+def _report_40(size, t40):
+    steps = [d for d, _, _ in t40[0][1]["pre"]]
+    out = ["| %d x %d, PSNR against VTK at d = 0.1 (dB) / ms | mapper | %s | time to 40 dB, "
+           "ms |" % (size, size, " | ".join("d = %g" % d for d in steps)),
+           "| --- | --- |" + " ---: |" * (len(steps) + 1)]
+    for name, res in t40:
+        for kind, label in (("pre", "ours"), ("gpu", "VTK")):
+            rows = res[kind]
+            reach = next((ms for _, p, ms in rows if p >= 40.0), None)
+            out.append("| %s | %s | %s | %s |" % (
+                name, label, " | ".join("%.1f / %.0f" % (p, ms) for _, p, ms in rows),
+                "%.0f" % reach if reach is not None else "never (%.1f dB)" % rows[-1][1]))
+    return "\n".join(out)
 
 
 def _report(args, v, size, rows):
