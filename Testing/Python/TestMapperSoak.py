@@ -12,7 +12,9 @@ random 27-bit region mask, the region planes), 0-6 clipping planes, the window s
 parallel projection and the camera inside the volume, a new input (8-bit, 16-bit
 unsigned and signed, float; other sizes, spacings and origins), the memory budgets that
 force bricks and streaming (MaximumGraphicsMemory, MaxMemoryInBytes), early ray
-termination, empty-space skipping and back-sample reuse.
+termination, empty-space skipping and back-sample reuse, and a mask (none, binary, or a
+label map with functions and gradient opacities of its own per label and a MaskBlendFactor;
+in the composite mode without bricks, where masks apply without a message).
 Asserted: the resident memory (VmRSS) after the warm-up grows by less than --growth MB
 (a leak of 0.6 MB a frame, as reported, exceeds it several times over); the mapper's
 memory reports (volume, tables, gradient, other, resident) stay within bounds computed
@@ -149,6 +151,7 @@ class Soak:
         self.clip = vtk.vtkPlaneCollection()
         self.lights = []
         self.budget, self.resident = 0, False
+        self.mask_kind = None
         self.largest_voxels = max(d[0] * d[1] * d[2] for d in SIZES)
         self.largest_pixels = max(w * h for w, h in WINDOWS + [CANONICAL_SIZE])
         # The canonical state's own input and property (never changed).
@@ -191,6 +194,7 @@ class Soak:
         if what == "input":
             self.new_input()
             self.new_property()  # its functions follow the new range
+            self.set_mask(self.mask_kind)  # (the new input's size)
         elif what == "property":
             self.new_property()
         elif what == "functions":
@@ -220,6 +224,8 @@ class Soak:
             if self.blend in (VM.MAXIMUM_INTENSITY_BLEND, VM.MINIMUM_INTENSITY_BLEND):
                 prop.DisableGradientOpacityOn()
             m.SetBlendMode(self.blend)
+            if self.blend != VM.COMPOSITE_BLEND:
+                self.set_mask(None)
         elif what == "classification":
             m.SetClassificationMode(rng.choice([PRE, POST]))
         elif what == "sampling":
@@ -259,18 +265,72 @@ class Soak:
             self.budget = rng.choice([0, 0, 0.5, 0.7])
             self.resident = rng.random() < 0.5
             self.apply_budget()
+            if self.budget:
+                self.set_mask(None)  # (masks on a volume in bricks: an error)
         elif what == "termination":
             m.SetEarlyRayTermination(rng.random() < 0.5)
         elif what == "skip":
             m.SetSkipEmptySpace(rng.random() < 0.5)
         elif what == "reuse":
             m.SetReuseBackSamples(rng.random() < 0.5)
+        elif what == "mask":
+            kind = rng.choice([None, "binary", "labels", "labels"])
+            if kind and self.budget:
+                self.budget = 0  # (masks on a volume in bricks: an error)
+                self.apply_budget()
+            if kind and self.blend != VM.COMPOSITE_BLEND:
+                self.blend = VM.COMPOSITE_BLEND  # (where masks apply without a message)
+                m.SetBlendMode(self.blend)
+            self.set_mask(kind)
         else:
             raise ValueError(what)
 
     CHANGES = ["input", "property", "functions", "shade", "lights", "blend",
                "classification", "sampling", "cropping", "clipping", "window", "camera",
-               "budget", "termination", "skip", "reuse"]
+               "budget", "termination", "skip", "reuse", "mask"]
+
+    def set_mask(self, kind):
+        """No mask, a binary one or a label map (labels 0-3 on a coarse random grid of the
+        input's size) with random functions for labels 1 and 2 on the current property."""
+        m, rng = self.mapper, self.rng
+        self.mask_kind = kind
+        if kind is None:
+            m.SetMaskInput(None)
+            return
+        nx, ny, nz = self.input.GetDimensions()
+        cells = np.array([rng.randint(0, 3) for _ in range(27)]).reshape(3, 3, 3)
+        z, y, x = np.mgrid[0:nz, 0:ny, 0:nx]
+        values = cells[(3 * z) // nz, (3 * y) // ny, (3 * x) // nx].astype(np.uint8)
+        if kind == "binary":
+            values = (values > 0).astype(np.uint8) * 255
+        mask = vtk.vtkImageData()
+        mask.CopyStructure(self.input)
+        mask.GetPointData().SetScalars(numpy_support.numpy_to_vtk(values.ravel(), deep=1))
+        self.mask = mask
+        m.SetMaskInput(mask)
+        if kind == "binary":
+            m.SetMaskTypeToBinary()
+            return
+        m.SetMaskTypeToLabelMap()
+        m.SetMaskBlendFactor(rng.choice([1.0, 1.0, 0.6]))
+        prop = self.volume.GetProperty()
+        lo, hi = self.range
+        for label in (1, 2):
+            if rng.random() < 0.7:
+                c = vtk.vtkColorTransferFunction()
+                c.AddRGBPoint(lo, rng.random(), rng.random(), rng.random())
+                c.AddRGBPoint(hi, rng.random(), rng.random(), rng.random())
+                prop.SetLabelColor(label, c)
+                o = vtk.vtkPiecewiseFunction()
+                o.AddPoint(lo, 0.0)
+                o.AddPoint(lo + rng.uniform(0.2, 0.8) * (hi - lo), rng.uniform(0.05, 1.0))
+                o.AddPoint(hi, rng.uniform(0.0, 1.0))
+                prop.SetLabelScalarOpacity(label, o)
+            if rng.random() < 0.5:
+                g = vtk.vtkPiecewiseFunction()
+                g.AddPoint(0.0, rng.uniform(0.0, 0.5))
+                g.AddPoint(rng.uniform(0.05, 0.25) * (hi - lo), 1.0)
+                prop.SetLabelGradientOpacity(label, g)
 
     def place_camera(self, parallel, inside):
         cam = self.ren.GetActiveCamera()
@@ -306,6 +366,8 @@ class Soak:
         m.SetClippingPlanes(self.clip)
         m.SetMaximumGraphicsMemory(0)
         m.SetMaxMemoryInBytes(0)
+        m.SetMaskInput(None)
+        self.mask_kind = None
         m.SetEarlyRayTermination(False)  # (its rest follows the frames before)
         m.SetSkipEmptySpace(True)
         m.SetReuseBackSamples(True)
@@ -346,11 +408,14 @@ class Soak:
         brick has at least 8 voxel intervals per cut axis and at most 16 ghost texels,
         at most 3 times its voxels per axis; 4 bytes a texel (float), 6 a gradient
         texel; at most 8 cached tables of N^2 RGBA floats, each with its front table;
-        16 + 8 + 4 bytes a pixel of target, 8 of depth copy, and the vertex buffer."""
+        16 + 8 + 4 bytes a pixel of target, 8 of depth copy, and the vertex buffer; a mask
+        (a byte a voxel), its label tables (at most 4 cached sets of 3 layers of N^2 RGBA
+        floats, each a front table) and their gradient opacities (3 rows of 1024 floats)."""
         n = self.mapper.GetPreIntegrationTable().GetEffectiveTableSize()
         texels = 27 * self.largest_voxels
         return {"volume": 4 * texels, "tables": 8 * 2 * 16 * n * n, "gradient": 6 * texels,
-                "other": 36 * self.largest_pixels + (64 << 20), "resident": 10 * texels}
+                "other": 36 * self.largest_pixels + (64 << 20) + self.largest_voxels +
+                4 * 3 * 16 * n * n + 3 * 4096, "resident": 10 * texels}
 
 
 def psnr(a, b):
@@ -385,6 +450,7 @@ def main(argv=None):
     programs_peak = 0
     has_programs = hasattr(m, "GetNumberOfShaderPrograms")
     baseline = None
+    masked = {"binary": 0, "labels": 0}
     t0 = time.time()
     for frame in range(1, args.frames + 1):
         changes = soak.rng.sample(Soak.CHANGES, soak.rng.randint(1, 4))
@@ -393,6 +459,8 @@ def main(argv=None):
         if args.verbose:
             print("frame %d: %s" % (frame, " ".join(changes)), flush=True)
         soak.win.Render()
+        if soak.mask_kind:
+            masked[soak.mask_kind] += 1
         text = messages.take()
         if text:
             failures.append("frame %d: VTK said: %s" % (frame, text[:400]))
@@ -443,6 +511,9 @@ def main(argv=None):
           % (CANONICAL_PSNR, ", ".join("%.1f" % p for p in canon_psnr)),
           len(canon_psnr) >= 1 and all(p >= CANONICAL_PSNR for p in canon_psnr))
     check("no OpenGL error (%d)" % m.GetGLErrorCount(), m.GetGLErrorCount() == 0)
+    check("masks exercised: %d frames with a binary mask, %d with a label map"
+          % (masked["binary"], masked["labels"]),
+          masked["binary"] > 0 and masked["labels"] > 0 or args.frames < 100)
     if has_programs:
         check("shader programs: peak %d <= %d" % (programs_peak, m.GetMaximumShaderPrograms()),
               0 < programs_peak <= m.GetMaximumShaderPrograms())
