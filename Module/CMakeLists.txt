@@ -24,6 +24,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationMask
   ${_rendering}/vtkPreIntegrationMultiVolume
   ${_rendering}/vtkPreIntegrationMultiVolumeSpace
+  ${_rendering}/vtkPreIntegrationMultiVolumeChannels
   ${_rendering}/vtkPreIntegrationSampling
   ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading

@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkPreIntegratedVolumeMapper.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationMultiVolumeChannels.h"
 #include "vtkPreIntegrationMultiVolumeFS.h"
 #include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationShadingFS.h"
@@ -75,6 +76,7 @@ struct vtkPreIntegrationMultiVolume::State
   vtkPreIntegrationShading Shading; // in the port's own frame
   const vtkPreIntegrationTableTextures::Entry* Entry = nullptr;
   vtkDataArray* UploadedArray = nullptr;
+  double Range[2] = { 0.0, 1.0 }; // the values' range (its texture's, or its channel's)
   int UploadedSize[3] = { 0, 0, 0 };
   bool UploadedPromoted = false;
   vtkTimeStamp UploadTime;
@@ -104,7 +106,10 @@ struct vtkPreIntegrationMultiVolume::State
 };
 
 //------------------------------------------------------------------------------
-vtkPreIntegrationMultiVolume::vtkPreIntegrationMultiVolume() = default;
+vtkPreIntegrationMultiVolume::vtkPreIntegrationMultiVolume()
+  : Channels(new vtkPreIntegrationMultiVolumeChannels)
+{
+}
 
 //------------------------------------------------------------------------------
 vtkPreIntegrationMultiVolume::~vtkPreIntegrationMultiVolume() = default;
@@ -224,23 +229,49 @@ bool vtkPreIntegrationMultiVolume::Update(vtkOpenGLRenderWindow* win, bool promo
   std::string& error)
 {
   const int maxAxis = vtkTextureObject::GetMaximumTextureSize3D(win);
-  for (Port& p : this->Ports)
+  for (const Port& p : this->Ports)
   {
+    if (maxAxis > 0 && *std::max_element(p.TextureSize, p.TextureSize + 3) > maxAxis)
+    {
+      error = "the volume of port " + std::to_string(p.Index) +
+        " exceeds the 3D texture size limit (" + std::to_string(maxAxis) +
+        "); a vtkMultiVolume's volumes are not drawn in bricks yet";
+      return false;
+    }
+  }
+  // Same-grid ports packed as the channels of shared textures (one fetch for them all).
+  if (!this->Channels->Update(win, this->Ports, uploads, error))
+  {
+    return false;
+  }
+  for (size_t i = 0; i < this->Ports.size(); ++i)
+  {
+    Port& p = this->Ports[i];
     State& s = *this->States[p.Index];
     const bool resident = s.Volume.GetTexture() && s.Volume.GetTexture()->GetHandle();
-    if (!resident || s.UploadedArray != p.Scalars ||
+    vtkPreIntegrationVolumeTexture* packed = this->Channels->GetTexture(static_cast<int>(i));
+    if (packed)
+    {
+      if (resident)
+      {
+        s.Volume.ReleaseGraphicsResources(win); // (its channel of the group's is read)
+      }
+      s.UploadedArray = nullptr;
+      const double* r = packed->GetComponentRange(p.Channel);
+      if (s.Range[0] != r[0] || s.Range[1] != r[1] ||
+        s.RangeProxy->GetScalarType() != p.Scalars->GetDataType())
+      {
+        std::copy(r, r + 2, s.Range);
+        vtkPreIntegrationTableTextures::UpdateRangeProxy(
+          s.RangeProxy, s.Range, p.Scalars->GetDataType());
+      }
+    }
+    else if (!resident || s.UploadedArray != p.Scalars ||
       p.Scalars->GetMTime() > s.UploadTime.GetMTime() ||
       !std::equal(p.TextureSize, p.TextureSize + 3, s.UploadedSize) ||
       s.UploadedPromoted != promote)
     {
       s.Release(win); // nothing of the last upload is kept
-      if (maxAxis > 0 && *std::max_element(p.TextureSize, p.TextureSize + 3) > maxAxis)
-      {
-        error = "the volume of port " + std::to_string(p.Index) +
-          " exceeds the 3D texture size limit (" + std::to_string(maxAxis) +
-          "); a vtkMultiVolume's volumes are not drawn in bricks yet";
-        return false;
-      }
       bool converted = false;
       if (!s.Volume.Upload(win, p.Scalars, p.TextureSize, promote, error, converted))
       {
@@ -252,6 +283,7 @@ bool vtkPreIntegrationMultiVolume::Update(vtkOpenGLRenderWindow* win, bool promo
       s.UploadedPromoted = promote;
       s.UploadTime.Modified();
       s.UpdateRange();
+      std::copy(s.Volume.GetScalarRange(), s.Volume.GetScalarRange() + 2, s.Range);
       ++uploads;
     }
     // The table: this port's property, the mapper's table settings.
@@ -278,8 +310,12 @@ bool vtkPreIntegrationMultiVolume::Update(vtkOpenGLRenderWindow* win, bool promo
     // Table coordinate of a texel value v: ((v * scale - lo) / (hi - lo)) (N-1)/N + 0.5/N.
     const double n = s.Entry->Size;
     const double width = s.Entry->Range[1] - s.Entry->Range[0];
-    p.ScaleBias[0] = static_cast<float>(s.Volume.GetValueScale() * (n - 1) / (n * width));
-    p.ScaleBias[1] = static_cast<float>(-s.Entry->Range[0] * (n - 1) / (n * width) + 0.5 / n);
+    // (A packed channel c holds (v - lo) / (hi - lo) of its range [lo, hi]: v = lo + c (hi - lo).)
+    const double scale = packed ? s.Range[1] - s.Range[0] : s.Volume.GetValueScale();
+    const double offset = packed ? s.Range[0] : 0.0;
+    p.ScaleBias[0] = static_cast<float>(scale * (n - 1) / (n * width));
+    p.ScaleBias[1] =
+      static_cast<float>((offset - s.Entry->Range[0]) * (n - 1) / (n * width) + 0.5 / n);
   }
   return true;
 }
@@ -361,18 +397,30 @@ void vtkPreIntegrationMultiVolume::SetMatrices(vtkMatrix4x4* unionTexToWorld)
 }
 
 //------------------------------------------------------------------------------
+vtkTextureObject* vtkPreIntegrationMultiVolume::VolumeTexture(int i) const
+{
+  const vtkPreIntegrationVolumeTexture* packed = this->Channels->GetTexture(i);
+  return packed ? packed->GetTexture()
+                : this->States.at(this->Ports[i].Index)->Volume.GetTexture();
+}
+
+//------------------------------------------------------------------------------
 void vtkPreIntegrationMultiVolume::Activate()
 {
-  for (const Port& p : this->Ports)
+  for (size_t i = 0; i < this->Ports.size(); ++i)
   {
+    const Port& p = this->Ports[i];
     State& s = *this->States[p.Index];
-    vtkTextureObject* tex = s.Volume.GetTexture();
-    const int filter = p.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
-      ? vtkTextureObject::Nearest
-      : vtkTextureObject::Linear;
-    tex->SetMinificationFilter(filter);
-    tex->SetMagnificationFilter(filter);
-    tex->Activate();
+    if (p.Source < 0 || p.Source == static_cast<int>(i)) // (a group's texture once)
+    {
+      vtkTextureObject* tex = this->VolumeTexture(static_cast<int>(i));
+      const int filter = p.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+        ? vtkTextureObject::Nearest
+        : vtkTextureObject::Linear;
+      tex->SetMinificationFilter(filter);
+      tex->SetMagnificationFilter(filter);
+      tex->Activate();
+    }
     s.Entry->Texture->Activate();
     if (p.Shade || p.GradientOpacity)
     {
@@ -384,12 +432,16 @@ void vtkPreIntegrationMultiVolume::Activate()
 //------------------------------------------------------------------------------
 void vtkPreIntegrationMultiVolume::Deactivate()
 {
-  for (const Port& p : this->Ports)
+  for (size_t i = 0; i < this->Ports.size(); ++i)
   {
+    const Port& p = this->Ports[i];
     State& s = *this->States[p.Index];
     s.Shading.Deactivate();
     s.Entry->Texture->Deactivate();
-    s.Volume.GetTexture()->Deactivate();
+    if (p.Source < 0 || p.Source == static_cast<int>(i))
+    {
+      this->VolumeTexture(static_cast<int>(i))->Deactivate();
+    }
   }
 }
 
@@ -403,7 +455,10 @@ void vtkPreIntegrationMultiVolume::SetUniforms(vtkShaderProgram* program) const
     const Port& p = this->Ports[i];
     const State& s = *this->States.at(p.Index);
     const std::string k = std::to_string(i);
-    program->SetUniformi(("mvVolumeTex" + k).c_str(), s.Volume.GetTexture()->GetTextureUnit());
+    // (a packed port reads its group's texture through its first port's sampler)
+    const int tex = p.Source < 0 ? i : p.Source;
+    program->SetUniformi(
+      ("mvVolumeTex" + k).c_str(), this->VolumeTexture(tex)->GetTextureUnit());
     program->SetUniformi(("mvTableTex" + k).c_str(), s.Entry->Texture->GetTextureUnit());
     std::copy(p.ToTexture, p.ToTexture + 16, toTex.begin() + 16 * i);
     std::copy(p.BoxLo, p.BoxLo + 3, lo.begin() + 3 * i);
@@ -457,7 +512,7 @@ bool vtkPreIntegrationMultiVolume::PrepareShading(vtkObject* owner, vtkOpenGLRen
     std::copy(p.TextureSize, p.TextureSize + 3, info.TextureSize);
     info.Property = p.Property;
     info.BlendMode = 0; // composite
-    if (!s.Shading.Prepare(owner, win, ren, info, own, s.Volume.GetScalarRange(), error))
+    if (!s.Shading.Prepare(owner, win, ren, info, own, s.Range, error))
     {
       error = "port " + std::to_string(p.Index) + ": " + error;
       return false;
@@ -488,6 +543,25 @@ void vtkPreIntegrationMultiVolume::Configure(vtkPreIntegrationSlabShaders::Varia
     v.VolumeShade |= p.Shade ? 1 << i : 0;
     v.VolumeGradientOpacity |= p.GradientOpacity ? 1 << i : 0;
   }
+  v.VolumeSource.clear();
+  v.VolumeChannel.clear();
+  for (int i = 0; i < v.Volumes; ++i)
+  {
+    const Port& p = this->Ports[i];
+    if (p.Source >= 0 && v.VolumeSource.empty())
+    {
+      for (int j = 0; j < v.Volumes; ++j)
+      {
+        v.VolumeSource.push_back(j);
+        v.VolumeChannel.push_back(0);
+      }
+    }
+    if (p.Source >= 0)
+    {
+      v.VolumeSource[i] = p.Source;
+      v.VolumeChannel[i] = p.Channel;
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -515,12 +589,17 @@ std::string TakePart(std::string& s, const std::string& tag)
   return part;
 }
 
-std::string ForPort(std::string part, int i)
+std::string ForPort(std::string part, int i, int source, int channel)
 {
-  const std::string k = std::to_string(i);
-  for (size_t at = part.find("@I@"); at != std::string::npos; at = part.find("@I@", at))
+  // @I@ the port, @T@ the port whose texture it reads, @C@ its channel there.
+  const std::pair<const char*, std::string> tags[3] = { { "@I@", std::to_string(i) },
+    { "@T@", std::to_string(source) }, { "@C@", std::string(1, "rgba"[channel & 3]) } };
+  for (const auto& tag : tags)
   {
-    part.replace(at, 3, k);
+    for (size_t at = part.find(tag.first); at != std::string::npos; at = part.find(tag.first, at))
+    {
+      part.replace(at, 3, tag.second);
+    }
   }
   return part;
 }
@@ -575,10 +654,16 @@ std::string vtkPreIntegrationMultiVolume::Declarations(
     const bool shade = (v.VolumeShade >> i) & 1;
     const bool gradientOpacity = (v.VolumeGradientOpacity >> i) & 1;
     const bool lit = shade || gradientOpacity;
-    parts += lit ? ShadingForPort(i, shade, gradientOpacity) + ForPort(litPart, i)
-                 : ForPort(part, i);
+    const int channel = v.VolumeSource.empty() ? 0 : v.VolumeChannel[i];
+    const int source = v.VolumeSource.empty() ? i : v.VolumeSource[i];
+    parts += lit ? ShadingForPort(i, shade, gradientOpacity) + ForPort(litPart, i, source, channel)
+                 : ForPort(part, i, source, channel);
     const std::string q = "q" + k, u = "u" + k, l = "l" + k;
-    const std::string port = "a[" + k + "], d[" + k + "], r[" + k + "], ";
+    // A packed port reads its group's first port's texture at its coordinates (the same
+    // texture instruction: one fetch for the group) and its channel of it.
+    const bool packed = !v.VolumeSource.empty() && v.VolumeSource[i] != i;
+    const std::string src = packed ? std::to_string(v.VolumeSource[i]) : k;
+    const std::string port = "a[" + src + "], d[" + src + "], r[" + src + "], ";
     const std::string light = lit ? "L" + k + ", " : "";
     start += "  float " + q + ", " + u + ";\n";
     if (lit)
@@ -607,7 +692,7 @@ vtkIdType vtkPreIntegrationMultiVolume::GetVolumeMemorySize() const
   {
     bytes += it.second->Volume.GetMemorySize();
   }
-  return bytes;
+  return bytes + this->Channels->GetMemorySize();
 }
 
 //------------------------------------------------------------------------------
@@ -639,6 +724,7 @@ void vtkPreIntegrationMultiVolume::Release(vtkWindow* win)
   {
     it.second->Release(win);
   }
+  this->Channels->Release(win);
   this->States.clear();
   this->Ports.clear();
 }
@@ -650,6 +736,7 @@ void vtkPreIntegrationMultiVolume::Drop()
   {
     it.second->Drop();
   }
+  this->Channels->Drop();
   this->States.clear();
   this->Ports.clear();
 }

@@ -34,6 +34,7 @@ class vtkMultiVolume;
 class vtkOpenGLRenderWindow;
 class vtkPreIntegratedVolumeMapper;
 class vtkObject;
+class vtkPreIntegrationMultiVolumeChannels;
 class vtkPreIntegrationTable;
 class vtkRenderer;
 class vtkShaderProgram;
@@ -65,6 +66,11 @@ public:
     float ScaleBias[2] = { 1.0f, 0.0f }; // texel value -> table coordinate
     bool Shade = false;           // lit by its property (after PrepareShading)
     bool GradientOpacity = false; // weighted by its gradient opacity
+    // Packed with other ports on its grid (vtkPreIntegrationMultiVolumeChannels, after
+    // Update): the place in GetPorts() of its group's first port (-1: its own texture)
+    // and its channel there.
+    int Source = -1;
+    int Channel = 0;
   };
 
   /**
@@ -112,6 +118,8 @@ public:
   /** The variant's ports, their shading and the lights' model (after PrepareShading). */
   void Configure(vtkPreIntegrationSlabShaders::Variant& v) const;
 
+  /** The volume texture port i (its place in GetPorts()) reads (its group's if packed). */
+  vtkTextureObject* VolumeTexture(int i) const;
   /** Binds the textures (one unit each) / frees their units. */
   void Activate();
   void Deactivate();
@@ -140,6 +148,7 @@ private:
   std::map<int, std::unique_ptr<State>> States;
   std::vector<Port> Ports;
   vtkNew<vtkMatrix4x4> UnionTexToWorld; // SetMatrices'
+  std::unique_ptr<vtkPreIntegrationMultiVolumeChannels> Channels; // same-grid ports packed
 };
 
 #endif

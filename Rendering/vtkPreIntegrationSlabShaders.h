@@ -19,6 +19,7 @@
 #define vtkPreIntegrationSlabShaders_h
 
 #include <string>
+#include <vector>
 
 struct vtkPreIntegrationFrame;
 
@@ -59,6 +60,11 @@ public:
     int Volumes = 0;         // MULTI_VOLUME: a vtkMultiVolume's ports (0: one volume)
     int VolumeShade = 0;           // the ports shaded (bit i: port i; the lights above)
     int VolumeGradientOpacity = 0; // the ports with a gradient opacity
+    // Ports packed as channels of one texture (vtkPreIntegrationMultiVolumeChannels): per
+    // port, the port whose texture and coordinates it reads (itself when not packed) and
+    // its channel; empty: none packed.
+    std::vector<int> VolumeSource;
+    std::vector<int> VolumeChannel;
   };
 
   static std::string Vertex(const Variant& v, const vtkPreIntegrationFrame& frame);

@@ -41,7 +41,7 @@ void mvStart@I@(vec3 a, vec3 d, vec2 r, out float q, out float u)
 {
   vec2 sb = mvScaleBias[@I@];
   q = r.x;
-  u = texture(mvVolumeTex@I@, a + q * d).r * sb.x + sb.y;
+  u = texture(mvVolumeTex@T@, a + q * d).@C@ * sb.x + sb.y;
 }
 
 // The sub-slab from (q, u) to s1, len table slabs per unit of t: adds its optical depth
@@ -51,7 +51,7 @@ void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s1, float len, inout float q, inout 
 {
   vec2 sb = mvScaleBias[@I@];
   float q1 = clamp(s1, r.x, max(r.x, r.y));
-  float u1 = texture(mvVolumeTex@I@, a + q1 * d).r * sb.x + sb.y;
+  float u1 = texture(mvVolumeTex@T@, a + q1 * d).@C@ * sb.x + sb.y;
   vec4 t = texture(mvTableTex@I@, vec2(u, u1));
   float D = (q1 - q) * len * t.a;
   depth += D;
@@ -73,7 +73,7 @@ void mvStart@I@(vec3 a, vec3 d, vec2 r, vec3 L, out float q, out float u, out Li
   vec2 sb = mvScaleBias[@I@];
   q = r.x;
   vec3 p = a + q * d;
-  u = texture(mvVolumeTex@I@, p).r * sb.x + sb.y;
+  u = texture(mvVolumeTex@T@, p).@C@ * sb.x + sb.y;
   l = shadeAt_@I@(p, L);
 }
 
@@ -86,7 +86,7 @@ void mvAdd@I@(vec3 a, vec3 d, vec2 r, float s1, float len, vec3 L, inout float q
   vec2 sb = mvScaleBias[@I@];
   float q1 = clamp(s1, r.x, max(r.x, r.y));
   vec3 p = a + q1 * d;
-  float u1 = texture(mvVolumeTex@I@, p).r * sb.x + sb.y;
+  float u1 = texture(mvVolumeTex@T@, p).@C@ * sb.x + sb.y;
   Lit_@I@ l1 = shadeAt_@I@(p, L);
   vec4 t = texture(mvTableTex@I@, vec2(u, u1));
   float D = (q1 - q) * len * t.a * 0.5 * (l.G + l1.G);

@@ -16,7 +16,10 @@
    single volume (headlight; a light kit with a gradient opacity); two shaded ports against
    VTK's shaded ray caster on the same vtkMultiVolume (headlight, the same material).
 6. Six ports on one grid (channels) draw in one pass; a clipping plane and opaque geometry
-   cut the union as for one volume.
+   cut the union as for one volume. Ports on one grid with 8- or 16-bit scalars are packed
+   four to a texture (one fetch each): six 8-bit channels and a 16-bit port draw the
+   picture of the same ports as float (not packed) within 60 dB; a packed port's new
+   values are drawn (a fresh mapper's picture); a port moved off the grid leaves its group.
 7. Bad input: a port without scalars, two components on a port, a port with no volume
    in the vtkMultiVolume, a volume without property: a clear error, nothing drawn, no GL
    error, no crash.
@@ -426,6 +429,82 @@ def test_channels_and_cuts():
           % (clipped[:, x:].max(), clipped.max()))
 
 
+def channel_items(n, dtype, shift=0.0):
+    """Six blob channels on one n^3 grid (dtype), the last one's volume shifted by shift."""
+    items = []
+    x, y, z = np.meshgrid(*(np.arange(n),) * 3, indexing="ij")
+    for k in range(6):
+        c = np.array((10 + 4 * k, 20 + 2 * k, 15 + 3 * k)) * n / 40.0
+        f = 250 * np.exp(-((x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2) / (0.04 * n * n))
+        img = vtk.vtkImageData()
+        img.SetDimensions(n, n, n)
+        img.GetPointData().SetScalars(numpy_support.numpy_to_vtk(
+            np.round(f).transpose(2, 1, 0).ravel().astype(dtype), deep=1))
+        p = vtk.vtkVolumeProperty()
+        ct = vtk.vtkColorTransferFunction()
+        ct.AddHSVPoint(0, k / 6.0, 1, 1)
+        ct.AddHSVPoint(255, k / 6.0, 1, 1)
+        o = vtk.vtkPiecewiseFunction()
+        o.AddPoint(10, 0)
+        o.AddPoint(255, 0.5)
+        p.SetColor(ct)
+        p.SetScalarOpacity(o)
+        p.SetInterpolationTypeToLinear()
+        setup = (lambda v: v.SetPosition(shift, 0, 0)) if k == 5 and shift else None
+        items.append((img, p, setup))
+    return items
+
+
+def test_packed_channels():
+    n = 32
+
+    def picture(dtype, shift=0.0, edit=None):
+        m = Mapper()
+        s = MultiScene(m, channel_items(n, dtype, shift))
+        camera(s)
+        if edit:
+            s.render()
+            edit(s)
+        img = s.render()
+        m.memory = m.GetVolumeTextureMemorySize()  # (while its window lives)
+        return img, m, s
+
+    packed, m, _ = picture(np.uint8)
+    plain, m_plain, _ = picture(np.float32)
+    p = R.psnr(packed, plain)
+    # Packed: an RGBA16 and an RG16 texture, 12 bytes a voxel; as float: 6 x 4.
+    check(p >= 60.0 and float(packed.max()) > 60 and m.GetGLErrorCount() == 0 and
+          m.memory == 12 * n ** 3 and m_plain.memory == 24 * n ** 3,
+          "six 8-bit channels packed (%d bytes of volume textures, as float %d): %.1f dB "
+          "from the float ports' picture" % (m.memory, m_plain.memory, p))
+    wide, _, _ = picture(np.uint16)
+    check(R.psnr(wide, plain) >= 60.0, "16-bit channels packed: %.1f dB from the float ports'"
+          % R.psnr(wide, plain))
+
+    # New values on a packed port (channel 2): drawn, as a fresh mapper draws them.
+    def edit(s):
+        a = numpy_support.vtk_to_numpy(s.mapper.GetInputDataObject(2, 0).GetPointData().GetScalars())
+        a[:] = np.roll(a, 5)
+        s.mapper.GetInputDataObject(2, 0).GetPointData().GetScalars().Modified()
+    edited, _, s = picture(np.uint8, edit=edit)
+    fresh_items = channel_items(n, np.uint8)
+    fresh_items[2] = (s.mapper.GetInputDataObject(2, 0), fresh_items[2][1], None)
+    fm = Mapper()
+    fs = MultiScene(fm, fresh_items)
+    camera(fs)
+    fresh = fs.render()
+    check(np.array_equal(edited, fresh) and R.psnr(edited, packed) < 50.0,
+          "a packed port's new values drawn: the fresh mapper's picture exactly (%.1f dB from "
+          "the old)" % R.psnr(edited, packed))
+    # The last port moved off the grid: not packed with the others, the picture still the
+    # float ports' (so moved).
+    moved, _, _ = picture(np.uint8, shift=3.0)
+    moved_plain, _, _ = picture(np.float32, shift=3.0)
+    check(R.psnr(moved, moved_plain) >= 60.0 and R.psnr(moved, packed) < 50.0,
+          "a port off the grid: %.1f dB from the float ports' picture"
+          % R.psnr(moved, moved_plain))
+
+
 def bad(what, make, expect):
     m = Mapper()
     m.CheckGLErrorsOn()
@@ -551,6 +630,7 @@ def main():
     test_add_remove()
     test_shaded()
     test_channels_and_cuts()
+    test_packed_channels()
     test_bad_input()
     if failures:
         print("%d FAILED" % len(failures))
