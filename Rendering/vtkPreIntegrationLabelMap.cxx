@@ -33,25 +33,6 @@ constexpr int BlendSamples = 1024; // points of a blended function between its n
 constexpr double ScaledFloor = 1e-7;
 constexpr double PlainFloor = 1e-30;
 
-// Whether f has a value other than 1 at a node (a gradient opacity that changes something).
-bool NotOne(vtkPiecewiseFunction* f)
-{
-  if (!f)
-  {
-    return false;
-  }
-  double node[4];
-  for (int i = 0; i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 vtkMTimeType Bits(double v)
 {
   std::uint64_t b = 0;
@@ -295,7 +276,8 @@ bool vtkPreIntegrationLabelMap::Prepare(
   for (int id : ids)
   {
     this->LayerGradients[layer] = labels->GetLabelGradientOpacity(id);
-    this->LayerScaled[layer] = (f > 0.0 && NotOne(this->LayerGradients[layer])) ||
+    this->LayerScaled[layer] =
+      (f > 0.0 && vtkPreIntegrationShading::ChangesOpacity(this->LayerGradients[layer])) ||
       (f < 1.0 && this->MainGradient != nullptr);
     this->Layers[id] = layer;
     vtkColorTransferFunction* color = labels->GetLabelColor(id);

@@ -26,7 +26,6 @@
 
 namespace
 {
-constexpr int GradientOpacityTableSize = vtkPreIntegrationShading::GradientOpacityTableSize;
 
 void Append3(std::vector<float>& v, const double x[3], double scale = 1.0)
 {
@@ -48,7 +47,12 @@ bool vtkPreIntegrationShading::HasEffectiveGradientOpacity(vtkVolumeProperty* pr
   {
     return false;
   }
-  vtkPiecewiseFunction* f = prop->GetStoredGradientOpacity(0);
+  return ChangesOpacity(prop->GetStoredGradientOpacity(0));
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationShading::ChangesOpacity(vtkPiecewiseFunction* f)
+{
   if (!f)
   {
     return false;

@@ -36,6 +36,7 @@
 
 class vtkObject;
 class vtkOpenGLRenderWindow;
+class vtkPiecewiseFunction;
 class vtkRenderer;
 class vtkShaderProgram;
 class vtkTextureObject;
@@ -58,6 +59,8 @@ public:
    * creates a default function (constant 1) and must not be used to ask.
    */
   static bool HasEffectiveGradientOpacity(vtkVolumeProperty* property);
+  /** Whether a gradient opacity function f has a node value other than 1 (nullptr: no). */
+  static bool ChangesOpacity(vtkPiecewiseFunction* f);
 
   /** Entries of a gradient opacity table row (as VTK's 1D tables: >= 1024 texels). */
   static constexpr int GradientOpacityTableSize = 1024;
