@@ -1,5 +1,6 @@
 // vtkPreIntegrationMultiVolume: a vtkMultiVolume's ports for vtkPreIntegratedVolumeMapper
-// (validation, one texture and one table per port, the matrices from the union box to
+// (validation, one texture and one table per port, or one texture for up to four ports on
+// one grid (vtkPreIntegrationMultiVolumeChannels), the matrices from the union box to
 // each port's texture, the shader piece's text and uniforms). Knows nothing of the passes.
 #include "vtkPreIntegrationMultiVolume.h"
 
@@ -455,10 +456,7 @@ void vtkPreIntegrationMultiVolume::SetUniforms(vtkShaderProgram* program) const
     const Port& p = this->Ports[i];
     const State& s = *this->States.at(p.Index);
     const std::string k = std::to_string(i);
-    // (a packed port reads its group's texture through its first port's sampler)
-    const int tex = p.Source < 0 ? i : p.Source;
-    program->SetUniformi(
-      ("mvVolumeTex" + k).c_str(), this->VolumeTexture(tex)->GetTextureUnit());
+    program->SetUniformi(("mvVolumeTex" + k).c_str(), this->VolumeTexture(i)->GetTextureUnit());
     program->SetUniformi(("mvTableTex" + k).c_str(), s.Entry->Texture->GetTextureUnit());
     std::copy(p.ToTexture, p.ToTexture + 16, toTex.begin() + 16 * i);
     std::copy(p.BoxLo, p.BoxLo + 3, lo.begin() + 3 * i);
@@ -543,24 +541,16 @@ void vtkPreIntegrationMultiVolume::Configure(vtkPreIntegrationSlabShaders::Varia
     v.VolumeShade |= p.Shade ? 1 << i : 0;
     v.VolumeGradientOpacity |= p.GradientOpacity ? 1 << i : 0;
   }
+  // Packed ports (empty when none): each port's source port and channel.
   v.VolumeSource.clear();
   v.VolumeChannel.clear();
-  for (int i = 0; i < v.Volumes; ++i)
+  const bool packed = std::any_of(
+    this->Ports.begin(), this->Ports.end(), [](const Port& p) { return p.Source >= 0; });
+  for (int i = 0; packed && i < v.Volumes; ++i)
   {
     const Port& p = this->Ports[i];
-    if (p.Source >= 0 && v.VolumeSource.empty())
-    {
-      for (int j = 0; j < v.Volumes; ++j)
-      {
-        v.VolumeSource.push_back(j);
-        v.VolumeChannel.push_back(0);
-      }
-    }
-    if (p.Source >= 0)
-    {
-      v.VolumeSource[i] = p.Source;
-      v.VolumeChannel[i] = p.Channel;
-    }
+    v.VolumeSource.push_back(p.Source >= 0 ? p.Source : i);
+    v.VolumeChannel.push_back(p.Channel);
   }
 }
 
@@ -654,15 +644,14 @@ std::string vtkPreIntegrationMultiVolume::Declarations(
     const bool shade = (v.VolumeShade >> i) & 1;
     const bool gradientOpacity = (v.VolumeGradientOpacity >> i) & 1;
     const bool lit = shade || gradientOpacity;
+    // A packed port reads its group's first port's texture at its coordinates (the same
+    // texture instruction: one fetch for the group) and its channel of it.
     const int channel = v.VolumeSource.empty() ? 0 : v.VolumeChannel[i];
     const int source = v.VolumeSource.empty() ? i : v.VolumeSource[i];
     parts += lit ? ShadingForPort(i, shade, gradientOpacity) + ForPort(litPart, i, source, channel)
                  : ForPort(part, i, source, channel);
     const std::string q = "q" + k, u = "u" + k, l = "l" + k;
-    // A packed port reads its group's first port's texture at its coordinates (the same
-    // texture instruction: one fetch for the group) and its channel of it.
-    const bool packed = !v.VolumeSource.empty() && v.VolumeSource[i] != i;
-    const std::string src = packed ? std::to_string(v.VolumeSource[i]) : k;
+    const std::string src = std::to_string(source);
     const std::string port = "a[" + src + "], d[" + src + "], r[" + src + "], ";
     const std::string light = lit ? "L" + k + ", " : "";
     start += "  float " + q + ", " + u + ";\n";

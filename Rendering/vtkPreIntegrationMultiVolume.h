@@ -7,8 +7,10 @@
  * drawn along the same rays through the union of their boxes, each with the vtkVolume
  * registered on its port in the vtkMultiVolume (its property, matrix, transfer functions,
  * unit distance, scalar range), one component per port, composite only. Here every port has
- * its own 3D texture and pre-integration table; the slabs of one lattice through the union
- * box are cut per port at its own box, and the ports' slabs combine as media sharing space
+ * its own pre-integration table and 3D texture (or a channel of one shared with up to three
+ * ports on its grid: vtkPreIntegrationMultiVolumeChannels); the slabs of one lattice through
+ * the union box are cut per port at its own box, and the ports' slabs combine as media sharing
+ * space
  * (docs/mapper.md "Intersecting volumes"): optical depths add, colours weighted by them.
  *
  * Knows the GL objects it owns and the uniforms and shader text of its piece; nothing of the
