@@ -10,8 +10,7 @@
  * its own pre-integration table and 3D texture (or a channel of one shared with up to three
  * ports on its grid: vtkPreIntegrationMultiVolumeChannels); the slabs of one lattice through
  * the union box are cut per port at its own box, and the ports' slabs combine as media sharing
- * space
- * (docs/mapper.md "Intersecting volumes"): optical depths add, colours weighted by them.
+ * space (docs/mapper.md "Intersecting volumes"): optical depths add, colours weighted by them.
  *
  * Knows the GL objects it owns and the uniforms and shader text of its piece; nothing of the
  * passes, the accumulation target or the slicing.

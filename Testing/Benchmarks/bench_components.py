@@ -117,7 +117,7 @@ def run(args):
 
 def time_to_40(image, base, hook, views, size, steps=(2.0, 1.0, 0.5, 0.25)):
     """{kind: [(d, psnr, ms)]}: ours ('pre') and VTK ('gpu') at each d against VTK at 0.1,
-    at the first view (a warm-up frame, then the median of two timed ones)."""
+    at the first view (a warm-up frame, then the faster of two timed ones)."""
     bench = timing.Bench(image, base, size)
 
     def shot(spec):

@@ -66,7 +66,6 @@ def label_gradient_opacity(main_too):
             main.AddPoint(0.0, 0.2)
             main.AddPoint(30.0, 1.0)
             prop.SetGradientOpacity(main)
-        m.keep_gradients = (label, prop.GetStoredGradientOpacity() if main_too else None)
     return modify
 
 
