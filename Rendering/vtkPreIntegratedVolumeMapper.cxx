@@ -215,7 +215,9 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.FullQualitySeconds =
       in.FullQualitySeconds > 0.0 ? 0.5 * (in.FullQualitySeconds + full) : full;
   }
-  this->LastNumberOfBrickUploads = in.Bricks.TakeUploadCount();
+  const int maskUploads = in.Mask.TakeUploadCount(); // (counted in bricks only)
+  this->LastNumberOfBrickUploads =
+    in.Bricks.TakeUploadCount() + (in.IsBricked() ? maskUploads : 0);
   this->LastResidentMemory = in.Bricks.TakePeakResidentBytes();
   this->WarnAboutMemory();
   checkErrors();

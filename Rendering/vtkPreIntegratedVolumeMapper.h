@@ -367,7 +367,9 @@ public:
    * A budget or size too small for a brick of MinimumBrickIntervals (8) voxels per cut
    * axis is an error (nothing drawn). Changing either re-plans and re-uploads. In bricks
    * the back-sample reuse is off (and the empty-space ray bounds where slabs are cut at
-   * the bricks); shading has a gradient texture per brick. After a render,
+   * the bricks); shading has a gradient texture per brick, a mask a mask texture per
+   * brick (streamed with the bricks: as many of its texels resident as the resident
+   * budget holds volume texels, a byte each, beyond that budget). After a render,
    * GetNumberOfVolumeBricks() (1: one texture, 0: none) and per brick its texels as an
    * extent of the input (ghosts included) and its bytes.
    */
@@ -394,7 +396,8 @@ public:
   /// The resident budget of the last render (0: none): MaxMemoryInBytes x MaxMemoryFraction,
   /// or when unset the video memory the context reports times MaxMemoryFraction.
   vtkGetMacro(EffectiveMaxMemoryInBytes, vtkIdType);
-  /// Brick textures uploaded in the last render (0 once all are resident; streaming: more).
+  /// Brick textures (volume and mask) uploaded in the last render (0 once all are
+  /// resident; streaming: more).
   vtkGetMacro(LastNumberOfBrickUploads, int);
   /// The most bytes of brick textures (volume and gradients) resident in the last render.
   vtkGetMacro(LastResidentMemory, vtkIdType);

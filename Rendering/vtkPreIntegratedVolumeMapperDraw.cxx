@@ -79,12 +79,6 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
   // lattice, so the ray bounds apply to them as to one texture, the others get only the
   // sub-box.
   const bool bricked = this->IsBricked();
-  if (bricked && info.SmoothLabels)
-  {
-    vtkErrorWithObjectMacro(self, "Cannot render smooth labels in bricks yet (raise "
-                                  "SetMaximumGraphicsMemory, or SmoothLabelsOff).");
-    return;
-  }
   const bool continuous = bricked && this->Bricks.Continuous(frame);
   this->BrickSubBox = false;
   // (Composite only: the bricks are skipped by their opacity, while a maximum or minimum
@@ -259,7 +253,8 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   p.VolumeTexture = volumeTex;
   p.TableTexture = table.Texture;
   p.DepthTexture = frame.UseDepth ? this->Depth.GetTexture() : nullptr;
-  p.MaskTexture = info.Mask ? this->Mask.GetTexture() : nullptr; // (activated)
+  // (activated; bricks: each brick's, DrawBricks activates it)
+  p.MaskTexture = info.Mask && volumeTex ? this->Mask.GetTexture() : nullptr;
   p.LabelTables = info.LabelMap ? this->LabelTables : nullptr;  // (activated)
   // (activated)
   p.LabelGradientOpacity = info.LabelGradientOpacity ? this->LabelGradients : nullptr;
@@ -401,10 +396,32 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
       this->Shading.SetBrick(brick, this->Bricks.GetGradientTexture(i));
       this->Shading.Activate();
     }
+    if (info.Mask) // the brick's part of the mask, the brick's texture coordinates
+    {
+      if (!this->Mask.MakeResident(win, i, error))
+      {
+        vtkErrorWithObjectMacro(self, "Cannot render the mask: " << error << ".");
+        texture->Deactivate();
+        return -1;
+      }
+      p.MaskTexture = this->Mask.GetTexture(i);
+      p.MaskTexture->Activate();
+    }
+    int texels[6]; // (smooth labels pick among the brick texture's texels)
+    this->Bricks.GetBrickTexels(i, texels);
+    for (int k = 0; k < 3; ++k)
+    {
+      p.VolumeSize[k] = texels[2 * k + 1] - texels[2 * k] + 1;
+    }
     p.VolumeTexture = texture;
     this->Slabs.Draw(self, win, brick, g, p);
     texture->Deactivate();
     p.VolumeTexture = nullptr;
+    if (p.MaskTexture)
+    {
+      p.MaskTexture->Deactivate();
+      p.MaskTexture = nullptr;
+    }
     slices += g.Slices;
     passes += this->Slabs.GetLastTerminationPasses();
   }
@@ -471,7 +488,7 @@ vtkTextureObject* vtkPreIntegratedVolumeMapper::vtkInternals::ActivateTextures(
   {
     this->Depth.GetTexture()->Activate();
   }
-  if (info.Mask)
+  if (info.Mask && volumeTex)
   {
     this->Mask.GetTexture()->Activate();
   }

@@ -310,7 +310,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateMask(
   // Masks on one scalar: binary in every mode but the isosurface (VTK 9.1 skips a masked
   // sample in each: BinaryMaskImplementation's g_skip guards ShadingSingleInput), label
   // maps in the composite mode (not yet: several channels, the other modes, where VTK's
-  // picture with a mask is not verified; bricks are refused at the upload).
+  // picture with a mask is not verified).
   const int mode = self->BlendMode;
   const bool intensity = mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
     mode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ||
@@ -362,14 +362,17 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateMask(vtkPreIntegratedVolu
     this->Mask.ReleaseGraphicsResources(win);
     return true;
   }
-  std::string error;
-  if (this->IsBricked())
+  // A volume in bricks: the mask cut into the same bricks, streamed with them (as many
+  // of its texels resident as the volume's budget holds, a byte each).
+  std::vector<vtkPreIntegrationMask::Box> bricks(this->Bricks.GetNumberOfBricks());
+  for (size_t i = 0; i < bricks.size(); ++i)
   {
-    error = "masks on a volume in bricks are not supported yet (raise "
-            "SetMaximumGraphicsMemory)";
+    this->Bricks.GetBrickTexels(static_cast<int>(i), bricks[i].data());
   }
-  if (!error.empty() || !this->Mask.Update(win, info.Mask, info.Cells, info.TextureSize,
-                          info.LabelMap ? &this->LabelMap.GetLayers() : nullptr, error))
+  const vtkIdType budget = this->Bricks.GetResidentBudget() / this->Bricks.GetTexelBytes();
+  std::string error;
+  if (!this->Mask.Update(win, info.Mask, info.Cells, info.TextureSize,
+        info.LabelMap ? &this->LabelMap.GetLayers() : nullptr, bricks, budget, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the mask: " << error << ".");
     return false;

@@ -314,6 +314,12 @@ void vtkPreIntegrationVolumeBricks::GetBrickExtent(int i, int extent[6]) const
 }
 
 //------------------------------------------------------------------------------
+void vtkPreIntegrationVolumeBricks::GetBrickTexels(int i, int texels[6]) const
+{
+  std::copy(this->Bricks[i].Texels, this->Bricks[i].Texels + 6, texels);
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkPreIntegrationVolumeBricks::GetBrickMemorySize(int i) const
 {
   return this->TextureBytes(i);

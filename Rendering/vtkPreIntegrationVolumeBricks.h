@@ -106,6 +106,11 @@ public:
   int GetNumberOfBricks() const { return static_cast<int>(this->Textures.size()); }
   /** The texels of brick i, ghosts included, as an extent of the input's points (cells). */
   void GetBrickExtent(int i, int extent[6]) const;
+  /** The same texels as [lo, hi] per axis of the whole volume's texture. */
+  void GetBrickTexels(int i, int texels[6]) const;
+  /** Bytes per texel of the planned textures; the resident budget (0: none). */
+  int GetTexelBytes() const { return this->TexelSize; }
+  vtkIdType GetResidentBudget() const { return this->ResidentBudget; }
   /** Bytes of brick i's texture (when resident). */
   vtkIdType GetBrickMemorySize(int i) const;
   /** Bytes of the bricks' resident textures. */

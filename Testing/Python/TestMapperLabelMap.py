@@ -9,7 +9,7 @@ alone; with a main one, shaded): each at least LIMIT dB, or where the mode's
 own agreement without the mask is below LIMIT + MASK_COST, within MASK_COST dB of it; MaskBlendFactor 0 renders the unmasked
 picture exactly; a label function changed remakes the tables (another picture), an
 unchanged frame remakes none; the mask removed releases the label tables; empty-space
-skipping by every label's opacity; bricks refused.
+skipping by every label's opacity. (In bricks: TestMapperMaskBricks.py.)
 """
 import sys
 
@@ -168,11 +168,6 @@ def main():
           "against skipping off (>= 70, as TestMapperComponentsMixed), %.0f %% of the bricks "
           "skipped" % (p, 100 * fraction))
 
-    img, st = render(Mapper, dict(MaximumGraphicsMemory=200000), True)
-    errs = st[4].errors
-    check(len(errs) >= 1 and "in bricks" in errs[0] and P.lit(img, img[0, 0].astype(int)) == 0,
-          "a label map on a volume in bricks: an error (%s), nothing drawn" % (
-              errs[0].strip().splitlines()[-1][:100] if errs else "none"))
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
 

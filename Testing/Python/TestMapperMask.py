@@ -12,7 +12,7 @@ wavelet under its smooth function, whose every sample is in the range: VTK skips
 sample in every mode), each against VTK in that mode within MASK_COST of the unmasked
 pair and changed by the mask; and what is refused with an error and a black picture: a
 mask of another size, a label-map or a binary mask with the isosurface mode, a mask on
-RGBA data, a mask on a volume in bricks. A label-map mask in the four intensity modes is
+RGBA data (masks in bricks: TestMapperMaskBricks.py). A label-map mask in the four intensity modes is
 ignored with a warning, as VTK 9.1 ignores it (its picture there is the unmasked one,
 checked).
 """
@@ -255,9 +255,7 @@ def refusals(check, scene, mask):
              ("a binary mask with the isosurface mode", scene.image, scene.property, mask,
               dict(BlendMode=vtk.vtkVolumeMapper.ISOSURFACE_BLEND),
               "not yet in the isosurface mode"),
-             ("a mask on RGBA", rgba, dependent, mask, {}, "several components"),
-             ("a mask in bricks", scene.image, scene.property, mask,
-              dict(MaximumGraphicsMemory=200000), "in bricks")]
+             ("a mask on RGBA", rgba, dependent, mask, {}, "several components")]
     for label, image, prop, m_in, settings, message in cases:
         with_image(scene, image, prop)
         made = []

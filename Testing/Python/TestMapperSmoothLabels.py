@@ -10,8 +10,8 @@ volumes").
    boundary is closer than nearest interpolation's staircase.
 2. Labels 1 and 5 side by side with label 3 (absent) opaque green (TestMapperNearestLabels'
    volume): no green pixel with smooth labels either.
-3. What it is not (yet) used with: several components (an error, black), a volume in bricks
-   (an error), shading (one warning, unlit).
+3. What it is not (yet) used with: several components (an error, black), shading (one
+   warning, unlit). (In bricks: TestMapperMaskBricks.py.)
 """
 import sys
 
@@ -110,15 +110,12 @@ def refusals(check, labels):
         np.stack([s, s, s, s], axis=1).astype(np.uint8), deep=1))
     dependent = sphere_property(0.0)
     dependent.IndependentComponentsOff()
-    for label, image, prop, settings, message in (
-            ("several components", rgba, dependent, {}, "several components"),
-            ("bricks", labels, sphere_property(0.0), dict(MaximumGraphicsMemory=60000), "bricks")):
-        scene = R.make_scene(image, prop, (96, 96))
-        made = []
-        img, _ = R.render_with(ours(made, SmoothLabels=1, **settings), scene)
-        ev = made[0][1]
-        check(len(ev.errors) >= 1 and message in ev.errors[0] and img.max() == 0,
-              "smooth labels with %s: an error, black" % label)
+    scene = R.make_scene(rgba, dependent, (96, 96))
+    made = []
+    img, _ = R.render_with(ours(made, SmoothLabels=1), scene)
+    ev = made[0][1]
+    check(len(ev.errors) >= 1 and "several components" in ev.errors[0] and img.max() == 0,
+          "smooth labels with several components: an error, black")
     prop = sphere_property(0.0)
     plain_scene = R.make_scene(labels, prop, (96, 96))
     unlit, _ = R.render_with(ours([], SmoothLabels=1), plain_scene)
