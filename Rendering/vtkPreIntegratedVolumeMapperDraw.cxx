@@ -235,7 +235,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   vtkTextureObject* volumeTex = this->IsBricked() ? nullptr : this->Volume.GetTexture();
   // Bricks: their front-to-back order, once per frame (DrawBricks draws them in it).
   const std::vector<int> order = volumeTex ? std::vector<int>() : this->Bricks.Order(frame);
-  if (!volumeTex && this->Shading.IsActive())
+  if (!volumeTex && this->Shading.UsesGradientTexture())
   {
     // A brick's gradient to activate until DrawBricks sets each (streaming: the first
     // drawn, made resident).
@@ -382,7 +382,8 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
       // Before MakeResident: streaming may delete the last brick's gradient texture.
       this->Shading.Deactivate();
     }
-    if (!this->Bricks.MakeResident(win, i, info.Scalars, p.Shading, error))
+    const bool gradients = p.Shading && this->Shading.UsesGradientTexture();
+    if (!this->Bricks.MakeResident(win, i, info.Scalars, gradients, error))
     {
       vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
       return -1;
@@ -393,7 +394,7 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
     texture->Activate();
     if (p.Shading) // the brick's gradient texture and texture coordinates
     {
-      this->Shading.SetBrick(brick, this->Bricks.GetGradientTexture(i));
+      this->Shading.SetBrick(brick, gradients ? this->Bricks.GetGradientTexture(i) : nullptr);
       this->Shading.Activate();
     }
     if (info.Mask) // the brick's part of the mask, the brick's texture coordinates

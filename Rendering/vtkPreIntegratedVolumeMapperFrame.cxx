@@ -413,18 +413,6 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
   const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
   std::string& error)
 {
-  if (info.SmoothLabels)
-  {
-    vtkVolumeProperty* prop = info.Property;
-    if (prop->GetShade(0) || vtkPreIntegrationShading::HasEffectiveGradientOpacity(prop))
-    {
-      this->WarnOnce(self,
-        "Shading and gradient opacity are not applied to smooth labels yet: they are "
-        "rendered unlit.");
-    }
-    this->Shading.Disable();
-    return true;
-  }
   if (info.IsMultiChannel())
   {
     // Each channel's gradient, material and gradient opacity (the components unit's rules).
@@ -438,7 +426,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
     const int n = this->Components.GetShadingChannels(info, ranges, channels);
     return this->Shading.Prepare(self, win, ren, info, frame, channels, n, error);
   }
-  // A volume in bricks has a gradient texture per brick, not the volume's.
+  // A volume in bricks has a gradient texture per brick, not the volume's (smooth labels:
+  // none, their occupancy gradient is the shader's).
   const bool bricked = this->IsBricked();
   if (!this->Shading.Prepare(self, win, ren, info, frame, this->GetScalarRange(), error, !bricked,
         this->Components.GetColorScale()))
@@ -447,7 +436,7 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
   }
   double spacing[3];
   info.Image->GetSpacing(spacing);
-  return !bricked || !this->Shading.IsActive() ||
+  return !bricked || !this->Shading.UsesGradientTexture() ||
     this->Bricks.UpdateGradients(win, info.Scalars, spacing, this->GetScalarRange(), error);
 }
 

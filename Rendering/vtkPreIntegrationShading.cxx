@@ -104,6 +104,7 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   // Nearest interpolation: VTK differentiates nearest texel values, so the gradient is the
   // texel's own central difference (the texture read unfiltered), not interpolated.
   this->NearestGradient = prop->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  this->Occupancy = info.SmoothLabels;
   // A label map's gradient opacities need the gradient (its G per layer; the main rows
   // are ones where the main property has none).
   this->GradientOpacity = lit && info.LabelGradientOpacity;
@@ -118,6 +119,21 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   }
   double spacing[3];
   info.Image->GetSpacing(spacing);
+  // Smooth labels: the occupancy gradient of the sample's label in the gradient texture's
+  // units for a scalar that is the data range R where the label is, 0 elsewhere (so the
+  // gradient opacity sees a boundary as a jump of R whatever the labels' values).
+  const double mean = (spacing[0] + spacing[1] + spacing[2]) / 3.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int d = info.TextureSize[k];
+    this->OccupancyScale[k] =
+      d > 1 ? static_cast<float>(2.0 * d / (d - 1.0) * mean / spacing[k]) : 0.0f;
+  }
+  if (this->Occupancy)
+  {
+    this->Gradient.ReleaseGraphicsResources(win);
+    gradient = false;
+  }
   for (int k = 0; gradient && k < n; ++k)
   {
     vtkPreIntegrationGradientTexture& g = k == 0 ? this->Gradient : this->ChannelGradients[k - 1];
@@ -347,9 +363,9 @@ void vtkPreIntegrationShading::Configure(vtkPreIntegrationSlabShaders::Variant& 
 void vtkPreIntegrationShading::Activate()
 {
   this->Deactivate();
-  this->ActiveGradient = this->GetGradientTexture();
+  this->ActiveGradient = this->Occupancy ? nullptr : this->GetGradientTexture();
   const int filter = this->NearestGradient ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
-  for (int k = 0; k < this->Channels; ++k)
+  for (int k = this->Occupancy ? 1 : 0; k < this->Channels; ++k)
   {
     vtkTextureObject* t = k == 0 ? this->ActiveGradient : this->ChannelGradients[k - 1].GetTexture();
     t->SetMinificationFilter(filter); // (sent when it is bound)
@@ -392,8 +408,15 @@ void vtkPreIntegrationShading::SetUniforms(
 {
   // (suffix: a vtkMultiVolume port's copy of the piece, vtkPreIntegrationMultiVolume)
   auto name = [&suffix](const char* n) { return n + suffix; };
-  program->SetUniformi(
-    name("gradientTex").c_str(), this->GetGradientTexture()->GetTextureUnit());
+  if (this->Occupancy)
+  {
+    program->SetUniform3f("occupancyScale", this->OccupancyScale);
+  }
+  else
+  {
+    program->SetUniformi(
+      name("gradientTex").c_str(), this->GetGradientTexture()->GetTextureUnit());
+  }
   program->SetUniformMatrix3x3(
     name("gradientToEye").c_str(), const_cast<float*>(this->GradientToEye));
   program->SetUniformMatrix4x4(

@@ -90,12 +90,11 @@ public:
    */
   void SetBrick(const vtkPreIntegrationFrame& brick, vtkTextureObject* gradient);
 
-  /** Unlit until the next Prepare (smooth labels are not shaded yet). */
-  void Disable()
-  {
-    this->Shade = false;
-    this->GradientOpacity = false;
-  }
+  /**
+   * Smooth labels (info.SmoothLabels) are lit by the occupancy gradient of the label each
+   * sample takes, computed in the shader (occupancyGradient): no gradient texture.
+   */
+  bool UsesGradientTexture() const { return this->IsActive() && !this->Occupancy; }
 
   /** Whether the frame is shaded or has a gradient opacity (after Prepare). */
   bool IsActive() const { return this->Shade || this->GradientOpacity; }
@@ -159,6 +158,8 @@ private:
 
   bool Shade = false;
   bool NearestGradient = false; // nearest interpolation: the gradient texture unfiltered
+  bool Occupancy = false;       // smooth labels: the shader's occupancy gradient instead
+  float OccupancyScale[3] = { 0, 0, 0 }; // 2 h_k a / s_k (occupancyGradient's units)
   bool GradientOpacity = false;
   bool TwoSided = true;
   int LightModel = 0;

@@ -191,6 +191,56 @@ float smoothLabel(vec3 tc)
   }
   return best;
 }
+
+#if defined(SHADE) || defined(GRADIENT_OPACITY)
+uniform vec3 occupancyScale;   // 2 h_k a / s_k (vtkPreIntegrationShading)
+
+float isLabel(ivec3 i, ivec3 hi, float l)
+{
+  return texelFetch(volumeTex, clamp(i, ivec3(0), hi), 0).r == l ? 1.0 : 0.0;
+}
+
+// The gradient of label l's occupancy (the trilinear interpolation of its indicator) at
+// tc, in the gradient texture's units for a scalar that is the data range where the label
+// is and 0 elsewhere: the central difference over one texel per axis of the interpolated
+// occupancy (the interpolated central differences, as the gradient texture's), from the
+// 32 texels it reads (the 8 around tc, 8 beyond them along each axis).
+vec3 occupancyGradient(vec3 tc, float l)
+{
+  vec3 p = tc * volumeSize - 0.5;
+  vec3 b = floor(p);
+  vec3 f = p - b;
+  ivec3 ib = ivec3(b);
+  ivec3 hi = ivec3(volumeSize) - 1;
+  float c[8];
+  for (int k = 0; k < 8; ++k)
+  {
+    c[k] = isLabel(ib + ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1), hi, l);
+  }
+  vec3 g = vec3(0.0);
+  for (int a = 0; a < 3; ++a)
+  {
+    ivec3 e = ivec3(0);
+    e[a] = 1;
+    int u = (a + 1) % 3;
+    int v = (a + 2) % 3;
+    for (int j = 0; j < 4; ++j) // the four lines along axis a through the 8 texels
+    {
+      ivec3 o = ivec3(0);
+      o[u] = j & 1;
+      o[v] = j >> 1;
+      int k0 = o.x + 2 * o.y + 4 * o.z;
+      int k1 = k0 + (1 << a);
+      float w = (o[u] == 1 ? f[u] : 1.0 - f[u]) * (o[v] == 1 ? f[v] : 1.0 - f[v]);
+      float before = isLabel(ib + o - e, hi, l);
+      float after = isLabel(ib + o + 2 * e, hi, l);
+      // occupancy(p + e) - occupancy(p - e) on this line
+      g[a] += w * ((1.0 - f[a]) * (c[k1] - before) + f[a] * (after - c[k0]));
+    }
+  }
+  return g * occupancyScale;
+}
+#endif
 #endif
 
 // The scalar at tc as a table coordinate (SMOOTH_LABELS: the label smoothLabel picks).

@@ -21,7 +21,9 @@
 // kd diffuse (per channel, times the colour) and S = ks specular: a sample of colour c
 // is lit to M c + S (clamped by the caller).
 
+#ifndef SMOOTH_LABELS
 uniform sampler3D gradientTex;
+#endif
 uniform mat3 gradientToEye;
 uniform mat4 textureToEye;
 uniform mat4 eyeToDataset; // the headlight's frame (VTK 9.1): before the volume's matrix
@@ -178,12 +180,18 @@ Lit shadeGradient(vec3 tc, vec3 g, vec4 mat, float goRow, vec3 headlight)
   return l;
 }
 
-// The lighting terms at tc of the scalar (the gradient texture gradientTex, material).
+// The lighting terms at tc of the scalar (the gradient texture gradientTex, material;
+// SMOOTH_LABELS: the occupancy gradient of the label there).
 Lit shadeAt(vec3 tc, vec3 headlight)
 {
-#ifdef SHADE
-  return shadeGradient(tc, texture(gradientTex, tc).xyz, material, 0.5, headlight);
+#ifdef SMOOTH_LABELS
+  vec3 g = occupancyGradient(tc, smoothLabel(tc));
 #else
-  return shadeGradient(tc, texture(gradientTex, tc).xyz, vec4(0.0), 0.5, headlight);
+  vec3 g = texture(gradientTex, tc).xyz;
+#endif
+#ifdef SHADE
+  return shadeGradient(tc, g, material, 0.5, headlight);
+#else
+  return shadeGradient(tc, g, vec4(0.0), 0.5, headlight);
 #endif
 }

@@ -1,4 +1,5 @@
-"""Real label atlases rendered directly, nearest interpolation (issue 17, item 5).
+"""Real label atlases rendered directly, nearest interpolation and smooth labels (issue 17,
+item 5).
 
 Debian's mricron-data atlases (/usr/share/mricron/templates: aal, brodmann,
 JHU-WhiteMatter-labels-1mm; or $PREINTEGRATION_ATLAS_DIR): the label volume as the
@@ -8,7 +9,8 @@ along a ray is piecewise constant, and a pre-integrated slab between two labels 
 show those two, not the labels between their values (docs/mapper.md, nearest
 interpolation). Ours at the defaults against VTK's ray caster with nearest interpolation
 at d = 0.1 (>= 45 dB; VTK's own d = 0.5 against 0.1 is printed beside). Skipped (77) with
-a message when no atlas is installed (apt-get install mricron-data).
+a message when no atlas is installed (apt-get install mricron-data). SmoothLabelsOn on
+each atlas, unlit and shaded (smooth_labels).
 """
 import os
 import sys
@@ -22,6 +24,7 @@ from preintegration import vtkPreIntegratedVolumeMapper as Mapper
 
 ATLASES = ("aal", "brodmann", "JHU-WhiteMatter-labels-1mm")
 LIMIT = 45.0
+SMOOTH_LIMIT = 30.0
 
 
 def label_property(labels, seed=3):
@@ -77,8 +80,33 @@ def main():
         print("%s: %s, %d labels: ours %.2f dB vs VTK nearest at d = 0.1 (limit %.0f; VTK at "
               "0.5: %.2f)" % ("ok" if ok else "FAILED", name, len(labels), p, LIMIT,
                               R.psnr(coarse, ref)))
+        failures += smooth_labels(name, scene, img)
         scene.window.Finalize()
     return 1 if failures else 0
+
+
+def smooth_labels(name, scene, nearest):
+    """SmoothLabelsOn on the atlas: the same labels with boundaries moved by less than a
+    voxel (>= SMOOTH_LIMIT dB from nearest labels, yet another picture), and lit by each
+    label's occupancy gradient with ShadeOn (another picture again); no error."""
+    made = []
+
+    def ours():
+        m = Mapper()
+        m.CheckGLErrorsOn()
+        m.SmoothLabelsOn()
+        made.append(m)
+        return m
+    smooth, _ = R.render_with(ours, scene)
+    scene.property.ShadeOn()
+    lit, _ = R.render_with(ours, scene)
+    scene.property.ShadeOff()
+    p, q = R.psnr(smooth, nearest), R.psnr(lit, smooth)
+    ok = SMOOTH_LIMIT <= p < 60.0 and q < 30.0 and all(m.GetGLErrorCount() == 0 for m in made)
+    print("%s: %s, smooth labels %.2f dB from nearest labels (limit %.0f, and another "
+          "picture), shaded %.2f dB from unlit" % ("ok" if ok else "FAILED", name, p,
+                                                     SMOOTH_LIMIT, q))
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

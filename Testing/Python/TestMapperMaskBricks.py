@@ -13,8 +13,8 @@ error, no OpenGL error.
 2. Label maps (TestMapperLabelMap's scene: TestGPURayCastCompositeMask's checkerboard of
    labels 1 and 2, the camera a little off its axis): pre-integrated, shaded with label and main gradient opacities,
    nearest interpolation, MaskBlendFactor 0.5.
-3. Smooth labels in bricks (TestMapperSmoothLabels' two-label sphere; labels 1 and 5 side
-   by side: none of the absent label 3).
+3. Smooth labels in bricks (TestMapperSmoothLabels' two-label sphere, unlit and shaded;
+   labels 1 and 5 side by side: none of the absent label 3).
 4. Streaming: a resident budget of 3 of the 8 bricks. The frames (before and after a turn
    of the camera) as TestMapperBricksStreaming's: identical to the same bricks all
    resident (the first >= 55 dB), bricks uploaded again in
@@ -141,6 +141,20 @@ def smooth_labels(check):
           "smooth labels in %d bricks: %.2f dB from one texture (limit %.0f), %d pixels "
           "from nearest labels" % (m.GetNumberOfVolumeBricks(), p, SAME,
                                    differs(bricked, nearest)))
+    # Shaded by the occupancy gradient (32 texels around a sample: the ghosts hold them).
+    prop = sphere_property(0.0)
+    R.shade_property(prop)
+    scene = R.make_scene(labels, prop, (160, 160), azimuth=30, elevation=20)
+    made = []
+    one, _ = R.render_with(ours_with_events([], SmoothLabels=1), scene)
+    bricked, _ = R.render_with(ours_with_events(made, SmoothLabels=1, MaximumBrickSize=32),
+                               scene)
+    m, events = made[0]
+    p = R.psnr(bricked, one)
+    check(p >= SAME and m.GetNumberOfVolumeBricks() > 1 and not events.errors and
+          m.GetGLErrorCount() == 0 and m.GetGradientTextureMemorySize() == 0,
+          "smooth labels shaded in %d bricks: %.2f dB from one texture (limit %.0f), no "
+          "gradient texture" % (m.GetNumberOfVolumeBricks(), p, SAME))
     scene = R.make_scene(label_volume(), label_property(True), (160, 160), azimuth=70,
                          elevation=20, zoom=1.2)
     made = []

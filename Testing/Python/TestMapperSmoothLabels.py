@@ -10,8 +10,10 @@ volumes").
    boundary is closer than nearest interpolation's staircase.
 2. Labels 1 and 5 side by side with label 3 (absent) opaque green (TestMapperNearestLabels'
    volume): no green pixel with smooth labels either.
-3. What it is not (yet) used with: several components (an error, black), shading (one
-   warning, unlit). (In bricks: TestMapperMaskBricks.py.)
+3. Shaded, and with a gradient opacity, by the occupancy gradient of each sample's label:
+   against VTK's ray caster shading the float indicator's level 1/2 (>= LIMIT_SHADED dB),
+   the shading and the gradient opacity each changing the picture, no gradient texture.
+4. Several components: an error, black. (In bricks: TestMapperMaskBricks.py.)
 """
 import sys
 
@@ -25,6 +27,7 @@ from TestMapperComponents import ours_with_events as ours
 from TestMapperNearestLabels import green, label_property, label_volume
 
 LIMIT_REFERENCE = 40.0
+LIMIT_SHADED = 43.0  # against VTK's shaded float indicator (measured 45.7 and 46.1)
 
 
 def sphere_image(n, radius, scale=1, dtype=np.uint8):
@@ -97,9 +100,44 @@ def main():
     check(green(img) == 0 and img.max() > 40 and made[0][0].GetGLErrorCount() == 0,
           "labels 1 and 5: no pixel of the absent label 3 (%d)" % green(img))
 
+    shaded(check, labels, indicator, smooth)
     refusals(check, labels)
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
+
+
+def shaded(check, labels, indicator, unlit):
+    """Smooth labels lit by the occupancy gradient of each sample's label: for the
+    two-label sphere that is the gradient of the indicator's trilinear interpolation, so
+    VTK's ray caster shading the float indicator (a step at 1/2) at d = 0.05 is the
+    picture (VTK, not the float64 reference: on this step the reference's shaded picture
+    is 32.5 dB from VTK's and 32.1-32.3 from ours, the scalar path's as the labels', at
+    any sampling down to 1/8 voxel; not yet explained)."""
+    for go in (False, True):
+        prop, fprop = sphere_property(0.0), sphere_property(0.005)
+        for p in (prop, fprop):
+            R.shade_property(p)
+            if go:
+                f = vtk.vtkPiecewiseFunction()
+                f.AddPoint(0.0, 1.0)  # (over [0, R/4] = [0, 0.25])
+                f.AddPoint(0.25, 0.3)
+                p.SetGradientOpacity(f)
+        scene = R.make_scene(labels, prop, (160, 160), azimuth=30, elevation=20)
+        made = []
+        img, _ = R.render_with(ours(made, SmoothLabels=1), scene)
+        m, ev = made[0]
+        fscene = R.make_scene(indicator, fprop, (160, 160), azimuth=30, elevation=20)
+        ref, _ = R.render_with(R.gpu_raycast_factory(0.05), fscene)
+        p = R.psnr(img, ref)
+        what = "with a gradient opacity" if go else "shaded"
+        other = R.psnr(img, shaded.last) if go else R.psnr(img, unlit)
+        check(p >= LIMIT_SHADED and other < 40.0 and not ev.errors and not ev.warnings and
+              m.GetGLErrorCount() == 0 and m.GetGradientTextureMemorySize() == 0,
+              "smooth labels %s: %.2f dB from VTK shading the float indicator at d = 0.05 "
+              "(limit %.0f), %.2f dB from the picture %s, no gradient texture (%d bytes)"
+              % (what, p, LIMIT_SHADED, other, "shaded without it" if go else "unlit",
+                 m.GetGradientTextureMemorySize()))
+        shaded.last = img
 
 
 def refusals(check, labels):
@@ -116,15 +154,6 @@ def refusals(check, labels):
     ev = made[0][1]
     check(len(ev.errors) >= 1 and "several components" in ev.errors[0] and img.max() == 0,
           "smooth labels with several components: an error, black")
-    prop = sphere_property(0.0)
-    plain_scene = R.make_scene(labels, prop, (96, 96))
-    unlit, _ = R.render_with(ours([], SmoothLabels=1), plain_scene)
-    prop.ShadeOn()
-    made = []
-    img, _ = R.render_with(ours(made, SmoothLabels=1), plain_scene)
-    plain_scene.window.Render()
-    warned = sum("smooth labels" in w for w in made[0][1].warnings)
-    check(warned == 1 and np.array_equal(img, unlit), "shaded smooth labels: one warning, unlit")
 
 
 if __name__ == "__main__":
