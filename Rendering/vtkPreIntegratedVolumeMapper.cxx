@@ -171,7 +171,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (info.IsMultiChannel())
   {
     int uploads = 0;
-    entry = in.ComponentTables.UpdateFor(win, table, info, in.Components, in.Volume,
+    entry = in.ComponentTables.UpdateFor(win, table, info, in.Components, in.ChannelTexture(),
       this->ClassificationMode, tableDistance, uploads, error);
     this->TableUploadCount += uploads;
   }

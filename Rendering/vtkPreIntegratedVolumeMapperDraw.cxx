@@ -208,7 +208,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   state->vtkglDisable(GL_CULL_FACE);
   const int blendMode = info.BlendMode;
   if (blendMode != vtkPreIntegrationBlendModes::Composite &&
-    !UpdateBlend(this->Blend, win, info, this->Volume, this->BlendRange(),
+    !UpdateBlend(this->Blend, win, info, this->ChannelTexture(), this->BlendRange(),
       self->GetAverageIPScalarRange(), frame.Distance, error))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
@@ -246,7 +246,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
       this->Accumulation.Abort(win);
       return;
     }
-    this->Shading.SetBrick(frame, this->Bricks.GetGradientTexture(first)); // (then each)
+    this->SetBrickGradients(frame, first); // (then each)
   }
   vtkTextureObject* front = this->ActivateTextures(self, info, frame, table, volumeTex);
   vtkPreIntegrationSlabPasses::Parameters p;
@@ -394,7 +394,7 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
     texture->Activate();
     if (p.Shading) // the brick's gradient texture and texture coordinates
     {
-      this->Shading.SetBrick(brick, gradients ? this->Bricks.GetGradientTexture(i) : nullptr);
+      this->SetBrickGradients(brick, gradients ? i : -1);
       this->Shading.Activate();
     }
     if (info.Mask) // the brick's part of the mask, the brick's texture coordinates
@@ -428,6 +428,19 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
   }
   self->LastNumberOfTerminationPasses = passes;
   return slices;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::SetBrickGradients(
+  const vtkPreIntegrationFrame& brick, int i)
+{
+  // Brick i's gradient textures, one per lit channel (i < 0: none, smooth labels).
+  vtkTextureObject* channels[3] = { nullptr, nullptr, nullptr };
+  for (int k = 1; i >= 0 && k < this->Shading.GetNumberOfChannels(); ++k)
+  {
+    channels[k - 1] = this->Bricks.GetGradientTexture(i, k);
+  }
+  this->Shading.SetBrick(brick, i >= 0 ? this->Bricks.GetGradientTexture(i) : nullptr, channels);
 }
 
 //------------------------------------------------------------------------------
@@ -585,7 +598,7 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::SkipChannels(const vtkPreIntegra
   {
     // RGBA: the opacity at lo + clamp(raw) (hi - lo), raw the texel value of the data
     // value v (vtkPreIntegrationVolumeTexture::UploadRGBA).
-    const double* r = this->Volume.GetComponentRange(3);
+    const double* r = this->GetComponentRange(3);
     const double w = r[1] - r[0];
     vtkPreIntegrationEmptySpace::Channel& c = out[0];
     c.Offset = r[0];
@@ -627,7 +640,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetComponentParameters(
   // ((lo + u (hi - lo)) - R0) (N-1) / (N W) + 0.5 / N over the table's range [R0, R0 + W].
   auto coordinates = [&](int channel, const vtkPreIntegrationTableTextures::Entry* e)
   {
-    const double* r = this->Volume.GetComponentRange(channel);
+    const double* r = this->GetComponentRange(channel);
     const double n = e->Size;
     const double f = (n - 1) / (n * (e->Range[1] - e->Range[0]));
     p.ComponentScale[channel] = static_cast<float>((r[1] - r[0]) * f);

@@ -238,27 +238,28 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateVolume(vtkPreIntegratedVo
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return false;
   }
-  if (info.IsMultiChannel() && bricks > 1)
-  {
-    vtkErrorWithObjectMacro(self, "Cannot render the volume: "
-        << (info.IsMixed() ? "several visible independent components are not mixed"
-                           : "dependent components are not rendered")
-        << " in bricks yet, and the volume needs " << bricks
-        << " (raise SetMaximumGraphicsMemory, or render one component).");
-    return false;
-  }
   this->Bricks.SetResidentBudget(resident);
+  // Several channels: one RG16 .. RGBA16 (RGBA: RGBA16 or RGBA32F) texture, or bricks of it.
   static const int la[2] = { 0, 1 };
   const vtkPreIntegrationComponentRanges* fixed = this->ComponentRanges;
-  if (info.IsMixed() ? !this->Volume.UploadComponents(win, info.Scalars, info.TextureSize,
-                         info.ComponentIndices, info.Components, error, fixed)
-      : info.Dependent == 2
-      ? !this->Volume.UploadComponents(win, info.Scalars, info.TextureSize, la, 2, error, fixed)
-      : info.Dependent == 4
-      ? !this->Volume.UploadRGBA(win, info.Scalars, info.TextureSize, error, fixed)
-      : bricks == 1
-      ? !this->Volume.Upload(win, info.Scalars, info.TextureSize, promote, error, converted)
-      : !this->Bricks.Upload(win, info.Scalars, promote, error, converted))
+  const int* which = info.IsMixed() ? info.ComponentIndices : la;
+  const int n = info.IsMixed() ? info.Components : info.Dependent;
+  const bool rgba = info.Dependent == 4;
+  bool ok = true;
+  if (info.IsMultiChannel())
+  {
+    ok = bricks > 1 ? this->Bricks.UploadChannels(win, info.Scalars, which, n, rgba, fixed, error)
+      : rgba        ? this->Volume.UploadRGBA(win, info.Scalars, info.TextureSize, error, fixed)
+                    : this->Volume.UploadComponents(
+                 win, info.Scalars, info.TextureSize, which, n, error, fixed);
+  }
+  else
+  {
+    ok = bricks == 1
+      ? this->Volume.Upload(win, info.Scalars, info.TextureSize, promote, error, converted)
+      : this->Bricks.Upload(win, info.Scalars, promote, error, converted);
+  }
+  if (!ok)
   {
     vtkErrorWithObjectMacro(self, "Cannot render the volume: " << error << ".");
     return false;
@@ -419,12 +420,29 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
     double ranges[4][2];
     for (int k = 0; k < std::max(info.Components, info.Dependent); ++k)
     {
-      const double* r = this->Volume.GetComponentRange(k);
+      const double* r = this->GetComponentRange(k);
       std::copy(r, r + 2, ranges[k]);
     }
     vtkPreIntegrationShadingChannel channels[4];
     const int n = this->Components.GetShadingChannels(info, ranges, channels);
-    return this->Shading.Prepare(self, win, ren, info, frame, channels, n, error);
+    // (in bricks: a gradient texture per brick and channel)
+    const bool bricked = this->IsBricked();
+    if (!this->Shading.Prepare(self, win, ren, info, frame, channels, n, error, !bricked))
+    {
+      return false;
+    }
+    int components[4];
+    double gradientRanges[4][2];
+    for (int k = 0; k < n; ++k)
+    {
+      components[k] = channels[k].Component;
+      std::copy(channels[k].GradientRange, channels[k].GradientRange + 2, gradientRanges[k]);
+    }
+    double spacing[3];
+    info.Image->GetSpacing(spacing);
+    return !bricked || !this->Shading.UsesGradientTexture() ||
+      this->Bricks.UpdateGradients(
+        win, info.Scalars, spacing, components, gradientRanges, n, error);
   }
   // A volume in bricks has a gradient texture per brick, not the volume's (smooth labels:
   // none, their occupancy gradient is the shader's).

@@ -124,6 +124,15 @@ public:
   {
     return this->IsBricked() ? this->Bricks.GetScalarRange() : this->Volume.GetScalarRange();
   }
+  // Several channels: the texture that knows their ranges (a brick's: the whole volume's).
+  const vtkPreIntegrationVolumeTexture& ChannelTexture() const
+  {
+    return this->IsBricked() ? this->Bricks.GetBrickTexture(0) : this->Volume;
+  }
+  const double* GetComponentRange(int k) const
+  {
+    return this->ChannelTexture().GetComponentRange(k);
+  }
 
   // AutoAdjustSampleDistances: estimated full-quality draw time in seconds.
   double FullQualitySeconds = -1.0;
@@ -174,6 +183,8 @@ public:
   int TerminationRest = 0;         // frames left to rest
   bool TerminationPending = false; // the last frame counted its opaque pixels, unread
   vtkMTimeType TerminationKey = 0; // the mapper's, property's and data's MTime then
+  // The shading's textures for brick i (its gradient per channel; i < 0: none).
+  void SetBrickGradients(const vtkPreIntegrationFrame& brick, int i);
   bool TerminationWanted(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationInputInfo& info);
 

@@ -92,6 +92,7 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   n = std::max(1, std::min(n, 4));
   this->Channels = n;
   this->BrickGradient = nullptr;
+  std::fill(this->BrickChannelGradients, this->BrickChannelGradients + 3, nullptr);
   // Which blend modes are lit is decided here, once: the composite mode and the
   // isosurface's hits are shaded and weighted by the gradient opacity (as VTK 9.1's); the
   // other modes are unlit and without gradient opacity (VTK's average and additive ignore
@@ -216,11 +217,22 @@ void vtkPreIntegrationShading::SetTextureFrame(const vtkPreIntegrationFrame& fra
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegrationShading::SetBrick(
-  const vtkPreIntegrationFrame& brick, vtkTextureObject* gradient)
+void vtkPreIntegrationShading::SetBrick(const vtkPreIntegrationFrame& brick,
+  vtkTextureObject* gradient, vtkTextureObject* const* channels)
 {
   this->SetTextureFrame(brick);
   this->BrickGradient = gradient;
+  for (int k = 0; k < 3; ++k)
+  {
+    this->BrickChannelGradients[k] = channels && k + 1 < this->Channels ? channels[k] : nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkPreIntegrationShading::GetChannelGradientTexture(int k) const
+{
+  return this->BrickChannelGradients[k - 1] ? this->BrickChannelGradients[k - 1]
+                                            : this->ChannelGradients[k - 1].GetTexture();
 }
 
 //------------------------------------------------------------------------------
@@ -367,10 +379,14 @@ void vtkPreIntegrationShading::Activate()
   const int filter = this->NearestGradient ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
   for (int k = this->Occupancy ? 1 : 0; k < this->Channels; ++k)
   {
-    vtkTextureObject* t = k == 0 ? this->ActiveGradient : this->ChannelGradients[k - 1].GetTexture();
+    vtkTextureObject* t = k == 0 ? this->ActiveGradient : this->GetChannelGradientTexture(k);
     t->SetMinificationFilter(filter); // (sent when it is bound)
     t->SetMagnificationFilter(filter);
     t->Activate();
+    if (k > 0)
+    {
+      this->ActiveChannelGradients[k - 1] = t;
+    }
   }
   this->ActiveChannels = this->Channels - 1;
   if (this->GradientOpacity)
@@ -397,7 +413,8 @@ void vtkPreIntegrationShading::Deactivate()
   }
   for (int k = 0; k < this->ActiveChannels; ++k)
   {
-    this->ChannelGradients[k].GetTexture()->Deactivate();
+    this->ActiveChannelGradients[k]->Deactivate();
+    this->ActiveChannelGradients[k] = nullptr;
   }
   this->ActiveChannels = 0;
 }
@@ -434,8 +451,7 @@ void vtkPreIntegrationShading::SetUniforms(
     static const char* const names[3] = { "gradientTex1", "gradientTex2", "gradientTex3" };
     for (int k = 1; k < this->Channels; ++k)
     {
-      program->SetUniformi(
-        names[k - 1], this->ChannelGradients[k - 1].GetTexture()->GetTextureUnit());
+      program->SetUniformi(names[k - 1], this->GetChannelGradientTexture(k)->GetTextureUnit());
     }
     program->SetUniform4f("componentGradientOpacityRow", this->ChannelRows);
     if (this->Shade)

@@ -87,8 +87,10 @@ public:
   /**
    * A volume in bricks (Prepare without gradient): the brick's frame (its texture
    * coordinates) and gradient texture for the passes that follow; nullptr: the volume's.
+   * Several channels: channels[k - 1] the brick's gradient texture of channel k.
    */
-  void SetBrick(const vtkPreIntegrationFrame& brick, vtkTextureObject* gradient);
+  void SetBrick(const vtkPreIntegrationFrame& brick, vtkTextureObject* gradient,
+    vtkTextureObject* const* channels = nullptr);
 
   /**
    * Smooth labels (info.SmoothLabels) are lit by the occupancy gradient of the label each
@@ -139,6 +141,10 @@ private:
   float ChannelMaterials[16]; // ka, kd, ks, power per channel
   float ChannelRows[4];       // each channel's row of the gradient opacity texture
   vtkTextureObject* BrickGradient = nullptr; // SetBrick's, instead of Gradient's
+  vtkTextureObject* BrickChannelGradients[3] = { nullptr, nullptr, nullptr }; // and these
+  vtkTextureObject* ActiveChannelGradients[3] = { nullptr, nullptr, nullptr };
+  // Channel k's (1 to 3) gradient texture: the brick's, or the volume's.
+  vtkTextureObject* GetChannelGradientTexture(int k) const;
   vtkTextureObject* ActiveGradient = nullptr; // what Activate activated (until Deactivate)
   int ActiveChannels = 0;                      // ChannelGradients activated
   bool ActiveGradientOpacity = false;

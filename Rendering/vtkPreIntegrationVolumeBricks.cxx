@@ -9,6 +9,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPreIntegrationComponentRanges.h"
 #include "vtkPreIntegrationFrame.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -28,16 +29,21 @@ namespace
 constexpr int Ghosts = 8;
 
 // The texels [t[0], t[1]] x ... of scalars (size texels per axis, x fastest) as a new array.
-vtkSmartPointer<vtkDataArray> CopyTexels(vtkDataArray* scalars, const int size[3], const int t[6])
+// The texels t of scalars (size[3] tuples): component 0, or every component with all.
+vtkSmartPointer<vtkDataArray> CopyTexels(
+  vtkDataArray* scalars, const int size[3], const int t[6], bool all = false)
 {
   const vtkIdType nx = t[1] - t[0] + 1, ny = t[3] - t[2] + 1, nz = t[5] - t[4] + 1;
+  const int nc = all ? scalars->GetNumberOfComponents() : 1;
   vtkSmartPointer<vtkDataArray> sub;
   sub.TakeReference(vtkDataArray::CreateDataArray(scalars->GetDataType()));
-  sub->SetNumberOfComponents(1);
+  sub->SetNumberOfComponents(nc);
   sub->SetNumberOfTuples(nx * ny * nz);
   const vtkIdType sx = size[0], sxy = static_cast<vtkIdType>(size[0]) * size[1];
-  const bool plain = scalars->HasStandardMemoryLayout();
-  const size_t bytes = static_cast<size_t>(scalars->GetDataTypeSize());
+  // (memcpy of whole tuples: component 0 alone only from a one-component array)
+  const bool plain =
+    scalars->HasStandardMemoryLayout() && nc == scalars->GetNumberOfComponents();
+  const size_t bytes = static_cast<size_t>(scalars->GetDataTypeSize()) * nc;
   char* out = static_cast<char*>(sub->GetVoidPointer(0));
   vtkIdType at = 0;
   for (vtkIdType z = 0; z < nz; ++z)
@@ -54,7 +60,10 @@ vtkSmartPointer<vtkDataArray> CopyTexels(vtkDataArray* scalars, const int size[3
       {
         for (vtkIdType x = 0; x < nx; ++x)
         {
-          sub->SetComponent(at + x, 0, scalars->GetComponent(from + x, 0));
+          for (int c = 0; c < nc; ++c)
+          {
+            sub->SetComponent(at + x, c, scalars->GetComponent(from + x, c));
+          }
         }
       }
       at += nx;
@@ -205,11 +214,49 @@ int vtkPreIntegrationVolumeBricks::Plan(const vtkPreIntegrationInputInfo& info, 
 bool vtkPreIntegrationVolumeBricks::Upload(vtkOpenGLRenderWindow* window,
   vtkDataArray* scalars, bool promote8Bit, std::string& error, bool& converted)
 {
+  this->ChannelCount = 0;
+  this->Promote = promote8Bit;
+  return this->UploadAll(window, scalars, error, converted);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationVolumeBricks::UploadChannels(vtkOpenGLRenderWindow* window,
+  vtkDataArray* scalars, const int* components, int n, bool rgba,
+  const vtkPreIntegrationComponentRanges* fixed, std::string& error)
+{
+  this->ChannelCount = rgba ? 4 : std::max(2, std::min(n, 4));
+  this->ChannelRGBA = rgba;
+  for (int k = 0; k < this->ChannelCount; ++k)
+  {
+    this->ChannelComponents[k] = rgba ? k : components[k];
+  }
+  // Every brick over the whole volume's ranges (the data's, or those fixed).
+  this->WholeRanges = vtkSmartPointer<vtkPreIntegrationComponentRanges>::New();
+  for (int c = 0; c < scalars->GetNumberOfComponents(); ++c)
+  {
+    double r[2];
+    if (fixed)
+    {
+      fixed->GetEffectiveRange(scalars, c, r);
+    }
+    else
+    {
+      scalars->GetFiniteRange(r, c);
+    }
+    this->WholeRanges->SetRange(c, r[0], r[1]);
+  }
+  bool converted = false;
+  return this->UploadAll(window, scalars, error, converted);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationVolumeBricks::UploadAll(
+  vtkOpenGLRenderWindow* window, vtkDataArray* scalars, std::string& error, bool& converted)
+{
   converted = false;
   this->Textures.clear();
   this->Gradients.clear(); // (made again for the new textures)
   this->GradientArray = nullptr;
-  this->Promote = promote8Bit;
   this->LastUse.assign(this->Bricks.size(), 0);
   this->Range[0] = VTK_DOUBLE_MAX;
   this->Range[1] = -VTK_DOUBLE_MAX;
@@ -227,7 +274,8 @@ bool vtkPreIntegrationVolumeBricks::Upload(vtkOpenGLRenderWindow* window,
     }
     converted = conv;
     const vtkPreIntegrationVolumeTexture* texture = this->Textures[i].get();
-    // The union of the bricks' ranges is the volume's (every texel is in a brick).
+    // The union of the bricks' ranges is the volume's (every texel is in a brick; with
+    // channels, each brick's is the whole volume's already).
     this->Range[0] = std::min(this->Range[0], texture->GetScalarRange()[0]);
     this->Range[1] = std::max(this->Range[1], texture->GetScalarRange()[1]);
     this->ValueScale = texture->GetValueScale();
@@ -243,8 +291,16 @@ bool vtkPreIntegrationVolumeBricks::UploadBrick(vtkOpenGLRenderWindow* window, i
   const Brick& b = this->Bricks[i];
   const int dims[3] = { b.Texels[1] - b.Texels[0] + 1, b.Texels[3] - b.Texels[2] + 1,
     b.Texels[5] - b.Texels[4] + 1 };
-  vtkSmartPointer<vtkDataArray> texels = CopyTexels(scalars, this->Size, b.Texels);
-  if (!this->Textures[i]->Upload(window, texels, dims, this->Promote, error, converted))
+  vtkSmartPointer<vtkDataArray> texels =
+    CopyTexels(scalars, this->Size, b.Texels, this->ChannelCount > 0);
+  vtkPreIntegrationVolumeTexture* t = this->Textures[i].get();
+  const int n = this->ChannelCount;
+  const bool ok = n == 0 ? t->Upload(window, texels, dims, this->Promote, error, converted)
+    : this->ChannelRGBA
+    ? t->UploadRGBA(window, texels, dims, error, this->WholeRanges)
+    : t->UploadComponents(window, texels, dims, this->ChannelComponents, n, error,
+        this->WholeRanges);
+  if (!ok)
   {
     this->Textures[i]->ReleaseGraphicsResources(window);
     return false;
@@ -259,23 +315,41 @@ bool vtkPreIntegrationVolumeBricks::UploadBrick(vtkOpenGLRenderWindow* window, i
 bool vtkPreIntegrationVolumeBricks::UpdateGradients(vtkOpenGLRenderWindow* window,
   vtkDataArray* scalars, const double spacing[3], const double range[2], std::string& error)
 {
-  const double key[5] = { spacing[0], spacing[1], spacing[2], range[0], range[1] };
+  static const int component = 0;
+  const double ranges[1][2] = { { range[0], range[1] } };
+  return this->UpdateGradients(window, scalars, spacing, &component, ranges, 1, error);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationVolumeBricks::UpdateGradients(vtkOpenGLRenderWindow* window,
+  vtkDataArray* scalars, const double spacing[3], const int* components,
+  const double (*ranges)[2], int n, std::string& error)
+{
+  n = std::max(1, std::min(n, 4));
+  std::vector<double> key(spacing, spacing + 3);
+  for (int k = 0; k < n; ++k)
+  {
+    key.insert(key.end(), { static_cast<double>(components[k]), ranges[k][0], ranges[k][1] });
+  }
   if (!(this->GradientArray == scalars && scalars->GetMTime() <= this->GradientMTime &&
-        std::equal(key, key + 5, this->GradientKey)))
+        key == this->GradientKey))
   {
     this->ReleaseGradients(window);
-    this->Gradients.resize(this->Textures.size());
+    this->GradientChannels = n;
+    std::copy(components, components + n, this->GradientComponents);
+    this->Gradients.resize(this->Textures.size() * n);
     this->GradientArray = scalars;
     this->GradientMTime = scalars->GetMTime();
-    std::copy(key, key + 5, this->GradientKey);
+    this->GradientKey = key;
   }
   if (this->IsStreaming(true))
   {
     return true; // each is made with its brick (MakeResident)
   }
-  for (size_t i = 0; i < this->Gradients.size(); ++i)
+  for (size_t i = 0; i < this->Textures.size(); ++i)
   {
-    if (!this->Gradients[i] && !this->MakeGradient(window, static_cast<int>(i), scalars, error))
+    if (!this->GetGradientTexture(static_cast<int>(i)) &&
+      !this->MakeGradient(window, static_cast<int>(i), scalars, error))
     {
       this->ReleaseGradients(window);
       return false;
@@ -285,10 +359,11 @@ bool vtkPreIntegrationVolumeBricks::UpdateGradients(vtkOpenGLRenderWindow* windo
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkPreIntegrationVolumeBricks::GetGradientTexture(int i) const
+vtkTextureObject* vtkPreIntegrationVolumeBricks::GetGradientTexture(int i, int k) const
 {
-  return i < static_cast<int>(this->Gradients.size()) && this->Gradients[i]
-    ? this->Gradients[i]->GetTexture()
+  const size_t at = static_cast<size_t>(i) * this->GradientChannels + k;
+  return k < this->GradientChannels && at < this->Gradients.size() && this->Gradients[at]
+    ? this->Gradients[at]->GetTexture()
     : nullptr;
 }
 

@@ -34,8 +34,10 @@
 #ifndef vtkPreIntegrationVolumeBricks_h
 #define vtkPreIntegrationVolumeBricks_h
 
+#include "vtkPreIntegrationComponentRanges.h"
 #include "vtkPreIntegrationGradientTexture.h"
 #include "vtkPreIntegrationVolumeTexture.h"
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <memory>
@@ -79,6 +81,19 @@ public:
    */
   bool Upload(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, bool promote8Bit,
     std::string& error, bool& converted);
+  /**
+   * Uploads every planned brick as vtkPreIntegrationVolumeTexture::UploadComponents'
+   * channels (components[0 .. n-1], n 2 to 4) or, with rgba, UploadRGBA's, each normalised
+   * over the whole volume's ranges (those set in fixed, else the data's finite ones), so
+   * that a brick's texel reads what one texture's would; GetComponentRange(k) returns
+   * them. False with error on failure (the textures made are then released).
+   */
+  bool UploadChannels(vtkOpenGLRenderWindow* window, vtkDataArray* scalars,
+    const int* components, int n, bool rgba, const vtkPreIntegrationComponentRanges* fixed,
+    std::string& error);
+  /** Brick i's texture object (after UploadChannels its channel ranges are the whole
+   * volume's, resident or not). */
+  const vtkPreIntegrationVolumeTexture& GetBrickTexture(int i) const { return *this->Textures[i]; }
 
   /**
    * Bytes of volume and gradient textures that may be resident at once (0: no limit).
@@ -128,7 +143,15 @@ public:
    */
   bool UpdateGradients(vtkOpenGLRenderWindow* window, vtkDataArray* scalars,
     const double spacing[3], const double range[2], std::string& error);
-  vtkTextureObject* GetGradientTexture(int i) const;
+  /**
+   * The same for n channels (1 to 4, several components): a gradient texture per brick
+   * and channel, channel k the gradient of component components[k] over ranges[k].
+   */
+  bool UpdateGradients(vtkOpenGLRenderWindow* window, vtkDataArray* scalars,
+    const double spacing[3], const int* components, const double (*ranges)[2], int n,
+    std::string& error);
+  /** Brick i's gradient texture of channel k (nullptr when none is resident). */
+  vtkTextureObject* GetGradientTexture(int i, int k = 0) const;
   /** Bytes of the bricks' gradient textures; how many were computed and uploaded. */
   vtkIdType GetGradientMemorySize() const;
   int GetGradientUploadCount() const { return this->GradientUploads; }
@@ -170,6 +193,9 @@ private:
   };
   // The texels of one piece of an axis cut into n pieces.
   void Piece(int axis, int piece, int n, int owned[2], int texels[2]) const;
+  // Uploads every brick (Upload's or UploadChannels' way).
+  bool UploadAll(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, std::string& error,
+    bool& converted);
   // Uploads brick i's texels into Textures[i].
   bool UploadBrick(vtkOpenGLRenderWindow* window, int i, vtkDataArray* scalars,
     std::string& error, bool& converted);
@@ -191,14 +217,22 @@ private:
   int Extent[6] = { 0, 0, 0, 0, 0, 0 };
   bool Cells = false;
   std::vector<std::unique_ptr<vtkPreIntegrationVolumeTexture>> Textures; // uploaded
-  std::vector<std::unique_ptr<vtkPreIntegrationGradientTexture>> Gradients; // per brick
+  // per brick and channel: brick i's channel k at i GradientChannels + k
+  std::vector<std::unique_ptr<vtkPreIntegrationGradientTexture>> Gradients;
+  int GradientChannels = 1;
+  int GradientComponents[4] = { 0, 0, 0, 0 };
   vtkDataArray* GradientArray = nullptr; // what the gradients were made of
   vtkMTimeType GradientMTime = 0;
-  double GradientKey[5] = { 0, 0, 0, 0, 0 }; // spacing, range
+  std::vector<double> GradientKey; // spacing, then per channel its component and range
   int GradientUploads = 0;
   vtkIdType ResidentBudget = 0;
   int TexelSize = 1; // bytes per texel of the planned textures
   bool Promote = false;
+  // UploadChannels': the channels' components (0: one scalar), RGBA, the whole ranges.
+  int ChannelCount = 0;
+  int ChannelComponents[4] = { 0, 1, 2, 3 };
+  bool ChannelRGBA = false;
+  vtkSmartPointer<vtkPreIntegrationComponentRanges> WholeRanges;
   std::vector<unsigned long> LastUse; // per brick, of UseClock
   unsigned long UseClock = 0;
   int Uploads = 0;

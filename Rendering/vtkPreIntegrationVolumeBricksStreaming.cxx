@@ -31,7 +31,7 @@ vtkIdType vtkPreIntegrationVolumeBricks::TextureBytes(int i) const
 //------------------------------------------------------------------------------
 vtkIdType vtkPreIntegrationVolumeBricks::GradientBytes(int i) const
 {
-  return TexelCount(this->Bricks[i].Texels) * 6; // 3 half floats
+  return TexelCount(this->Bricks[i].Texels) * 6 * this->GradientChannels; // 3 half floats
 }
 
 //------------------------------------------------------------------------------
@@ -83,10 +83,14 @@ void vtkPreIntegrationVolumeBricks::Evict(vtkWindow* window, int keep, vtkIdType
       return; // only the brick to draw is left: it is drawn over the budget
     }
     this->Textures[newest]->ReleaseGraphicsResources(window);
-    if (newest < static_cast<int>(this->Gradients.size()) && this->Gradients[newest])
+    for (int k = 0; k < this->GradientChannels; ++k)
     {
-      this->Gradients[newest]->ReleaseGraphicsResources(window);
-      this->Gradients[newest].reset();
+      const size_t at = static_cast<size_t>(newest) * this->GradientChannels + k;
+      if (at < this->Gradients.size() && this->Gradients[at])
+      {
+        this->Gradients[at]->ReleaseGraphicsResources(window);
+        this->Gradients[at].reset();
+      }
     }
   }
 }
@@ -95,16 +99,21 @@ void vtkPreIntegrationVolumeBricks::Evict(vtkWindow* window, int keep, vtkIdType
 bool vtkPreIntegrationVolumeBricks::MakeGradient(
   vtkOpenGLRenderWindow* window, int i, vtkDataArray* scalars, std::string& error)
 {
-  std::unique_ptr<vtkPreIntegrationGradientTexture> g(new vtkPreIntegrationGradientTexture);
-  const double range[2] = { this->GradientKey[3], this->GradientKey[4] };
-  if (!g->UpdateBlock(
-        window, scalars, this->Size, this->Bricks[i].Texels, this->GradientKey, range, error))
+  // (GradientKey: the spacing, then per channel its component and range)
+  const double* spacing = this->GradientKey.data();
+  for (int k = 0; k < this->GradientChannels; ++k)
   {
-    g->ReleaseGraphicsResources(window);
-    return false;
+    std::unique_ptr<vtkPreIntegrationGradientTexture> g(new vtkPreIntegrationGradientTexture);
+    const double* range = spacing + 4 + 3 * k;
+    if (!g->UpdateBlock(window, scalars, this->Size, this->Bricks[i].Texels, spacing, range,
+          error, this->GradientComponents[k]))
+    {
+      g->ReleaseGraphicsResources(window);
+      return false;
+    }
+    this->Gradients[static_cast<size_t>(i) * this->GradientChannels + k] = std::move(g);
+    ++this->GradientUploads;
   }
-  this->Gradients[i] = std::move(g);
-  ++this->GradientUploads;
   this->PeakResident = std::max(this->PeakResident, this->ResidentBytes());
   return true;
 }
@@ -114,7 +123,8 @@ bool vtkPreIntegrationVolumeBricks::MakeResident(vtkOpenGLRenderWindow* window, 
   vtkDataArray* scalars, bool gradients, std::string& error)
 {
   this->LastUse[i] = ++this->UseClock;
-  gradients = gradients && i < static_cast<int>(this->Gradients.size());
+  gradients =
+    gradients && static_cast<size_t>(i) * this->GradientChannels < this->Gradients.size();
   const bool texture = !Resident(this->Textures[i]->GetTexture());
   const bool gradient = gradients && !Resident(this->GetGradientTexture(i));
   const vtkIdType need =

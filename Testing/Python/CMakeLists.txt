@@ -158,6 +158,7 @@ preint_add_python_test(MapperMultiVolume TestMapperMultiVolume.py)
 preint_add_python_test(MapperComponents TestMapperComponents.py)
 preint_add_python_test(MapperComponentsMixed TestMapperComponentsMixed.py)
 preint_add_python_test(MapperComponentsDependent TestMapperComponentsDependent.py)
+preint_add_python_test(MapperComponentsBricks TestMapperComponentsBricks.py)
 # Per-component ranges given from outside (a renderer's global ranges over pieces).
 preint_add_python_test(MapperComponentRanges TestMapperComponentRanges.py)
 # The blend modes other than composite with several components (issue 17 item 1): ports

@@ -14,8 +14,8 @@ post-classification:
 - two components with nearest interpolation;
 - two components cut by a clipping plane;
 then empty-space skipping (the bricks where no visible component has opacity: the same
-picture as without), the cases that are not mixed yet (the average of three components over a
-partial AverageIPScalarRange: an error, black; a volume needing bricks: an error), shading
+picture as without), the case that is not mixed yet (the average of three components over a
+partial AverageIPScalarRange: an error, black; in bricks: TestMapperComponentsBricks.py), shading
 (no warning, another picture: against VTK in TestMapperComponentsShaded.py), and the
 caches (a change of one component's function remakes that component's table only; a
 weight change remakes that component's; new data uploads once).
@@ -176,12 +176,6 @@ def not_yet(check, scene, multi):
           "shaded mixed components: no warning, lit (%.2f dB from the unshaded picture)"
           % R.psnr(img, unshaded))
     prop.SetShade(0, 0)
-    made = []
-    # (Budgets below the volume's 2 x 16-bit texture: it would need bricks.)
-    img, _ = R.render_with(ours(made, MaximumGraphicsMemory=100000), scene)
-    m, ev = made[0]
-    check(len(ev.errors) == 1 and "not mixed in bricks" in ev.errors[0] and lit(img) == 0,
-          "mixed components in bricks: an error, black")
 
 
 def caches(check, scene, multi):

@@ -31,7 +31,8 @@ same scene (>= 45 dB), and compared with its regression image
   maximum and minimum against VTK's RGBA of the same colours and opacity channel, since
   VTK 9.1's own LA maximum and minimum keep each ray's first sample (checked: its picture
   is almost empty).
-- Errors: the cases refused (an error, nothing drawn, no GL error), then good input.
+- Errors: the cases refused (an error, nothing drawn, no GL error), then good input;
+  two blend modes in bricks against one texture.
 """
 import os
 import sys
@@ -443,12 +444,7 @@ def errors(check, save):
             ("average of 4 over a partial range", scene, V.AVERAGE_INTENSITY_BLEND,
              {"AverageIPScalarRange": (60.0, 200.0)}, "AverageIPScalarRange must contain"),
             ("dependent RGBA, isosurface", rgba, V.ISOSURFACE_BLEND, {}, "isosurface blend mode"),
-            ("dependent LA, isosurface", la, V.ISOSURFACE_BLEND, {}, "isosurface blend mode"),
-            # (budgets below the channels' texture, 2 MiB or more: they would need bricks)
-            ("4 independent, maximum, in bricks", scene, V.MAXIMUM_INTENSITY_BLEND,
-             {"MaximumGraphicsMemory": 1000000}, "not mixed in bricks"),
-            ("dependent RGBA, minimum, in bricks", rgba, V.MINIMUM_INTENSITY_BLEND,
-             {"MaximumGraphicsMemory": 1000000}, "not rendered in bricks")):
+            ("dependent LA, isosurface", la, V.ISOSURFACE_BLEND, {}, "isosurface blend mode")):
         made = []
         img, _ = R.render_with(ours(made, mode, **settings), sc)
         m, ev = made[0]
@@ -458,6 +454,19 @@ def errors(check, save):
     made = []
     img, _ = R.render_with(ours(made, V.MAXIMUM_INTENSITY_BLEND), scene)
     check(lit(img) > 1000 and not made[0][1].errors, "after the errors, maximum renders")
+    # In bricks (budgets below the channels' texture, 2 MiB or more; once refused): the
+    # picture of one texture (more cases: TestMapperComponentsBricks.py).
+    for label, sc, mode in (("4 independent, maximum", scene, V.MAXIMUM_INTENSITY_BLEND),
+                            ("dependent RGBA, minimum", rgba, V.MINIMUM_INTENSITY_BLEND)):
+        one, _ = R.render_with(ours([], mode), sc)
+        made = []
+        img, _ = R.render_with(ours(made, mode, MaximumGraphicsMemory=1000000), sc)
+        m, ev = made[0]
+        p = R.psnr(img, one)
+        check(p >= 55.0 and m.GetNumberOfVolumeBricks() > 1 and lit(img) > 1000 and
+              not ev.errors and m.GetGLErrorCount() == 0,
+              "%s in %d bricks: %.2f dB from one texture (limit 55)"
+              % (label, m.GetNumberOfVolumeBricks(), p))
 
 
 def dependent_la(check, save):
