@@ -169,8 +169,9 @@ public:
   bool GetLastRayBounds() { return this->LastRayBounds; }
 
   /// Smooth label boundaries for a label volume rendered directly (default off): at each
-  /// sample the label of the largest trilinear weight of the 8 voxels around it
-  /// (docs/mapper.md "Label volumes").
+  /// sample the label of the largest trilinear weight of the 8 voxels around it, lit
+  /// (ShadeOn, a gradient opacity) by that label's occupancy gradient (docs/mapper.md
+  /// "Label volumes").
   vtkSetMacro(SmoothLabels, vtkTypeBool);
   /// Whether label boundaries are smooth (default off).
   vtkGetMacro(SmoothLabels, vtkTypeBool);
