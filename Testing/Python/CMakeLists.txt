@@ -217,31 +217,23 @@ endforeach ()
 # vtkMultiVolume (issue 18). The multi-volume float64 reference (multivolume_reference.py)
 # against closed forms (one volume = the single-volume reference, homogeneous boxes, a
 # volume split into two ports, its step) and against VTK's own ray caster on the scene.
-foreach (_case IN ITEMS single slabs split step vtk)
+foreach (_case IN ITEMS single shaded slabs split step vtk)
   preint_add_python_test(MultiVolumeReference-${_case} TestMultiVolumeReference.py ${_case})
 endforeach ()
 # Python ports of VTK 9.1's vtkMultiVolume tests (Overlapping, AddRemove, CellData, Clipping)
-# with our mapper against VTK's ray caster at fine sampling (>= 45 dB), and bad input (a
-# port without data, mismatched component counts, a port without a vtkVolume: an error, no
-# crash; a vtkVolume with SetProperty(None): an error or the default property's picture); the multi-volume scenes against the reference at 1 and 2 samples per voxel (>= 40
-# dB sharp, >= 50 smooth). They exit 77 (skipped) while vtkPreIntegratedVolumeMapper is not
-# a vtkGPUVolumeRayCastMapper (vtkMultiVolume not supported yet); celldata also without
-# tooth.mha in $PREINTEGRATION_DATA_DIR or <repo>/../shared/data.
+# with our mapper against the float64 reference of each frame (shading, gradient opacity,
+# clipping planes, opaque geometry; >= 45 dB; VTK's multi-volume ray cast, 25-31 dB from
+# that reference, is reported, not asserted: it grows each point-data box by half a voxel
+# and draws some gradient-opacity scenes wrongly), and bad input (a port without data,
+# mismatched component counts, a port without a vtkVolume: an error, no crash; a vtkVolume
+# with SetProperty(None): an error or the default property's picture). celldata is skipped
+# (77) without tooth.mha in $PREINTEGRATION_DATA_DIR or <repo>/../shared/data.
 foreach (_case IN ITEMS overlapping addremove celldata clipping no-data components no-volume
                         no-property)
   preint_add_python_test(MultiVolumePorts-${_case} TestMultiVolumePorts.py ${_case})
   set_tests_properties(PreIntegrationPython-MultiVolumePorts-${_case} PROPERTIES
     SKIP_RETURN_CODE 77)
 endforeach ()
-# Known gaps (issue 18, open; docs/mapper.md "Not yet met, and why"), disabled, not
-# loosened: ctest lists them as "Disabled". The four picture ports miss 45 dB against
-# VTK's multi-volume ray caster (25-31 dB), whose picture is not the scene's: it tests
-# each port's box after in_cellToPoint (boxes grown by half a voxel), and draws some
-# gradient-opacity scenes wrongly; ours is 57-69 dB from the float64 reference there
-# (Testing/Benchmarks/multivolume_diagnosis.py ports|reference).
-set_tests_properties(PreIntegrationPython-MultiVolumePorts-overlapping
-  PreIntegrationPython-MultiVolumePorts-addremove PreIntegrationPython-MultiVolumePorts-celldata
-  PreIntegrationPython-MultiVolumePorts-clipping PROPERTIES DISABLED TRUE)
 # The scenes at 2 samples per voxel (the default sampling) and, apart, at 1: sharp
 # functions at 1 sample per voxel reach 33-38 dB, not 40, and so does each port alone and
 # exact slicing of linear scalars at that sampling (multivolume_diagnosis.py quality): the

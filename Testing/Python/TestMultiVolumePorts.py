@@ -3,11 +3,17 @@
 usage: TestMultiVolumePorts.py CASE [--mapper ours|vtk] [--size N] [--save]
 
 Each case builds the scene of one of VTK 9.1's tests (Rendering/Volume/Testing/Cxx and
-Rendering/VolumeOpenGL2/Testing/Cxx), renders it with VTK's vtkGPUVolumeRayCastMapper
-at fine sampling (SampleDistance a fifth of the finest voxel, no jitter) and with the
-mapper under test at its defaults, and compares: ours must reach 45 dB PSNR (issue
-18's limit); --mapper vtk runs VTK's ray caster at its own defaults instead, reports
-its PSNR and asserts only that both pictures show the volumes. VTK's data files are not
+Rendering/VolumeOpenGL2/Testing/Cxx) and renders it with the mapper under test at its
+defaults; after each frame, the float64 reference of that frame (multivolume_reference:
+the ports connected then, each shaded and with its gradient opacity as one volume, the
+clipping planes, over the geometry drawn without the volumes, renderer by renderer).
+Ours must reach 45 dB PSNR against it (issue 18's limit). VTK's vtkGPUVolumeRayCastMapper
+at fine sampling (SampleDistance a fifth of the finest voxel, no jitter) draws each
+scene too, reported beside (ours against it, it against the reference), not asserted:
+its multi-volume ray cast is not the scene's picture (it grows each point-data box by
+half a voxel and draws some gradient-opacity scenes wrongly: docs/mapper.md,
+"Intersecting volumes"). --mapper vtk puts VTK's ray caster at its own defaults in
+ours' place and asserts only that the pictures show the volumes. VTK's data files are not
 here: CT-like, vase-like and blob volumes of the same scalar ranges stand in for
 headsq/quarter, vase_1comp.vti and hncma-atlas.vti; tooth.mha of <repo>/../shared/data
 (or $PREINTEGRATION_DATA_DIR) for tooth.nhdr (skipped, 77, without it).
@@ -53,6 +59,7 @@ import sys
 import numpy as np
 import vtk
 
+import multivolume_reference as MV
 import multivolume_testing as T
 import preint_reference as R
 
@@ -332,34 +339,78 @@ SCENES = {"overlapping": scene_overlapping, "addremove": scene_addremove,
           "celldata": scene_celldata, "clipping": scene_clipping}
 
 
+def _planes(mapper):
+    """The mapper's clipping planes as (origin, normal) world planes."""
+    c = mapper.GetClippingPlanes()
+    return [(c.GetItem(i).GetOrigin(), c.GetItem(i).GetNormal())
+            for i in range(c.GetNumberOfItems() if c else 0)]
+
+
+def reference_frame(port, mapper):
+    """The float64 reference of the frame just drawn (multivolume_reference: the ports
+    connected now, each lit and with its gradient opacity as one volume, the clipping
+    planes), over the geometry and background drawn without the volumes (their depth
+    ends the rays), renderer by renderer (each its viewport and camera)."""
+    win, mv = port.window, port.multivolume
+    rens = [win.GetRenderers().GetItemAsObject(i)
+            for i in range(win.GetRenderers().GetNumberOfItems())]
+    inputs = [(img, vol) for _, img, vol in MV.inputs_from_multivolume(mv, mapper)]
+    mv.VisibilityOff()
+    win.Render()
+    rgb, z = R.grab_rgb(win), R.grab_zbuffer(win)
+    mv.VisibilityOn()
+    width, height = win.GetSize()
+    out = rgb.astype(float) / 255.0
+    for ren in rens:
+        x0, y0, x1, y1 = ren.GetViewport()
+        c0, c1 = int(round(x0 * width)), int(round(x1 * width))
+        r0, r1 = int(round((1 - y1) * height)), int(round((1 - y0) * height))
+        out[r0:r1, c0:c1] = MV.render_multivolume_reference(
+            ren, inputs, size=(c1 - c0, r1 - r0), background=rgb[r0:r1, c0:c1],
+            zbuffer=z[r0:r1, c0:c1], clip_planes=_planes(mapper))
+    return R.to_uint8(out)
+
+
 def run_port(args):
     port = SCENES[args.case](args.size)
     fine = port.fine or _finest_spacing(port.ports)
-    ref_frames = port.render(T.vtk_fine_mapper(0.2 * fine))
+    vtk_frames = port.render(T.vtk_fine_mapper(0.2 * fine))
     port.multivolume.VisibilityOff()
     empty = port.frame()  # the geometry and background alone
-    # A new scene for the mapper under test: no state shared with the first.
+    # A new scene for the mapper under test (no state shared with the first), and the
+    # reference of each of its frames, taken right after it.
     port = SCENES[args.case](args.size)
-    if args.mapper == "ours":
-        frames = port.render(T.make_mapper(T.mapper_class("ours")))
-    else:
-        frames = port.render(T.make_mapper(vtk.vtkGPUVolumeRayCastMapper))
+    mapper = T.make_mapper(T.mapper_class("ours") if args.mapper == "ours"
+                           else vtk.vtkGPUVolumeRayCastMapper)
+    refs = []
+    draw = port.frame
+
+    def frame():
+        img = draw()
+        refs.append(reference_frame(port, mapper))
+        return img
+    port.frame = frame
+    frames = port.render(mapper)
     fails = []
-    for i, (a, b) in enumerate(zip(frames, ref_frames)):
-        p = R.psnr(a, b)
-        print("%s frame %d: %s vs VTK's ray caster d=%g: %.2f dB (SSIM %.4f)"
-              % (args.case, i, args.mapper, 0.2 * fine, p, R.ssim(a, b)))
+    for i, (a, ref, b) in enumerate(zip(frames, refs, vtk_frames)):
+        p, q = R.psnr(a, ref), R.psnr(b, ref)
+        print("%s frame %d: %s vs the float64 reference %.2f dB (limit %.0f; SSIM %.4f); "
+              "vs VTK's ray caster d=%g %.2f dB, which is %.2f dB from the reference"
+              % (args.case, i, args.mapper, p, LIMIT, R.ssim(a, ref), 0.2 * fine,
+                 R.psnr(a, b), q))
         if args.save:
             out = os.environ.get("PREINTEGRATION_TEMP_DIR", ".")
             os.makedirs(out, exist_ok=True)
-            R.save_png(np.concatenate([a, b], axis=1),
+            R.save_png(np.concatenate([a, ref, b], axis=1),
                        os.path.join(out, "MultiVolumePorts_%s_%d.png" % (args.case, i)))
-        if empty.shape == b.shape and not R.psnr(b, empty) < 35.0:
-            fails.append("frame %d: VTK's picture shows no volume" % i)
+        for name, img in (("the reference", ref), ("ours" if args.mapper == "ours" else "VTK's",
+                                                   a)):
+            if empty.shape == img.shape and not R.psnr(img, empty) < 35.0:
+                fails.append("frame %d: %s shows no volume" % (i, name))
         if args.mapper == "ours" and not p >= LIMIT:
             fails.append("frame %d: %.2f dB < %.0f" % (i, p, LIMIT))
-    if len(frames) != len(ref_frames):
-        fails.append("%d frames, VTK %d" % (len(frames), len(ref_frames)))
+    if not len(frames) == len(refs) == len(vtk_frames):
+        fails.append("%d frames, %d references, VTK %d" % (len(frames), len(refs), len(vtk_frames)))
     return fails
 
 

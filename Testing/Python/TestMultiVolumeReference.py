@@ -6,6 +6,9 @@ CASE:
   single   one volume through the multi-volume reference equals the single-volume
            reference (preint_reference.render_reference) on a posed perspective and a
            parallel scene: max difference <= 1e-12.
+  shaded   one shaded volume with a gradient opacity (the headlight; a light kit) through
+           the multi-volume reference equals the single-volume shaded reference: max
+           difference <= 1e-9 (the same rule, shaded.py's, per port).
   slabs    two homogeneous boxes, one rotated by its vtkVolume matrix, one with an image
            direction matrix and a non-zero extent start, overlapping partially, seen by a
            perspective and an orthographic camera: against the closed form (per ray, the
@@ -53,6 +56,31 @@ def case_single(args):
         if not a.max() > 0.1:
             fails.append("%s: empty scene" % name)
         if not d <= 1e-12:
+            fails.append("%s: differs by %.3g" % (name, d))
+    return fails
+
+
+def case_shaded(args):
+    fails = []
+    for name in ("gradient", "lightkit"):
+        scene = R.shaded_scene(name, "sharp", size=(args.size, args.size), scalar_type="float32")
+        if name == "lightkit":
+            scene.property.SetGradientOpacity(R.phantom_gradient_opacity(scene.image))
+        a = R.reference_for(scene)
+        b = MR.render_multivolume_reference(scene.renderer, [(scene.image, scene.volume)],
+                                            size=scene.size)
+        plain = vtk.vtkVolumeProperty()
+        plain.DeepCopy(scene.property)
+        plain.ShadeOff()
+        plain.DisableGradientOpacityOn()
+        c = MR.render_multivolume_reference(scene.renderer,
+                                            [(scene.image, scene.volume, plain)], size=scene.size)
+        d = float(np.abs(a - b).max())
+        print("%s: max |multi - single| = %.3g (image max %.3f; unlit, without gradient "
+              "opacity %.2f dB from it)" % (name, d, a.max(), R.psnr(b, c)))
+        if not a.max() > 0.1 or not R.psnr(b, c) < 35.0:
+            fails.append("%s: empty scene, or shading changes nothing" % name)
+        if not d <= 1e-9:
             fails.append("%s: differs by %.3g" % (name, d))
     return fails
 
@@ -242,7 +270,7 @@ def case_vtk(args):
     return fails
 
 
-CASES = {"single": case_single, "slabs": case_slabs, "split": case_split, "step": case_step,
+CASES = {"single": case_single, "shaded": case_shaded, "slabs": case_slabs, "split": case_split, "step": case_step,
          "vtk": case_vtk}
 
 

@@ -29,7 +29,11 @@ from scipy import ndimage
 from vtk.util import numpy_support
 
 import preint_reference as R
+from preintegration.reference.gradients import (GradientOpacityTable, effective_gradient_opacity,
+                                                gradient_magnitude, gradient_offsets,
+                                                vtk_gradient)
 from preintegration.reference.integrate import _clip_to_box
+from preintegration.reference.shading import Lighting
 
 DEFAULT_STEP = R.DEFAULT_STEP
 
@@ -61,6 +65,8 @@ class VolumeInput:
         self.data = numpy_support.vtk_to_numpy(arr).astype(np.float64).reshape(
             dims[2], dims[1], dims[0])
         self.ext = ext
+        self.image, self.volume = image, volume
+        self.lit = None  # the shading of a render (shade_for)
         self.i2w = R.index_to_world_matrix(image, volume)
         self.w2i = np.linalg.inv(self.i2w)
         self.prop = prop
@@ -68,6 +74,47 @@ class VolumeInput:
                                        tf_samples, epsilon)
         # Index coordinates of the sampled array: points at ext_min; cells half a voxel in.
         self.offset = np.array([ext[0], ext[2], ext[4]], dtype=float) + (0.5 if self.cells else 0)
+
+    def shade_for(self, renderer, entry_world, lighting="corrected"):
+        """Prepares this port's shading for a render (None where it neither shades nor
+        has a gradient opacity): its gradient opacity, lighting (its own frame, as one
+        volume's) and the headlight vector of each ray entering it at entry_world."""
+        go = effective_gradient_opacity(self.prop)
+        shade = bool(self.prop.GetShade(0))
+        self.lit = None
+        if not shade and go is None:
+            return
+        light = Lighting(renderer, self.volume, self.image, self.prop, lighting) if shade else None
+        ray_l = light.headlight_vectors(entry_world) if light and light.complexity == 1 else None
+        nz, ny, nx = self.data.shape
+        self.lit = dict(light=light, ray_l=ray_l, offsets=gradient_offsets((nx, ny, nz)),
+                        spacing=np.array(self.image.GetSpacing(), dtype=float),
+                        go=None if go is None else GradientOpacityTable(
+                            go, (self.data.min(), self.data.max())))
+
+    def shade(self, o_idx, d_idx, t, rays, tau, active, ctau):
+        """The shaded integrator's rule (shaded.py) on this port's sub-slabs between
+        consecutive points o_idx + t d_idx: tau (all sub-slabs) times the mean gradient
+        opacity of their two ends; returns the active sub-slabs' tau * lit colour, the
+        colour lit at each end and clamped, the two ends averaged."""
+        ctx = self.lit
+        need = np.unique(np.concatenate([active, active + 1]))
+        ia, ib = np.searchsorted(need, active), np.searchsorted(need, active + 1)
+        coords = np.stack([o_idx[need, a] - self.offset[a] + t[need] * d_idx[need, a]
+                           for a in (2, 1, 0)])
+        grad = vtk_gradient(self.data, coords, ctx["spacing"], ctx["offsets"])
+        cbar = ctau / tau[active, None]
+        if ctx["go"] is not None:
+            g = ctx["go"](gradient_magnitude(grad, ctx["spacing"]))
+            tau[active] *= 0.5 * (g[ia] + g[ib])
+        lit = cbar
+        if ctx["light"] is not None:
+            index = o_idx[need] + t[need, None] * d_idx[need]
+            ray_l = None if ctx["ray_l"] is None else ctx["ray_l"][rays[need]]
+            a_t, s_t = ctx["light"].terms(grad, index, ray_l)
+            lit = 0.5 * (np.clip(a_t[ia] * cbar + s_t[ia], 0.0, 1.0) +
+                         np.clip(a_t[ib] * cbar + s_t[ib], 0.0, 1.0))
+        return tau[active, None] * lit
 
     def world_bounds(self):
         e = self.ext
@@ -146,6 +193,9 @@ def _integrate_chunk(inputs, o_idx, d_idx, seg, out_rgb, out_depth):
         seg_i = np.nonzero(present[:, i])[0]
         last_local = np.cumsum(npts[seg_i]) - 1  # each segment's last point, local
         tau_i, act, ctau_i = inp.tables.slab_means_along(s, exclude=last_local[:-1])
+        if inp.lit is not None and len(act):
+            ctau_i = inp.shade(o_idx[i][pray[g]], d_idx[i][pray[g]], t[g], pray[g], tau_i,
+                               act, ctau_i)
         tau[g[:-1]] += tau_i
         ctau[g[act]] += ctau_i
     tau[(first + n)[:-1]] = 0.0  # pairs that straddle two segments
@@ -168,14 +218,19 @@ def _integrate_chunk(inputs, o_idx, d_idx, seg, out_rgb, out_depth):
 
 def render_multivolume_reference(renderer, inputs, size=None, step=DEFAULT_STEP,
                                  background=None, zbuffer=None, return_alpha=False,
-                                 chunk_points=1_000_000, tf_samples=R.DEFAULT_TF_SAMPLES):
+                                 chunk_points=1_000_000, tf_samples=R.DEFAULT_TF_SAMPLES,
+                                 clip_planes=None, lighting="corrected"):
     """Reference image of several volumes seen by ``renderer``'s active camera.
 
     inputs: a vtkMultiVolume, or a list of (image, vtkVolume) / (image, vtkVolume,
     vtkVolumeProperty) / VolumeInput, in port order (the order does not change the
     result: the media add). step: sub-slab length in voxels of the finest volume
-    present. zbuffer/background as in preint_reference.render_reference. Returns an
-    (H, W, 3) float64 RGB image in [0, 1] (and the (H, W) opacity if return_alpha).
+    present. zbuffer/background as in preint_reference.render_reference. clip_planes:
+    (origin, normal) world planes, the side the normal points to kept (a mapper's
+    clipping planes). A port that shades or has a gradient opacity is lit as one volume
+    (shaded.py's rule, in its own frame, lighting its model), each medium's emission
+    lit before the media add. Returns an (H, W, 3) float64 RGB image in [0, 1] (and the
+    (H, W) opacity if return_alpha).
     """
     if isinstance(inputs, vtk.vtkMultiVolume):
         inputs = [(img, vol) for _, img, vol in inputs_from_multivolume(inputs)]
@@ -196,11 +251,24 @@ def render_multivolume_reference(renderer, inputs, size=None, step=DEFAULT_STEP,
         if zb.shape != (height, width):
             raise ValueError("zbuffer must be %dx%d" % (height, width))
         t_max = np.minimum(t_max, R._depth_to_distance(zb, origins, inv, width, height).reshape(-1))
+    t_min = np.zeros_like(t_max)
+    for origin, normal in clip_planes or ():
+        # Kept where (o + t d - origin) . n >= 0.
+        n = np.asarray(normal, dtype=float)
+        f0 = (o_w - np.asarray(origin, dtype=float)) @ n
+        dn = d_w @ n
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tc = -f0 / dn
+        t_min = np.where(dn > 0, np.maximum(t_min, tc), t_min)
+        t_max = np.where(dn < 0, np.minimum(t_max, tc), t_max)
+        t_max = np.where((dn == 0) & (f0 < 0), 0.0, t_max)
     o_idx, d_idx, t0s, t1s, speeds = [], [], [], [], []
     for inp in vins:
         oi = o_w @ inp.w2i[:3, :3].T + inp.w2i[:3, 3]
         di = d_w @ inp.w2i[:3, :3].T
         _, t0, t1 = _clip_to_box(oi, di, t_max, inp.ext)
+        t0 = np.maximum(t0, t_min)
+        inp.shade_for(renderer, o_w + np.where(t1 > t0, t0, 0.0)[:, None] * d_w, lighting)
         o_idx.append(oi)
         d_idx.append(di)
         t0s.append(t0)
