@@ -246,7 +246,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
       this->Accumulation.Abort(win);
       return;
     }
-    this->SetBrickGradients(frame, first); // (then each)
+    this->SetBrickGradients(frame, first, true); // (then each)
   }
   vtkTextureObject* front = this->ActivateTextures(self, info, frame, table, volumeTex);
   vtkPreIntegrationSlabPasses::Parameters p;
@@ -394,7 +394,7 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
     texture->Activate();
     if (p.Shading) // the brick's gradient texture and texture coordinates
     {
-      this->SetBrickGradients(brick, gradients ? i : -1);
+      this->SetBrickGradients(brick, i, gradients);
       this->Shading.Activate();
     }
     if (info.Mask) // the brick's part of the mask, the brick's texture coordinates
@@ -432,15 +432,21 @@ int vtkPreIntegratedVolumeMapper::vtkInternals::DrawBricks(vtkPreIntegratedVolum
 
 //------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::vtkInternals::SetBrickGradients(
-  const vtkPreIntegrationFrame& brick, int i)
+  const vtkPreIntegrationFrame& brick, int i, bool textures)
 {
-  // Brick i's gradient textures, one per lit channel (i < 0: none, smooth labels).
+  // Brick i's gradient textures, one per lit channel (textures: none where the shader
+  // computes the gradients: smooth labels, nearest interpolation), and its texels.
   vtkTextureObject* channels[3] = { nullptr, nullptr, nullptr };
-  for (int k = 1; i >= 0 && k < this->Shading.GetNumberOfChannels(); ++k)
+  for (int k = 1; textures && k < this->Shading.GetNumberOfChannels(); ++k)
   {
     channels[k - 1] = this->Bricks.GetGradientTexture(i, k);
   }
-  this->Shading.SetBrick(brick, i >= 0 ? this->Bricks.GetGradientTexture(i) : nullptr, channels);
+  this->Shading.SetBrick(brick, textures ? this->Bricks.GetGradientTexture(i) : nullptr, channels);
+  int texels[6];
+  this->Bricks.GetBrickTexels(i, texels);
+  const int size[3] = { texels[1] - texels[0] + 1, texels[3] - texels[2] + 1,
+    texels[5] - texels[4] + 1 };
+  this->Shading.SetNearestTexels(size);
 }
 
 //------------------------------------------------------------------------------

@@ -414,6 +414,11 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::PrepareShading(
   const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationFrame& frame,
   std::string& error)
 {
+  // Nearest interpolation: VTK's differences of the nearest texels, in the shader.
+  const double scales[4] = { this->ChannelTexture().GetChannelScale(0),
+    this->ChannelTexture().GetChannelScale(1), this->ChannelTexture().GetChannelScale(2),
+    this->ChannelTexture().GetChannelScale(3) };
+  this->Shading.AllowNearestRule(scales);
   if (info.IsMultiChannel())
   {
     // Each channel's gradient, material and gradient opacity (the components unit's rules).

@@ -183,8 +183,8 @@ public:
   int TerminationRest = 0;         // frames left to rest
   bool TerminationPending = false; // the last frame counted its opaque pixels, unread
   vtkMTimeType TerminationKey = 0; // the mapper's, property's and data's MTime then
-  // The shading's textures for brick i (its gradient per channel; i < 0: none).
-  void SetBrickGradients(const vtkPreIntegrationFrame& brick, int i);
+  // The shading's textures for brick i (its gradient per channel, where textures).
+  void SetBrickGradients(const vtkPreIntegrationFrame& brick, int i, bool textures);
   bool TerminationWanted(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationInputInfo& info);
 

@@ -135,6 +135,8 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
     this->Gradient.ReleaseGraphicsResources(win);
     gradient = false;
   }
+  this->PrepareNearestRule(win, info, channels, n, spacing);
+  gradient = gradient && !this->NearestRule;
   for (int k = 0; gradient && k < n; ++k)
   {
     vtkPreIntegrationGradientTexture& g = k == 0 ? this->Gradient : this->ChannelGradients[k - 1];
@@ -194,6 +196,61 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   vtkMatrix4x4::DeepCopy(worldToEye, ren->GetActiveCamera()->GetModelViewTransformMatrix());
   this->CollectLights(owner, ren, worldToEye);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::AllowNearestRule(const double* scales)
+{
+  this->NearestAllowed = scales != nullptr;
+  if (scales)
+  {
+    std::copy(scales, scales + 4, this->ChannelScales);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::PrepareNearestRule(vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationShadingChannel* channels,
+  int n, const double spacing[3])
+{
+  // VTK 9.1: g_k = (F(p + h_k) - F(p - h_k)) / 2 a / s_k of the nearest texels, over a
+  // quarter of the channel's range (vtkPreIntegrationGradientTexture's units).
+  this->NearestRule = this->NearestAllowed && this->NearestGradient && !this->Occupancy;
+  if (!this->NearestRule)
+  {
+    return;
+  }
+  const double mean = (spacing[0] + spacing[1] + spacing[2]) / 3.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int d = info.TextureSize[k];
+    this->NearestH[k] = d > 1 ? d / (d - 1.0) : 0.0;
+    this->NearestAxisScale[k] = d > 1 ? static_cast<float>(0.5 * mean / spacing[k]) : 0.0f;
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    // Mixed: the k-th visible component is channel k; dependent: its component's channel.
+    const int c = info.IsMixed() ? k : (info.Dependent > 0 ? channels[k].Component : 0);
+    const double width = channels[k].GradientRange[1] - channels[k].GradientRange[0];
+    this->NearestChannel[k] = c;
+    this->NearestChannelScale[k] =
+      static_cast<float>(this->ChannelScales[c] / (width > 0.0 ? 0.25 * width : 1.0));
+  }
+  this->SetNearestTexels(info.TextureSize);
+  this->Gradient.ReleaseGraphicsResources(win);
+  for (auto& g : this->ChannelGradients)
+  {
+    g.ReleaseGraphicsResources(win);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegrationShading::SetNearestTexels(const int texels[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    this->NearestStep[k] = static_cast<float>(this->NearestH[k] / std::max(texels[k], 1));
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -369,15 +426,18 @@ void vtkPreIntegrationShading::Configure(vtkPreIntegrationSlabShaders::Variant& 
   v.LightModel = this->LightModel;
   v.NumberOfLights = this->NumberOfLights;
   v.TwoSided = this->TwoSided;
+  v.NearestGradient = this->NearestRule;
 }
 
 //------------------------------------------------------------------------------
 void vtkPreIntegrationShading::Activate()
 {
   this->Deactivate();
-  this->ActiveGradient = this->Occupancy ? nullptr : this->GetGradientTexture();
+  // (gradients in the shader: no texture)
+  const bool textures = !this->Occupancy && !this->NearestRule;
+  this->ActiveGradient = textures ? this->GetGradientTexture() : nullptr;
   const int filter = this->NearestGradient ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
-  for (int k = this->Occupancy ? 1 : 0; k < this->Channels; ++k)
+  for (int k = textures ? 0 : this->Channels; k < this->Channels; ++k)
   {
     vtkTextureObject* t = k == 0 ? this->ActiveGradient : this->GetChannelGradientTexture(k);
     t->SetMinificationFilter(filter); // (sent when it is bound)
@@ -388,7 +448,7 @@ void vtkPreIntegrationShading::Activate()
       this->ActiveChannelGradients[k - 1] = t;
     }
   }
-  this->ActiveChannels = this->Channels - 1;
+  this->ActiveChannels = textures ? this->Channels - 1 : 0;
   if (this->GradientOpacity)
   {
     this->GradientOpacityTexture->Activate();
@@ -429,6 +489,13 @@ void vtkPreIntegrationShading::SetUniforms(
   {
     program->SetUniform3f("occupancyScale", this->OccupancyScale);
   }
+  else if (this->NearestRule)
+  {
+    program->SetUniform3f("nearestStep", this->NearestStep);
+    program->SetUniform3f("nearestAxisScale", this->NearestAxisScale);
+    program->SetUniform4f("nearestChannelScale", this->NearestChannelScale);
+    program->SetUniform1iv("nearestChannel", 4, this->NearestChannel);
+  }
   else
   {
     program->SetUniformi(
@@ -449,7 +516,7 @@ void vtkPreIntegrationShading::SetUniforms(
   {
     // Mixed components (vtkPreIntegrationComponentsShadedFS.glsl).
     static const char* const names[3] = { "gradientTex1", "gradientTex2", "gradientTex3" };
-    for (int k = 1; k < this->Channels; ++k)
+    for (int k = 1; k < this->Channels && !this->NearestRule; ++k)
     {
       program->SetUniformi(names[k - 1], this->GetChannelGradientTexture(k)->GetTextureUnit());
     }

@@ -16,6 +16,9 @@
  * rules are vtkPreIntegrationComponents::GetShadingChannels'): a gradient texture per
  * channel (its component's), a material per channel and a gradient opacity table with a
  * row per channel (ones where a channel has none).
+ * Two cases compute the gradient in the shader instead of a gradient texture: smooth
+ * labels (the occupancy gradient of the sample's label) and, where AllowNearestRule was
+ * called, nearest interpolation (VTK's differences of the nearest texels at +-n/(n-1)).
  * Configure puts the choices in a shader variant, SetUniforms sets the program's uniforms.
  *
  * Knows nothing of the slices, the table textures or the window's lifetime.
@@ -96,7 +99,21 @@ public:
    * Smooth labels (info.SmoothLabels) are lit by the occupancy gradient of the label each
    * sample takes, computed in the shader (occupancyGradient): no gradient texture.
    */
-  bool UsesGradientTexture() const { return this->IsActive() && !this->Occupancy; }
+  bool UsesGradientTexture() const
+  {
+    return this->IsActive() && !this->Occupancy && !this->NearestRule;
+  }
+  /**
+   * Nearest interpolation as VTK 9.1 differentiates it: the nearest texels at +-h_k = n_k /
+   * (n_k - 1) texels along each axis, read in the shader (nearestGradients), not a gradient
+   * texture (whose texel-centred differences differ within h_k - 1 of a texel's faces).
+   * For the next Prepare: scales[c] the data units per texel unit of the volume texture's
+   * channel c (vtkPreIntegrationVolumeTexture::GetChannelScale); nullptr (the default, a
+   * vtkMultiVolume port's): gradient textures as for linear interpolation.
+   */
+  void AllowNearestRule(const double* scales);
+  /** The texels per axis of the texture drawn next (a brick's; Prepare: the volume's). */
+  void SetNearestTexels(const int texels[3]);
 
   /** Whether the frame is shaded or has a gradient opacity (after Prepare). */
   bool IsActive() const { return this->Shade || this->GradientOpacity; }
@@ -130,6 +147,9 @@ private:
   // quarter of its OpacityRange, or ones), remade when a function or a range changes.
   bool UpdateGradientOpacity(vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationShadingChannel* channels, std::string& error);
+  // NearestRule and its uniforms for the frame (Prepare, after the channels are known).
+  void PrepareNearestRule(vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info,
+    const vtkPreIntegrationShadingChannel* channels, int n, const double spacing[3]);
   // TextureToEye and TextureToDataset for frame's texture coordinates (EyeToDataset set).
   void SetTextureFrame(const vtkPreIntegrationFrame& frame);
   // The renderer's lights in eye space (worldToEye: row-major 4x4).
@@ -165,6 +185,14 @@ private:
   bool Shade = false;
   bool NearestGradient = false; // nearest interpolation: the gradient texture unfiltered
   bool Occupancy = false;       // smooth labels: the shader's occupancy gradient instead
+  bool NearestAllowed = false;  // AllowNearestRule's
+  bool NearestRule = false;     // nearest interpolation: VTK's differences in the shader
+  double ChannelScales[4] = { 1, 1, 1, 1 };
+  double NearestH[3] = { 1, 1, 1 };      // h_k (0: an axis one texel thick)
+  float NearestStep[3] = { 0, 0, 0 };    // h_k / texels_k
+  float NearestAxisScale[3] = { 0, 0, 0 }; // a / (2 s_k)
+  float NearestChannelScale[4] = { 1, 1, 1, 1 }; // lit channel k: data per texel / Scale
+  int NearestChannel[4] = { 0, 1, 2, 3 };        // lit channel k's texture channel
   float OccupancyScale[3] = { 0, 0, 0 }; // 2 h_k a / s_k (occupancyGradient's units)
   bool GradientOpacity = false;
   bool TwoSided = true;

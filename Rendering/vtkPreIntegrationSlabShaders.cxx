@@ -75,6 +75,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define SMOOTH_LABELS\n";
   }
+  if (v.NearestGradient)
+  {
+    defs << "#define NEAREST_GRADIENT\n";
+  }
   if (v.EarlyTests && pass == SlicePass)
   {
     defs << "#define EARLY_TESTS\n";

@@ -56,6 +56,7 @@ public:
     int LightModel = 0;           // 0 no light on, 1 VTK's headlight, 2 eye-space lights
     int NumberOfLights = 1;
     bool TwoSided = true;
+    bool NearestGradient = false; // NEAREST_GRADIENT: VTK's nearest differences, in the shader
     bool FrontTable = false; // FRONT_TABLE: the front-weighted fractions (shaded, pre-int.)
     int Volumes = 0;         // MULTI_VOLUME: a vtkMultiVolume's ports (0: one volume)
     int VolumeShade = 0;           // the ports shaded (bit i: port i; the lights above)

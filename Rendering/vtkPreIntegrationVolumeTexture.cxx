@@ -197,6 +197,7 @@ bool vtkPreIntegrationVolumeTexture::Upload(vtkOpenGLRenderWindow* window,
   }
   this->Channels = 1;
   this->ValueScale = format.Scale;
+  this->ChannelScale[0] = format.Scale;
   this->ScalarType = converted ? VTK_FLOAT : scalars->GetDataType();
   this->MemorySize = count * (widen ? 2 : data->GetDataTypeSize());
   return true;

@@ -66,6 +66,10 @@ public:
     std::string& error, const vtkPreIntegrationComponentRanges* fixed = nullptr);
   /** Bytes a channel of UploadComponents (rgba: UploadRGBA) takes for data of vtkType. */
   static int ChannelBytes(int vtkType, bool rgba);
+  /** Data units per texel unit of channel k (a texel value t reads the value t times it
+   * plus an offset): GetValueScale() for one component, the channel's range for
+   * UploadComponents, UploadRGBA's normalisation (255 for unsigned char, ...). */
+  double GetChannelScale(int k) const { return this->ChannelScale[k]; }
   /** The range of channel k after UploadComponents. */
   const double* GetComponentRange(int k) const { return this->ComponentRanges[k]; }
   /** The channels held: 1, or n after UploadComponents. */
@@ -98,6 +102,7 @@ private:
 
   vtkSmartPointer<vtkTextureObject> Texture;
   double ComponentRanges[4][2] = {};
+  double ChannelScale[4] = { 1, 1, 1, 1 };
   int Channels = 1;
   double ValueScale = 1.0;
   double Range[2] = { 0.0, 1.0 };

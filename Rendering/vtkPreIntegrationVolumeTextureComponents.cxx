@@ -113,6 +113,10 @@ bool vtkPreIntegrationVolumeTexture::UploadComponents(vtkOpenGLRenderWindow* win
   }
   this->Channels = n;
   this->ValueScale = 1.0; // (per channel: the ranges)
+  for (int k = 0; k < n; ++k)
+  {
+    this->ChannelScale[k] = this->ComponentRanges[k][1] - this->ComponentRanges[k][0];
+  }
   std::copy(this->ComponentRanges[0], this->ComponentRanges[0] + 2, this->Range);
   this->ScalarType = VTK_UNSIGNED_SHORT;
   this->MemorySize = count * n * static_cast<vtkIdType>(sizeof(unsigned short));
@@ -255,6 +259,16 @@ bool vtkPreIntegrationVolumeTexture::UploadRGBA(
   }
   this->Channels = 4;
   this->ValueScale = 1.0;
+  for (int k = 0; k < 4; ++k) // (RawWorker's normalisation, inverted)
+  {
+    const double width = this->ComponentRanges[k][1] - this->ComponentRanges[k][0];
+    this->ChannelScale[k] = type == VTK_UNSIGNED_CHAR ? 255.0
+      : type == VTK_SIGNED_CHAR                        ? 127.0
+      : type == VTK_SHORT                              ? 32767.0
+      : type == VTK_UNSIGNED_SHORT                     ? 65535.0
+      : type == VTK_FLOAT                              ? 1.0
+                                                       : width;
+  }
   std::copy(this->ComponentRanges[3], this->ComponentRanges[3] + 2, this->Range);
   this->ScalarType = data->GetDataType();
   this->MemorySize = count * 4 * static_cast<vtkIdType>(data->GetDataTypeSize());

@@ -18,13 +18,13 @@
 // (A = sum w^2 a^2 / sum w^2 a, rgb = sum C). Post-classification: the front sample's,
 // the gradient opacity after the opacity correction (as VTK).
 
-#if COMPONENTS > 1
+#if COMPONENTS > 1 && !defined(NEAREST_GRADIENT)
 uniform sampler3D gradientTex1;
 #endif
-#if COMPONENTS > 2
+#if COMPONENTS > 2 && !defined(NEAREST_GRADIENT)
 uniform sampler3D gradientTex2;
 #endif
-#if COMPONENTS > 3
+#if COMPONENTS > 3 && !defined(NEAREST_GRADIENT)
 uniform sampler3D gradientTex3;
 #endif
 uniform vec4 componentGradientOpacityRow; // y coordinate of component k's row
@@ -38,19 +38,31 @@ uniform vec4 componentMaterial[COMPONENTS]; // ka, kd, ks, specular power of com
 // The lighting terms of every visible component at tc (L: the headlight).
 void shadeComponents(vec3 tc, vec3 L, out Lit l[COMPONENTS])
 {
-  l[0] = shadeGradient(tc, texture(gradientTex, tc).xyz, COMPONENT_MATERIAL(0),
-    componentGradientOpacityRow.x, L);
+#ifdef NEAREST_GRADIENT
+  vec3 g[4]; // (VTK's nearest differences, every channel from the same 6 fetches)
+  nearestGradients(tc, g);
+#else
+  vec3 g[4];
+  g[0] = texture(gradientTex, tc).xyz;
 #if COMPONENTS > 1
-  l[1] = shadeGradient(tc, texture(gradientTex1, tc).xyz, COMPONENT_MATERIAL(1),
-    componentGradientOpacityRow.y, L);
+  g[1] = texture(gradientTex1, tc).xyz;
 #endif
 #if COMPONENTS > 2
-  l[2] = shadeGradient(tc, texture(gradientTex2, tc).xyz, COMPONENT_MATERIAL(2),
-    componentGradientOpacityRow.z, L);
+  g[2] = texture(gradientTex2, tc).xyz;
 #endif
 #if COMPONENTS > 3
-  l[3] = shadeGradient(tc, texture(gradientTex3, tc).xyz, COMPONENT_MATERIAL(3),
-    componentGradientOpacityRow.w, L);
+  g[3] = texture(gradientTex3, tc).xyz;
+#endif
+#endif
+  l[0] = shadeGradient(tc, g[0], COMPONENT_MATERIAL(0), componentGradientOpacityRow.x, L);
+#if COMPONENTS > 1
+  l[1] = shadeGradient(tc, g[1], COMPONENT_MATERIAL(1), componentGradientOpacityRow.y, L);
+#endif
+#if COMPONENTS > 2
+  l[2] = shadeGradient(tc, g[2], COMPONENT_MATERIAL(2), componentGradientOpacityRow.z, L);
+#endif
+#if COMPONENTS > 3
+  l[3] = shadeGradient(tc, g[3], COMPONENT_MATERIAL(3), componentGradientOpacityRow.w, L);
 #endif
 }
 

@@ -6,7 +6,10 @@
 // The gradient texture holds VTK 9.1's gradient (central differences with its n/(n-1)
 // voxel offset, in scalar units per average voxel edge, per axis of the dataset frame)
 // divided by a quarter of the data range, so |g| is VTK's gradient-opacity coordinate
-// before its clamp to 1. gradientToEye takes it to eye space (a covector).
+// before its clamp to 1. gradientToEye takes it to eye space (a covector). With
+// NEAREST_GRADIENT (nearest interpolation) the same units come from VTK's differences of
+// the nearest texels instead (nearestGradients), with SMOOTH_LABELS from the label's
+// occupancy (occupancyGradient); neither has a gradient texture.
 //
 // LIGHT_MODEL 0: no light is on (VTK: rgb 0). 1: the renderer's automatic headlight,
 // exactly as VTK 9.1 (L = H = V = the direction from the ray's box entry point to the
@@ -21,8 +24,32 @@
 // kd diffuse (per channel, times the colour) and S = ks specular: a sample of colour c
 // is lit to M c + S (clamped by the caller).
 
-#ifndef SMOOTH_LABELS
+#if !defined(SMOOTH_LABELS) && !defined(NEAREST_GRADIENT)
 uniform sampler3D gradientTex;
+#endif
+#ifdef NEAREST_GRADIENT
+uniform vec3 nearestStep;          // h_k / texels_k, h_k = n_k / (n_k - 1) texels
+uniform vec3 nearestAxisScale;     // a / (2 s_k)
+uniform vec4 nearestChannelScale;  // lit channel k: data units per texel unit / Scale
+uniform int nearestChannel[4];     // lit channel k's channel of volumeTex
+
+// VTK 9.1's gradient of nearest-interpolated data (each lit channel's, in the gradient
+// texture's units): the nearest texels at +-h_k along each axis, differenced. Within
+// h_k - 1 of a texel's faces that is not the texel's own central difference.
+void nearestGradients(vec3 tc, out vec3 g[4])
+{
+  vec4 dx = texture(volumeTex, tc + vec3(nearestStep.x, 0.0, 0.0)) -
+    texture(volumeTex, tc - vec3(nearestStep.x, 0.0, 0.0));
+  vec4 dy = texture(volumeTex, tc + vec3(0.0, nearestStep.y, 0.0)) -
+    texture(volumeTex, tc - vec3(0.0, nearestStep.y, 0.0));
+  vec4 dz = texture(volumeTex, tc + vec3(0.0, 0.0, nearestStep.z)) -
+    texture(volumeTex, tc - vec3(0.0, 0.0, nearestStep.z));
+  for (int k = 0; k < 4; ++k)
+  {
+    int c = nearestChannel[k];
+    g[k] = vec3(dx[c], dy[c], dz[c]) * nearestAxisScale * nearestChannelScale[k];
+  }
+}
 #endif
 uniform mat3 gradientToEye;
 uniform mat4 textureToEye;
@@ -184,8 +211,12 @@ Lit shadeGradient(vec3 tc, vec3 g, vec4 mat, float goRow, vec3 headlight)
 // SMOOTH_LABELS: the occupancy gradient of the label there).
 Lit shadeAt(vec3 tc, vec3 headlight)
 {
-#ifdef SMOOTH_LABELS
+#if defined(SMOOTH_LABELS)
   vec3 g = occupancyGradient(tc, smoothLabel(tc));
+#elif defined(NEAREST_GRADIENT)
+  vec3 gs[4];
+  nearestGradients(tc, gs);
+  vec3 g = gs[0];
 #else
   vec3 g = texture(gradientTex, tc).xyz;
 #endif

@@ -8,8 +8,9 @@ brick reads what one texture would. Each case against the same scene in one text
 at least SAME dB (issue 12's limit for bricks), several bricks, no error, no OpenGL error.
 - mixed (TestMapperComponentsMixed's three-component volume): two components smooth,
   pre-integrated and post-classification; three components; nearest interpolation;
-  shaded (a gradient texture per channel per brick); maximum intensity; ranges given
-  from outside (GetComponentRanges);
+  shaded (a gradient texture per channel per brick; with nearest interpolation VTK's
+  differences in the shader, per brick); maximum intensity; ranges given from outside
+  (GetComponentRanges); one component shaded with nearest interpolation too;
 - dependent (TestMapperComponentsDependent's scenes): LA float, RGBA unsigned char,
   RGBA double (normalised per component on the CPU: over the whole volume's ranges),
   RGBA float with sharp spikes, RGBA shaded;
@@ -41,10 +42,10 @@ def main():
         if not ok:
             failures.append(what)
 
-    def pair(label, scene, **settings):
+    def pair(label, scene, brick=BRICK, **settings):
         one, _ = R.render_with(ours([], **settings), scene)
         made = []
-        bricked, _ = R.render_with(ours(made, MaximumBrickSize=BRICK, **settings), scene)
+        bricked, _ = R.render_with(ours(made, MaximumBrickSize=brick, **settings), scene)
         m, ev = made[0]
         p = R.psnr(bricked, one)
         check(p >= SAME and m.GetNumberOfVolumeBricks() > 1 and lit(bricked) > 500 and
@@ -73,7 +74,13 @@ def main():
     with_image(scene, multi, prop)
     pair("mixed, shaded", scene)
     streaming(check, scene)
+    prop.SetInterpolationTypeToNearest()  # (VTK's nearest differences, per brick)
+    pair("mixed, shaded, nearest interpolation", scene)
     prop.SetShade(0, 0)
+    prop.SetInterpolationTypeToLinear()
+    one = R.shaded_scene("gradient", "sharp", size=(128, 128), scalar_type="float32")
+    one.property.SetInterpolationTypeToNearest()
+    pair("one component, shaded, a gradient opacity, nearest interpolation", one, brick=32)
 
     def fixed(m):
         r = m.GetComponentRanges()

@@ -292,14 +292,18 @@ PORTS = {
         (dependent_components_light_parameters, dependent_components_light_parameters, FINE),
 }
 # Nearest interpolation: VTK differentiates nearest texels at +-n/(n-1) voxel, which puts
-# thin bands of gradient beside every step that a texel's own difference has not (the
-# binary test volumes show them as a pixel-wide edge); measured: script / defaults.
+# thin bands of gradient beside every step that a texel's own difference has not; ours
+# differences the same texels (NEAREST_GRADIENT). Measured (VTK 9.1): script / defaults;
+# the limits 45 where met, else the lower of the VTK 9.1 and 9.7 builds' measurements less
+# 1.5 dB (9.7: 43.16 and 44.01 for the two RGBA ports; the dependent ports' residue: the
+# rays of the axis-aligned views that run exactly along a texel face, where nearest
+# sampling takes either side; two-components-dependent-gradient's boundary column).
 NEAREST_LIMITS = {
-    "four-components-dependent-gradient": (41.0, 41.0),     # 42.63 / 42.63
-    "two-components-gradient": (26.5, 26.5),                # 28.43 / 28.43
-    "two-components-dependent-gradient": (33.5, 33.5),      # 35.14 / 35.14
-    "independent-components-light-parameters": (45.0, 45.0),  # 46.67 / 49.73 (VTK d 0.1)
-    "dependent-components-light-parameters": (42.5, 42.5),  # 44.11 / 44.11
+    "four-components-dependent-gradient": (41.5, 41.5),     # 44.71 / 44.71 (42.63 before)
+    "two-components-gradient": (45.0, 45.0),                # 67.42 / 67.42 (28.43 before)
+    "two-components-dependent-gradient": (33.5, 33.5),      # 35.27 / 35.27 (35.14 before)
+    "independent-components-light-parameters": (45.0, 45.0),  # 46.85 / 45.29 (VTK d 0.1)
+    "dependent-components-light-parameters": (42.5, 42.5),  # 44.67 / 44.67 (44.11 before)
 }
 for _name in list(PORTS):
     _b, _r, _d = PORTS[_name]
