@@ -14,7 +14,7 @@ unsigned and signed, float; other sizes, spacings and origins), the memory budge
 force bricks and streaming (MaximumGraphicsMemory, MaxMemoryInBytes), early ray
 termination, empty-space skipping and back-sample reuse, and a mask (none, binary, or a
 label map with functions and gradient opacities of its own per label and a MaskBlendFactor;
-in the composite mode without bricks, where masks apply without a message).
+in the composite mode, where masks apply without a message; in bricks too).
 Asserted: the resident memory (VmRSS) after the warm-up grows by less than --growth MB
 (a leak of 0.6 MB a frame, as reported, exceeds it several times over); the mapper's
 memory reports (volume, tables, gradient, other, resident) stay within bounds computed
@@ -265,8 +265,6 @@ class Soak:
             self.budget = rng.choice([0, 0, 0.5, 0.7])
             self.resident = rng.random() < 0.5
             self.apply_budget()
-            if self.budget:
-                self.set_mask(None)  # (masks on a volume in bricks: an error)
         elif what == "termination":
             m.SetEarlyRayTermination(rng.random() < 0.5)
         elif what == "skip":
@@ -275,9 +273,6 @@ class Soak:
             m.SetReuseBackSamples(rng.random() < 0.5)
         elif what == "mask":
             kind = rng.choice([None, "binary", "labels", "labels"])
-            if kind and self.budget:
-                self.budget = 0  # (masks on a volume in bricks: an error)
-                self.apply_budget()
             if kind and self.blend != VM.COMPOSITE_BLEND:
                 self.blend = VM.COMPOSITE_BLEND  # (where masks apply without a message)
                 m.SetBlendMode(self.blend)
@@ -409,12 +404,12 @@ class Soak:
         at most 3 times its voxels per axis; 4 bytes a texel (float), 6 a gradient
         texel; at most 8 cached tables of N^2 RGBA floats, each with its front table;
         16 + 8 + 4 bytes a pixel of target, 8 of depth copy, and the vertex buffer; a mask
-        (a byte a voxel), its label tables (at most 4 cached sets of 3 layers of N^2 RGBA
+        (a byte a texel, its bricks' ghosts included), its label tables (at most 4 cached sets of 3 layers of N^2 RGBA
         floats, each a front table) and their gradient opacities (3 rows of 1024 floats)."""
         n = self.mapper.GetPreIntegrationTable().GetEffectiveTableSize()
         texels = 27 * self.largest_voxels
         return {"volume": 4 * texels, "tables": 8 * 2 * 16 * n * n, "gradient": 6 * texels,
-                "other": 36 * self.largest_pixels + (64 << 20) + self.largest_voxels +
+                "other": 36 * self.largest_pixels + (64 << 20) + texels +
                 4 * 3 * 16 * n * n + 3 * 4096, "resident": 10 * texels}
 
 
@@ -450,7 +445,7 @@ def main(argv=None):
     programs_peak = 0
     has_programs = hasattr(m, "GetNumberOfShaderPrograms")
     baseline = None
-    masked = {"binary": 0, "labels": 0}
+    masked = {"binary": 0, "labels": 0, "bricks": 0}
     t0 = time.time()
     for frame in range(1, args.frames + 1):
         changes = soak.rng.sample(Soak.CHANGES, soak.rng.randint(1, 4))
@@ -461,6 +456,7 @@ def main(argv=None):
         soak.win.Render()
         if soak.mask_kind:
             masked[soak.mask_kind] += 1
+            masked["bricks"] += m.GetNumberOfVolumeBricks() > 1
         text = messages.take()
         if text:
             failures.append("frame %d: VTK said: %s" % (frame, text[:400]))
@@ -511,9 +507,10 @@ def main(argv=None):
           % (CANONICAL_PSNR, ", ".join("%.1f" % p for p in canon_psnr)),
           len(canon_psnr) >= 1 and all(p >= CANONICAL_PSNR for p in canon_psnr))
     check("no OpenGL error (%d)" % m.GetGLErrorCount(), m.GetGLErrorCount() == 0)
-    check("masks exercised: %d frames with a binary mask, %d with a label map"
-          % (masked["binary"], masked["labels"]),
-          masked["binary"] > 0 and masked["labels"] > 0 or args.frames < 100)
+    check("masks exercised: %d frames with a binary mask, %d with a label map, %d of them "
+          "in bricks" % (masked["binary"], masked["labels"], masked["bricks"]),
+          masked["binary"] > 0 and masked["labels"] > 0 and masked["bricks"] > 0 or
+          args.frames < 100)
     if has_programs:
         check("shader programs: peak %d <= %d" % (programs_peak, m.GetMaximumShaderPrograms()),
               0 < programs_peak <= m.GetMaximumShaderPrograms())
