@@ -373,7 +373,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::UpdateMask(vtkPreIntegratedVolu
   const vtkIdType budget = this->Bricks.GetResidentBudget() / this->Bricks.GetTexelBytes();
   std::string error;
   if (!this->Mask.Update(win, info.Mask, info.Cells, info.TextureSize,
-        info.LabelMap ? &this->LabelMap.GetLayers() : nullptr, bricks, budget, error))
+        info.LabelMap ? &this->LabelMap.GetLayers() : nullptr, bricks, budget, error,
+        info.LabelMap ? this->LabelMap.GetOtherLayer() : 0))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the mask: " << error << ".");
     return false;

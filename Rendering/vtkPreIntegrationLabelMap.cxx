@@ -248,7 +248,9 @@ bool vtkPreIntegrationLabelMap::Prepare(
     }
     gradient = gradient || fs[2];
   }
-  this->GradientOpacities = gradient;
+  // (f < 1 with a main G: every labelled layer's G is f G_label + (1 - f) G_main, not 1)
+  const bool mainG = vtkPreIntegrationShading::HasEffectiveGradientOpacity(main);
+  this->GradientOpacities = gradient || (mainG && blend < 1.0);
   if (key == this->Key)
   {
     return true;
@@ -256,7 +258,10 @@ bool vtkPreIntegrationLabelMap::Prepare(
   this->Key = key;
   ++this->Generation;
   this->Layers.clear();
-  const size_t layers = ids.size() + 1;
+  // The other layer (unlisted nonzero values: the main functions, a label's G of ones)
+  // differs from layer 0 only by the main gradient opacity.
+  this->OtherLayer = mainG ? static_cast<int>(ids.size()) + 1 : 0;
+  const size_t layers = ids.size() + (this->OtherLayer > 0 ? 2 : 1);
   while (this->Tables.size() < layers)
   {
     this->Tables.push_back(new Layer);
@@ -289,6 +294,11 @@ bool vtkPreIntegrationLabelMap::Prepare(
       continue;
     }
     l->Property = LabelProperty(main, mainColor, color, opacity, blend);
+  }
+  if (this->OtherLayer > 0)
+  {
+    this->Tables[this->OtherLayer]->Property = main; // its G: f + (1 - f) G_main
+    this->LayerScaled[this->OtherLayer] = f < 1.0;
   }
   // The layers' maximum at the union of their nodes: each opacity is linear between
   // them, so the chord of their maximum (convex there) is above every one.

@@ -58,8 +58,18 @@ public:
     std::string& error);
   /** Label value -> layer (1, 2, ...; a value not listed is layer 0), after Prepare. */
   const std::map<int, int>& GetLayers() const { return this->Layers; }
-  /** Layers with the unlabelled one (1 + labels). */
-  int GetNumberOfLayers() const { return 1 + static_cast<int>(this->Layers.size()); }
+  /**
+   * The layer of the nonzero mask values without functions of their own (0: the
+   * unlabelled one). VTK 9.1 draws them with the main functions but as labelled voxels:
+   * without the main gradient opacity (a label's G of ones). Where the main property has
+   * a gradient opacity that is a layer of its own, the last: the main table, that G.
+   */
+  int GetOtherLayer() const { return this->OtherLayer; }
+  /** Layers with the unlabelled one (1 + labels, + 1 with an other layer). */
+  int GetNumberOfLayers() const
+  {
+    return 1 + static_cast<int>(this->Layers.size()) + (this->OtherLayer > 0 ? 1 : 0);
+  }
   /**
    * An opacity at least every layer's at each scalar (their maximum at the union of
    * their nodes: above it between them), for empty-space skipping; after Prepare.
@@ -104,6 +114,7 @@ private:
   struct Entry;
 
   std::map<int, int> Layers;
+  int OtherLayer = 0;
   vtkSmartPointer<vtkPiecewiseFunction> Visible;
   std::vector<Layer*> Tables;   // layer 0 first
   std::vector<vtkMTimeType> Key; // what the proxies were made from

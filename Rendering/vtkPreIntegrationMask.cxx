@@ -51,7 +51,7 @@ vtkPreIntegrationMask::~vtkPreIntegrationMask() = default;
 //------------------------------------------------------------------------------
 bool vtkPreIntegrationMask::Update(vtkOpenGLRenderWindow* window, vtkImageData* mask, bool cells,
   const int size[3], const std::map<int, int>* layers, const std::vector<Box>& bricks,
-  vtkIdType budget, std::string& error)
+  vtkIdType budget, std::string& error, int other)
 {
   vtkDataArray* scalars =
     cells ? mask->GetCellData()->GetScalars() : mask->GetPointData()->GetScalars();
@@ -70,6 +70,7 @@ bool vtkPreIntegrationMask::Update(vtkOpenGLRenderWindow* window, vtkImageData* 
   const vtkIdType streamed = bricks.empty() ? 0 : budget;
   if (this->Uploaded == scalars && this->UploadedMTime == scalars->GetMTime() &&
     this->UploadedLabels == (layers != nullptr) && (!layers || *layers == this->UploadedLayers) &&
+    other == this->UploadedOther &&
     boxes == this->Boxes && streamed == this->Budget &&
     (streamed > 0 || Resident(this->Textures[0])))
   {
@@ -89,7 +90,9 @@ bool vtkPreIntegrationMask::Update(vtkOpenGLRenderWindow* window, vtkImageData* 
     const double r = std::floor(v + 0.5);
     const auto it =
       r >= 1.0 && r < 2147483647.0 ? layers->find(static_cast<int>(r)) : layers->end();
-    this->Texels[i] = it != layers->end() ? static_cast<unsigned char>(it->second) : 0;
+    this->Texels[i] = it != layers->end() ? static_cast<unsigned char>(it->second)
+      : r >= 1.0                          ? static_cast<unsigned char>(other)
+                                          : 0;
   }
   std::copy(size, size + 3, this->Size);
   this->Boxes = boxes;
@@ -114,6 +117,7 @@ bool vtkPreIntegrationMask::Update(vtkOpenGLRenderWindow* window, vtkImageData* 
   this->UploadedMTime = scalars->GetMTime();
   this->UploadedLabels = layers != nullptr;
   this->UploadedLayers = layers ? *layers : std::map<int, int>();
+  this->UploadedOther = other;
   return true;
 }
 

@@ -52,14 +52,15 @@ public:
    * Uploads mask's scalars (point or cell data as cells says, one component, size[3]
    * values) unless they are what is uploaded; false with error when they do not fit.
    * layers: nullptr for a binary mask (255 where above 0), else the label map's layer
-   * of each label value (the value rounded; others 0). bricks: empty for one texture of
+   * of each label value (the value rounded; other nonzero values other, 0 the value 0
+   * and below). bricks: empty for one texture of
    * the whole volume, else the volume's bricks (a texture each); budget: the bytes of
    * mask bricks that may be resident at once (0: all), the others uploaded when made
    * resident.
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkImageData* mask, bool cells, const int size[3],
     const std::map<int, int>* layers, const std::vector<Box>& bricks, vtkIdType budget,
-    std::string& error);
+    std::string& error, int other = 0);
 
   /** Makes brick i's texture resident (streaming); false with error on failure. */
   bool MakeResident(vtkOpenGLRenderWindow* window, int i, std::string& error);
@@ -96,6 +97,7 @@ private:
   vtkMTimeType UploadedMTime = 0;
   bool UploadedLabels = false;
   std::map<int, int> UploadedLayers;
+  int UploadedOther = 0;
 };
 
 #endif

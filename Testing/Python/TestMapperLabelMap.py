@@ -5,11 +5,13 @@ checkerboard of labels 1 and 2 with their own colours), ours at the defaults aga
 VTK's ray caster at 0.05 voxel with the label opacities corrected for its step (see
 TestVTKMaskPorts.py), in post-classification, with nearest interpolation, shaded,
 cropped, clipped, with MaskBlendFactor 0.5, with label gradient opacities (label 1's
-alone; with a main one, shaded): each at least LIMIT dB, or where the mode's
-own agreement without the mask is below LIMIT + MASK_COST, within MASK_COST dB of it; MaskBlendFactor 0 renders the unmasked
-picture exactly; a label function changed remakes the tables (another picture), an
-unchanged frame remakes none; the mask removed releases the label tables; empty-space
-skipping by every label's opacity. (In bricks: TestMapperMaskBricks.py.)
+alone; with a main one, shaded), with a label without functions and a main gradient
+opacity (VTK: the main functions, no G; alone and at MaskBlendFactor 0.5): each at least
+LIMIT dB, or where the mode's own agreement without the mask is below LIMIT + MASK_COST,
+within MASK_COST dB of it; MaskBlendFactor 0 renders the unmasked picture exactly; a
+label function changed remakes the tables (another picture), an unchanged frame remakes
+none; the mask removed releases the label tables; empty-space skipping by every label's
+opacity. (In bricks: TestMapperMaskBricks.py.)
 """
 import sys
 
@@ -69,6 +71,41 @@ def label_gradient_opacity(main_too):
     return modify
 
 
+KEEP = []  # (what the modify hooks make, kept alive for the render)
+
+
+def unlisted_label(m, prop, value=3):
+    """A modify for render: a block of the mask set to label 3, which has no functions of
+    its own, and a main gradient opacity. VTK 9.1 draws label 3 with the main colour and
+    opacity but as a labelled voxel: without the main gradient opacity (its label G is a
+    row of ones); so does ours (vtkPreIntegrationLabelMap::GetOtherLayer). VTK's side
+    gets label 3 functions equal to the main ones, its opacity corrected for its step as
+    the other labels' (a label with functions and no gradient opacity: the same rule)."""
+    from vtk.util import numpy_support
+    mask = m.GetMaskInput()
+    if mask is not None:  # (the unmasked picture: the main gradient opacity alone)
+        nx, ny, nz = mask.GetDimensions()
+        values = numpy_support.vtk_to_numpy(mask.GetPointData().GetScalars()).copy()
+        values = values.reshape(nz, ny, nx)
+        values[nz // 4:3 * nz // 4, ny // 3:ny, nx // 5:3 * nx // 5] = value
+        out = vtk.vtkImageData()
+        out.CopyStructure(mask)
+        out.GetPointData().SetScalars(numpy_support.numpy_to_vtk(values.ravel(), deep=1))
+        m.SetMaskInput(out)
+        KEEP.append(out)
+    main = vtk.vtkPiecewiseFunction()
+    main.AddPoint(0.0, 0.2)
+    main.AddPoint(30.0, 1.0)
+    prop.SetGradientOpacity(main)
+    KEEP.append(main)
+    if not isinstance(m, Mapper):
+        opacity = P.corrected(prop.GetScalarOpacity(), m.GetSampleDistance(),
+                              prop.GetScalarOpacityUnitDistance())
+        prop.SetLabelColor(3, prop.GetRGBTransferFunction())
+        prop.SetLabelScalarOpacity(3, opacity)
+        KEEP.append(opacity)
+
+
 def main():
     failures = []
 
@@ -94,7 +131,12 @@ def main():
              ("label and main gradient opacity, shaded", dict(Shade=1),
               label_gradient_opacity(True)),
              ("label gradient opacity, MaskBlendFactor 0.5", dict(MaskBlendFactor=0.5),
-              label_gradient_opacity(True)))
+              label_gradient_opacity(True)),
+             # A mask value without functions, with a main gradient opacity (VTK 9.1: the
+             # main functions, no G), alone and at MaskBlendFactor 0.5.
+             ("an unlisted label, a main gradient opacity", {}, unlisted_label),
+             ("an unlisted label, a main gradient opacity, MaskBlendFactor 0.5",
+              dict(MaskBlendFactor=0.5), unlisted_label))
     for label, settings, *modify in modes:
         modify = modify[0] if modify else None
         ours, st = render(Mapper, settings, True, modify)
@@ -113,6 +155,19 @@ def main():
         check(p >= limit and changed > 2000 and not events.errors and m.GetGLErrorCount() == 0,
               "%s: %.2f dB vs VTK with the label map (%.2f without; limit %.1f), %d pixels "
               "differ from the unmasked picture" % (label, p, p0, limit, changed))
+
+    # The unlisted label is drawn without the main gradient opacity, as VTK draws it: ours
+    # is closer to VTK's picture of it than to VTK's picture with that block unlabelled (0,
+    # which takes the main G), and those two differ.
+    ours, _ = render(Mapper, {}, True, unlisted_label)
+    ref, _ = render(vtk.vtkGPUVolumeRayCastMapper, {}, True, unlisted_label)
+    zero, _ = render(vtk.vtkGPUVolumeRayCastMapper, {}, True,
+                     lambda m, prop: unlisted_label(m, prop, 0))
+    p, q = R.psnr(ours, ref), R.psnr(ours, zero)
+    check(p >= q + 3.0 and R.psnr(ref, zero) < 45.0,
+          "an unlisted label without the main G: %.2f dB from VTK's picture, %.2f from VTK's "
+          "with the block unlabelled (which is %.2f dB from the first)"
+          % (p, q, R.psnr(ref, zero)))
 
     # The label gradient opacity is applied, by both: without it each picture is another.
     for cls in (Mapper, vtk.vtkGPUVolumeRayCastMapper):
