@@ -158,13 +158,14 @@ def main():
 
     # The unlisted label is drawn without the main gradient opacity, as VTK draws it: ours
     # is closer to VTK's picture of it than to VTK's picture with that block unlabelled (0,
-    # which takes the main G), and those two differ.
+    # which takes the main G), and those two differ (VTK 9.1: 22.8 dB; 9.7: 47.9, its
+    # label's picture there nearer the main G's: ours 55.0 dB from it, 47.0 from the other).
     ours, _ = render(Mapper, {}, True, unlisted_label)
     ref, _ = render(vtk.vtkGPUVolumeRayCastMapper, {}, True, unlisted_label)
     zero, _ = render(vtk.vtkGPUVolumeRayCastMapper, {}, True,
                      lambda m, prop: unlisted_label(m, prop, 0))
     p, q = R.psnr(ours, ref), R.psnr(ours, zero)
-    check(p >= q + 3.0 and R.psnr(ref, zero) < 45.0,
+    check(p >= q + 3.0 and R.psnr(ref, zero) < 50.0,
           "an unlisted label without the main G: %.2f dB from VTK's picture, %.2f from VTK's "
           "with the block unlabelled (which is %.2f dB from the first)"
           % (p, q, R.psnr(ref, zero)))
