@@ -133,8 +133,10 @@ bool vtkPreIntegrationMask::UploadBox(vtkOpenGLRenderWindow* window, int i, std:
 {
   const Box& b = this->Boxes[i];
   const int nx = b[1] - b[0] + 1, ny = b[3] - b[2] + 1, nz = b[5] - b[4] + 1;
-  std::vector<unsigned char> box(static_cast<size_t>(this->BoxBytes(i)));
-  for (int z = 0; z < nz; ++z)
+  // The whole volume (one texture) is uploaded from the texels as they are.
+  const bool whole = nx == this->Size[0] && ny == this->Size[1] && nz == this->Size[2];
+  std::vector<unsigned char> box(whole ? 0 : static_cast<size_t>(this->BoxBytes(i)));
+  for (int z = 0; !whole && z < nz; ++z)
   {
     for (int y = 0; y < ny; ++y)
     {
@@ -163,7 +165,8 @@ bool vtkPreIntegrationMask::UploadBox(vtkOpenGLRenderWindow* window, int i, std:
   GLint alignment = 4;
   glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const bool ok = t->Create3DFromRaw(nx, ny, nz, 1, VTK_UNSIGNED_CHAR, box.data());
+  const bool ok = t->Create3DFromRaw(
+    nx, ny, nz, 1, VTK_UNSIGNED_CHAR, whole ? this->Texels.data() : box.data());
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
   if (!ok)
   {

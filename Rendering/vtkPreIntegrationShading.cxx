@@ -120,22 +120,26 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   }
   double spacing[3];
   info.Image->GetSpacing(spacing);
-  // Smooth labels: the occupancy gradient of the sample's label in the gradient texture's
-  // units for a scalar that is the data range R where the label is, 0 elsewhere (so the
-  // gradient opacity sees a boundary as a jump of R whatever the labels' values).
+  // The gradient texture's per-axis factors (vtkPreIntegrationGradientTexture) for the
+  // gradients the shader computes: h_k = n_k / (n_k - 1) and a / (2 s_k). Smooth labels:
+  // the occupancy gradient of the sample's label in those units for a scalar that is the
+  // data range R where the label is, 0 elsewhere (so the gradient opacity sees a boundary
+  // as a jump of R whatever the labels' values): 2 h_k a / s_k times the occupancy's.
   const double mean = (spacing[0] + spacing[1] + spacing[2]) / 3.0;
   for (int k = 0; k < 3; ++k)
   {
     const int d = info.TextureSize[k];
-    this->OccupancyScale[k] =
-      d > 1 ? static_cast<float>(2.0 * d / (d - 1.0) * mean / spacing[k]) : 0.0f;
+    this->NearestH[k] = d > 1 ? d / (d - 1.0) : 0.0;
+    this->NearestAxisScale[k] = d > 1 ? static_cast<float>(0.5 * mean / spacing[k]) : 0.0f;
+    this->OccupancyScale[k] = static_cast<float>(4.0 * this->NearestH[k]) *
+      this->NearestAxisScale[k];
   }
   if (this->Occupancy)
   {
     this->Gradient.ReleaseGraphicsResources(win);
     gradient = false;
   }
-  this->PrepareNearestRule(win, info, channels, n, spacing);
+  this->PrepareNearestRule(win, info, channels, n);
   gradient = gradient && !this->NearestRule;
   for (int k = 0; gradient && k < n; ++k)
   {
@@ -211,7 +215,7 @@ void vtkPreIntegrationShading::AllowNearestRule(const double* scales)
 //------------------------------------------------------------------------------
 void vtkPreIntegrationShading::PrepareNearestRule(vtkOpenGLRenderWindow* win,
   const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationShadingChannel* channels,
-  int n, const double spacing[3])
+  int n)
 {
   // VTK 9.1: g_k = (F(p + h_k) - F(p - h_k)) / 2 a / s_k of the nearest texels, over a
   // quarter of the channel's range (vtkPreIntegrationGradientTexture's units).
@@ -220,14 +224,7 @@ void vtkPreIntegrationShading::PrepareNearestRule(vtkOpenGLRenderWindow* win,
   {
     return;
   }
-  const double mean = (spacing[0] + spacing[1] + spacing[2]) / 3.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    const int d = info.TextureSize[k];
-    this->NearestH[k] = d > 1 ? d / (d - 1.0) : 0.0;
-    this->NearestAxisScale[k] = d > 1 ? static_cast<float>(0.5 * mean / spacing[k]) : 0.0f;
-  }
-  for (int k = 0; k < n; ++k)
+  for (int k = 0; k < n; ++k) // (NearestH, NearestAxisScale: Prepare's)
   {
     // Mixed: the k-th visible component is channel k; dependent: its component's channel.
     const int c = info.IsMixed() ? k : (info.Dependent > 0 ? channels[k].Component : 0);

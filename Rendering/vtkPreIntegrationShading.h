@@ -149,7 +149,7 @@ private:
     const vtkPreIntegrationShadingChannel* channels, std::string& error);
   // NearestRule and its uniforms for the frame (Prepare, after the channels are known).
   void PrepareNearestRule(vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info,
-    const vtkPreIntegrationShadingChannel* channels, int n, const double spacing[3]);
+    const vtkPreIntegrationShadingChannel* channels, int n);
   // TextureToEye and TextureToDataset for frame's texture coordinates (EyeToDataset set).
   void SetTextureFrame(const vtkPreIntegrationFrame& frame);
   // The renderer's lights in eye space (worldToEye: row-major 4x4).
@@ -183,7 +183,7 @@ private:
   std::vector<GradientOpacityRow> GradientOpacityRows; // (empty: no texture to reuse)
 
   bool Shade = false;
-  bool NearestGradient = false; // nearest interpolation: the gradient texture unfiltered
+  bool NearestGradient = false; // nearest interpolation (NearestRule, else textures unfiltered)
   bool Occupancy = false;       // smooth labels: the shader's occupancy gradient instead
   bool NearestAllowed = false;  // AllowNearestRule's
   bool NearestRule = false;     // nearest interpolation: VTK's differences in the shader

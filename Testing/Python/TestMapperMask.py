@@ -130,17 +130,22 @@ def main():
     return 1 if failures else 0
 
 
-def blend_modes(check):
-    """The intensity modes with a binary mask against VTK's in the same mode."""
+def wavelet_scene():
+    """The wavelet under its smooth function, its extent moved to start at 0 (the volume
+    where it was): it starts at -32, where VTK 9.1's ray caster misplaces a mask (a mask of
+    one half of the box had no effect in its picture; ours masks that half)."""
     scene = R.standard_scene("rt", "smooth", size=(128, 128), scalar_type="float32")
-    # The wavelet's extent starts at -32; VTK 9.1's ray caster misplaces a mask there (a
-    # mask of one half of the box had no effect in its picture; ours masks that half), so
-    # the extent is moved to start at 0, the volume where it was.
     moved = vtk.vtkImageTranslateExtent()
     moved.SetInputData(scene.image)
     moved.SetTranslation([-e for e in scene.image.GetExtent()[::2]])
     moved.Update()
     scene.image = moved.GetOutput()
+    return scene
+
+
+def blend_modes(check):
+    """The intensity modes with a binary mask against VTK's in the same mode."""
+    scene = wavelet_scene()
     mask = mask_image(scene.image)
     modes = (("maximum", vtk.vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND),
              ("minimum", vtk.vtkVolumeMapper.MINIMUM_INTENSITY_BLEND),

@@ -32,7 +32,7 @@ from preintegration import reference as R
 from preintegration import vtkPreIntegratedVolumeMapper as Mapper
 from TestMapperBricksStreaming import frames, same
 from TestMapperComponents import ours_with_events
-from TestMapperMask import mask_image
+from TestMapperMask import mask_image, wavelet_scene
 from TestMapperNearestLabels import green, label_property, label_volume
 from TestMapperSmoothLabels import sphere_image, sphere_property
 import TestMapperLabelMap as L
@@ -75,12 +75,7 @@ def binary(check):
     streaming(check, scene, mask)
     changes(check, scene, mask)
     # The intensity modes on TestMapperMask's wavelet (its extent moved to start at 0).
-    scene = R.standard_scene("rt", "smooth", size=(128, 128), scalar_type="float32")
-    moved = vtk.vtkImageTranslateExtent()
-    moved.SetInputData(scene.image)
-    moved.SetTranslation([-e for e in scene.image.GetExtent()[::2]])
-    moved.Update()
-    scene.image = moved.GetOutput()
+    scene = wavelet_scene()
     mask = mask_image(scene.image)
     for name in ("maximum", "average"):
         mode = getattr(vtk.vtkVolumeMapper, name.upper() + "_INTENSITY_BLEND")
