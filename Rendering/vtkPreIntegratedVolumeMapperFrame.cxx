@@ -308,31 +308,22 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateMask(
   {
     return true;
   }
-  // Masks on one scalar: binary in every mode but the isosurface (VTK 9.1 skips a masked
-  // sample in each: BinaryMaskImplementation's g_skip guards ShadingSingleInput), label
-  // maps in the composite mode (not yet: several channels, the other modes, where VTK's
-  // picture with a mask is not verified).
-  const int mode = self->BlendMode;
-  const bool intensity = mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
-    mode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ||
-    mode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND || mode == vtkVolumeMapper::ADDITIVE_BLEND;
-  const bool binaryMode = mode == vtkVolumeMapper::COMPOSITE_BLEND || intensity;
-  if (labels && intensity && !info.IsMultiChannel())
+  // Masks on one scalar: binary in every mode (VTK 9.1 skips a masked sample in each:
+  // BinaryMaskImplementation's g_skip guards ShadingSingleInput; the isosurface's hits are
+  // kept where the mask is set, docs/decisions.md), label maps in the composite mode.
+  // (SLICE_BLEND is rendered composite, with its warning.)
+  const bool composite = vtkPreIntegrationBlendModes::FromVTK(self->BlendMode) <= 0;
+  if (labels && !composite && !info.IsMultiChannel())
   {
-    // VTK 9.1 classifies a label map in its composite code only: in the intensity modes
-    // its picture is the one without the mask (TestMapperMask), and so is ours.
+    // VTK 9.1 classifies a label map in its composite code only (CompositeMaskImplementation
+    // sets a colour the other modes overwrite or never read): in the other modes its picture
+    // is the one without the mask (TestMapperMask), and so is ours.
     this->WarnOnce(self, "A label-map mask applies in the composite blend mode only (as in "
-                         "VTK 9.1): it is ignored in the maximum, minimum, average and additive "
-                         "modes.");
+                         "VTK 9.1): it is ignored in the maximum, minimum, average, additive "
+                         "and isosurface modes.");
     return true;
   }
   std::string why = info.IsMultiChannel() ? "masks on several components are not supported yet"
-    : labels && mode != vtkVolumeMapper::COMPOSITE_BLEND
-    ? "label-map masks are applied in the composite blend mode only (not in the isosurface "
-      "mode)"
-    : !labels && !binaryMode
-    ? "binary masks are applied in the composite, maximum, minimum, average and additive "
-      "blend modes only (not yet in the isosurface mode)"
     : labels && self->SmoothLabels ? "label-map masks with SmoothLabelsOn are not supported yet"
     : "";
   if (why.empty() && labels)

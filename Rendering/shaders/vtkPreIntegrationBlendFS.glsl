@@ -94,7 +94,8 @@ vec4 blendSlab(float sF, float sB, float len, vec3 tc0, vec3 tc1, vec3 headlight
   // order the ray meets them (ascending values when the scalar rises). With SHADE the
   // colour is lit as VTK 9.1's isosurface mode (its composite lighting, clamped to [0, 1])
   // with the gradient at the hit, exact on the linear slab: tc0 + (v - sF) / (sB - sF) of
-  // the way to tc1. With GRADIENT_OPACITY the hit's opacity is times G at the hit.
+  // the way to tc1. With GRADIENT_OPACITY the hit's opacity is times G at the hit. With
+  // MASK (binary) only the hits where the mask is set (nearest) are drawn.
   vec4 acc = vec4(0.0);
 #if NUMBER_OF_ISO_VALUES > 0
   for (int i = 0; i < NUMBER_OF_ISO_VALUES; ++i)
@@ -102,9 +103,16 @@ vec4 blendSlab(float sF, float sB, float len, vec3 tc0, vec3 tc1, vec3 headlight
     float v = isoValues[sB >= sF ? i : NUMBER_OF_ISO_VALUES - 1 - i];
     if ((sF < v) != (sB < v))
     {
+      vec3 hit = mix(tc0, tc1, (v - sF) / (sB - sF));
+#ifdef MASK
+      if (maskAt(hit) < 0.5)
+      {
+        continue; // a hit where the binary mask is 0 is not drawn (VTK skips the sample)
+      }
+#endif
       vec4 c = texture(blendTex, vec2(blendCoord(v), 0.25));
 #if defined(SHADE) || defined(GRADIENT_OPACITY)
-      Lit l = shadeAt(mix(tc0, tc1, (v - sF) / (sB - sF)), headlight);
+      Lit l = shadeAt(hit, headlight);
 #endif
 #ifdef SHADE
       c.rgb = clamp(l.M * c.rgb + l.S, 0.0, 1.0);

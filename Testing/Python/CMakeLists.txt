@@ -172,6 +172,8 @@ preint_add_python_test(ChannelsExample TestChannelsExample.py)
 # Binary masks (issue 17 item 4): against VTK's ray caster with the same mask.
 preint_add_python_test(MapperMask TestMapperMask.py)
 preint_add_python_test(MapperMaskBricks TestMapperMaskBricks.py)
+# A binary mask in the isosurface mode: against VTK clipped at the mask's face.
+preint_add_python_test(MapperMaskIsoSurface TestMapperMaskIsoSurface.py)
 # Label-map masks in every mode, against VTK's ray caster; MaskBlendFactor; the caches.
 preint_add_python_test(MapperLabelMap TestMapperLabelMap.py)
 # VTK 9.1's mask tests (label maps, MaskBlendFactor, MIP with a binary mask) with our

@@ -11,10 +11,10 @@ additive intensity modes with the mask (pre-integrated and post-classification, 
 wavelet under its smooth function, whose every sample is in the range: VTK skips a masked
 sample in every mode), each against VTK in that mode within MASK_COST of the unmasked
 pair and changed by the mask; and what is refused with an error and a black picture: a
-mask of another size, a label-map or a binary mask with the isosurface mode, a mask on
-RGBA data (masks in bricks: TestMapperMaskBricks.py). A label-map mask in the four intensity modes is
-ignored with a warning, as VTK 9.1 ignores it (its picture there is the unmasked one,
-checked).
+mask of another size, a mask on RGBA data (masks in bricks: TestMapperMaskBricks.py; in
+the isosurface mode: TestMapperMaskIsoSurface.py). A label-map mask in the four intensity
+modes is ignored with a warning, as VTK 9.1 ignores it (its picture there is the unmasked
+one, checked).
 """
 import sys
 
@@ -186,11 +186,11 @@ def blend_modes(check):
             check(p >= limit and changed > 300 and not ev.errors and m.GetGLErrorCount() == 0,
                   "%s, %s intensity: %.2f dB vs VTK with the mask (%.2f without; limit %.1f), "
                   "%d pixels changed by the mask%s" % (label, name, p, p0, limit, changed, extra))
-        label_maps_ignored(check, scene, mask, name, mode, plain_ref)
+        label_maps_ignored(check, scene, mask, name + " intensity", mode, plain_ref)
 
 
 def label_maps_ignored(check, scene, mask, name, mode, plain_ref):
-    """A label-map mask in an intensity mode: VTK 9.1 draws the unmasked picture (its label
+    """A label-map mask in a mode other than composite: VTK 9.1 draws the unmasked picture (its label
     map is classified in the composite code only), and so do we, with one warning."""
     prop = scene.volume.GetProperty()
     ctf = vtk.vtkColorTransferFunction()
@@ -215,7 +215,7 @@ def label_maps_ignored(check, scene, mask, name, mode, plain_ref):
     m, ev = made[0]
     check(np.array_equal(ref, plain_ref) and np.array_equal(img, plain) and not ev.errors and
           len(ev.warnings) == 1 and "composite blend mode only" in ev.warnings[0],
-          "a label map in the %s intensity mode: VTK's picture that without the mask (%s), "
+          "a label map in the %s mode: VTK's picture that without the mask (%s), "
           "ours too (%s), with a warning (%d)" % (name, np.array_equal(ref, plain_ref),
                                                  np.array_equal(img, plain), len(ev.warnings)))
 
@@ -254,12 +254,6 @@ def refusals(check, scene, mask):
     dependent.DeepCopy(scene.property)
     dependent.IndependentComponentsOff()
     cases = [("a mask of another size", scene.image, scene.property, small, {}, "not the volume's"),
-             ("a label-map mask with the isosurface mode", scene.image, scene.property, mask,
-              dict(MaskType=Mapper.LabelMapMaskType,
-                   BlendMode=vtk.vtkVolumeMapper.ISOSURFACE_BLEND), "composite blend"),
-             ("a binary mask with the isosurface mode", scene.image, scene.property, mask,
-              dict(BlendMode=vtk.vtkVolumeMapper.ISOSURFACE_BLEND),
-              "not yet in the isosurface mode"),
              ("a mask on RGBA", rgba, dependent, mask, {}, "several components")]
     for label, image, prop, m_in, settings, message in cases:
         with_image(scene, image, prop)
