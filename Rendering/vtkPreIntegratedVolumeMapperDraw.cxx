@@ -707,6 +707,27 @@ const double* vtkPreIntegratedVolumeMapper::vtkInternals::BlendRange()
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The isosurface mode's iso-values as the shader's scalar (v scale + bias), sorted (VTK's
+// ray caster sorts them too); none in the other modes.
+void SetIsoValues(const vtkPreIntegrationInputInfo& info, double scale, double bias,
+  vtkPreIntegrationSlabPasses::Parameters& p)
+{
+  p.IsoValues.clear();
+  if (info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface)
+  {
+    vtkContourValues* values = info.Property->GetIsoSurfaceValues();
+    for (int i = 0; i < std::min(values->GetNumberOfContours(), MaximumIsoValues); ++i)
+    {
+      p.IsoValues.push_back(static_cast<float>(values->GetValue(i) * scale + bias));
+    }
+    std::sort(p.IsoValues.begin(), p.IsoValues.end());
+  }
+}
+}
+
+//------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
   vtkPreIntegratedVolumeMapper* self, const vtkPreIntegrationInputInfo& info,
   const vtkPreIntegrationFrame& frame, vtkPreIntegrationSlabPasses::Parameters& p)
@@ -728,6 +749,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
     std::copy(c.Factor, c.Factor + 4, p.ComponentFactor);
     std::copy(c.AverageLow, c.AverageLow + 4, p.AverageLow);
     std::copy(c.AverageHigh, c.AverageHigh + 4, p.AverageHigh);
+    SetIsoValues(info, c.IsoScale, c.IsoBias, p);
     return;
   }
   const double* avg = self->AverageIPScalarRange;
@@ -736,15 +758,5 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::SetBlendParameters(
   // VTK's additive mode scales the opacity by sample distance / unit distance per sample.
   const double unit = info.Property->GetScalarOpacityUnitDistance(0);
   p.AdditiveScale = static_cast<float>(unit > 0.0 ? frame.Distance / unit : frame.Distance);
-  // The iso-values, normalized and sorted (VTK's ray caster sorts them too).
-  p.IsoValues.clear();
-  if (info.BlendMode == vtkPreIntegrationBlendModes::IsoSurface)
-  {
-    vtkContourValues* values = info.Property->GetIsoSurfaceValues();
-    for (int i = 0; i < std::min(values->GetNumberOfContours(), MaximumIsoValues); ++i)
-    {
-      p.IsoValues.push_back(static_cast<float>((values->GetValue(i) - r[0]) / width));
-    }
-    std::sort(p.IsoValues.begin(), p.IsoValues.end());
-  }
+  SetIsoValues(info, 1.0 / width, -r[0] / width, p);
 }

@@ -48,8 +48,7 @@ bool CanBlendComponents(
   const int mode = vtkPreIntegrationBlendModes::FromVTK(self->GetBlendMode());
   if (info.Dependent > 0)
   {
-    why = "dependent components are not rendered in the isosurface blend mode yet";
-    return mode != vtkPreIntegrationBlendModes::IsoSurface; // (the others: LA and RGBA)
+    return true; // LA and RGBA in every mode (vtkPreIntegrationBlendDependentFS.glsl)
   }
   double ranges[4][2];
   const double* r[4];

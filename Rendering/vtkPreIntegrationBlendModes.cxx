@@ -213,6 +213,8 @@ bool vtkPreIntegrationBlendModes::UpdateDependent(vtkOpenGLRenderWindow* window,
   ChannelCoordinates(redRange, red, unusedScale, unusedBias);
   c.AverageLow[0] = static_cast<float>((averageRange[0] - red[0]) / (red[1] - red[0]));
   c.AverageHigh[0] = static_cast<float>((averageRange[1] - red[0]) / (red[1] - red[0]));
+  c.IsoScale = 1.0 / (red[1] - red[0]);
+  c.IsoBias = -red[0] / (red[1] - red[0]);
   const double unit = prop->GetScalarOpacityUnitDistance(components - 1);
   c.Factor[0] =
     static_cast<float>(mode == Additive ? (unit > 0.0 ? distance / unit : distance) : 1.0);

@@ -133,6 +133,8 @@ public:
     float AverageLow[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; // AverageIPScalarRange as s_k
     float AverageHigh[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
     float Weights[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; // w_k
+    double IsoScale = 1.0; // dependent: an iso-value v as the red channel's v s + b (VTK 9.1)
+    double IsoBias = 0.0;
   };
   /**
    * Several channels: channel k is component components[k] (its slot's functions, unit

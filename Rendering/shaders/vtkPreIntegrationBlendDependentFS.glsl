@@ -19,6 +19,13 @@
 // colour of component 0 (blendTex row 2). VTK 9.1's maximum and minimum of LA compare
 // the texture's fourth channel, which RG has not (each ray keeps its first sample: a
 // defect, docs/decisions.md); ours select by component 1 as RGBA's by its alpha.
+//   5: the isosurface of the red channel (LA: component 0; VTK 9.1 crosses scalar[0] with
+//      the iso-values normalized over component 0's range, as the average range above):
+//      a hit where the slab's red crosses an iso-value, at the exact point of the linear
+//      slab; its colour and uncorrected opacity those of the sample there (colorOf, slot
+//      0's function of its alpha). VTK 9.1 classifies vec4(iso-value) instead, so its RGBA
+//      surfaces are grey and take the alpha's function at the red iso-value: a defect,
+//      docs/decisions.md. Lit (SHADE) and weighted by G (GRADIENT_OPACITY) at the hit.
 // Knows nothing of how the slab was found, of the box or of clipping.
 uniform sampler2D blendTex;   // N x 2 (LA: N x 4; vtkPreIntegrationBlendModes)
 uniform float blendTexSize;   // N
@@ -116,3 +123,40 @@ vec4 blendCombine(vec4 front, vec4 back)
 {
   return back.a > front.a ? back : front;
 }
+
+#if BLEND_MODE == 5
+#if NUMBER_OF_ISO_VALUES > 0
+uniform float isoValues[NUMBER_OF_ISO_VALUES]; // as red texel values, ascending
+#endif
+
+// The hits between vF at tc0 and vB at tc1 (linear between them), composited front to
+// back in the order the ray meets them. headlight: the shaded hits' (headlightDirection).
+vec4 blendIsoChannels(vec4 vF, vec4 vB, vec3 tc0, vec3 tc1, vec3 headlight)
+{
+  vec4 acc = vec4(0.0);
+#if NUMBER_OF_ISO_VALUES > 0
+  for (int i = 0; i < NUMBER_OF_ISO_VALUES; ++i)
+  {
+    float v = isoValues[vB.r >= vF.r ? i : NUMBER_OF_ISO_VALUES - 1 - i];
+    if ((vF.r < v) != (vB.r < v))
+    {
+      float t = (v - vF.r) / (vB.r - vF.r);
+      vec4 hit = mix(vF, vB, t);
+      vec4 c = vec4(colorOf(hit), texture(blendTex, vec2(blendCoord(hit.a), 1.5 / blendRows)).a);
+#if defined(SHADE) || defined(GRADIENT_OPACITY)
+      Lit l = shadeAt(mix(tc0, tc1, t), headlight);
+#endif
+#ifdef SHADE
+      c.rgb = l.M * c.rgb + l.S;
+#endif
+#ifdef GRADIENT_OPACITY
+      c.a *= l.G;
+#endif
+      c.rgb = clamp(c.rgb, 0.0, 1.0); // (VTK clamps the lit colour)
+      acc += (1.0 - acc.a) * vec4(c.rgb * c.a, c.a);
+    }
+  }
+#endif
+  return acc;
+}
+#endif

@@ -168,6 +168,8 @@ foreach (_port IN ITEMS FourComponentsMIP FourComponentsMinIP FourComponentsAver
   preint_add_python_test(VTKComponentPorts-${_port} TestVTKComponentPorts.py ${_port})
 endforeach ()
 preint_add_python_test(MapperComponentsShaded TestMapperComponentsShaded.py)
+# The isosurface of dependent LA and RGBA: against VTK and an analytic picture.
+preint_add_python_test(MapperDependentIsoSurface TestMapperDependentIsoSurface.py)
 preint_add_python_test(ChannelsExample TestChannelsExample.py)
 # Binary masks (issue 17 item 4): against VTK's ray caster with the same mask.
 preint_add_python_test(MapperMask TestMapperMask.py)

@@ -14,8 +14,7 @@ post-classification mode:
 - RGBA unsigned char (alpha 20..200), float (alpha 0.1..0.7) and double (normalised);
 - RGBA with sharp opacity spikes: ours against VTK at its own sampling too (d = 0.5).
 Then empty-space skipping on the opacity's channel (the raw alpha's mapping included: the
-same picture as without), what is not done yet: a blend mode other than composite (an error);
-shading lights the slabs (no warning, another picture: against VTK in
+same picture as without); shading lights the slabs (no warning, another picture: against VTK in
 TestMapperComponentsShaded.py), and the caches (LA: a change of the colour function remakes the colour
 table only).
 """
@@ -133,12 +132,7 @@ def main():
         check(skipped > 0.2 and p >= 70.0, "%s: empty-space skipping on the opacity channel: "
               "%.0f %% skipped, %.2f dB against it off (>= 70)" % (label, 100.0 * skipped, p))
 
-    # (The other blend modes: TestVTKComponentPorts.py; the isosurface not yet.)
-    made = []
-    img, _ = R.render_with(ours(made, BlendMode=vtk.vtkVolumeMapper.ISOSURFACE_BLEND), la_scene())
-    m, ev = made[0]
-    check(len(ev.errors) == 1 and "isosurface blend mode" in ev.errors[0] and lit(img) == 0,
-          "the isosurface with dependent LA components: an error, black")
+    # (The other blend modes: TestVTKComponentPorts.py, TestMapperDependentIsoSurface.py.)
     scene = rgba_scene("float")
     unlit, _ = R.render_with(ours([]), scene)
     scene.property.ShadeOn()

@@ -439,12 +439,9 @@ def errors(check, save):
     with_image(scene, image, prop)
     prop.GetIsoSurfaceValues().SetValue(0, 100.0)
     rgba = dependent_scene(scene, 4)
-    la = dependent_scene(scene, 2)
     for label, sc, mode, settings, text in (
             ("average of 4 over a partial range", scene, V.AVERAGE_INTENSITY_BLEND,
-             {"AverageIPScalarRange": (60.0, 200.0)}, "AverageIPScalarRange must contain"),
-            ("dependent RGBA, isosurface", rgba, V.ISOSURFACE_BLEND, {}, "isosurface blend mode"),
-            ("dependent LA, isosurface", la, V.ISOSURFACE_BLEND, {}, "isosurface blend mode")):
+             {"AverageIPScalarRange": (60.0, 200.0)}, "AverageIPScalarRange must contain"),):
         made = []
         img, _ = R.render_with(ours(made, mode, **settings), sc)
         m, ev = made[0]
