@@ -171,7 +171,8 @@ public:
   /// Smooth label boundaries for a label volume rendered directly (default off): at each
   /// sample the label of the largest trilinear weight of the 8 voxels around it, lit
   /// (ShadeOn, a gradient opacity) by that label's occupancy gradient (docs/mapper.md
-  /// "Label volumes").
+  /// "Label volumes"). With a label-map mask, the mask's labels are picked so, and the
+  /// input's scalars interpolated as the property says (docs/mapper.md "Masks").
   vtkSetMacro(SmoothLabels, vtkTypeBool);
   /// Whether label boundaries are smooth (default off).
   vtkGetMacro(SmoothLabels, vtkTypeBool);

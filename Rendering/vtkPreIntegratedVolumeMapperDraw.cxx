@@ -289,6 +289,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawSlabs(vtkPreIntegratedVolum
   // Nearest interpolation: the scalar along a ray is piecewise constant (the slabs are
   // looked up as two homogeneous halves, never through the values between).
   p.Nearest = p.SmoothLabels = info.SmoothLabels; // (labels: piecewise constant too)
+  p.SmoothMask = info.SmoothMask;
   p.Nearest = p.Nearest || info.Property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   std::copy(info.TextureSize, info.TextureSize + 3, p.VolumeSize);
   p.Accumulation = &this->Accumulation;

@@ -145,7 +145,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateInput(vtkPreIntegratedV
                                   "are one component (SmoothLabelsOff, or SetVectorMode).");
     return false;
   }
-  info.SmoothLabels = self->SmoothLabels != 0;
+  info.SmoothLabels = self->SmoothLabels && !info.LabelMap;
+  info.SmoothMask = self->SmoothLabels && info.LabelMap;
   vtkPiecewiseFunction* opacity = info.Property->GetScalarOpacity(0);
   if (!opacity || opacity->GetSize() == 0)
   {
@@ -323,7 +324,6 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::ValidateMask(
     return true;
   }
   std::string why = info.IsMultiChannel() ? "masks on several components are not supported yet"
-    : labels && self->SmoothLabels ? "label-map masks with SmoothLabelsOn are not supported yet"
     : "";
   if (why.empty() && labels)
   {

@@ -45,8 +45,11 @@ struct vtkPreIntegrationInputInfo
   bool LabelMap = false;
   // The label map's labels have gradient opacities (vtkPreIntegrationLabelMap).
   bool LabelGradientOpacity = false;
-  // Smooth label boundaries (vtkPreIntegratedVolumeMapper::SmoothLabels), validated.
+  // Smooth label boundaries (vtkPreIntegratedVolumeMapper::SmoothLabels), validated: of
+  // the input's labels (SmoothLabels), or with a label map of the mask's (SmoothMask; the
+  // input's scalars then as its interpolation says).
   bool SmoothLabels = false;
+  bool SmoothMask = false;
 };
 
 // A vtkMatrix4x4 held by value: copying the frame copies the matrix (a brick's frame is

@@ -236,6 +236,7 @@ bool vtkPreIntegrationSlabPasses::DrawPass(vtkObject* owner, vtkOpenGLRenderWind
   variant.LabelMap = p.LabelTables != nullptr;
   variant.LabelGradientOpacity = p.LabelTables && p.LabelGradientOpacity;
   variant.SmoothLabels = p.SmoothLabels;
+  variant.SmoothMask = p.SmoothMask && variant.LabelMap;
   variant.EarlyTests = tested;
   variant.BlendMode = p.BlendMode;
   variant.IsoValues = static_cast<int>(p.IsoValues.size());

@@ -94,6 +94,7 @@ public:
     int SamplesPerSlab = 1;
     bool Nearest = false; // nearest interpolation (piecewise-constant slabs)
     bool SmoothLabels = false; // the label of the largest trilinear weight (volumeSize)
+    bool SmoothMask = false;   // the same of a label map's layers
     int VolumeSize[3] = { 1, 1, 1 };
     // Independent components mixed (vtkPreIntegrationComponents): how many (1: none),
     // the tables of the second to fourth (active), the channels' table coordinates and

@@ -71,6 +71,10 @@ std::string vtkPreIntegrationSlabShaders::WithDefines(
   {
     defs << "#define MULTI_VOLUME " << v.Volumes << "\n";
   }
+  if (v.SmoothMask)
+  {
+    defs << "#define SMOOTH_MASK\n";
+  }
   if (v.SmoothLabels)
   {
     defs << "#define SMOOTH_LABELS\n";

@@ -47,6 +47,7 @@ public:
     bool LabelMap = false;   // LABEL_MAP (with MASK): maskTex holds label-table layers
     bool LabelGradientOpacity = false; // LABEL_GRADIENT_OPACITY: the layers' G (lit)
     bool SmoothLabels = false; // SMOOTH_LABELS: scalarAt picks the label (volumeSize)
+    bool SmoothMask = false;   // SMOOTH_MASK (with LABEL_MAP): labelAt picks the layer
     bool EarlyTests = false; // slice pass with the empty-space bounds or termination
     int BlendMode = 0;       // vtkPreIntegrationBlendModes::Mode (0: composite)
     int IsoValues = 0;       // isosurface mode: the number of iso-values

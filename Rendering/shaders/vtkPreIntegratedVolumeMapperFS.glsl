@@ -52,6 +52,46 @@ uniform sampler2D tableTex;    // N x N (front, back) or N x 1: mean colour, -lo
 #ifdef OPAQUE_DEPTH
 uniform sampler2D depthTex;    // the opaque geometry's window depth in the viewport
 #endif
+#if defined(SMOOTH_LABELS) || defined(SMOOTH_MASK)
+// The label with the largest trilinear weight among tex's 8 texels (size per axis) around tc: always a
+// label that is there, and the boundary between two where their weights are equal (a
+// smooth surface, not nearest interpolation's staircase). Texel values (times scale and
+// rounded, where scale > 0) are compared exactly (texelFetch, no filtering).
+float smoothPick(sampler3D tex, vec3 size, vec3 tc, float scale)
+{
+  vec3 p = tc * size - 0.5;
+  vec3 b = floor(p);
+  vec3 f = p - b;
+  ivec3 hi = ivec3(size) - 1;
+  float label[8];
+  float weight[8];
+  for (int k = 0; k < 8; ++k)
+  {
+    ivec3 o = ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+    float v = texelFetch(tex, clamp(ivec3(b) + o, ivec3(0), hi), 0).r;
+    label[k] = scale > 0.0 ? floor(v * scale + 0.5) : v;
+    vec3 w = mix(1.0 - f, f, vec3(o));
+    weight[k] = w.x * w.y * w.z;
+  }
+  float best = label[0];
+  float bestWeight = -1.0;
+  for (int a = 0; a < 8; ++a)
+  {
+    float sum = 0.0;
+    for (int c = 0; c < 8; ++c)
+    {
+      sum += label[c] == label[a] ? weight[c] : 0.0;
+    }
+    if (sum > bestWeight)
+    {
+      bestWeight = sum;
+      best = label[a];
+    }
+  }
+  return best;
+}
+#endif
+
 #ifdef MASK
 uniform sampler3D maskTex;     // a binary mask: 1 where set (nearest filtering)
 #ifdef LABEL_MAP
@@ -68,7 +108,11 @@ float labelLayers()
 }
 float labelAt(vec3 tc)         // (the mask holds layer / 255)
 {
+#ifdef SMOOTH_MASK
+  return smoothPick(maskTex, vec3(textureSize(maskTex, 0)), tc, 255.0); // (SmoothLabelsOn: the layer of the largest weight)
+#else
   return floor(texture(maskTex, tc).r * 255.0 + 0.5);
+#endif
 }
 #define TABLE(uv) texture(labelTableTex, vec2((uv).x, ((uv).y + tableLayer) / labelLayers()))
 // The fraction of the way from tc0 (label l0) to tc1 where the label first changes: the
@@ -77,6 +121,25 @@ float labelAt(vec3 tc)         // (the mask holds layer / 255)
 // part after it.
 float labelChange(vec3 tc0, vec3 tc1, float l0)
 {
+#ifdef SMOOTH_MASK
+  // Smooth labels change between texel faces: three bisection steps (an eighth of the
+  // part, at most a sixteenth of a voxel off at two samples per voxel).
+  float lo = 0.0;
+  float hi = 1.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    float m = 0.5 * (lo + hi);
+    if (labelAt(mix(tc0, tc1, m)) == l0)
+    {
+      lo = m;
+    }
+    else
+    {
+      hi = m;
+    }
+  }
+  return 0.5 * (lo + hi);
+#endif
   vec3 size = vec3(textureSize(maskTex, 0));
   vec3 p0 = tc0 * size;
   vec3 d = (tc1 - tc0) * size;
@@ -155,41 +218,10 @@ uniform vec4 clipPlanes[NUMBER_OF_CLIP_PLANES]; // texture coordinates, kept whe
 #ifdef SMOOTH_LABELS
 uniform vec3 volumeSize;       // texels per axis (SMOOTH_LABELS)
 
-// The label with the largest trilinear weight among the 8 texels around tc: always a
-// label that is there, and the boundary between two where their weights are equal (a
-// smooth surface, not nearest interpolation's staircase). Texel values are compared
-// exactly (texelFetch, no filtering).
+// The input's label at tc (smoothPick of its texel values).
 float smoothLabel(vec3 tc)
 {
-  vec3 p = tc * volumeSize - 0.5;
-  vec3 b = floor(p);
-  vec3 f = p - b;
-  ivec3 hi = ivec3(volumeSize) - 1;
-  float label[8];
-  float weight[8];
-  for (int k = 0; k < 8; ++k)
-  {
-    ivec3 o = ivec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
-    label[k] = texelFetch(volumeTex, clamp(ivec3(b) + o, ivec3(0), hi), 0).r;
-    vec3 w = mix(1.0 - f, f, vec3(o));
-    weight[k] = w.x * w.y * w.z;
-  }
-  float best = label[0];
-  float bestWeight = -1.0;
-  for (int a = 0; a < 8; ++a)
-  {
-    float sum = 0.0;
-    for (int c = 0; c < 8; ++c)
-    {
-      sum += label[c] == label[a] ? weight[c] : 0.0;
-    }
-    if (sum > bestWeight)
-    {
-      bestWeight = sum;
-      best = label[a];
-    }
-  }
-  return best;
+  return smoothPick(volumeTex, volumeSize, tc, 0.0);
 }
 
 #if defined(SHADE) || defined(GRADIENT_OPACITY)

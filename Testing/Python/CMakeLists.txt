@@ -178,6 +178,8 @@ preint_add_python_test(MapperMaskBricks TestMapperMaskBricks.py)
 preint_add_python_test(MapperMaskIsoSurface TestMapperMaskIsoSurface.py)
 # Label-map masks in every mode, against VTK's ray caster; MaskBlendFactor; the caches.
 preint_add_python_test(MapperLabelMap TestMapperLabelMap.py)
+# Label-map masks with SmoothLabelsOn: against the float64 reference of the level 1/2.
+preint_add_python_test(MapperLabelMapSmooth TestMapperLabelMapSmooth.py)
 # VTK 9.1's mask tests (label maps, MaskBlendFactor, MIP with a binary mask) with our
 # mapper, against VTK's ray caster; the bad inputs refused.
 foreach (_port IN ITEMS composite-mask composite-mask-blend mip-binary-mask label-map
