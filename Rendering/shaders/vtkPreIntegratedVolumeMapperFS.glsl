@@ -285,6 +285,42 @@ float scalarAt(vec3 tc)
 #endif
 }
 
+#if defined(NEAREST) && defined(PREINTEGRATED)
+// Nearest interpolation: a (sub-)slab is its front value up to where the ray leaves the
+// front texel and its back value after (NEAREST_SPLIT sets nearestFront, the front part,
+// before each one). One face crossed (the common case: a (sub-)slab is at most a voxel
+// long) is exact; two or three (near a texel's edge or corner) split midway between the
+// first and the last. Smooth labels change elsewhere than on faces: halves.
+float nearestFront = 0.5;
+void setNearestSplit(vec3 tc0, vec3 tc1)
+{
+#ifdef SMOOTH_LABELS
+  nearestFront = 0.5;
+#else
+  vec3 size = vec3(textureSize(volumeTex, 0));
+  vec3 p0 = tc0 * size;
+  vec3 d = (tc1 - tc0) * size;
+  vec3 i0 = floor(p0);
+  vec3 i1 = floor(p0 + d);
+  float first = 2.0;
+  float last = -1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (i0[k] != i1[k])
+    {
+      float t = clamp((i0[k] + (d[k] > 0.0 ? 1.0 : 0.0) - p0[k]) / d[k], 0.0, 1.0);
+      first = min(first, t);
+      last = max(last, t);
+    }
+  }
+  nearestFront = first > 1.5 ? 0.5 : 0.5 * (first + last);
+#endif
+}
+#define NEAREST_SPLIT(tc0, tc1) setNearestSplit(tc0, tc1)
+#else
+#define NEAREST_SPLIT(tc0, tc1)
+#endif
+
 
 in vec3 tcFront;
 #ifdef SLICE_PASS

@@ -35,11 +35,11 @@ vec4 componentsAt(vec3 tc)
 vec4 componentSlab(sampler2D table, float u0, float u1, float len)
 {
 #if defined(PREINTEGRATED) && defined(NEAREST)
-  // Nearest interpolation: two homogeneous halves (as lookupSlab for one scalar).
+  // Nearest interpolation: two homogeneous parts (as lookupSlab for one scalar).
   vec4 t0 = texture(table, vec2(u0, u0));
   vec4 t1 = texture(table, vec2(u1, u1));
-  float a0 = 1.0 - exp2(-0.5 * len * t0.a);
-  float a1 = 1.0 - exp2(-0.5 * len * t1.a);
+  float a0 = 1.0 - exp2(-nearestFront * len * t0.a);
+  float a1 = 1.0 - exp2(-(1.0 - nearestFront) * len * t1.a);
   return vec4(t0.rgb * a0, a0) + (1.0 - a0) * vec4(t1.rgb * a1, a1);
 #else
 #ifdef PREINTEGRATED
@@ -92,11 +92,13 @@ vec4 classifyComponents(vec3 tcF, vec3 tcB, float len)
   for (int i = 1; i <= SAMPLES_PER_SLAB; ++i)
   {
     vec4 uNext = componentsAt(tcF + float(i) * subStep);
+    NEAREST_SPLIT(tcF + float(i - 1) * subStep, tcF + float(i) * subStep);
     acc += (1.0 - acc.a) * mixComponents(uPrev, uNext, len);
     uPrev = uNext;
   }
   return acc;
 #else
+  NEAREST_SPLIT(tcF, tcB);
   return mixComponents(uPrev, componentsAt(tcB), len);
 #endif
 }

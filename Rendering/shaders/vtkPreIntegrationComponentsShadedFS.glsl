@@ -71,11 +71,11 @@ void shadeComponents(vec3 tc, vec3 L, out Lit l[COMPONENTS])
 vec4 componentSlabShaded(sampler2D table, float u0, float u1, float len, float w2, Lit f, Lit b)
 {
 #if defined(PREINTEGRATED) && defined(NEAREST)
-  // Two homogeneous halves, each lit at its end (as classifySlabShaded).
+  // Two homogeneous parts, each lit at its end (as classifySlabShaded).
   vec4 t0 = texture(table, vec2(u0, u0));
   vec4 t1 = texture(table, vec2(u1, u1));
-  float a0 = 1.0 - exp2(-0.5 * len * f.G * t0.a);
-  float a1 = 1.0 - exp2(-0.5 * len * b.G * t1.a);
+  float a0 = 1.0 - exp2(-nearestFront * len * f.G * t0.a);
+  float a1 = 1.0 - exp2(-(1.0 - nearestFront) * len * b.G * t1.a);
   vec3 K0 = (f.M * t0.rgb + f.S) * a0;
   vec3 K1 = (b.M * t1.rgb + b.S) * a1;
   return vec4(clamp(K0, 0.0, w2 * a0), a0) + (1.0 - a0) * vec4(clamp(K1, 0.0, w2 * a1), a1);
@@ -139,6 +139,7 @@ vec4 classifyComponentsShaded(vec3 tcF, vec3 tcB, float len, vec3 L)
     vec4 uNext = componentsAt(tcNext);
     Lit lNext[COMPONENTS];
     shadeComponents(tcNext, L, lNext);
+    NEAREST_SPLIT(tcNext - subStep, tcNext);
     acc += (1.0 - acc.a) * mixComponentsShaded(uPrev, uNext, len, lPrev, lNext);
     uPrev = uNext;
     lPrev = lNext;
@@ -147,6 +148,7 @@ vec4 classifyComponentsShaded(vec3 tcF, vec3 tcB, float len, vec3 L)
 #else
   Lit lNext[COMPONENTS];
   shadeComponents(tcB, L, lNext);
+  NEAREST_SPLIT(tcF, tcB);
   return mixComponentsShaded(uPrev, componentsAt(tcB), len, lPrev, lNext);
 #endif
 }

@@ -46,9 +46,9 @@ Channels channelsAt(vec3 tc)
 vec4 dependentSlab(Channels f, Channels b, float len)
 {
 #if defined(PREINTEGRATED) && defined(NEAREST)
-  // Nearest interpolation: two homogeneous halves, each with its end's colour.
-  float a0 = 1.0 - exp2(-0.5 * len * texture(tableTex, vec2(f.u, f.u)).a);
-  float a1 = 1.0 - exp2(-0.5 * len * texture(tableTex, vec2(b.u, b.u)).a);
+  // Nearest interpolation: two homogeneous parts, each with its end's colour.
+  float a0 = 1.0 - exp2(-nearestFront * len * texture(tableTex, vec2(f.u, f.u)).a);
+  float a1 = 1.0 - exp2(-(1.0 - nearestFront) * len * texture(tableTex, vec2(b.u, b.u)).a);
   return vec4(a0 * f.c, a0) + (1.0 - a0) * vec4(a1 * b.c, a1);
 #elif defined(PREINTEGRATED)
   float a = 1.0 - exp2(-len * texture(tableTex, vec2(f.u, b.u)).a);
@@ -70,11 +70,13 @@ vec4 classifyComponents(vec3 tcF, vec3 tcB, float len)
   for (int i = 1; i <= SAMPLES_PER_SLAB; ++i)
   {
     Channels next = channelsAt(tcF + float(i) * subStep);
+    NEAREST_SPLIT(tcF + float(i - 1) * subStep, tcF + float(i) * subStep);
     acc += (1.0 - acc.a) * dependentSlab(prev, next, len);
     prev = next;
   }
   return acc;
 #else
+  NEAREST_SPLIT(tcF, tcB);
   return dependentSlab(prev, channelsAt(tcB), len);
 #endif
 }

@@ -19,9 +19,9 @@
 vec4 dependentSlabShaded(Channels f, Channels b, float len, Lit lf, Lit lb)
 {
 #if defined(PREINTEGRATED) && defined(NEAREST)
-  // Two homogeneous halves, each with its end's colour and lighting.
-  float a0 = 1.0 - exp2(-0.5 * len * lf.G * texture(tableTex, vec2(f.u, f.u)).a);
-  float a1 = 1.0 - exp2(-0.5 * len * lb.G * texture(tableTex, vec2(b.u, b.u)).a);
+  // Two homogeneous parts, each with its end's colour and lighting.
+  float a0 = 1.0 - exp2(-nearestFront * len * lf.G * texture(tableTex, vec2(f.u, f.u)).a);
+  float a1 = 1.0 - exp2(-(1.0 - nearestFront) * len * lb.G * texture(tableTex, vec2(b.u, b.u)).a);
   vec3 K0 = (lf.M * f.c + lf.S) * a0;
   vec3 K1 = (lb.M * b.c + lb.S) * a1;
   return vec4(clamp(K0, 0.0, a0), a0) + (1.0 - a0) * vec4(clamp(K1, 0.0, a1), a1);
@@ -52,12 +52,14 @@ vec4 classifyComponentsShaded(vec3 tcF, vec3 tcB, float len, vec3 L)
     vec3 tcNext = tcF + float(i) * subStep;
     Channels next = channelsAt(tcNext);
     Lit lNext = shadeAt(tcNext, L);
+    NEAREST_SPLIT(tcNext - subStep, tcNext);
     acc += (1.0 - acc.a) * dependentSlabShaded(prev, next, len, lPrev, lNext);
     prev = next;
     lPrev = lNext;
   }
   return acc;
 #else
+  NEAREST_SPLIT(tcF, tcB);
   return dependentSlabShaded(prev, channelsAt(tcB), len, lPrev, shadeAt(tcB, L));
 #endif
 }

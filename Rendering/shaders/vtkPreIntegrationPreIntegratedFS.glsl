@@ -5,15 +5,16 @@
 
 // One (sub-)slab from scalar u0 to u1, len table slabs long, as premultiplied RGBA. With
 // NEAREST (nearest interpolation) the scalar along the ray is piecewise constant: the slab
-// is u0 for its first half and u1 for its second, each a homogeneous slab (the table's
-// diagonal), so that no value between the two (a label between two labels) is integrated.
+// is u0 for its front part (nearestFront, NEAREST_SPLIT) and u1 for the rest, each a
+// homogeneous slab (the table's diagonal), so that no value between the two (a label
+// between two labels) is integrated.
 vec4 lookupSlab(float u0, float u1, float len)
 {
 #ifdef NEAREST
   vec4 t0 = TABLE(vec2(u0, u0));
   vec4 t1 = TABLE(vec2(u1, u1));
-  float a0 = 1.0 - exp2(-0.5 * len * t0.a);
-  float a1 = 1.0 - exp2(-0.5 * len * t1.a);
+  float a0 = 1.0 - exp2(-nearestFront * len * t0.a);
+  float a1 = 1.0 - exp2(-(1.0 - nearestFront) * len * t1.a);
   return vec4(t0.rgb * a0, a0) + (1.0 - a0) * vec4(t1.rgb * a1, a1);
 #else
   vec4 t = TABLE(vec2(u0, u1));
@@ -35,7 +36,7 @@ vec4 labelSlab(vec3 tc0, vec3 tc1, float u0, float u1, float len)
   labelCarried = l1;
 #ifdef NEAREST
   // (the scalar changes where the label does, at the texel boundary)
-  float t = l0 == l1 ? 0.5 : labelChange(tc0, tc1, l0);
+  float t = l0 == l1 ? nearestFront : labelChange(tc0, tc1, l0);
   tableLayer = l0;
   vec4 t0 = TABLE(vec2(u0, u0));
   tableLayer = l1;
@@ -69,9 +70,18 @@ vec4 maskedSlab(vec3 tc0, vec3 tc1, float u0, float u1, float len)
   {
     return m0 * lookupSlab(u0, u1, len);
   }
+#ifdef NEAREST
+  // (the mask changes where the scalar does, on the texel face: NEAREST_SPLIT's)
+  vec4 t0 = TABLE(vec2(u0, u0));
+  vec4 t1 = TABLE(vec2(u1, u1));
+  float a0 = m0 * (1.0 - exp2(-nearestFront * len * t0.a));
+  float a1 = m1 * (1.0 - exp2(-(1.0 - nearestFront) * len * t1.a));
+  return vec4(t0.rgb * a0, a0) + (1.0 - a0) * vec4(t1.rgb * a1, a1);
+#else
   float um = scalarAt(0.5 * (tc0 + tc1));
   vec4 a = m0 * lookupSlab(u0, um, 0.5 * len);
   return a + (1.0 - a.a) * (m1 * lookupSlab(um, u1, 0.5 * len));
+#endif
 }
 #define SUB_SLAB(tc0, tc1, u0, u1, len) maskedSlab(tc0, tc1, u0, u1, len)
 #else
@@ -97,12 +107,14 @@ vec4 classifySlab(vec3 tcF, vec3 tcB, float uF, float uB, float len)
     float uNext = i == SAMPLES_PER_SLAB
       ? uB
       : scalarAt(tcF + float(i) * subStep);
+    NEAREST_SPLIT(tcF + float(i - 1) * subStep, tcF + float(i) * subStep);
     acc += (1.0 - acc.a) *
       SUB_SLAB(tcF + float(i - 1) * subStep, tcF + float(i) * subStep, uPrev, uNext, len);
     uPrev = uNext;
   }
   return acc;
 #else
+  NEAREST_SPLIT(tcF, tcB);
   return SUB_SLAB(tcF, tcB, uF, uB, len);
 #endif
 }

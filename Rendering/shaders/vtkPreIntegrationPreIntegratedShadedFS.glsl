@@ -12,7 +12,8 @@
 // back) coordinates, kept as they are for a slab of another length (the approximation);
 // without it (gradient opacity alone) the front and back weigh 1/2 each. The gradient
 // opacity scales the slab's optical depth by the mean of G at its two ends. With NEAREST
-// (nearest interpolation) a sub-slab is two homogeneous halves, each lit at its end. With
+// (nearest interpolation) a sub-slab is two homogeneous parts split where the ray leaves
+// the front texel (NEAREST_SPLIT), each lit at its end. With
 // MASK the mask at each end gates its G (a sub-slab with the mask set at one end only
 // gets half its optical depth: the unshaded pieces split it at the midpoint instead).
 // With LABEL_MAP each sub-slab reads its label's table; where the label changes, the
@@ -44,8 +45,9 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
 #ifdef MASK
     lNext.G = MASK_G(tcNext, lNext);
 #endif
-#ifdef LABEL_MAP
     vec3 tcPrev = tcF + float(i - 1) * subStep;
+    NEAREST_SPLIT(tcPrev, tcNext);
+#ifdef LABEL_MAP
     float l0 = labelAt(tcPrev);
     float l1 = labelAt(tcNext);
     tableLayer = l0;
@@ -60,7 +62,7 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
 #ifdef NEAREST
       vec2 c0 = vec2(uPrev, uPrev);
       vec2 c1 = vec2(uNext, uNext);
-      float tm = l0 == l1 ? 0.5 : labelChange(tcPrev, tcNext, l0);
+      float tm = l0 == l1 ? nearestFront : labelChange(tcPrev, tcNext, l0);
 #else
       float tm = labelChange(tcPrev, tcNext, l0);
       float um = scalarAt(mix(tcPrev, tcNext, tm));
@@ -82,12 +84,12 @@ vec4 classifySlabShaded(vec3 tcF, vec3 tcB, float uF, float uB, float len, vec3 
     }
 #endif
 #ifdef NEAREST
-    // Piecewise constant (nearest interpolation): the front half at uPrev lit at the
-    // front, the back half at uNext lit at the back (see lookupSlab).
+    // Piecewise constant (nearest interpolation): the front part at uPrev lit at the
+    // front, the back part at uNext lit at the back (see lookupSlab).
     vec4 t0 = TABLE(vec2(uPrev, uPrev));
     vec4 t1 = TABLE(vec2(uNext, uNext));
-    float a0 = 1.0 - exp2(-0.5 * len * lPrev.G * t0.a);
-    float a1 = 1.0 - exp2(-0.5 * len * lNext.G * t1.a);
+    float a0 = 1.0 - exp2(-nearestFront * len * lPrev.G * t0.a);
+    float a1 = 1.0 - exp2(-(1.0 - nearestFront) * len * lNext.G * t1.a);
     vec3 K0 = lPrev.M * t0.rgb * a0 + lPrev.S * a0;
     vec3 K1 = lNext.M * t1.rgb * a1 + lNext.S * a1;
     acc += (1.0 - acc.a) * vec4(clamp(K0, 0.0, litClamp * a0), a0);

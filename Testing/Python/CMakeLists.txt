@@ -163,7 +163,7 @@ preint_add_python_test(MapperComponentsBricks TestMapperComponentsBricks.py)
 preint_add_python_test(MapperComponentRanges TestMapperComponentRanges.py)
 # The blend modes other than composite with several components (issue 17 item 1): ports
 # of VTK 9.1's multi-component blend tests, independent components, the refusals.
-foreach (_port IN ITEMS FourComponentsMIP FourComponentsMinIP FourComponentsAverage
+foreach (_port IN ITEMS FourComponentsComposite FourComponentsMIP FourComponentsMinIP FourComponentsAverage
     FourComponentsAdditive ThreeComponentsAdditive Independent DependentLA Errors)
   preint_add_python_test(VTKComponentPorts-${_port} TestVTKComponentPorts.py ${_port})
 endforeach ()

@@ -6,10 +6,10 @@ Ports (Rendering/Volume/Testing/Cxx at v9.1.0, with vtkPreIntegratedVolumeMapper
 in; VTK's vase_4comp.vti is not here, so the four-component ports render a synthetic
 8-bit RGBA "vase" of the same kind: a smooth colour field, the alpha a blob, so that
 each ray's extreme alpha is at one place):
-- FourComponentsMIP, ...MinIP (the data 255 - v, as the test's vtkImageShiftScale),
-  ...Average (AverageIPScalarRange 20..300), ...Additive: dependent RGBA
-  (IndependentComponentsOff), the test's opacity functions, ShadeOn (VTK does not shade
-  these modes; neither do we);
+- FourComponentsComposite (ShadeOff), ...MIP, ...MinIP (the data 255 - v, as the test's
+  vtkImageShiftScale), ...Average (AverageIPScalarRange 20..300), ...Additive: dependent
+  RGBA (IndependentComponentsOff), the test's opacity functions, ShadeOn but in the
+  composite port (VTK does not shade these modes; neither do we);
 - ThreeComponentsAdditive: the test's three double spheres, independent components, its
   colour and opacity functions and sample distance 0.9.
 Each is rendered with the script's own calls, then at our defaults and at one sample
@@ -84,7 +84,7 @@ def three_spheres():
     return img
 
 
-def four_component_port(mode, points, average=None, invert=False):
+def four_component_port(mode, points, average=None, invert=False, shade=1):
     def build(mapper):
         data = vase()
         if invert:
@@ -101,7 +101,7 @@ def four_component_port(mode, points, average=None, invert=False):
         prop = vtk.vtkVolumeProperty()
         prop.IndependentComponentsOff()
         prop.SetInterpolationType(vtk.VTK_LINEAR_INTERPOLATION)
-        prop.SetShade(1)
+        prop.SetShade(shade)
         f = vtk.vtkPiecewiseFunction()
         for x, a in points:
             f.AddPoint(x, a)
@@ -130,6 +130,8 @@ def three_components_additive(mapper):
 
 
 PORTS = {
+    "FourComponentsComposite": four_component_port(V.COMPOSITE_BLEND, ((0, 0.0), (255, 1.0)),
+                                                   shade=0),
     "FourComponentsMIP": four_component_port(V.MAXIMUM_INTENSITY_BLEND, ((0, 0.0), (255, 1.0))),
     "FourComponentsMinIP": four_component_port(V.MINIMUM_INTENSITY_BLEND, ((0, 1.0), (255, 0.0)),
                                                invert=True),

@@ -637,7 +637,7 @@ PORTS = {
     "rotate-clip": (rotate_clip, 1.0, 35.0, ()),
     "crop-subvolume": (crop_regions("subvolume"), 1.0, 38.0, ()),
     "interpolation-linear": (interpolation("linear"), 1.0, 40.0, ()),
-    "interpolation-nearest": (interpolation("nearest"), 1.0, 30.0, ()),
+    "interpolation-nearest": (interpolation("nearest"), 1.0, 45.0, ()),  # 53.8 (9.1)
     "jittering": (jittering, 1.0, 35.0, ("UseJittering",)),
     "user-shader": (user_shader, 1.0, None, ("shader replacements", "UseJittering")),
     # Measured 45.9 dB once the blend modes landed.
@@ -645,10 +645,11 @@ PORTS = {
     # Measured 45.2 dB; VTK stores 3-component double data at 8 bits a component
     # (shared/MULTICOMPONENT.md 2.4), which its component volume shows.
     "independent-vector-mode": (independent_vector_mode, 1.0, 42.0, ()),
-    "two-components-independent": (independent_components(2), 1.0, 40.0, ()),
-    "three-components-independent": (independent_components(3), 1.0, 40.0, ()),
-    "two-components-dependent": (two_components_dependent, 1.0, 40.0, ()),
-    "composite-binary-mask": (composite_binary_mask, 1.5, 38.0, ()),
+    # Measured (VTK 9.1 / 9.7): 55.85 / 55.85, 56.66 / 56.66, 54.90 / 54.90, 59.92 / 60.03.
+    "two-components-independent": (independent_components(2), 1.0, 45.0, ()),
+    "three-components-independent": (independent_components(3), 1.0, 45.0, ()),
+    "two-components-dependent": (two_components_dependent, 1.0, 45.0, ()),
+    "composite-binary-mask": (composite_binary_mask, 1.5, 45.0, ()),
 }
 # Every cropping flag, measured 39.4-48.8 dB once all region masks landed; the limit is the
 # sub-volume's less 2 dB: VTK 9.1 places its cropping planes up to half a voxel off

@@ -275,7 +275,7 @@ def our_defaults(m):
 
 # name: (build, VTK's reference build, VTK's sample distance in voxels, limit of ours with
 # the script's settings, limit of ours at our defaults), both against VTK at that distance.
-# With VTK's (nearest) interpolation: NEAREST_LIMITS, measured less 1.5 dB; each port again
+# With VTK's (nearest) interpolation: NEAREST_LIMITS (below); each port again
 # with linear interpolation ("-linear"), against 45 dB.
 PORTS = {
     "four-components-dependent-gradient":
@@ -293,22 +293,53 @@ PORTS = {
 }
 # Nearest interpolation: VTK differentiates nearest texels at +-n/(n-1) voxel, which puts
 # thin bands of gradient beside every step that a texel's own difference has not; ours
-# differences the same texels (NEAREST_GRADIENT). Measured (VTK 9.1): script / defaults;
-# the limits 45 where met, else the lower of the VTK 9.1 and 9.7 builds' measurements less
-# 1.5 dB (9.7: 43.16 and 44.01 for the two RGBA ports; the dependent ports' residue: the
-# rays of the axis-aligned views that run exactly along a texel face, where nearest
-# sampling takes either side; two-components-dependent-gradient's boundary column).
-NEAREST_LIMITS = {
-    "four-components-dependent-gradient": (41.5, 41.5),     # 44.71 / 44.71 (42.63 before)
-    "two-components-gradient": (45.0, 45.0),                # 67.42 / 67.42 (28.43 before)
-    "two-components-dependent-gradient": (33.5, 33.5),      # 35.27 / 35.27 (35.14 before)
-    "independent-components-light-parameters": (45.0, 45.0),  # 46.85 / 45.29 (VTK d 0.1)
-    "dependent-components-light-parameters": (42.5, 42.5),  # 44.67 / 44.67 (44.11 before)
-}
+# differences the same texels (NEAREST_GRADIENT). Compared over the pixels VTK defines
+# (vtk_defined: not the rays along a texel face, a tie), against 45 dB, or where ours
+# misses that, VTK's own agreement at half its step less OWN_SLACK (vtk_own_agreement).
+# Measured (VTK 9.1, script / defaults, over the defined pixels; all pixels in brackets):
+# four-components-dependent-gradient 46.39 (45.00), two-components-gradient 67.93 / 67.42,
+# two-components-dependent-gradient 59.21 (35.85: its boundary column, a tie),
+# independent-components-light-parameters 54.41 / 51.63, dependent-components-light-
+# parameters 44.97 (44.66; VTK's own 0.05 vs 0.025: 42.94). VTK 9.7: 44.36 (VTK's own
+# 44.62), 67.93 / 67.42, 59.21, 55.23 / 52.14, 44.18 (42.94).
+NEAREST_LIMITS = dict((name, (45.0, 45.0)) for name in PORTS)
+OWN_SLACK = 1.0  # dB (vtk_own_agreement); VTK 9.7: four-components-dependent-gradient 44.36
+# against VTK's own 44.62
 for _name in list(PORTS):
     _b, _r, _d = PORTS[_name]
     PORTS[_name] = (_b, _r, _d) + NEAREST_LIMITS[_name]
     PORTS[_name + "-linear"] = (linear(_b), linear(_r), _d, 45.0, 45.0)
+
+
+def vtk_defined(win, keep, ref):
+    """The pixels VTK's picture defines under nearest interpolation: those that do not change
+    when its volume moves by 1/1000 voxel either way along (1, 1, 1). A ray running exactly
+    along a texel face is a tie that either side answers (VTK's own picture flips there)."""
+    volume = [o for o in keep if isinstance(o, vtk.vtkVolume)][0]
+    spacing = min(volume.GetMapper().GetInput().GetSpacing())
+    position = volume.GetPosition()
+    shifted = []
+    for sign in (1.0, -1.0):
+        volume.SetPosition(*[x + sign * 1e-3 * spacing for x in position])
+        win.Render()
+        shifted.append(R.grab_rgb(win).astype(int))
+    volume.SetPosition(*position)
+    return np.abs(shifted[0] - shifted[1]).sum(-1) <= 6
+
+
+def vtk_own_agreement(build_ref, fine, ref, defined):
+    """How well VTK defines its picture: its agreement with itself at half the step (dB,
+    over the defined pixels). With nearest interpolation and gradient opacity it converges
+    slowly (VTK 9.1: four-components-dependent-gradient 44.2, dependent-components-light-
+    parameters 42.9 between 0.05 and 0.025 voxel; at 0.0125 they move further, 38.5 and 39.0
+    from 0.05), and no other renderer can be held closer to it than that. Its two pictures
+    share every other sample, so the figure flatters VTK: OWN_SLACK allows for that."""
+    win, keep, _ = build_ref(vtk.vtkGPUVolumeRayCastMapper, vtk_fine(0.5 * fine / FINE))
+    half = R.grab_rgb(win)
+    win.Finalize()
+    p = R.psnr(half[defined], ref[defined])
+    print("VTK at d=%g vs d=%g voxel: %.2f dB over the defined pixels" % (fine, 0.5 * fine, p))
+    return p
 
 
 def main(argv=None):
@@ -346,16 +377,24 @@ def main(argv=None):
         print("data:", what)
     win_ref, keep_ref, _ = build_ref(vtk.vtkGPUVolumeRayCastMapper, vtk_fine(fine / FINE))
     ref = R.grab_rgb(win_ref)
+    nearest = not args.port.endswith("-linear")
+    defined = vtk_defined(win_ref, keep_ref, ref) if nearest else np.ones(ref.shape[:2], bool)
     win_ref.Finalize()
     background = ref[0, 0].astype(int)
     failures = []
+    own = None
     for name, limit in (("script", limit_script), ("defaults", limit_defaults)):
-        p = R.psnr(images[name], ref)
-        print("%s: ours (%s) vs vtkGPUVolumeRayCastMapper d=%g voxel: %.2f dB (limit %.0f)"
+        p = R.psnr(images[name][defined], ref[defined])
+        if nearest and p < limit and own is None:
+            own = vtk_own_agreement(build_ref, fine, ref, defined)
+        if nearest and p < limit:
+            limit = min(limit, own - OWN_SLACK)
+        print("%s: ours (%s) vs vtkGPUVolumeRayCastMapper d=%g voxel: %.2f dB (limit %.1f)%s"
               % (args.port, "the script's settings" if name == "script" else "our defaults",
-                 fine, p, limit))
+                 fine, p, limit, "; over the %d of %d pixels VTK defines (all: %.2f dB)"
+                 % (defined.sum(), defined.size, R.psnr(images[name], ref)) if nearest else ""))
         if not p > limit:
-            failures.append("%s: %.2f dB <= %.0f dB" % (name, p, limit))
+            failures.append("%s: %.2f dB <= %.1f dB" % (name, p, limit))
     if args.save:
         out = os.environ.get("PREINTEGRATION_TEMP_DIR", ".")
         os.makedirs(out, exist_ok=True)
