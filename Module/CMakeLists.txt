@@ -25,6 +25,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationMultiVolume
   ${_rendering}/vtkPreIntegrationMultiVolumeSpace
   ${_rendering}/vtkPreIntegrationMultiVolumeChannels
+  ${_rendering}/vtkPreIntegrationMultiVolumeBricks
   ${_rendering}/vtkPreIntegrationSampling
   ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading
@@ -49,6 +50,8 @@ set(sources
   ${_rendering}/vtkPreIntegratedVolumeMapperMultiVolume.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperResources.cxx
   ${_rendering}/vtkPreIntegratedVolumeMapperSampling.cxx
+  # vtkPreIntegrationMultiVolume's shader text.
+  ${_rendering}/vtkPreIntegrationMultiVolumeShader.cxx
   # vtkPreIntegrationVolumeTexture's multi-component upload.
   ${_rendering}/vtkPreIntegrationVolumeTextureComponents.cxx
   # vtkPreIntegrationVolumeBricks' residency and streaming.

@@ -96,8 +96,9 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::RenderMultiVolume(
   if (this->Multi.TextureUnits() + 2 > units)
   {
     vtkErrorWithObjectMacro(self, "Cannot render the vtkMultiVolume: its "
-        << this->Multi.GetPorts().size() << " ports need " << this->Multi.TextureUnits() + 2
-        << " texture units, the context has " << units << ".");
+        << this->Multi.GetPorts().size() << " ports (a port in bricks: one per brick) need "
+        << this->Multi.TextureUnits() + 2 << " texture units, the context has " << units
+        << ".");
     return;
   }
   self->LastUsedRenderMode = GPURenderMode;

@@ -16,12 +16,14 @@
 #include "vtkPointData.h"
 #include "vtkPreIntegratedVolumeMapper.h"
 #include "vtkPreIntegrationFrame.h"
+#include "vtkPreIntegrationMultiVolumeBricks.h"
 #include "vtkPreIntegrationMultiVolumeChannels.h"
 #include "vtkPreIntegrationMultiVolumeFS.h"
 #include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationShadingFS.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkPreIntegrationTableTextures.h"
+#include "vtkPreIntegrationVolumeBricks.h"
 #include "vtkPreIntegrationVolumeTexture.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -75,6 +77,12 @@ struct vtkPreIntegrationMultiVolume::State
   vtkNew<vtkImageData> RangeProxy; // two points [lo, hi] in the texture's type
   vtkPreIntegrationTableTextures Tables;
   vtkPreIntegrationShading Shading; // in the port's own frame
+  // A port in bricks (vtkPreIntegrationMultiVolumeBricks): its bricks' textures and
+  // gradients, the plan's key, a shading per brick (its texture frame and gradients).
+  vtkPreIntegrationVolumeBricks Bricks;
+  std::vector<long long> BrickKey;
+  int BrickCount = 1;
+  std::vector<std::unique_ptr<vtkPreIntegrationShading>> BrickShading;
   const vtkPreIntegrationTableTextures::Entry* Entry = nullptr;
   vtkDataArray* UploadedArray = nullptr;
   double Range[2] = { 0.0, 1.0 }; // the values' range (its texture's, or its channel's)
@@ -87,16 +95,37 @@ struct vtkPreIntegrationMultiVolume::State
     this->Volume.ReleaseGraphicsResources(win);
     this->Tables.ReleaseGraphicsResources(win);
     this->Shading.ReleaseGraphicsResources(win);
+    this->ReleaseBricks(win);
     this->Entry = nullptr;
     this->UploadedArray = nullptr;
+  }
+  void ReleaseBricks(vtkWindow* win)
+  {
+    this->Bricks.ReleaseGraphicsResources(win);
+    for (auto& s : this->BrickShading)
+    {
+      s->ReleaseGraphicsResources(win);
+    }
+    this->BrickShading.clear();
   }
   void Drop()
   {
     this->Volume.Drop();
     this->Tables.Drop();
     this->Shading.Drop();
+    this->Bricks.Drop();
+    for (auto& s : this->BrickShading)
+    {
+      s->Drop();
+    }
+    this->BrickShading.clear();
     this->Entry = nullptr;
     this->UploadedArray = nullptr;
+  }
+  // The shading of entry p (its brick's, or the port's).
+  vtkPreIntegrationShading& ShadingOf(const vtkPreIntegrationMultiVolume::Port& p)
+  {
+    return p.Brick < 0 ? this->Shading : *this->BrickShading[p.Brick];
   }
   // The table filter's range input: the texture's type and range (as the single volume's).
   void UpdateRange()
@@ -221,6 +250,51 @@ bool vtkPreIntegrationMultiVolume::Validate(vtkPreIntegratedVolumeMapper* self,
     error = "the vtkMultiVolume's mapper has no input port connected";
     return false;
   }
+  return this->PlanBricks(self, win, error);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationMultiVolume::PlanBricks(
+  vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win, std::string& error)
+{
+  // A port beyond the per-axis limit is an entry per brick; a plan that changed frees the
+  // bricks of the last one (and the port's own texture when it is now in bricks).
+  const int glMax = vtkTextureObject::GetMaximumTextureSize3D(win);
+  int maxAxis = glMax > 0 ? glMax : 2048;
+  maxAxis = self->GetMaximumBrickSize() > 0 ? std::min(maxAxis, self->GetMaximumBrickSize())
+                                            : maxAxis;
+  const bool promote = self->GetPromoteEightBitScalars() != 0;
+  std::vector<Port> entries;
+  for (const Port& p : this->Ports)
+  {
+    State& s = *this->States[p.Index];
+    const int texelBytes =
+      vtkPreIntegrationVolumeBricks::TexelBytes(p.Scalars->GetDataType(), promote);
+    bool changed = false;
+    const int count = vtkPreIntegrationMultiVolumeBricks::Plan(
+      p, maxAxis, texelBytes, s.Bricks, s.BrickKey, changed, error);
+    if (count == 0)
+    {
+      error = "port " + std::to_string(p.Index) + ": " + error;
+      return false;
+    }
+    if (changed)
+    {
+      s.ReleaseBricks(win);
+      if (count > 1)
+      {
+        s.Volume.ReleaseGraphicsResources(win);
+      }
+      s.UploadedArray = nullptr; // (uploaded again, in the new plan)
+    }
+    s.BrickCount = count;
+    while (count > 1 && static_cast<int>(s.BrickShading.size()) < count)
+    {
+      s.BrickShading.emplace_back(new vtkPreIntegrationShading);
+    }
+    vtkPreIntegrationMultiVolumeBricks::Expand(p, count, s.Bricks, entries);
+  }
+  this->Ports.swap(entries);
   return true;
 }
 
@@ -229,17 +303,6 @@ bool vtkPreIntegrationMultiVolume::Update(vtkOpenGLRenderWindow* win, bool promo
   vtkPreIntegrationTable* proto, double distance, int& uploads, int& tableUploads,
   std::string& error)
 {
-  const int maxAxis = vtkTextureObject::GetMaximumTextureSize3D(win);
-  for (const Port& p : this->Ports)
-  {
-    if (maxAxis > 0 && *std::max_element(p.TextureSize, p.TextureSize + 3) > maxAxis)
-    {
-      error = "the volume of port " + std::to_string(p.Index) +
-        " exceeds the 3D texture size limit (" + std::to_string(maxAxis) +
-        "); a vtkMultiVolume's volumes are not drawn in bricks yet";
-      return false;
-    }
-  }
   // Same-grid ports packed as the channels of shared textures (one fetch for them all).
   if (!this->Channels->Update(win, this->Ports, uploads, error))
   {
@@ -251,7 +314,14 @@ bool vtkPreIntegrationMultiVolume::Update(vtkOpenGLRenderWindow* win, bool promo
     State& s = *this->States[p.Index];
     const bool resident = s.Volume.GetTexture() && s.Volume.GetTexture()->GetHandle();
     vtkPreIntegrationVolumeTexture* packed = this->Channels->GetTexture(static_cast<int>(i));
-    if (packed)
+    if (p.Brick >= 0)
+    {
+      if (p.Brick == 0 && !this->UploadBricks(win, p, s, promote, uploads, error))
+      {
+        return false;
+      }
+    }
+    else if (packed)
     {
       if (resident)
       {
@@ -312,12 +382,42 @@ bool vtkPreIntegrationMultiVolume::Update(vtkOpenGLRenderWindow* win, bool promo
     const double n = s.Entry->Size;
     const double width = s.Entry->Range[1] - s.Entry->Range[0];
     // (A packed channel c holds (v - lo) / (hi - lo) of its range [lo, hi]: v = lo + c (hi - lo).)
-    const double scale = packed ? s.Range[1] - s.Range[0] : s.Volume.GetValueScale();
+    const double scale = packed ? s.Range[1] - s.Range[0]
+      : p.Brick >= 0            ? s.Bricks.GetValueScale()
+                                : s.Volume.GetValueScale();
     const double offset = packed ? s.Range[0] : 0.0;
     p.ScaleBias[0] = static_cast<float>(scale * (n - 1) / (n * width));
     p.ScaleBias[1] =
       static_cast<float>((offset - s.Entry->Range[0]) * (n - 1) / (n * width) + 0.5 / n);
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationMultiVolume::UploadBricks(vtkOpenGLRenderWindow* win, const Port& p,
+  State& s, bool promote, int& uploads, std::string& error)
+{
+  // (a brick's texel reads what the port's one texture would: the whole port's range and
+  // value scale, vtkPreIntegrationVolumeBricks)
+  if (s.Bricks.GetNumberOfBricks() == s.BrickCount && s.UploadedArray == p.Scalars &&
+    p.Scalars->GetMTime() <= s.UploadTime.GetMTime() && s.UploadedPromoted == promote)
+  {
+    return true;
+  }
+  s.Bricks.ReleaseGraphicsResources(win);
+  bool converted = false;
+  if (!s.Bricks.Upload(win, p.Scalars, promote, error, converted))
+  {
+    error = "port " + std::to_string(p.Index) + ": " + error;
+    return false;
+  }
+  s.UploadedArray = p.Scalars;
+  s.UploadedPromoted = promote;
+  s.UploadTime.Modified();
+  vtkPreIntegrationTableTextures::UpdateRangeProxy(
+    s.RangeProxy, s.Bricks.GetScalarRange(), s.Bricks.GetScalarType());
+  std::copy(s.Bricks.GetScalarRange(), s.Bricks.GetScalarRange() + 2, s.Range);
+  uploads += s.BrickCount;
   return true;
 }
 
@@ -380,17 +480,7 @@ void vtkPreIntegrationMultiVolume::SetMatrices(vtkMatrix4x4* unionTexToWorld)
     vtkNew<vtkMatrix4x4> indexToWorld, worldToIndex, indexToTex, unionToIndex, unionToTex;
     IndexToWorld(p, indexToWorld);
     vtkMatrix4x4::Invert(indexToWorld, worldToIndex);
-    double lo[3], hi[3], offset[3];
-    IndexBox(p, lo, hi, offset);
-    for (int k = 0; k < 3; ++k)
-    {
-      const double n = p.TextureSize[k];
-      const double e0 = p.Extent[2 * k];
-      indexToTex->SetElement(k, k, 1.0 / n);
-      indexToTex->SetElement(k, 3, (offset[k] - e0) / n);
-      p.BoxLo[k] = static_cast<float>((lo[k] - e0 + offset[k]) / n);
-      p.BoxHi[k] = static_cast<float>((hi[k] - e0 + offset[k]) / n);
-    }
+    vtkPreIntegrationMultiVolumeBricks::TextureFrame(p, indexToTex, p.BoxLo, p.BoxHi);
     vtkMatrix4x4::Multiply4x4(worldToIndex, unionTexToWorld, unionToIndex);
     vtkMatrix4x4::Multiply4x4(indexToTex, unionToIndex, unionToTex);
     vtkPreIntegrationToColumnMajor(unionToTex, p.ToTexture);
@@ -400,9 +490,14 @@ void vtkPreIntegrationMultiVolume::SetMatrices(vtkMatrix4x4* unionTexToWorld)
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkPreIntegrationMultiVolume::VolumeTexture(int i) const
 {
+  const Port& p = this->Ports[i];
+  const State& s = *this->States.at(p.Index);
+  if (p.Brick >= 0)
+  {
+    return s.Bricks.GetTexture(p.Brick);
+  }
   const vtkPreIntegrationVolumeTexture* packed = this->Channels->GetTexture(i);
-  return packed ? packed->GetTexture()
-                : this->States.at(this->Ports[i].Index)->Volume.GetTexture();
+  return packed ? packed->GetTexture() : s.Volume.GetTexture();
 }
 
 //------------------------------------------------------------------------------
@@ -422,10 +517,10 @@ void vtkPreIntegrationMultiVolume::Activate()
       tex->SetMagnificationFilter(filter);
       tex->Activate();
     }
-    s.Entry->Texture->Activate();
+    s.Entry->Texture->Activate(); // (a port's bricks share its table)
     if (p.Shade || p.GradientOpacity)
     {
-      s.Shading.Activate();
+      s.ShadingOf(p).Activate();
     }
   }
 }
@@ -437,7 +532,7 @@ void vtkPreIntegrationMultiVolume::Deactivate()
   {
     const Port& p = this->Ports[i];
     State& s = *this->States[p.Index];
-    s.Shading.Deactivate();
+    s.ShadingOf(p).Deactivate();
     s.Entry->Texture->Deactivate();
     if (p.Source < 0 || p.Source == static_cast<int>(i))
     {
@@ -454,7 +549,7 @@ void vtkPreIntegrationMultiVolume::SetUniforms(vtkShaderProgram* program) const
   for (int i = 0; i < n; ++i)
   {
     const Port& p = this->Ports[i];
-    const State& s = *this->States.at(p.Index);
+    State& s = *this->States.at(p.Index);
     const std::string k = std::to_string(i);
     program->SetUniformi(("mvVolumeTex" + k).c_str(), this->VolumeTexture(i)->GetTextureUnit());
     program->SetUniformi(("mvTableTex" + k).c_str(), s.Entry->Texture->GetTextureUnit());
@@ -464,7 +559,7 @@ void vtkPreIntegrationMultiVolume::SetUniforms(vtkShaderProgram* program) const
     std::copy(p.ScaleBias, p.ScaleBias + 2, sb.begin() + 2 * i);
     if (p.Shade || p.GradientOpacity)
     {
-      s.Shading.SetUniforms(program, "_" + k);
+      s.ShadingOf(p).SetUniforms(program, "_" + k);
     }
   }
   program->SetUniformMatrix4x4v("mvToTexture", n, toTex.data());
@@ -490,15 +585,7 @@ bool vtkPreIntegrationMultiVolume::PrepareShading(vtkObject* owner, vtkOpenGLRen
     IndexToWorld(p, indexToWorld);
     vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
     own.IndexToEye->DeepCopy(indexToEye);
-    double lo[3], hi[3], offset[3];
-    IndexBox(p, lo, hi, offset);
-    for (int k = 0; k < 3; ++k)
-    {
-      indexToTex->SetElement(k, k, 1.0 / p.TextureSize[k]);
-      indexToTex->SetElement(k, 3, (offset[k] - p.Extent[2 * k]) / p.TextureSize[k]);
-      own.BoxLo[k] = p.BoxLo[k];
-      own.BoxHi[k] = p.BoxHi[k];
-    }
+    vtkPreIntegrationMultiVolumeBricks::TextureFrame(p, indexToTex, own.BoxLo, own.BoxHi);
     vtkMatrix4x4::Invert(indexToEye, eyeToIndex);
     vtkMatrix4x4::Multiply4x4(indexToTex, eyeToIndex, eyeToTex);
     vtkPreIntegrationToColumnMajor(eyeToTex, own.EyeToTexture);
@@ -510,14 +597,40 @@ bool vtkPreIntegrationMultiVolume::PrepareShading(vtkObject* owner, vtkOpenGLRen
     std::copy(p.TextureSize, p.TextureSize + 3, info.TextureSize);
     info.Property = p.Property;
     info.BlendMode = 0; // composite
-    if (!s.Shading.Prepare(owner, win, ren, info, own, s.Range, error))
+    // A brick: its texture frame, the bricks' gradient textures (as the single volume's).
+    vtkPreIntegrationShading& shading = s.ShadingOf(p);
+    if (!shading.Prepare(owner, win, ren, info, own, s.Range, error, p.Brick < 0) ||
+      (p.Brick >= 0 && !this->SetBrickShading(win, p, s, own, error)))
     {
       error = "port " + std::to_string(p.Index) + ": " + error;
       return false;
     }
-    p.Shade = s.Shading.GetShade();
-    p.GradientOpacity = s.Shading.GetGradientOpacity();
+    p.Shade = shading.GetShade();
+    p.GradientOpacity = shading.GetGradientOpacity();
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationMultiVolume::SetBrickShading(vtkOpenGLRenderWindow* win, const Port& p,
+  State& s, const vtkPreIntegrationFrame& own, std::string& error)
+{
+  vtkPreIntegrationShading& shading = s.ShadingOf(p);
+  if (!shading.IsActive())
+  {
+    return true;
+  }
+  double spacing[3];
+  p.Image->GetSpacing(spacing);
+  const bool textures = shading.UsesGradientTexture();
+  if (textures && !s.Bricks.UpdateGradients(win, p.Scalars, spacing, s.Range, error))
+  {
+    return false;
+  }
+  shading.SetBrick(own, textures ? s.Bricks.GetGradientTexture(p.Brick) : nullptr, nullptr);
+  int size[3];
+  vtkPreIntegrationMultiVolumeBricks::TexelCount(p, size);
+  shading.SetNearestTexels(size);
   return true;
 }
 
@@ -533,7 +646,7 @@ void vtkPreIntegrationMultiVolume::Configure(vtkPreIntegrationSlabShaders::Varia
     {
       // The lights are the renderer's: the same for every port lit.
       vtkPreIntegrationSlabShaders::Variant lit;
-      this->States.at(p.Index)->Shading.Configure(lit);
+      this->States.at(p.Index)->ShadingOf(p).Configure(lit);
       v.LightModel = lit.LightModel;
       v.NumberOfLights = lit.NumberOfLights;
       v.TwoSided = lit.TwoSided;
@@ -560,117 +673,10 @@ int vtkPreIntegrationMultiVolume::TextureUnits() const
   int units = 0;
   for (const Port& p : this->Ports)
   {
+    // (samplers: each entry declares its own, a port's bricks too)
     units += 2 + (p.Shade || p.GradientOpacity ? 1 : 0) + (p.GradientOpacity ? 1 : 0);
   }
   return units;
-}
-
-namespace
-{
-// The text between begin and end tags of the piece (tags removed from s).
-std::string TakePart(std::string& s, const std::string& tag)
-{
-  const std::string begin = "//VTK::PreIntegration::MultiVolume::" + tag + "::Begin";
-  const std::string end = "//VTK::PreIntegration::MultiVolume::" + tag + "::End";
-  const size_t b = s.find(begin);
-  const size_t e = s.find(end);
-  std::string part = s.substr(b + begin.size(), e - b - begin.size());
-  s = s.substr(0, b) + s.substr(e + end.size());
-  return part;
-}
-
-std::string ForPort(std::string part, int i, int source, int channel)
-{
-  // @I@ the port, @T@ the port whose texture it reads, @C@ its channel there.
-  const std::pair<const char*, std::string> tags[3] = { { "@I@", std::to_string(i) },
-    { "@T@", std::to_string(source) }, { "@C@", std::string(1, "rgba"[channel & 3]) } };
-  for (const auto& tag : tags)
-  {
-    for (size_t at = part.find(tag.first); at != std::string::npos; at = part.find(tag.first, at))
-    {
-      part.replace(at, 3, tag.second);
-    }
-  }
-  return part;
-}
-
-// Port i's copy of the shading piece: its names suffixed _i, its box the port's, its
-// SHADE and GRADIENT_OPACITY sections on or off for this port.
-std::string ShadingForPort(int i, bool shade, bool gradientOpacity)
-{
-  std::string s = vtkPreIntegrationShadingFS;
-  const std::string k = std::to_string(i);
-  s = std::regex_replace(s, std::regex("#ifdef SHADE\\b"), shade ? "#if 1" : "#if 0");
-  s = std::regex_replace(
-    s, std::regex("#ifdef GRADIENT_OPACITY\\b"), gradientOpacity ? "#if 1" : "#if 0");
-  s = std::regex_replace(s, std::regex("\\bboxLo\\b"), "mvBoxLo[" + k + "]");
-  s = std::regex_replace(s, std::regex("\\bboxHi\\b"), "mvBoxHi[" + k + "]");
-  static const char* const names = "gradientTex|gradientToEye|textureToEye|eyeToDataset|"
-                                   "textureToDataset|cameraDataset|entryZMax|"
-                                   "gradientOpacityTex|gradientOpacityScaleBias|material|"
-                                   "lightDiffuse|lightSpecular|lightAmbient|lightDirection|"
-                                   "lightPosition|lightAttenuation|lightSpot|lightSpotAxis|"
-                                   "litClamp|shadeGradient|Lit|eyePosition|toDataset|headlightDirection|shadeAt";
-  return std::regex_replace(s, std::regex(std::string("\\b(") + names + ")\\b"), "$1_" + k);
-}
-}
-
-//------------------------------------------------------------------------------
-std::string vtkPreIntegrationMultiVolume::Declarations(
-  const vtkPreIntegrationSlabShaders::Variant& v)
-{
-  // The per-port part once per port (@I@ its index; the lit one with the port's copy of the
-  // shading piece), and the calls of each port's mvAdd.
-  std::string s = vtkPreIntegrationMultiVolumeFS;
-  const std::string part = TakePart(s, "PerPort");
-  const std::string litPart = TakePart(s, "PerPortLit");
-  std::ostringstream defs;
-  if (v.VolumeShade | v.VolumeGradientOpacity)
-  {
-    defs << "#define LIGHT_MODEL " << v.LightModel << "\n"
-         << "#define NUMBER_OF_LIGHTS " << std::max(v.NumberOfLights, 1) << "\n";
-    if (v.TwoSided)
-    {
-      defs << "#define TWO_SIDED\n";
-    }
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
-    defs << "#define PHONG_HEADLIGHT\n"; // as the single volume's (vtkPreIntegrationSlabShaders)
-#endif
-  }
-  std::string parts, lights, start, calls;
-  for (int i = 0; i < v.Volumes; ++i)
-  {
-    const std::string k = std::to_string(i);
-    const bool shade = (v.VolumeShade >> i) & 1;
-    const bool gradientOpacity = (v.VolumeGradientOpacity >> i) & 1;
-    const bool lit = shade || gradientOpacity;
-    // A packed port reads its group's first port's texture at its coordinates (the same
-    // texture instruction: one fetch for the group) and its channel of it.
-    const int channel = v.VolumeSource.empty() ? 0 : v.VolumeChannel[i];
-    const int source = v.VolumeSource.empty() ? i : v.VolumeSource[i];
-    parts += lit ? ShadingForPort(i, shade, gradientOpacity) + ForPort(litPart, i, source, channel)
-                 : ForPort(part, i, source, channel);
-    const std::string q = "q" + k, u = "u" + k, l = "l" + k;
-    const std::string src = std::to_string(source);
-    const std::string port = "a[" + src + "], d[" + src + "], r[" + src + "], ";
-    const std::string light = lit ? "L" + k + ", " : "";
-    start += "  float " + q + ", " + u + ";\n";
-    if (lit)
-    {
-      lights += "  vec3 L" + k + " = headlightDirection_" + k + "(a[" + k + "], d[" + k + "]);\n";
-      start += "  Lit_" + k + " " + l + ";\n";
-    }
-    start += "  mvStart" + k + "(" + port + light + q + ", " + u + (lit ? ", " + l : "") + ");\n";
-    calls += "    mvAdd" + k + "(" + port + "s1, perT, " + light + q + ", " + u + ", " +
-      (lit ? l + ", " : "") + "depth, colour);\n";
-  }
-  const std::string begin = "//VTK::PreIntegration::MultiVolume::Parts";
-  s = defs.str() + s;
-  vtkShaderProgram::Substitute(s, begin, parts);
-  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Lights", lights);
-  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Start", start);
-  vtkShaderProgram::Substitute(s, "//VTK::PreIntegration::MultiVolume::Add", calls);
-  return s;
 }
 
 //------------------------------------------------------------------------------
@@ -679,7 +685,7 @@ vtkIdType vtkPreIntegrationMultiVolume::GetVolumeMemorySize() const
   vtkIdType bytes = 0;
   for (const auto& it : this->States)
   {
-    bytes += it.second->Volume.GetMemorySize();
+    bytes += it.second->Volume.GetMemorySize() + it.second->Bricks.GetMemorySize();
   }
   return bytes + this->Channels->GetMemorySize();
 }
@@ -690,7 +696,8 @@ vtkIdType vtkPreIntegrationMultiVolume::GetGradientMemorySize() const
   vtkIdType bytes = 0;
   for (const auto& it : this->States)
   {
-    bytes += it.second->Shading.GetGradientMemorySize();
+    bytes += it.second->Shading.GetGradientMemorySize() +
+      it.second->Bricks.GetGradientMemorySize();
   }
   return bytes;
 }

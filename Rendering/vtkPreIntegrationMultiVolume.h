@@ -8,7 +8,8 @@
  * registered on its port in the vtkMultiVolume (its property, matrix, transfer functions,
  * unit distance, scalar range), one component per port, composite only. Here every port has
  * its own pre-integration table and 3D texture (or a channel of one shared with up to three
- * ports on its grid: vtkPreIntegrationMultiVolumeChannels); the slabs of one lattice through
+ * ports on its grid: vtkPreIntegrationMultiVolumeChannels; or, beyond one texture, a texture
+ * per brick, each brick an entry of its own: vtkPreIntegrationMultiVolumeBricks); the slabs of one lattice through
  * the union box are cut per port at its own box, and the ports' slabs combine as media sharing
  * space (docs/mapper.md "Intersecting volumes"): optical depths add, colours weighted by them.
  *
@@ -72,6 +73,14 @@ public:
     // and its channel there.
     int Source = -1;
     int Channel = 0;
+    // A port beyond one 3D texture (GL_MAX_3D_TEXTURE_SIZE or MaximumBrickSize along an
+    // axis) is drawn as one entry per brick (vtkPreIntegrationMultiVolumeBricks): Brick its
+    // brick (-1: the whole port in one texture), its texels (ghosts included, [lo, hi] of
+    // the whole texture) and its own box (index intervals from the extent's start). The
+    // fields above stay the whole port's.
+    int Brick = -1;
+    int BrickTexels[6] = { 0, 0, 0, 0, 0, 0 };
+    int BrickOwned[6] = { 0, 0, 0, 0, 0, 0 };
   };
 
   /**
@@ -89,7 +98,7 @@ public:
   };
   bool Validate(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     vtkMultiVolume* mv, const std::vector<int>& ports, const Selection& sel, std::string& error);
-  /** The ports validated, in port order. */
+  /** The ports validated, in port order (a port in bricks: an entry per brick). */
   std::vector<Port>& GetPorts() { return this->Ports; }
   const std::vector<Port>& GetPorts() const { return this->Ports; }
 
@@ -145,7 +154,17 @@ private:
   vtkPreIntegrationMultiVolume(const vtkPreIntegrationMultiVolume&) = delete;
   void operator=(const vtkPreIntegrationMultiVolume&) = delete;
 
+  // Plans the ports' bricks and makes this->Ports their entries (Validate's end).
+  bool PlanBricks(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
+    std::string& error);
+
   struct State; // a port's texture, table filter and table textures, kept between frames
+  // Entry p's (a brick's) shading: its texture frame own, the bricks' gradient textures.
+  bool SetBrickShading(vtkOpenGLRenderWindow* win, const Port& p, State& s,
+    const vtkPreIntegrationFrame& own, std::string& error);
+  // Uploads port p's bricks when its scalars changed (Update, at its first brick).
+  bool UploadBricks(vtkOpenGLRenderWindow* win, const Port& p, State& s, bool promote,
+    int& uploads, std::string& error);
   std::map<int, std::unique_ptr<State>> States;
   std::vector<Port> Ports;
   vtkNew<vtkMatrix4x4> UnionTexToWorld; // SetMatrices'

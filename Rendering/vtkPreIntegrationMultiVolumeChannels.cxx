@@ -89,9 +89,9 @@ bool vtkPreIntegrationMultiVolumeChannels::Update(vtkOpenGLRenderWindow* win,
   {
     ports[i].Source = -1;
     ports[i].Channel = 0;
-    if (!Packable(ports[i].Scalars))
+    if (!Packable(ports[i].Scalars) || ports[i].Brick >= 0)
     {
-      continue;
+      continue; // (a port in bricks reads its bricks' textures)
     }
     auto it = std::find_if(groups.begin(), groups.end(), [&](const std::vector<int>& g) {
       return g.size() < 4 && SameGrid(ports[g[0]], ports[i]);

@@ -20,6 +20,10 @@ void vtkPreIntegrationMultiVolumeSpace::Update(
   std::set<int> present;
   for (const auto& p : ports)
   {
+    if (p.Brick > 0)
+    {
+      continue; // (a port in bricks: its first entry stands for it)
+    }
     present.insert(p.Index);
     Entry& e = this->Ports[p.Index];
     if (e.Array != p.Scalars || p.Scalars->GetMTime() != e.Time)
@@ -51,6 +55,10 @@ vtkPreIntegrationMultiVolumeSpace::Result vtkPreIntegrationMultiVolumeSpace::Vis
   }
   for (const auto& p : ports)
   {
+    if (p.Brick > 0)
+    {
+      continue;
+    }
     auto it = this->Ports.find(p.Index);
     if (it == this->Ports.end())
     {

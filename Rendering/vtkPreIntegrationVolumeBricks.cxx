@@ -395,6 +395,12 @@ void vtkPreIntegrationVolumeBricks::GetBrickTexels(int i, int texels[6]) const
 }
 
 //------------------------------------------------------------------------------
+void vtkPreIntegrationVolumeBricks::GetBrickOwned(int i, int owned[6]) const
+{
+  std::copy(this->Bricks[i].Owned, this->Bricks[i].Owned + 6, owned);
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkPreIntegrationVolumeBricks::GetBrickMemorySize(int i) const
 {
   return this->TextureBytes(i);

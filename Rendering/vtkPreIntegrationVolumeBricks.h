@@ -123,6 +123,8 @@ public:
   void GetBrickExtent(int i, int extent[6]) const;
   /** The same texels as [lo, hi] per axis of the whole volume's texture. */
   void GetBrickTexels(int i, int texels[6]) const;
+  /** Brick i's own box (no ghosts): index intervals [lo, hi] from the extent's start. */
+  void GetBrickOwned(int i, int owned[6]) const;
   /** Bytes per texel of the planned textures; the resident budget (0: none). */
   int GetTexelBytes() const { return this->TexelSize; }
   vtkIdType GetResidentBudget() const { return this->ResidentBudget; }

@@ -152,6 +152,8 @@ preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
 # vtkMultiVolume (issue 18): the mapper's ports in one pass; analytic media sharing space,
 # VTK's ray caster on the same scene, ports added and removed, channels, bad input.
 preint_add_python_test(MapperMultiVolume TestMapperMultiVolume.py)
+# A vtkMultiVolume's ports in bricks (beyond one 3D texture, or MaximumBrickSize).
+preint_add_python_test(MultiVolumeBricks TestMultiVolumeBricks.py)
 # Multi-component scalars (issue 17): a lone independent component, the vector modes,
 # shaded, the inputs refused, the caches; several visible components mixed; against VTK's
 # ray caster and the reference.
