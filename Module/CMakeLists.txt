@@ -26,6 +26,7 @@ set(private_classes
   ${_rendering}/vtkPreIntegrationMultiVolumeSpace
   ${_rendering}/vtkPreIntegrationMultiVolumeChannels
   ${_rendering}/vtkPreIntegrationMultiVolumeBricks
+  ${_rendering}/vtkPreIntegrationMultiVolumeBounds
   ${_rendering}/vtkPreIntegrationSampling
   ${_rendering}/vtkPreIntegrationShaderPrograms
   ${_rendering}/vtkPreIntegrationShading

@@ -112,6 +112,7 @@ void vtkPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   in.Multi.Release(win); // (a vtkMultiVolume's ports, when it had several)
   in.MultiSpace.Clear();
+  in.MultiBounds.Release();
 
   vtkPreIntegrationInputInfo info;
   if (!in.ValidateInput(this, win, vol, info))

@@ -39,6 +39,7 @@
 #include "vtkPreIntegrationLabelMap.h"
 #include "vtkPreIntegrationMask.h"
 #include "vtkPreIntegrationMultiVolume.h"
+#include "vtkPreIntegrationMultiVolumeBounds.h"
 #include "vtkPreIntegrationMultiVolumeSpace.h"
 #include "vtkPreIntegrationShading.h"
 #include "vtkPreIntegrationSlabPasses.h"
@@ -88,6 +89,7 @@ public:
     int mode, double distance, int& uploads, std::string& error);
   vtkPreIntegrationMultiVolume Multi;               // a vtkMultiVolume's ports
   vtkPreIntegrationMultiVolumeSpace MultiSpace;     // ... and their visible bricks
+  vtkPreIntegrationMultiVolumeBounds MultiBounds;   // ... their per-pixel ray bounds
   int MultiLevel = 0; // the level of detail of its last frame
   vtkWeakPointer<vtkOpenGLRenderWindow> Window; // the context holding our GL objects
   bool HasGLObjects = false;                    // made in Window since the last release

@@ -204,6 +204,23 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawMultiVolume(
   {
     return; // behind the camera
   }
+  // Per-pixel ray bounds over every port's visible bricks (vtkPreIntegrationMultiVolumeBounds),
+  // where they save enough, as for one volume (DrawVolume).
+  constexpr int minimumSamplesForRayBounds = 48;
+  constexpr double minimumRayBoundSaving = 0.1;
+  bool nearBound = false, farBound = false;
+  if (skip && geometry.Slices * std::max(1, frame.SamplesPerSlab) >= minimumSamplesForRayBounds &&
+    this->MultiSpace.RayBoundSaving(this->Multi.GetPorts(), this->Multi.GetUnionTexToWorld(),
+      frame.IndexToEye) >= minimumRayBoundSaving)
+  {
+    nearBound = farBound = true;
+    for (int c = 0; c < 8; ++c)
+    {
+      nearBound = nearBound && frame.Corners[c][2] < frame.ZCut;
+      farBound = farBound && frame.Corners[c][2] > frame.ZFar;
+    }
+  }
+  self->LastRayBounds = nearBound || farBound;
   // Early ray termination's rest follows the mapper, port 0's property and data.
   const auto& first = this->Multi.GetPorts().front();
   vtkPreIntegrationInputInfo info;
@@ -226,17 +243,25 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawMultiVolume(
   }
   // The GL state as DrawSlabs sets it (restored when the savers go out of scope).
   vtkOpenGLState* state = win->GetState();
-  vtkPreIntegrationDrawStateSaver saver(state, terminate);
+  vtkPreIntegrationDrawStateSaver saver(state, terminate || self->LastRayBounds);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_STENCIL_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglDisable(GL_CULL_FACE);
-  if (!this->Accumulation.Begin(
-        win, frame.Viewport[2], frame.Viewport[3], false, terminate, error, 0))
+  if (!this->Accumulation.Begin(win, frame.Viewport[2], frame.Viewport[3], false,
+        terminate || self->LastRayBounds, error, nearBound ? 255 : 0))
   {
     vtkErrorWithObjectMacro(self, "Cannot render the vtkMultiVolume: " << error << ".");
+    return;
+  }
+  if (self->LastRayBounds &&
+    !this->MultiBounds.Draw(self, win, frame, this->Multi.GetPorts(), this->MultiSpace,
+      this->Multi.GetUnionTexToWorld(), this->Slabs.GetPlanes(), geometry.ZTop, nearBound,
+      farBound))
+  {
+    this->Accumulation.Abort(win);
     return;
   }
   this->Multi.Activate();
@@ -248,6 +273,10 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawMultiVolume(
   p.DepthTexture = frame.UseDepth ? this->Depth.GetTexture() : nullptr;
   p.MultiVolume = &this->Multi;
   p.PreIntegrated = true;
+  p.Skip = self->LastRayBounds; // (the slice pass tests the bounds)
+  p.NearBound = nearBound;
+  p.FarBound = farBound;
+  p.GroupSize = this->MultiBounds.GetGroupSize();
   p.Terminate = terminate;
   p.TerminationInterval = self->EarlyRayTerminationInterval > 0
     ? self->EarlyRayTerminationInterval

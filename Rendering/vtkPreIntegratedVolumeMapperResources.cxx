@@ -54,6 +54,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
   this->EmptySpace.Release();
   this->Multi.Release(w);
   this->MultiSpace.Clear();
+  this->MultiBounds.Release();
   this->Sampling.Clear(); // (it holds the uploaded scalars for its lazy reads)
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
@@ -83,6 +84,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
   this->EmptySpace.Drop();
   this->Multi.Drop();
   this->MultiSpace.Clear();
+  this->MultiBounds.Drop();
   this->Sampling.Clear();
   this->FramebufferFetch = -1;
   this->StencilExport = -1;
@@ -229,7 +231,8 @@ bool vtkPreIntegratedVolumeMapper::vtkInternals::SupportsTermination()
 vtkIdType vtkPreIntegratedVolumeMapper::vtkInternals::GetOtherMemorySize() const
 {
   const vtkIdType buffers =
-    static_cast<vtkIdType>(this->Slabs.GetMemorySize() + this->EmptySpace.GetMemorySize());
+    static_cast<vtkIdType>(this->Slabs.GetMemorySize() + this->EmptySpace.GetMemorySize() +
+      this->MultiBounds.GetMemorySize());
   return this->Accumulation.GetMemorySize() + this->Depth.GetMemorySize() + buffers +
     this->Blend.GetMemorySize() + this->Shading.GetTableMemorySize() +
     this->Mask.GetMemorySize() + this->LabelMap.GetMemorySize();

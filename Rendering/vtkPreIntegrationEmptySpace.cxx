@@ -146,14 +146,7 @@ bool vtkPreIntegrationEmptySpace::DrawBounds(vtkObject* owner, vtkOpenGLRenderWi
   const vtkPreIntegrationFrame& frame, const std::vector<std::array<int, 3>>& planes,
   double zTop, bool nearBound, bool farBound)
 {
-  // Stencil groups: slice m is in group m / GroupSize, at most 255 groups (8 bits; 255
-  // itself marks pixels whose ray meets no visible brick).
-  int mMax = 0;
-  for (const auto& p : planes)
-  {
-    mMax = std::max(mMax, p[0]);
-  }
-  this->GroupSize = std::max(1, (mMax + 254) / 254);
+  this->GroupSize = GroupSizeFor(planes);
   if ((nearBound || farBound) && (this->SurfaceStale || !this->SurfaceUploaded))
   {
     const std::array<double, 12>& key = this->SurfaceKey;
@@ -171,13 +164,37 @@ bool vtkPreIntegrationEmptySpace::DrawBounds(vtkObject* owner, vtkOpenGLRenderWi
       return false;
     }
   }
-  const int count = static_cast<int>(this->SurfaceVertices.size() / 3);
+  Surface surface;
+  surface.VBO = this->SurfaceVBO;
+  surface.VAO = this->SurfaceVAO;
+  surface.Program = &this->SurfaceProgram;
+  surface.Count = static_cast<int>(this->SurfaceVertices.size() / 3);
+  vtkPreIntegrationToColumnMajor(frame.IndexToEye, surface.IndexToEye);
+  return DrawSurfaces(owner, win, frame, &surface, 1, zTop, this->GroupSize, nearBound, farBound);
+}
+
+//------------------------------------------------------------------------------
+int vtkPreIntegrationEmptySpace::GroupSizeFor(const std::vector<std::array<int, 3>>& planes)
+{
+  // Stencil groups: slice m is in group m / GroupSize, at most 255 groups (8 bits; 255
+  // itself marks pixels whose ray meets no visible brick).
+  int mMax = 0;
+  for (const auto& p : planes)
+  {
+    mMax = std::max(mMax, p[0]);
+  }
+  return std::max(1, (mMax + 254) / 254);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationEmptySpace::DrawSurfaces(vtkObject* owner, vtkOpenGLRenderWindow* win,
+  const vtkPreIntegrationFrame& frame, Surface* surfaces, int n, double zTop, int groupSize,
+  bool nearBound, bool farBound)
+{
   vtkOpenGLState* state = win->GetState();
   state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglEnable(GL_DEPTH_TEST);
-  float indexToEye[16];
-  vtkPreIntegrationToColumnMajor(frame.IndexToEye, indexToEye);
   const float depthAB[2] = { static_cast<float>(frame.DepthA), static_cast<float>(frame.DepthB) };
   bool ok = true;
   for (const bool nearPass : { true, false })
@@ -188,7 +205,7 @@ bool vtkPreIntegrationEmptySpace::DrawBounds(vtkObject* owner, vtkOpenGLRenderWi
       const float clearDepth = farBound ? 0.0f : 1.0f;
       glClearBufferfv(GL_DEPTH, 0, &clearDepth);
     }
-    if ((nearPass && !nearBound) || (!nearPass && !farBound) || count == 0)
+    if ((nearPass && !nearBound) || (!nearPass && !farBound))
     {
       continue;
     }
@@ -220,28 +237,37 @@ bool vtkPreIntegrationEmptySpace::DrawBounds(vtkObject* owner, vtkOpenGLRenderWi
       ok = false;
       break;
     }
-    if (this->SurfaceProgram != program)
-    {
-      this->SurfaceVAO->ShaderProgramChanged();
-      this->SurfaceProgram = program;
-    }
-    this->SurfaceVAO->Bind();
-    if (!this->SurfaceVAO->AddAttributeArray(
-          program, this->SurfaceVBO, "vertexIC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false))
-    {
-      vtkErrorWithObjectMacro(owner, "Could not bind the empty-space geometry.");
-      this->SurfaceVAO->Release();
-      ok = false;
-      break;
-    }
-    program->SetUniformMatrix4x4("indexToEye", indexToEye);
     program->SetUniformMatrix4x4("projection", const_cast<float*>(frame.Projection));
     program->SetUniformf("sliceTop", static_cast<float>(zTop));
     program->SetUniformf("sampleDistance", static_cast<float>(frame.Distance));
-    program->SetUniformf("groupSize", static_cast<float>(this->GroupSize));
+    program->SetUniformf("groupSize", static_cast<float>(groupSize));
     program->SetUniform2f("depthAB", depthAB);
-    glDrawArrays(GL_TRIANGLES, 0, count);
-    this->SurfaceVAO->Release();
+    // Every surface in each pass (the near bound the nearest of them, the far the farthest).
+    for (int i = 0; ok && i < n; ++i)
+    {
+      Surface& s = surfaces[i];
+      if (s.Count == 0)
+      {
+        continue;
+      }
+      if (*s.Program != program)
+      {
+        s.VAO->ShaderProgramChanged();
+        *s.Program = program;
+      }
+      s.VAO->Bind();
+      if (!s.VAO->AddAttributeArray(
+            program, s.VBO, "vertexIC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false))
+      {
+        vtkErrorWithObjectMacro(owner, "Could not bind the empty-space geometry.");
+        s.VAO->Release();
+        ok = false;
+        break;
+      }
+      program->SetUniformMatrix4x4("indexToEye", s.IndexToEye);
+      glDrawArrays(GL_TRIANGLES, 0, s.Count);
+      s.VAO->Release();
+    }
   }
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -100,6 +100,25 @@ public:
   /** Slices per stencil group, as set by the last DrawBounds. */
   int GetGroupSize() const { return this->GroupSize; }
 
+  /** One boundary surface to draw: its buffers, their program, vertices, index -> eye. */
+  struct Surface
+  {
+    vtkOpenGLBufferObject* VBO = nullptr;
+    vtkOpenGLVertexArrayObject* VAO = nullptr;
+    vtkShaderProgram** Program = nullptr; // the VAO's set up (updated)
+    int Count = 0;
+    float IndexToEye[16];
+  };
+  /** The slices per stencil group for the slices to be drawn (planes, as DrawBounds'). */
+  static int GroupSizeFor(const std::vector<std::array<int, 3>>& planes);
+  /**
+   * DrawBounds' two passes over n surfaces at once (several volumes' visible bricks: the
+   * nearest and the farthest point of any of them), groupSize slices per stencil group.
+   */
+  static bool DrawSurfaces(vtkObject* owner, vtkOpenGLRenderWindow* win,
+    const vtkPreIntegrationFrame& frame, Surface* surfaces, int n, double zTop, int groupSize,
+    bool nearBound, bool farBound);
+
   /** Bytes of the uploaded surface. */
   size_t GetMemorySize() const;
 

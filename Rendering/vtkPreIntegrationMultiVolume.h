@@ -13,6 +13,9 @@
  * the union box are cut per port at its own box, and the ports' slabs combine as media sharing
  * space (docs/mapper.md "Intersecting volumes"): optical depths add, colours weighted by them.
  *
+ * Empty-space skipping is vtkPreIntegrationMultiVolumeSpace's (the sub-box) and
+ * vtkPreIntegrationMultiVolumeBounds' (per-pixel ray bounds).
+ *
  * Knows the GL objects it owns and the uniforms and shader text of its piece; nothing of the
  * passes, the accumulation target or the slicing.
  */

@@ -31,6 +31,7 @@ void vtkPreIntegrationMultiVolumeSpace::Update(
       e.Bricks.Build(p.Scalars, p.TextureSize, p.Cells);
       e.Array = p.Scalars;
       e.Time = p.Scalars->GetMTime();
+      e.SurfaceChanged = true;
     }
   }
   for (auto it = this->Ports.begin(); it != this->Ports.end();)
@@ -70,6 +71,7 @@ vtkPreIntegrationMultiVolumeSpace::Result vtkPreIntegrationMultiVolumeSpace::Vis
     double range[2];
     p.Scalars->GetRange(range, 0);
     const double visible = b.Classify(p.Property->GetScalarOpacity(0), (range[1] - range[0]) / 255.0);
+    it->second.SurfaceChanged = b.TakeChanged() || it->second.SurfaceChanged;
     bricks += b.GetNumberOfBricks();
     invisible += (1.0 - visible) * b.GetNumberOfBricks();
     double vb[6];
@@ -125,10 +127,61 @@ vtkPreIntegrationMultiVolumeSpace::Result vtkPreIntegrationMultiVolumeSpace::Vis
     }
     kept *= hi[k] - lo[k];
   }
-  if (!(kept < 0.85))
+  // As the single volume: skipping where the box leaves out enough, or where enough of the
+  // bricks are invisible (scattered: the per-pixel ray bounds may leave them out).
+  if (!(kept < 0.85) && !(skipped > 0.15))
   {
     skipped = 0.0; // (as the single volume reports: nothing left out)
     return NoSkipping;
   }
   return Skip;
+}
+
+//------------------------------------------------------------------------------
+const vtkPreIntegrationBricks* vtkPreIntegrationMultiVolumeSpace::GetBricks(int port) const
+{
+  auto it = this->Ports.find(port);
+  return it == this->Ports.end() ? nullptr : &it->second.Bricks;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPreIntegrationMultiVolumeSpace::TakeSurfaceChanged(int port)
+{
+  auto it = this->Ports.find(port);
+  if (it == this->Ports.end())
+  {
+    return true;
+  }
+  const bool changed = it->second.SurfaceChanged;
+  it->second.SurfaceChanged = false;
+  return changed;
+}
+
+//------------------------------------------------------------------------------
+double vtkPreIntegrationMultiVolumeSpace::RayBoundSaving(
+  const std::vector<vtkPreIntegrationMultiVolume::Port>& ports, vtkMatrix4x4* unionTexToWorld,
+  vtkMatrix4x4* unionTexToEye) const
+{
+  // The view direction in each port's index coordinates: the eye's z axis taken back
+  // through its index -> eye matrix (as the single volume's).
+  vtkNew<vtkMatrix4x4> worldToTex, worldToEye;
+  vtkMatrix4x4::Invert(unionTexToWorld, worldToTex);
+  vtkMatrix4x4::Multiply4x4(unionTexToEye, worldToTex, worldToEye);
+  double saving = 0.0;
+  for (const auto& p : ports)
+  {
+    auto it = this->Ports.find(p.Index);
+    if (p.Brick > 0 || it == this->Ports.end())
+    {
+      continue;
+    }
+    vtkNew<vtkMatrix4x4> indexToWorld, indexToEye, eyeToIndex;
+    vtkMatrix4x4::Multiply4x4(p.Volume->GetMatrix(), p.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+    vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
+    vtkMatrix4x4::Invert(indexToEye, eyeToIndex);
+    const double dir[3] = { eyeToIndex->GetElement(0, 2), eyeToIndex->GetElement(1, 2),
+      eyeToIndex->GetElement(2, 2) };
+    saving = std::max(saving, it->second.Bricks.GetRayBoundSaving(dir));
+  }
+  return saving;
 }

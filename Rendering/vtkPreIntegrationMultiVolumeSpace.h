@@ -8,8 +8,8 @@
  * them by the port's scalar opacity, and the union of the ports' visible bricks, in
  * world space, with a margin, bounds the slices: the union box's slices are cut to it,
  * on the same lattice, so the picture does not change (every port is transparent
- * outside). Only that sub-box: no per-pixel ray bounds, whose stencil groups the
- * multi-volume pass does not take.
+ * outside). The per-pixel ray bounds over every port's visible bricks are
+ * vtkPreIntegrationMultiVolumeBounds' (GL), from the bricks kept here (GetBricks).
  *
  * CPU only; knows the ports (vtkPreIntegrationMultiVolume::Port) and nothing of GL.
  */
@@ -42,7 +42,8 @@ public:
    * The box, in the union box's texture coordinates (unionTexToWorld: its texture ->
    * world matrix), of every port's visible bricks with margin world units around them;
    * skipped: the fraction of the ports' bricks left out (0 unless Skip). Skip when the box
-   * leaves out more than 15 % of the union box's volume.
+   * leaves out more than 15 % of the union box's volume, or more than 15 % of the bricks
+   * are invisible (then the per-pixel ray bounds may leave them out).
    */
   Result VisibleBox(const std::vector<vtkPreIntegrationMultiVolume::Port>& ports,
     vtkMatrix4x4* unionTexToWorld, double margin, double lo[3], double hi[3],
@@ -51,12 +52,26 @@ public:
   /** Forgets every port's bricks. */
   void Clear() { this->Ports.clear(); }
 
+  /** Port port's bricks (classified by the last VisibleBox), nullptr when it has none. */
+  const vtkPreIntegrationBricks* GetBricks(int port) const;
+  /** Whether port's visible set or bricks changed since the last call (its surface is
+   * then stale). */
+  bool TakeSurfaceChanged(int port);
+  /**
+   * The fraction of the visible boxes' brick steps that per-pixel ray bounds would leave
+   * out for the view (vtkPreIntegrationBricks::GetRayBoundSaving, the largest of the
+   * ports'); unionTexToEye: the union box's texture -> eye matrix.
+   */
+  double RayBoundSaving(const std::vector<vtkPreIntegrationMultiVolume::Port>& ports,
+    vtkMatrix4x4* unionTexToWorld, vtkMatrix4x4* unionTexToEye) const;
+
 private:
   struct Entry
   {
     vtkPreIntegrationBricks Bricks;
     vtkDataArray* Array = nullptr;
     vtkMTimeType Time = 0;
+    bool SurfaceChanged = true;
   };
   std::map<int, Entry> Ports; // by input port
 };

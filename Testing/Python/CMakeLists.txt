@@ -154,6 +154,8 @@ preint_add_python_test(MapperCompatibility TestMapperCompatibility.py)
 preint_add_python_test(MapperMultiVolume TestMapperMultiVolume.py)
 # A vtkMultiVolume's ports in bricks (beyond one 3D texture, or MaximumBrickSize).
 preint_add_python_test(MultiVolumeBricks TestMultiVolumeBricks.py)
+# A vtkMultiVolume's per-pixel ray bounds over every port's visible bricks.
+preint_add_python_test(MultiVolumeRayBounds TestMultiVolumeRayBounds.py)
 # Multi-component scalars (issue 17): a lone independent component, the vector modes,
 # shaded, the inputs refused, the caches; several visible components mixed; against VTK's
 # ray caster and the reference.

@@ -156,13 +156,15 @@ def main(argv=None):
                 # nothing: the frame without it within SAME_WITHOUT_SKIPPING dB.
                 skipped = mapper.GetLastSkippedBrickFraction()
                 slices = mapper.GetLastNumberOfSlices()
+                bounds = mapper.GetLastRayBounds()
                 mapper.SkipEmptySpaceOff()
                 plain, _ = T.render(sc)
                 same = R.psnr(img, plain)
                 print("%s %s, %d sample(s)/voxel: %.0f %% of the ports' bricks skipped, %d "
-                      "slices (%d without), %.1f dB from the frame without skipping"
+                      "slices (%d without)%s, %.1f dB from the frame without skipping"
                       % (args.scene, tf, k, 100 * skipped, slices,
-                         mapper.GetLastNumberOfSlices(), same))
+                         mapper.GetLastNumberOfSlices(), ", per-pixel ray bounds" if bounds
+                         else "", same))
                 if not same >= SAME_WITHOUT_SKIPPING:
                     fails.append("%s %d/voxel: %.1f dB from the frame without skipping"
                                  % (tf, k, same))
