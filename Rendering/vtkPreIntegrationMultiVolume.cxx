@@ -589,14 +589,7 @@ bool vtkPreIntegrationMultiVolume::PrepareShading(vtkObject* owner, vtkOpenGLRen
     vtkMatrix4x4::Invert(indexToEye, eyeToIndex);
     vtkMatrix4x4::Multiply4x4(indexToTex, eyeToIndex, eyeToTex);
     vtkPreIntegrationToColumnMajor(eyeToTex, own.EyeToTexture);
-    vtkPreIntegrationInputInfo info;
-    info.Image = p.Image;
-    info.Scalars = p.Scalars;
-    info.Cells = p.Cells;
-    std::copy(p.Extent, p.Extent + 6, info.Extent);
-    std::copy(p.TextureSize, p.TextureSize + 3, info.TextureSize);
-    info.Property = p.Property;
-    info.BlendMode = 0; // composite
+    const vtkPreIntegrationInputInfo info = vtkPreIntegrationMultiVolumeBricks::InputInfo(p);
     // A brick: its texture frame, the bricks' gradient textures (as the single volume's).
     vtkPreIntegrationShading& shading = s.ShadingOf(p);
     if (!shading.Prepare(owner, win, ren, info, own, s.Range, error, p.Brick < 0) ||

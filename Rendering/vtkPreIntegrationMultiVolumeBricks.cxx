@@ -22,19 +22,27 @@ int vtkPreIntegrationMultiVolumeBricks::Plan(const Port& p, int maxAxis, int tex
     return std::max(1, bricks.GetNumberOfBricks());
   }
   key = now;
+  // (only the axis limit cuts a port: every brick stays resident)
+  const int count = bricks.Plan(InputInfo(p), maxAxis, VTK_ID_MAX, texelBytes, error);
+  if (count == 0)
+  {
+    key.clear(); // (planned again next time)
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+vtkPreIntegrationInputInfo vtkPreIntegrationMultiVolumeBricks::InputInfo(const Port& p)
+{
   vtkPreIntegrationInputInfo info;
   info.Image = p.Image;
   info.Scalars = p.Scalars;
   info.Cells = p.Cells;
   std::copy(p.Extent, p.Extent + 6, info.Extent);
   std::copy(p.TextureSize, p.TextureSize + 3, info.TextureSize);
-  // (only the axis limit cuts a port: every brick stays resident)
-  const int count = bricks.Plan(info, maxAxis, VTK_ID_MAX, texelBytes, error);
-  if (count == 0)
-  {
-    key.clear(); // (planned again next time)
-  }
-  return count;
+  info.Property = p.Property;
+  info.BlendMode = 0; // composite
+  return info;
 }
 
 //------------------------------------------------------------------------------

@@ -25,6 +25,7 @@
 
 class vtkMatrix4x4;
 class vtkPreIntegrationVolumeBricks;
+struct vtkPreIntegrationInputInfo;
 
 class vtkPreIntegrationMultiVolumeBricks
 {
@@ -46,6 +47,8 @@ public:
    * box in those texture coordinates (its brick's own part, or the port's box).
    */
   static void TextureFrame(const Port& p, vtkMatrix4x4* indexToTex, float lo[3], float hi[3]);
+  /** Port p as the single volume's input (the whole port, composite). */
+  static vtkPreIntegrationInputInfo InputInfo(const Port& p);
   /** The texels per axis of entry p's texture. */
   static void TexelCount(const Port& p, int size[3]);
 };
