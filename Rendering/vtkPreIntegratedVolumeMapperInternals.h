@@ -155,6 +155,9 @@ public:
   void Attach(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win);
   // Frees every GL object in w's context (current).
   void Release(vtkWindow* w);
+  // Frees what only a single volume draws with (its textures, tables, masks, shading,
+  // empty-space surface): the vtkMultiVolume path keeps one path's GL objects at a time.
+  void ReleaseSingleVolume(vtkWindow* w);
   // Forgets every GL object without a GL call: their window's context is gone.
   void Drop();
   // Watches win's DeleteEvent (releases there, its context still alive).

@@ -65,9 +65,7 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::RenderMultiVolume(
   }
   // One path's textures at a time: the single volume's are freed (memory stays bounded as
   // ports come and go; Render frees these when it draws one volume).
-  this->Volume.ReleaseGraphicsResources(win);
-  this->Bricks.ReleaseGraphicsResources(win);
-  this->UploadedArray = nullptr;
+  this->ReleaseSingleVolume(win);
   vtkPreIntegrationFrame frame;
   if (!this->SetupMultiFrame(self, ren, mv, frame))
   {

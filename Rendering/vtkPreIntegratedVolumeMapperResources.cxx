@@ -65,6 +65,21 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Release(vtkWindow* w)
 }
 
 //------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::ReleaseSingleVolume(vtkWindow* w)
+{
+  this->Volume.ReleaseGraphicsResources(w);
+  this->Bricks.ReleaseGraphicsResources(w);
+  this->Blend.ReleaseGraphicsResources(w);
+  this->Tables.ReleaseGraphicsResources(w);
+  this->ComponentTables.ReleaseGraphicsResources(w);
+  this->Mask.ReleaseGraphicsResources(w);
+  this->LabelMap.ReleaseGraphicsResources(w);
+  this->Shading.ReleaseGraphicsResources(w);
+  this->EmptySpace.Release();
+  this->UploadedArray = nullptr;
+}
+
+//------------------------------------------------------------------------------
 void vtkPreIntegratedVolumeMapper::vtkInternals::Drop()
 {
   // Their window's context is gone (and their names with it, which by now may be another

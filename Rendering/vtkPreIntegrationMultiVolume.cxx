@@ -283,7 +283,8 @@ bool vtkPreIntegrationMultiVolume::PlanBricks(
       s.ReleaseBricks(win);
       if (count > 1)
       {
-        s.Volume.ReleaseGraphicsResources(win);
+        s.Volume.ReleaseGraphicsResources(win); // (and its gradient: the bricks have theirs)
+        s.Shading.ReleaseGraphicsResources(win);
       }
       s.UploadedArray = nullptr; // (uploaded again, in the new plan)
     }

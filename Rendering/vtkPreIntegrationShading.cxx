@@ -141,6 +141,15 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
   }
   this->PrepareNearestRule(win, info, channels, n);
   gradient = gradient && !this->NearestRule;
+  if (!gradient)
+  {
+    // (bricks' own gradient textures, or the shader's: none of the whole volume is kept)
+    this->Gradient.ReleaseGraphicsResources(win);
+    for (auto& g : this->ChannelGradients)
+    {
+      g.ReleaseGraphicsResources(win);
+    }
+  }
   for (int k = 0; gradient && k < n; ++k)
   {
     vtkPreIntegrationGradientTexture& g = k == 0 ? this->Gradient : this->ChannelGradients[k - 1];

@@ -156,6 +156,8 @@ preint_add_python_test(MapperMultiVolume TestMapperMultiVolume.py)
 preint_add_python_test(MultiVolumeBricks TestMultiVolumeBricks.py)
 # A vtkMultiVolume's per-pixel ray bounds over every port's visible bricks.
 preint_add_python_test(MultiVolumeRayBounds TestMultiVolumeRayBounds.py)
+# A long session of mixed changes on one vtkMultiVolume: memory as a new mapper's.
+preint_add_python_test(MultiVolumeSoak TestMultiVolumeSoak.py)
 # Multi-component scalars (issue 17): a lone independent component, the vector modes,
 # shaded, the inputs refused, the caches; several visible components mixed; against VTK's
 # ray caster and the reference.
