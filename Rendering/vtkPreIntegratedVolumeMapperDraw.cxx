@@ -131,34 +131,13 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
     return; // behind the camera
   }
 
-  // Which bounds apply: the near one when the near plane does not cut the surface (its
-  // nearest point is then in front of the camera), the far one when the far plane does
-  // not (the volume's corners tell, the surface lies inside the box).
-  // With few samples along a ray the two bound passes over the brick surface (its
-  // overdraw) cost more than the fragments they save: below 48 samples (slices times
-  // samples per slab: a fragment of k samples saves k) only the sub-box is sliced
-  // (measured on the 128^3 CT scene, 85 % of its bricks empty: at 256 x 256 and one
-  // sample per slab 22 slices 6.0 ms without the bounds vs 7.2 with, 86 slices 13.8 vs
-  // 11.3; at 512 x 512, 8 per slab, 23 slices 44.4 ms without, 24.6 with).
-  // Nor where they would leave out little: on dense data the invisible bricks lie
-  // scattered between visible ones and the bounds cut almost nothing (the 192^3 dense
-  // field, 22 % of its bricks invisible, an estimated 3 % saved: 146 ms a frame with the
-  // bounds, 125 without, 384 x 384; the chest CT, 17 % estimated: 270 ms with, 299
-  // without on the smooth TF, equal on the sharp one; 128^3 CT, 73 %: 63 vs 150).
-  constexpr int minimumSamplesForRayBounds = 48;
-  constexpr double minimumRayBoundSaving = 0.1;
   bool nearBound = false, farBound = false;
-  if (skip && geometry.Slices * std::max(1, frame.SamplesPerSlab) >= minimumSamplesForRayBounds &&
-    this->EmptySpace.RayBoundSaving(frame) >= minimumRayBoundSaving)
+  if (skip)
   {
-    nearBound = farBound = true;
-    for (int c = 0; c < 8; ++c)
-    {
-      nearBound = nearBound && frame.Corners[c][2] < frame.ZCut;
-      farBound = farBound && frame.Corners[c][2] > frame.ZFar;
-    }
+    ChooseRayBounds(frame, geometry.Slices, [this, &frame] {
+      return this->EmptySpace.RayBoundSaving(frame);
+    }, nearBound, farBound);
   }
-
   self->LastRayBounds = nearBound || farBound;
 
   // Early ray termination: where slabs are composited ("over"; not the modes that take a
@@ -183,6 +162,41 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::Draw(vtkPreIntegratedVolumeMapp
 
   this->DrawSlabs(
     self, win, info, frame, table, geometry, skip, reuse, nearBound, farBound, terminate);
+}
+
+//------------------------------------------------------------------------------
+void vtkPreIntegratedVolumeMapper::vtkInternals::ChooseRayBounds(
+  const vtkPreIntegrationFrame& frame, int slices, const std::function<double()>& saving,
+  bool& nearBound, bool& farBound)
+{
+  // Which bounds apply: the near one when the near plane does not cut the surface (its
+  // nearest point is then in front of the camera), the far one when the far plane does
+  // not (the volume's corners tell, the surface lies inside the box).
+  // With few samples along a ray the two bound passes over the brick surface (its
+  // overdraw) cost more than the fragments they save: below 48 samples (slices times
+  // samples per slab: a fragment of k samples saves k) only the sub-box is sliced
+  // (measured on the 128^3 CT scene, 85 % of its bricks empty: at 256 x 256 and one
+  // sample per slab 22 slices 6.0 ms without the bounds vs 7.2 with, 86 slices 13.8 vs
+  // 11.3; at 512 x 512, 8 per slab, 23 slices 44.4 ms without, 24.6 with).
+  // Nor where they would leave out little: on dense data the invisible bricks lie
+  // scattered between visible ones and the bounds cut almost nothing (the 192^3 dense
+  // field, 22 % of its bricks invisible, an estimated 3 % saved: 146 ms a frame with the
+  // bounds, 125 without, 384 x 384; the chest CT, 17 % estimated: 270 ms with, 299
+  // without on the smooth TF, equal on the sharp one; 128^3 CT, 73 %: 63 vs 150).
+  constexpr int minimumSamplesForRayBounds = 48;
+  constexpr double minimumRayBoundSaving = 0.1;
+  nearBound = farBound = false;
+  if (slices * std::max(1, frame.SamplesPerSlab) < minimumSamplesForRayBounds ||
+    saving() < minimumRayBoundSaving)
+  {
+    return;
+  }
+  nearBound = farBound = true;
+  for (int c = 0; c < 8; ++c)
+  {
+    nearBound = nearBound && frame.Corners[c][2] < frame.ZCut;
+    farBound = farBound && frame.Corners[c][2] > frame.ZFar;
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -52,6 +52,7 @@
 #include "vtkTimeStamp.h"
 #include "vtkWeakPointer.h"
 
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -190,6 +191,10 @@ public:
   vtkMTimeType TerminationKey = 0; // the mapper's, property's and data's MTime then
   // The shading's textures for brick i (its gradient per channel, where textures).
   void SetBrickGradients(const vtkPreIntegrationFrame& brick, int i, bool textures);
+  // Whether the per-pixel ray bounds pay for a frame of slices (saving: the estimate of the
+  // samples they leave out, asked only when the slices are enough), and which can be drawn.
+  static void ChooseRayBounds(const vtkPreIntegrationFrame& frame, int slices,
+    const std::function<double()>& saving, bool& nearBound, bool& farBound);
   bool TerminationWanted(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationInputInfo& info);
 

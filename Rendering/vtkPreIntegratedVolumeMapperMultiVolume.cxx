@@ -203,20 +203,14 @@ void vtkPreIntegratedVolumeMapper::vtkInternals::DrawMultiVolume(
     return; // behind the camera
   }
   // Per-pixel ray bounds over every port's visible bricks (vtkPreIntegrationMultiVolumeBounds),
-  // where they save enough, as for one volume (DrawVolume).
-  constexpr int minimumSamplesForRayBounds = 48;
-  constexpr double minimumRayBoundSaving = 0.1;
+  // where they save enough, as for one volume.
   bool nearBound = false, farBound = false;
-  if (skip && geometry.Slices * std::max(1, frame.SamplesPerSlab) >= minimumSamplesForRayBounds &&
-    this->MultiSpace.RayBoundSaving(this->Multi.GetPorts(), this->Multi.GetUnionTexToWorld(),
-      frame.IndexToEye) >= minimumRayBoundSaving)
+  if (skip)
   {
-    nearBound = farBound = true;
-    for (int c = 0; c < 8; ++c)
-    {
-      nearBound = nearBound && frame.Corners[c][2] < frame.ZCut;
-      farBound = farBound && frame.Corners[c][2] > frame.ZFar;
-    }
+    ChooseRayBounds(frame, geometry.Slices, [this, &frame] {
+      return this->MultiSpace.RayBoundSaving(
+        this->Multi.GetPorts(), this->Multi.GetUnionTexToWorld(), frame.IndexToEye);
+    }, nearBound, farBound);
   }
   self->LastRayBounds = nearBound || farBound;
   // Early ray termination's rest follows the mapper, port 0's property and data.

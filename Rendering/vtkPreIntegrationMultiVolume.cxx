@@ -48,16 +48,17 @@ struct VolumePropertyAccess : public vtkVolume
     return volume->*member;
   }
 };
+}
 
-// Index -> world of a port: the volume's matrix times the image's index -> physical.
-void IndexToWorld(const vtkPreIntegrationMultiVolume::Port& p, vtkMatrix4x4* out)
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::IndexToWorld(const Port& p, vtkMatrix4x4* out)
 {
   vtkMatrix4x4::Multiply4x4(p.Volume->GetMatrix(), p.Image->GetIndexToPhysicalMatrix(), out);
 }
 
-// The port's box in index space (as the single volume's, SetupBox) and the texture offset.
-void IndexBox(const vtkPreIntegrationMultiVolume::Port& p, double lo[3], double hi[3],
-  double offset[3])
+//------------------------------------------------------------------------------
+void vtkPreIntegrationMultiVolume::IndexBox(
+  const Port& p, double lo[3], double hi[3], double offset[3])
 {
   for (int k = 0; k < 3; ++k)
   {
@@ -67,7 +68,6 @@ void IndexBox(const vtkPreIntegrationMultiVolume::Port& p, double lo[3], double 
     hi[k] = thick ? e1 : e0 + 0.5;
     offset[k] = (thick && p.Cells) ? 0.0 : 0.5;
   }
-}
 }
 
 struct vtkPreIntegrationMultiVolume::State

@@ -101,6 +101,11 @@ public:
   };
   bool Validate(vtkPreIntegratedVolumeMapper* self, vtkOpenGLRenderWindow* win,
     vtkMultiVolume* mv, const std::vector<int>& ports, const Selection& sel, std::string& error);
+  /** Port p's index -> world: its volume's matrix times its image's index -> physical. */
+  static void IndexToWorld(const Port& p, vtkMatrix4x4* out);
+  /** Port p's box in index space (as the single volume's) and its texel-centre offset
+   * (0.5, or 0 along a thick axis of cell data). */
+  static void IndexBox(const Port& p, double lo[3], double hi[3], double offset[3]);
   /** The ports validated, in port order (a port in bricks: an entry per brick). */
   std::vector<Port>& GetPorts() { return this->Ports; }
   const std::vector<Port>& GetPorts() const { return this->Ports; }

@@ -52,16 +52,14 @@ bool vtkPreIntegrationMultiVolumeBounds::Draw(vtkObject* owner, vtkOpenGLRenderW
     }
     if (space.TakeSurfaceChanged(p.Index) || !e.Uploaded)
     {
-      // The port's box in index space (as the single volume's, SetupBox).
       int e0[3];
       bool thin[3];
-      double lo[3], hi[3];
+      double lo[3], hi[3], offset[3];
+      vtkPreIntegrationMultiVolume::IndexBox(p, lo, hi, offset);
       for (int k = 0; k < 3; ++k)
       {
         e0[k] = p.Extent[2 * k];
         thin[k] = p.Extent[2 * k + 1] == p.Extent[2 * k];
-        lo[k] = thin[k] ? e0[k] - 0.5 : e0[k];
-        hi[k] = thin[k] ? e0[k] + 0.5 : p.Extent[2 * k + 1];
       }
       e.Vertices.clear();
       bricks->BuildSurface(e0, thin, lo, hi, e.Vertices);
@@ -79,8 +77,7 @@ bool vtkPreIntegrationMultiVolumeBounds::Draw(vtkObject* owner, vtkOpenGLRenderW
     s.Program = &e.Program;
     s.Count = static_cast<int>(e.Vertices.size() / 3);
     vtkNew<vtkMatrix4x4> indexToWorld, indexToEye;
-    vtkMatrix4x4::Multiply4x4(
-      p.Volume->GetMatrix(), p.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+    vtkPreIntegrationMultiVolume::IndexToWorld(p, indexToWorld);
     vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
     vtkPreIntegrationToColumnMajor(indexToEye, s.IndexToEye);
     surfaces.push_back(s);

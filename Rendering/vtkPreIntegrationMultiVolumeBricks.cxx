@@ -81,25 +81,22 @@ void vtkPreIntegrationMultiVolumeBricks::TextureFrame(
   indexToTex->Identity();
   int size[3];
   TexelCount(p, size);
+  double boxLo[3], boxHi[3], offset[3];
+  vtkPreIntegrationMultiVolume::IndexBox(p, boxLo, boxHi, offset);
   for (int k = 0; k < 3; ++k)
   {
-    // The port's box in index space (as the single volume's, SetupBox), the texel centre
-    // offset; a brick's texture starts at its first texel t0 and owns [o0, o1].
-    const int e0 = p.Extent[2 * k], e1 = p.Extent[2 * k + 1];
-    const bool thick = e1 > e0;
-    double boxLo = thick ? e0 : e0 - 0.5;
-    double boxHi = thick ? e1 : e0 + 0.5;
-    const double offset = (thick && p.Cells) ? 0.0 : 0.5;
+    // A brick's texture starts at its first texel t0 and owns [o0, o1] of a cut axis.
+    const int e0 = p.Extent[2 * k];
     const double t0 = p.Brick < 0 ? 0.0 : p.BrickTexels[2 * k];
-    if (p.Brick >= 0 && thick)
+    if (p.Brick >= 0 && p.Extent[2 * k + 1] > e0)
     {
-      boxLo = e0 + p.BrickOwned[2 * k];
-      boxHi = e0 + p.BrickOwned[2 * k + 1];
+      boxLo[k] = e0 + p.BrickOwned[2 * k];
+      boxHi[k] = e0 + p.BrickOwned[2 * k + 1];
     }
     const double n = size[k];
     indexToTex->SetElement(k, k, 1.0 / n);
-    indexToTex->SetElement(k, 3, (offset - e0 - t0) / n);
-    lo[k] = static_cast<float>((boxLo - e0 + offset - t0) / n);
-    hi[k] = static_cast<float>((boxHi - e0 + offset - t0) / n);
+    indexToTex->SetElement(k, 3, (offset[k] - e0 - t0) / n);
+    lo[k] = static_cast<float>((boxLo[k] - e0 + offset[k] - t0) / n);
+    hi[k] = static_cast<float>((boxHi[k] - e0 + offset[k] - t0) / n);
   }
 }

@@ -82,7 +82,7 @@ vtkPreIntegrationMultiVolumeSpace::Result vtkPreIntegrationMultiVolumeSpace::Vis
     // The visible bricks' index box (relative to the extent's start), grown by margin
     // (in this port's voxels), to world, to the union box's texture coordinates.
     vtkNew<vtkMatrix4x4> indexToWorld, indexToTex;
-    vtkMatrix4x4::Multiply4x4(p.Volume->GetMatrix(), p.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+    vtkPreIntegrationMultiVolume::IndexToWorld(p, indexToWorld);
     vtkMatrix4x4::Multiply4x4(worldToTex, indexToWorld, indexToTex);
     double boxLo[3], boxHi[3];
     for (int k = 0; k < 3; ++k)
@@ -176,7 +176,7 @@ double vtkPreIntegrationMultiVolumeSpace::RayBoundSaving(
       continue;
     }
     vtkNew<vtkMatrix4x4> indexToWorld, indexToEye, eyeToIndex;
-    vtkMatrix4x4::Multiply4x4(p.Volume->GetMatrix(), p.Image->GetIndexToPhysicalMatrix(), indexToWorld);
+    vtkPreIntegrationMultiVolume::IndexToWorld(p, indexToWorld);
     vtkMatrix4x4::Multiply4x4(worldToEye, indexToWorld, indexToEye);
     vtkMatrix4x4::Invert(indexToEye, eyeToIndex);
     const double dir[3] = { eyeToIndex->GetElement(0, 2), eyeToIndex->GetElement(1, 2),

@@ -134,13 +134,8 @@ bool vtkPreIntegrationShading::Prepare(vtkObject* owner, vtkOpenGLRenderWindow* 
     this->OccupancyScale[k] = static_cast<float>(4.0 * this->NearestH[k]) *
       this->NearestAxisScale[k];
   }
-  if (this->Occupancy)
-  {
-    this->Gradient.ReleaseGraphicsResources(win);
-    gradient = false;
-  }
-  this->PrepareNearestRule(win, info, channels, n);
-  gradient = gradient && !this->NearestRule;
+  this->PrepareNearestRule(info, channels, n);
+  gradient = gradient && !this->Occupancy && !this->NearestRule;
   if (!gradient)
   {
     // (bricks' own gradient textures, or the shader's: none of the whole volume is kept)
@@ -222,9 +217,8 @@ void vtkPreIntegrationShading::AllowNearestRule(const double* scales)
 }
 
 //------------------------------------------------------------------------------
-void vtkPreIntegrationShading::PrepareNearestRule(vtkOpenGLRenderWindow* win,
-  const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationShadingChannel* channels,
-  int n)
+void vtkPreIntegrationShading::PrepareNearestRule(const vtkPreIntegrationInputInfo& info,
+  const vtkPreIntegrationShadingChannel* channels, int n)
 {
   // VTK 9.1: g_k = (F(p + h_k) - F(p - h_k)) / 2 a / s_k of the nearest texels, over a
   // quarter of the channel's range (vtkPreIntegrationGradientTexture's units).
@@ -242,12 +236,7 @@ void vtkPreIntegrationShading::PrepareNearestRule(vtkOpenGLRenderWindow* win,
     this->NearestChannelScale[k] =
       static_cast<float>(this->ChannelScales[c] / (width > 0.0 ? 0.25 * width : 1.0));
   }
-  this->SetNearestTexels(info.TextureSize);
-  this->Gradient.ReleaseGraphicsResources(win);
-  for (auto& g : this->ChannelGradients)
-  {
-    g.ReleaseGraphicsResources(win);
-  }
+  this->SetNearestTexels(info.TextureSize); // (Prepare releases the gradient textures)
 }
 
 //------------------------------------------------------------------------------

@@ -148,8 +148,8 @@ private:
   bool UpdateGradientOpacity(vtkOpenGLRenderWindow* win,
     const vtkPreIntegrationShadingChannel* channels, std::string& error);
   // NearestRule and its uniforms for the frame (Prepare, after the channels are known).
-  void PrepareNearestRule(vtkOpenGLRenderWindow* win, const vtkPreIntegrationInputInfo& info,
-    const vtkPreIntegrationShadingChannel* channels, int n);
+  void PrepareNearestRule(
+    const vtkPreIntegrationInputInfo& info, const vtkPreIntegrationShadingChannel* channels, int n);
   // TextureToEye and TextureToDataset for frame's texture coordinates (EyeToDataset set).
   void SetTextureFrame(const vtkPreIntegrationFrame& frame);
   // The renderer's lights in eye space (worldToEye: row-major 4x4).

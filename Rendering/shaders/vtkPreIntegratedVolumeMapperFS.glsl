@@ -52,6 +52,26 @@ uniform sampler2D tableTex;    // N x N (front, back) or N x 1: mean colour, -lo
 #ifdef OPAQUE_DEPTH
 uniform sampler2D depthTex;    // the opaque geometry's window depth in the viewport
 #endif
+#if defined(LABEL_MAP) || (defined(NEAREST) && defined(PREINTEGRATED))
+// Where the segment from tc0 to tc1 crosses a texel face of a texture of size texels per
+// axis, per axis as the fraction of the way (2: none; a (sub-)slab of at most a voxel
+// crosses at most one face per axis): nearest filtering changes value there.
+vec3 faceCrossings(vec3 tc0, vec3 tc1, vec3 size)
+{
+  vec3 p0 = tc0 * size;
+  vec3 d = (tc1 - tc0) * size;
+  vec3 i0 = floor(p0);
+  vec3 i1 = floor(p0 + d);
+  vec3 t = vec3(2.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    t[k] = i0[k] != i1[k] ? clamp((i0[k] + (d[k] > 0.0 ? 1.0 : 0.0) - p0[k]) / d[k], 0.0, 1.0)
+                          : 2.0;
+  }
+  return t;
+}
+#endif
+
 #if defined(SMOOTH_LABELS) || defined(SMOOTH_MASK)
 // The label with the largest trilinear weight among tex's 8 texels (size per axis) around tc: always a
 // label that is there, and the boundary between two where their weights are equal (a
@@ -139,18 +159,8 @@ float labelChange(vec3 tc0, vec3 tc1, float l0)
     }
   }
   return 0.5 * (lo + hi);
-#endif
-  vec3 size = vec3(textureSize(maskTex, 0));
-  vec3 p0 = tc0 * size;
-  vec3 d = (tc1 - tc0) * size;
-  vec3 i0 = floor(p0);
-  vec3 i1 = floor(p0 + d);
-  vec3 t = vec3(2.0);
-  for (int k = 0; k < 3; ++k)
-  {
-    t[k] = i0[k] != i1[k] ? clamp((i0[k] + (d[k] > 0.0 ? 1.0 : 0.0) - p0[k]) / d[k], 0.0, 1.0)
-                          : 2.0;
-  }
+#else
+  vec3 t = faceCrossings(tc0, tc1, vec3(textureSize(maskTex, 0)));
   float a = min(t.x, min(t.y, t.z));
   float c = max(t.x, max(t.y, t.z));
   float b = t.x + t.y + t.z - a - c;
@@ -165,6 +175,7 @@ float labelChange(vec3 tc0, vec3 tc1, float l0)
     return a;
   }
   return labelAt(mix(tc0, tc1, 0.5 * (b + c))) != l0 || c >= 1.0 ? b : c;
+#endif
 }
 #ifdef LABEL_GRADIENT_OPACITY
 uniform sampler2D labelGradientOpacityTex; // row k: layer k's G (vtkPreIntegrationLabelMap)
@@ -297,22 +308,10 @@ void setNearestSplit(vec3 tc0, vec3 tc1)
 #ifdef SMOOTH_LABELS
   nearestFront = 0.5;
 #else
-  vec3 size = vec3(textureSize(volumeTex, 0));
-  vec3 p0 = tc0 * size;
-  vec3 d = (tc1 - tc0) * size;
-  vec3 i0 = floor(p0);
-  vec3 i1 = floor(p0 + d);
-  float first = 2.0;
-  float last = -1.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    if (i0[k] != i1[k])
-    {
-      float t = clamp((i0[k] + (d[k] > 0.0 ? 1.0 : 0.0) - p0[k]) / d[k], 0.0, 1.0);
-      first = min(first, t);
-      last = max(last, t);
-    }
-  }
+  vec3 t = faceCrossings(tc0, tc1, vec3(textureSize(volumeTex, 0)));
+  float first = min(t.x, min(t.y, t.z));
+  vec3 crossed = mix(t, vec3(-1.0), greaterThan(t, vec3(1.5)));
+  float last = max(crossed.x, max(crossed.y, crossed.z));
   nearestFront = first > 1.5 ? 0.5 : 0.5 * (first + last);
 #endif
 }
